@@ -2,7 +2,9 @@
 // B-spline (eqns 2.16-2.17); the sequential evaluator; generic point types.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <random>
 
 #include "common/random_poses.hpp"
@@ -70,6 +72,67 @@ TEST(Bezier, DeCasteljauEqualsBernsteinSumAndHitsEnds) {
       for (const auto& k : keys) scale = std::max(scale, maxAbs(k));
       EXPECT_LE(maxAbsDiff(c.evaluate(u), ref), 1e-12 * scale * double(n));
     }
+  }
+}
+
+// The O(n) Bézier evaluation (detail::bezierHorner) against de Casteljau (NURBS Book A1.5) for
+// every degree class, random signs and scales, t at the ends, near 0, 1/2 and 1. Tolerance from
+// the arithmetic (u = 2^-53, |P| = max |coordinate|, m = degree): bezierHorner <= 15 m u |P| (its
+// header), de Casteljau <= 4 m u |P| (m levels of s w_i + t w_{i+1}: 3 roundings, s = 1-t one).
+TEST(Bezier, HornerAgreesWithDeCasteljauToTheRoundingBound) {
+  std::mt19937_64 rng(19);
+  std::uniform_real_distribution<double> coord(-1.0, 1.0), mag(-3.0, 3.0);
+  const double u = std::ldexp(1.0, -53);
+  double worst = 0.0;  // observed error / (m u |P|)
+  for (std::size_t n : {2u, 3u, 4u, 7u, 16u, 17u, 33u, 100u, 257u, 1000u, 3000u}) {
+    std::vector<Vec8> cps(n);
+    double P = 0.0;
+    for (auto& c : cps) {
+      const double s = std::pow(10.0, mag(rng));
+      for (int i = 0; i < 8; ++i) c[i] = s * coord(rng);
+      P = std::max(P, c.cwiseAbs().maxCoeff());
+    }
+    const std::size_t m = n - 1;
+    const double tol = (15.0 + 4.0) * static_cast<double>(m) * u * P;
+    std::vector<double> ts = {0.0, 1.0, 0.5, std::nextafter(0.5, 0.0), std::nextafter(0.5, 1.0),
+                              1e-300, 1e-9, 1.0 - 1e-9, std::nextafter(1.0, 0.0)};
+    std::uniform_real_distribution<double> unit(0.0, 1.0);
+    for (int k = 0; k < 40; ++k) ts.push_back(unit(rng));
+    std::vector<Vec8> w(n);
+    for (double t : ts) {
+      std::copy(cps.begin(), cps.end(), w.begin());
+      const Vec8 ref = detail::deCasteljau(w.data(), n, t);
+      const Vec8 fast = detail::bezierHorner(cps.data(), n, t);
+      ASSERT_TRUE(fast.allFinite()) << "n=" << n << " t=" << t;
+      const double err = (fast - ref).cwiseAbs().maxCoeff();
+      EXPECT_LE(err, tol) << "n=" << n << " t=" << t;
+      worst = std::max(worst, err / (static_cast<double>(m) * u * P));
+    }
+    EXPECT_EQ(detail::bezierHorner(cps.data(), n, 0.0), cps.front());  // exact ends
+    EXPECT_EQ(detail::bezierHorner(cps.data(), n, 1.0), cps.back());
+  }
+  std::printf("bezierHorner vs de Casteljau: worst error %.3g m u |P| (bound 19)\n", worst);
+}
+
+// Degrees far beyond where the binomial form overflows (C(m, m/2) > 1e308 from m = 1030): finite,
+// inside the control points' bounding box, the curve's evaluate and sample agree, and the cost is
+// linear (1e5 control points x 101 samples runs in well under a second; not timed here).
+TEST(Bezier, HighDegreeIsFiniteBoundedAndSampledLikeEvaluate) {
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> coord(-1.0, 1.0);
+  for (std::size_t n : {5000u, 100000u}) {
+    std::vector<Vec3> cps(n);
+    for (auto& c : cps) c = Vec3(coord(rng), coord(rng), coord(rng));
+    const auto c = Curve<Vec3>::bezier(cps);
+    const auto s = c.sample(101);
+    const double u = std::ldexp(1.0, -53);
+    for (std::size_t k = 0; k < s.size(); ++k) {
+      ASSERT_TRUE(s[k].allFinite());
+      EXPECT_LE(s[k].cwiseAbs().maxCoeff(), 1.0 + 15.0 * static_cast<double>(n) * u);
+      EXPECT_EQ(s[k], c.evaluate(static_cast<double>(k) / 100.0));
+    }
+    EXPECT_EQ(s.front(), cps.front());
+    EXPECT_EQ(s.back(), cps.back());
   }
 }
 

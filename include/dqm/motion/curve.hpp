@@ -6,7 +6,9 @@
 // Every curve is parametrised on [0, 1] and evaluates to a P (for dual quaternions: a homogeneous
 // dual quaternion, a rational motion in E^3; seed §2.2-2.3):
 //   Screw   : piecewise Q(t) = (1-t) Q_i + t Q_{i+1} (seed eqn 2.14), key i at u = i/(n-1);
-//   Bezier  : degree n-1 over n control points (seed eqn 2.15), de Casteljau;
+//   Bezier  : degree n-1 over n control points (seed eqn 2.15): de Casteljau up to
+//             kDeCasteljauMaxPoints points, above that the normalised Horner scheme (O(n) per
+//             parameter, any degree; see detail::bezierHorner);
 //   BSpline : degree p, clamped knots on [0,1] (seed eqns 2.16-2.17), NURBS Book A2.1/A2.2.
 // A single control point is a constant curve (any kind).
 #pragma once
@@ -38,6 +40,10 @@ enum class CurveKind { Screw, Bezier, BSpline };
 /// Horner's rule; above it, A2.2 on the cached span (the power form loses accuracy ~2^p eps).
 inline constexpr std::size_t kHornerMaxDegree = 7;
 
+/// Bézier curves of at most this many control points are evaluated by de Casteljau (O(n^2) per
+/// parameter, NURBS Book A1.5); longer ones by detail::bezierHorner (O(n), any degree).
+inline constexpr std::size_t kDeCasteljauMaxPoints = 16;
+
 namespace detail {
 inline void checkParameter(double u) {
   if (!(u >= 0.0 && u <= 1.0))
@@ -50,6 +56,39 @@ P deCasteljau(P* w, std::size_t n, double t) {
   for (std::size_t k = 1; k < n; ++k)
     for (std::size_t i = 0; i + k < n; ++i) w[i] = s * w[i] + t * w[i + 1];
   return w[0];
+}
+
+/// The Bézier of degree m = n-1 over cp[0..n) at t in [0,1] in O(m) (seed eqn 2.15, the Bernstein
+/// sum B(t) = sum_i C(m,i) t^i s^(m-i) P_i, s = 1-t), without overflow for any degree.
+/// Horner's rule in r = t/s (the nested Bernstein form, Schumaker & Volk, CAGD 3 (1986) 149-154):
+///   B(t) = s^m X_0,  X_m = P_m,  X_{i-1} = P_{i-1} + c_i X_i,  c_i = r (m-i+1)/i
+/// (c_1 ... c_i = C(m,i) r^i). X_0 grows like W_0 = (1+r)^m = s^-m (W: the same recurrence on 1s),
+/// so each step is normalised: A_i = X_i / W_i is a convex combination,
+///   A_{i-1} = b_{i-1} P_{i-1} + (c_i / (b_i + c_i)) A_i,  b_i = 1/W_i,  b_{i-1} = b_i / (b_i + c_i),
+/// and B(t) = s^m W_0 A_0 = A_0 since s^m W_0 = (s + t)^m = 1. For t > 1/2 the reversed polygon is
+/// evaluated at 1-t (exact: Sterbenz), so r <= 1 and b only decreases (an underflow of b to 0 drops
+/// a weight below 1e-308). Ends are exact: A_0 = P_0 at t = 0, P_m at t = 1.
+/// Rounding (first order, u = 2^-53, |P| = max |coordinate|): each c_i carries <= 4u (s, r, the
+/// ratio, the product) and each b_{i-1} two more roundings; these perturb the normalised Bernstein
+/// weights by at most 2 (4 + 2) m u in sum, and the m convex steps add <= 3 m u |P|: in all
+/// |fl(B(t)) - B(t)| <= 15 m u |P| (tests/motion/curve_test.cpp checks it against de Casteljau).
+template <ControlPoint P>
+P bezierHorner(const P* cp, std::size_t n, double t) {
+  const std::size_t m = n - 1;
+  if (m == 0) return cp[0];
+  const bool reversed = t > 0.5;
+  const double x = reversed ? 1.0 - t : t;
+  const double r = x / (1.0 - x);  // <= 1
+  auto at = [&](std::size_t i) -> const P& { return reversed ? cp[m - i] : cp[i]; };
+  P acc = at(m);
+  double b = 1.0;
+  for (std::size_t i = m; i >= 1; --i) {
+    const double c = r * (static_cast<double>(m - i + 1) / static_cast<double>(i));
+    const double d = b + c;
+    b = b / d;
+    acc = b * at(i - 1) + (c / d) * acc;
+  }
+  return acc;
 }
 }  // namespace detail
 
@@ -87,7 +126,8 @@ class Curve {
   std::span<const double> knots() const { return knots_; }
 
   /// Evaluate at u in [0,1] (throws std::invalid_argument outside, NaN included). B-spline:
-  /// A2.1 FindSpan + A2.2 BasisFuns + sum; Bézier: de Casteljau; screw: eqn 2.14 on the segment.
+  /// A2.1 FindSpan + A2.2 BasisFuns + sum; Bézier: de Casteljau (<= kDeCasteljauMaxPoints points)
+  /// or detail::bezierHorner; screw: eqn 2.14 on the segment.
   P evaluate(double u) const {
     detail::checkParameter(u);
     const std::size_t n = cps_.size();
@@ -100,14 +140,12 @@ class Curve {
         return (1.0 - t) * cps_[i] + t * cps_[i + 1];  // seed eqn 2.14
       }
       case CurveKind::Bezier: {
-        constexpr std::size_t kStack = 16;
-        if (n <= kStack) {
-          P w[kStack];
+        if (n <= kDeCasteljauMaxPoints) {
+          P w[kDeCasteljauMaxPoints];
           std::copy(cps_.begin(), cps_.end(), w);
           return detail::deCasteljau(w, n, u);
         }
-        std::vector<P> w(cps_);
-        return detail::deCasteljau(w.data(), n, u);
+        return detail::bezierHorner(cps_.data(), n, u);
       }
       case CurveKind::BSpline: {
         const std::size_t p = degree_;
@@ -164,7 +202,8 @@ class Curve {
 /// Evaluates one curve at a stream of parameters, reusing the current span: for a B-spline of
 /// degree <= kHornerMaxDegree the span's power form (p+1 coefficient points, from spanPowerBasis)
 /// is computed once per span and each parameter costs p Horner steps; above that degree the
-/// span index is cached and A2.2 runs per parameter. Bézier: de Casteljau into a reused buffer.
+/// span index is cached and A2.2 runs per parameter. Bézier: de Casteljau into a reused buffer
+/// (<= kDeCasteljauMaxPoints points), else detail::bezierHorner (O(n) per parameter).
 /// Not thread-safe (one evaluator per thread); the curve must outlive it.
 template <ControlPoint P>
 class SequentialEvaluator {
@@ -174,7 +213,7 @@ class SequentialEvaluator {
     if (c_.kind_ == CurveKind::BSpline) {
       coef_.resize(p + 1);
       M_.resize((p + 1) * (p + 1));
-    } else if (c_.kind_ == CurveKind::Bezier) {
+    } else if (c_.kind_ == CurveKind::Bezier && c_.cps_.size() <= kDeCasteljauMaxPoints) {
       coef_.resize(c_.cps_.size());
     }
   }
@@ -196,6 +235,7 @@ class SequentialEvaluator {
         return (1.0 - t) * c_.cps_[i] + t * c_.cps_[i + 1];  // seed eqn 2.14
       }
       case CurveKind::Bezier:
+        if (n > kDeCasteljauMaxPoints) return detail::bezierHorner(c_.cps_.data(), n, u);
         std::copy(c_.cps_.begin(), c_.cps_.end(), coef_.begin());
         return detail::deCasteljau(coef_.data(), n, u);
       case CurveKind::BSpline: {
