@@ -131,7 +131,8 @@ std::vector<std::string> resampleTracks(io::TrackSet& set, const ResampleArgs& a
 }
 
 std::vector<DesignedMotion> designEveryMotion(const io::PoseTrack& keys, const io::PoseTrack* fitData,
-                                              std::size_t samples, std::vector<std::string>& failures) {
+                                              std::size_t samples, std::vector<std::string>& failures,
+                                              bool fitOnly) {
   struct Job {
     std::string method;
     int degree;
@@ -162,7 +163,8 @@ std::vector<DesignedMotion> designEveryMotion(const io::PoseTrack& keys, const i
     d.definition.samples = static_cast<int>(samples);
     out.push_back(std::move(d));
   };
-  for (const auto& j : jobs) run(j, keys, 0);
+  if (!fitOnly)
+    for (const auto& j : jobs) run(j, keys, 0);
   if (fitData && fitData->present() >= 4) {
     // h+1 control poses: one per ~10 captured poses, at least p+1 = 4 (SPEC §4.5: h+1 << N)
     const std::size_t controls = std::max<std::size_t>(4, fitData->present() / 10);
@@ -177,7 +179,7 @@ std::vector<std::string> resampleTracks(io::TrackSet&, const ResampleArgs&) {
   throw std::invalid_argument("--resample needs the motion library, which this build lacks");
 }
 std::vector<DesignedMotion> designEveryMotion(const io::PoseTrack&, const io::PoseTrack*, std::size_t,
-                                              std::vector<std::string>& failures) {
+                                              std::vector<std::string>& failures, bool) {
   failures.push_back("motion design skipped: this build has no motion library");
   return {};
 }
@@ -384,11 +386,9 @@ PipelineResult processLandmarks(const fs::path& jsonl, const fs::path& dir, cons
     if (keys.present() < 2) {
       r.notes.push_back(keys.name + ": " + std::to_string(keys.present()) +
                         " key position(s), motions need 2 or more; only the fit of the capture");
-      if (cont) {
-        auto m = designEveryMotion(*cont, cont, o.samples, failures);
-        for (auto& x : m)
-          if (x.definition.method == "fit") motions.push_back(std::move(x));
-      }
+      if (cont)  // only the fit is designed: the other motions over every captured pose would be
+                 // dropped anyway (and a Bézier of the whole capture's degree is meaningless)
+        for (auto& x : designEveryMotion(*cont, cont, o.samples, failures, true)) motions.push_back(std::move(x));
       continue;
     }
     auto m = designEveryMotion(keys, cont, o.samples, failures);

@@ -42,9 +42,11 @@ struct DesignedMotion {
 /// Every kind of motion from one key-position track: screw, Bézier, B-spline approximation
 /// (degree 3, lowered when there are fewer keys), global interpolation (uniform, chord and
 /// centripetal), and — for a continuous track (`fitData` non-empty) — the least-squares fit.
-/// Methods that fail on these keys are reported in `failures` and skipped.
+/// Methods that fail on these keys are reported in `failures` and skipped. `fitOnly`: only the
+/// fit of `fitData` (a part with fewer than 2 key positions: issue 19 item 7).
 std::vector<DesignedMotion> designEveryMotion(const io::PoseTrack& keys, const io::PoseTrack* fitData,
-                                              std::size_t samples, std::vector<std::string>& failures);
+                                              std::size_t samples, std::vector<std::string>& failures,
+                                              bool fitOnly = false);
 
 /// True when this build has the motion library.
 bool haveMotion();
