@@ -1,5 +1,6 @@
 #include "dqm/vision/source.hpp"
 
+#include <opencv2/core/utils/logger.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <opencv2/videoio.hpp>
@@ -8,6 +9,8 @@
 #include <cctype>
 #include <chrono>
 #include <cmath>
+#include <cstdlib>
+#include <mutex>
 
 namespace dqm::vision {
 
@@ -38,9 +41,14 @@ class ImageListSource : public FrameSource {
     name_ = std::move(name);
   }
   bool next(Frame& f) override {
+    cv::Mat img;
+    for (; k_ < files_.size(); ++k_) {  // an undecodable image is a missing frame (header)
+      img = cv::imread(files_[k_].string(), cv::IMREAD_COLOR);
+      if (!img.empty()) break;
+      if (kind_ == SourceKind::kImage) throw MediaError(files_[k_].string(), "cannot decode the image");
+      missing_.push_back(files_[k_].string());
+    }
     if (k_ >= files_.size()) return false;
-    cv::Mat img = cv::imread(files_[k_].string(), cv::IMREAD_COLOR);
-    if (img.empty()) throw MediaError(files_[k_].string(), "cannot decode the image");
     f.bgr = toBgr(img);
     f.index = static_cast<std::int64_t>(k_);
     f.t = static_cast<double>(k_) / fps_;
@@ -50,12 +58,14 @@ class ImageListSource : public FrameSource {
   SourceKind kind() const override { return kind_; }
   std::optional<long> count() const override { return static_cast<long>(files_.size()); }
   double fps() const override { return fps_; }
+  std::vector<std::string> missing() const override { return missing_; }
 
  private:
   std::vector<fs::path> files_;
   double fps_;
   SourceKind kind_;
   std::size_t k_ = 0;
+  std::vector<std::string> missing_;
 };
 
 class CaptureSource : public FrameSource {
@@ -112,6 +122,16 @@ class CaptureSource : public FrameSource {
   std::chrono::steady_clock::time_point start_;
 };
 
+/// Before the first VideoCapture: FFmpeg quiet, OpenCV's log at errors (header), unless set.
+void quietCodecLogs() {
+  static std::once_flag once;
+  std::call_once(once, [] {
+    if (!std::getenv("OPENCV_FFMPEG_LOGLEVEL") && !std::getenv("OPENCV_FFMPEG_DEBUG"))
+      setenv("OPENCV_FFMPEG_LOGLEVEL", "-8", 0);  // AV_LOG_QUIET
+    if (!std::getenv("OPENCV_LOG_LEVEL")) cv::utils::logging::setLogLevel(cv::utils::logging::LOG_LEVEL_ERROR);
+  });
+}
+
 bool allDigits(const std::string& s) {
   return !s.empty() && std::all_of(s.begin(), s.end(), [](unsigned char c) { return std::isdigit(c); });
 }
@@ -120,6 +140,7 @@ bool allDigits(const std::string& s) {
 
 std::unique_ptr<FrameSource> openSource(const std::string& input, const SourceOptions& o) {
   if (o.fps <= 0 || !std::isfinite(o.fps)) throw std::invalid_argument("--fps must be positive");
+  quietCodecLogs();
   // A named pipe is a live stream (e.g. a camera relayed by another process): it has no length,
   // cannot seek, and its end is the camera's loss, so it is a camera source opened by name.
   std::error_code fifoEc;

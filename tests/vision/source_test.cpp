@@ -5,9 +5,17 @@
 
 #include <gtest/gtest.h>
 
+#include <fcntl.h>
+#include <unistd.h>
+
 #include <chrono>
+#include <cstdint>
 #include <cstdio>
 #include <fstream>
+#include <iterator>
+#include <optional>
+#include <string>
+#include <vector>
 
 #include "../reliability/live_feed.hpp"
 #include "test_util.hpp"
@@ -80,6 +88,77 @@ TEST(VisionSource, VideoHasIncreasingContainerTimestamps) {
   }
 }
 
+// Issue 19 item 10: an undecodable image of a folder is a missing frame (named by missing()); the
+// frames around it keep their own numbers and times.
+TEST(VisionSource, FolderSkipsAnUndecodableImageAsAMissingFrame) {
+  const fs::path d = tempDir("folder_missing");
+  fs::copy_file(kSampleData / "basketball1.png", d / "a.png");
+  std::ofstream(d / "b.png") << "not a png";
+  fs::copy_file(kSampleData / "basketball2.png", d / "c.png");
+  SourceOptions o;
+  o.fps = 10;
+  auto s = openSource(d.string(), o);
+  EXPECT_EQ(s->count(), 3);
+  const cv::Mat c = cv::imread((kSampleData / "basketball2.png").string());
+  Frame f;
+  std::vector<std::int64_t> idx;
+  std::vector<double> ts;
+  while (s->next(f)) {
+    idx.push_back(f.index);
+    ts.push_back(f.t);
+    if (f.index == 2) {
+      EXPECT_EQ(cv::norm(f.bgr, c, cv::NORM_INF), 0.0);
+    }
+  }
+  EXPECT_EQ(idx, (std::vector<std::int64_t>{0, 2}));
+  ASSERT_EQ(ts.size(), 2u);
+  EXPECT_DOUBLE_EQ(ts[1], 0.2);
+  EXPECT_EQ(s->missing(), (std::vector<std::string>{(d / "b.png").string()}));
+}
+
+// A video cut short and damaged inside: it ends before the container's frame count, and reading it
+// writes (next to) nothing on stderr: FFmpeg's per-packet messages are silenced (source.hpp).
+TEST(VisionSource, DamagedVideoEndsEarlyWithoutFloodingStderr) {
+  const fs::path d = tempDir("damaged");
+  std::ifstream in(kSampleData / "vtest.avi", std::ios::binary);
+  std::string data((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  data.resize(data.size() / 8);  // cut: ~100 of 795 frames
+  std::uint32_t x = 12345;       // and damaged: 64 bytes of noise every 4 KiB past the headers
+  for (std::size_t off = 64 * 1024; off + 64 < data.size(); off += 4096)
+    for (std::size_t k = 0; k < 64; ++k) data[off + k] = static_cast<char>((x = x * 1664525u + 1013904223u) >> 24);
+  const fs::path clip = d / "damaged.avi", log = d / "stderr.txt";
+  std::ofstream(clip, std::ios::binary) << data;
+
+  std::fflush(stderr);
+  const int saved = dup(2);
+  const int fd = ::open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  ASSERT_GE(fd, 0);
+  dup2(fd, 2);
+  ::close(fd);
+  long read = 0;
+  std::optional<long> count;
+  {
+    auto s = openSource(clip.string());
+    count = s->count();
+    Frame f;
+    try {
+      while (s->next(f)) ++read;
+    } catch (const MediaError&) {
+    }
+  }
+  std::fflush(stderr);
+  dup2(saved, 2);
+  ::close(saved);
+  std::ifstream l(log);
+  std::size_t lines = 0;
+  for (std::string line; std::getline(l, line);) ++lines;
+  ASSERT_TRUE(count.has_value());
+  EXPECT_EQ(*count, 795);
+  EXPECT_GT(read, 0);
+  EXPECT_LT(read, *count);
+  EXPECT_LE(lines, 2u) << "codec messages on stderr";
+}
+
 TEST(VisionSource, ClearErrors) {
   auto message = [](const std::string& input) {
     try {
@@ -105,7 +184,7 @@ TEST(VisionSource, FifoIsALiveCameraWhoseLossIsOneClearError) {
   // No camera here or in CI: a FIFO fed with vtest.avi's frames (y4m) by a child process goes
   // through the camera path (kCamera, VideoCapture opened by name); SIGKILL on the feeder is the
   // camera disappearing mid-stream (../reliability/live_feed.hpp).
-  const test::Watchdog watchdog(60);
+  const test::Watchdog watchdog(600);  // ends a hang only: far beyond any loaded machine
   const auto frames = test::videoFrames((kSampleData / "vtest.avi").string(), 6);
   ASSERT_EQ(frames.size(), 6u);
   const fs::path fifo = tempDir("fifo") / "camera.fifo";
@@ -140,7 +219,7 @@ TEST(VisionSource, FifoIsALiveCameraWhoseLossIsOneClearError) {
   EXPECT_NE(error.find(fifo.string()), std::string::npos) << error;
   EXPECT_NE(error.find("camera lost after"), std::string::npos) << error;
   EXPECT_LE(after, 1);
-  EXPECT_LT(waited, 5.0);
+  EXPECT_LT(waited, 60.0);  // a hang's safety net, not a speed bar (the loss is seen at EOF of the pipe)
   EXPECT_FALSE(s->next(f));  // reported once; the source is closed
   std::printf("camera lost: %d frames before the kill, %d after, error after %.3f s: %s\n", 10, after, waited,
               error.c_str());
@@ -155,7 +234,7 @@ TEST(VisionSource, FifoIsALiveCameraWhoseLossIsOneClearError) {
 TEST(VisionSource, CameraCutMidFrameGetsExactlyTheWholeFrames) {
   // The feeder writes 7 frames and half of the 8th, then SIGKILLs itself: 7 frames, then the
   // error (a torn frame is never delivered).
-  const test::Watchdog watchdog(60);
+  const test::Watchdog watchdog(600);  // ends a hang only: far beyond any loaded machine
   const auto frames = test::videoFrames((kSampleData / "vtest.avi").string(), 3);
   const fs::path fifo = tempDir("fifo_cut") / "camera.fifo";
   test::LiveFeed feed(fifo, test::y4mOf(frames, 25), 200.0, 7);

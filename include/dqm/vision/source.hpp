@@ -10,6 +10,14 @@
 // none came), once; the source is then closed and later calls return false. Other sources stay
 // usable and new ones can be opened. A read blocks at most as long as the backend waits (V4L2:
 // its select timeout, ~10 s; a pipe: until its writer writes or exits).
+//
+// Damage: an image of a folder that cannot be decoded is a missing frame: it is skipped (its
+// frame number stays unused, so every frame keeps its own number and time) and named by
+// missing(). A video that is cut or damaged simply ends early: compare the frames read with
+// count(). FFmpeg's own log (one line per damaged packet, thousands for a damaged file) is
+// silenced before the first video is opened (OPENCV_FFMPEG_LOGLEVEL=-8, AV_LOG_QUIET, read by
+// OpenCV's FFmpeg backend once, when it starts; a value already set is kept), and OpenCV's log is
+// lowered to errors unless OPENCV_LOG_LEVEL is set.
 #pragma once
 
 #include <opencv2/core.hpp>
@@ -54,6 +62,8 @@ class FrameSource {
   /// Number of frames when known (files, folders), else nullopt (camera).
   virtual std::optional<long> count() const = 0;
   virtual double fps() const = 0;
+  /// Inputs skipped so far because they could not be decoded (image folders: the file names).
+  virtual std::vector<std::string> missing() const { return {}; }
   const std::string& name() const { return name_; }
 
  protected:
