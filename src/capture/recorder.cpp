@@ -81,6 +81,7 @@ Track* Capture::find(const BodyPart& p) {
 Recorder::Recorder(RecorderOptions opt) : opt_(std::move(opt)), gesture_(opt_.gesture) {
   opt_.mode.validate();
   opt_.keys.validate();
+  if (opt_.smoothing) opt_.smoothing->validate();
   reset();
 }
 
@@ -94,6 +95,9 @@ void Recorder::reset() {
     for (const auto& p : opt_.mode.parts)
       detectors_.emplace_back(opt_.keys,
                               p.kind == PartKind::kJoint ? KeyMetric::kPoint : KeyMetric::kPose);
+  filters_.clear();
+  if (opt_.smoothing)
+    for (std::size_t i = 0; i < opt_.mode.parts.size(); ++i) filters_.emplace_back(*opt_.smoothing);
   frame_times_.clear();
   started_ = false;
   have_last_t_ = false;
@@ -108,6 +112,7 @@ void Recorder::beginCapture(double t) {
   capture_.mode = opt_.mode;
   for (const auto& p : opt_.mode.parts) capture_.tracks.push_back(Track{p, {}, {}, {}, {}});
   for (auto& d : detectors_) d.reset();
+  for (auto& f : filters_) f.reset();
   capture_.t_start = t;
   capture_.t_stop = t;
   frame_times_.clear();
@@ -186,6 +191,7 @@ void Recorder::recordFrame(const LandmarkFrame& f, PushResult& r) {
       continue;
     }
     PoseSample s{f.t, f.frame, *pr.pose};
+    if (i < filters_.size()) s.pose = filters_[i].filter(s.t, s.pose);  // live One Euro smoothing
     if (!tr.poses.empty()) s.pose = alignedTo(tr.poses.back().pose, s.pose);  // SPEC §3 signs
     tr.poses.push_back(s);
     tr.recorded.push_back(s);
@@ -224,6 +230,23 @@ Capture captureSequence(const std::vector<LandmarkFrame>& frames, const Recorder
   for (const auto& f : frames) rec.push(f);
   if (rec.recording()) rec.stop(frames.back().t);
   return rec.capture();
+}
+
+void smoothCaptureOffline(Capture& c, const PoseFilterOptions& filter, const KeyPositionOptions& keys) {
+  filter.validate();
+  keys.validate();
+  for (auto& tr : c.tracks) {
+    tr.poses = filterPosesOffline(tr.poses, filter);
+    tr.recorded = tr.poses;
+    if (!c.mode.key_positions) continue;
+    tr.key_positions.clear();
+    const KeyMetric metric = tr.part.kind == PartKind::kJoint ? KeyMetric::kPoint : KeyMetric::kPose;
+    for (const auto& ev : detectKeyPositions(tr.poses, keys, metric)) {
+      PoseSample key = ev.key;
+      if (!tr.key_positions.empty()) key.pose = alignedTo(tr.key_positions.back().pose, key.pose);
+      tr.key_positions.push_back(key);  // sign-aligned among themselves (SPEC §3)
+    }
+  }
 }
 
 }  // namespace dqm::capture

@@ -62,20 +62,40 @@ const std::vector<Hold> kHolds = {
 }  // namespace
 
 TEST(KeyPositions, DefaultsMatchTheDocumentedSensitivity) {
-  // 10 px at the image centre, 5 deg, and both: below the 0.1 threshold; 20 px and 10 deg: above.
+  // The pose distance at small motions (key_positions.hpp): t / (sqrt(2) R) for a translation by
+  // t px at the image centre, sqrt(2) * 2 sin(phi / 4) for a rotation by phi.
   const KeyPositionOptions o;
   KeyPositionDetector d(o);
   const DualQuaternion a = poseOf(0, 0, {0, 0, 0});
   EXPECT_NEAR(d.distance(a, poseOf(0, 0, {10, 0, 0})), 10 / (std::sqrt(2.0) * 100), 1e-3);
   EXPECT_NEAR(d.distance(a, poseOf(5 * kDeg, 0, {0, 0, 0})), std::sqrt(2.0) * 2 * std::sin(5 * kDeg / 4),
               1e-9);
-  EXPECT_LT(d.distance(a, poseOf(5 * kDeg, 0, {10, 0, 0})), o.threshold);
-  EXPECT_GT(d.distance(a, poseOf(0, 0, {20, 0, 0})), o.threshold);
-  EXPECT_GT(d.distance(a, poseOf(10 * kDeg, 0, {0, 0, 0})), o.threshold);
-  // Seed preset: rotation measure, 0.3 ~ 24 deg; translation nearly ignored.
+  // Enter thresholds: 10 deg, 10 px, pose distance 0.15 (all must hold).
+  EXPECT_NEAR(o.angle, 10.0, 0);
+  EXPECT_NEAR(o.distance, 10.0, 0);
+  EXPECT_TRUE(d.within(a, poseOf(5 * kDeg, 0, {8, 0, 0})));
+  EXPECT_TRUE(d.within(a, poseOf(9.5 * kDeg, 0, {0, 0, 0})));
+  EXPECT_TRUE(d.within(a, poseOf(0, 0, {0, 9.5, 0})));
+  EXPECT_FALSE(d.within(a, poseOf(0, 0, {10.5, 0, 0})));
+  EXPECT_FALSE(d.within(a, poseOf(0, 10.5 * kDeg, {0, 0, 0})));
+  // Near the image centre the default pose-distance threshold does not bind inside the angle and
+  // distance box (10 deg + 10 px ~ 0.141); set lower, it rounds the box's corner.
+  EXPECT_TRUE(d.within(a, poseOf(9.9 * kDeg, 0, {9.9, 0, 0})));
+  EXPECT_NEAR(d.distance(a, poseOf(9.9 * kDeg, 0, {9.9, 0, 0})), 0.1407, 1e-3);
+  KeyPositionOptions tighter;
+  tighter.threshold = 0.12;
+  EXPECT_FALSE(KeyPositionDetector(tighter).within(a, poseOf(9.9 * kDeg, 0, {9.9, 0, 0})));
+  // Leave thresholds: hysteresis 1.5 x enter.
+  EXPECT_TRUE(d.within(a, poseOf(0, 0, {14.5, 0, 0}), o.hysteresis));
+  EXPECT_FALSE(d.within(a, poseOf(0, 0, {15.5, 0, 0}), o.hysteresis));
+  EXPECT_NEAR(rotationAngle(a, poseOf(0.3, 0, {5, 5, 5})), 0.3, 1e-12);
+  EXPECT_NEAR(rotationAngle(a, -poseOf(0.3, 0, {5, 5, 5})), 0.3, 1e-12);  // sign-invariant
+  // Seed preset: rotation measure, 0.3 ~ 24 deg; translation nearly ignored; no angle/distance.
   KeyPositionDetector seed(KeyPositionOptions::seedPreset());
   EXPECT_NEAR(seed.distance(a, poseOf(24.3 * kDeg, 0, {0, 0, 0})), 0.3, 0.003);
   EXPECT_LT(seed.distance(a, poseOf(0, 0, {50, 0, 0})), 0.01);
+  EXPECT_TRUE(seed.within(a, poseOf(20 * kDeg, 0, {50, 0, 0})));
+  EXPECT_FALSE(seed.within(a, poseOf(26 * kDeg, 0, {0, 0, 0})));
 }
 
 TEST(KeyPositions, FindsExactlyThePausesAtEveryFrameRate) {
@@ -97,6 +117,9 @@ TEST(KeyPositions, FindsExactlyThePausesAtEveryFrameRate) {
       EXPECT_GE(keys[i].t_begin, start - 0.5);
       EXPECT_LE(keys[i].t_begin, start + 0.5);
       EXPECT_GE(keys[i].count, static_cast<std::size_t>(4.0 * fps));
+      // Averaged: the poses after the settling time (0.5 s).
+      EXPECT_GE(keys[i].averaged, static_cast<std::size_t>(3.5 * fps));
+      EXPECT_LT(keys[i].averaged, keys[i].count);
     }
     all.push_back(keys);
   }
@@ -114,13 +137,15 @@ TEST(KeyPositions, ExactHoldAtFiveFpsCompletesOnTheFrameAtFourSeconds) {
   ASSERT_EQ(keys.size(), 1u);
   EXPECT_EQ(keys[0].key.frame, 20);  // k * 0.2 need not be exactly 4: the slack covers it
   EXPECT_EQ(keys[0].count, 21u);
+  EXPECT_EQ(keys[0].averaged, 18u);  // t = 0.6 ... 4.0: after the 0.5 s settling time
   seq.pop_back();
   EXPECT_TRUE(detectKeyPositions(seq).empty());
 }
 
 TEST(KeyPositions, SlowDriftIsNoPause) {
   // Successive frames differ by far less than the threshold (the seed's test would accept it),
-  // but the pose leaves the anchor's threshold within the hold time.
+  // but the recent mean leaves the running mean's 10 px within the hold time: a drift of v px/s
+  // is v (age - window) / 2 px from the running mean, 10 px at 3.8 s < 4 s.
   for (double fps : {5.0, 30.0, 60.0}) {
     std::vector<PoseSample> seq;
     KeyPositionDetector d;
@@ -206,13 +231,18 @@ TEST(KeyPositions, PointMetricForJoints) {
   add(4.5, {0, 0, 0}, {0, 0, 0}, 5);
   add(1.0, {0, 0, 0}, {100, 0, 0}, 0);
   add(4.5, {100, 0, 0}, {100, 0, 0}, 5);
-  add(10.0, {100, 0, 0}, {160, 0, 0}, 0);  // 6 px/s drift: crosses 15 px in 2.5 s
+  add(10.0, {100, 0, 0}, {160, 0, 0}, 0);  // 6 px/s drift: 10 px from its running mean in 3.8 s
   const auto keys = detectKeyPositions(seq, {}, KeyMetric::kPoint);
   ASSERT_EQ(keys.size(), 2u);
   EXPECT_LT(translation(keys[0].key.pose).norm(), 2.5);
   EXPECT_LT((translation(keys[1].key.pose) - Vec3(100, 0, 0)).norm(), 2.5);
   EXPECT_NEAR(KeyPositionDetector({}, KeyMetric::kPoint).distance(point({0, 0, 0}), point({3, 4, 0})),
               5.0, 1e-12);
+  // A slower drift (2 px/s: 8 px over the hold, 3.5 px from the running mean) is a pause.
+  seq.clear();
+  k = 0;
+  add(10.0, {0, 0, 0}, {20, 0, 0}, 0);
+  EXPECT_EQ(detectKeyPositions(seq, {}, KeyMetric::kPoint).size(), 1u);
 }
 
 TEST(KeyPositions, NonFiniteAndDegenerateSamplesAreIgnored) {
@@ -259,6 +289,15 @@ TEST(KeyPositions, InvalidOptionsAreRejected) {
   bad([](KeyPositionOptions& o) { o.hold = -1; });
   bad([](KeyPositionOptions& o) { o.point_threshold = 0; });
   bad([](KeyPositionOptions& o) { o.max_gap = 0; });
+  bad([](KeyPositionOptions& o) { o.angle = -1; });
+  bad([](KeyPositionOptions& o) { o.angle = 180; });
+  bad([](KeyPositionOptions& o) { o.distance = std::nan(""); });
+  bad([](KeyPositionOptions& o) { o.hysteresis = 0.9; });
+  bad([](KeyPositionOptions& o) { o.window = -0.1; });
+  bad([](KeyPositionOptions& o) { o.threshold = o.angle = o.distance = 0; });  // nothing to judge by
+  KeyPositionOptions angle_only;
+  angle_only.threshold = angle_only.distance = 0;
+  EXPECT_NO_THROW(KeyPositionDetector{angle_only});
   KeyPositionOptions zero;
   zero.hold = 0;  // every pose is its own pause: one key, then re-arm on moving away
   KeyPositionDetector d(zero);

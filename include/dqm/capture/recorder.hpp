@@ -19,6 +19,7 @@
 #include "dqm/capture/gesture.hpp"
 #include "dqm/capture/key_positions.hpp"
 #include "dqm/capture/landmarks.hpp"
+#include "dqm/capture/pose_filter.hpp"
 #include "dqm/capture/status.hpp"
 
 namespace dqm::capture {
@@ -78,8 +79,11 @@ struct RecorderOptions {
   CaptureMode mode;
   StartStop control = StartStop::kCommand;
   GestureOptions gesture;
-  KeyPositionOptions keys;  ///< joints use keys.point_threshold (Euclidean px), others the pose distance
+  KeyPositionOptions keys;  ///< joints use keys.point_threshold (Euclidean px), others the pose thresholds
   PoseOptions pose;
+  /// Live smoothing (One Euro filter, pose_filter.hpp) of every track's poses as they are
+  /// recorded, before key-position detection; nullopt = none (the default).
+  std::optional<PoseFilterOptions> smoothing;
 };
 
 /// What one push() did.
@@ -124,6 +128,7 @@ class Recorder {
   GestureMachine gesture_;
   Capture capture_;
   std::vector<KeyPositionDetector> detectors_;
+  std::vector<PoseFilter> filters_;  ///< one per track with opt_.smoothing
   std::vector<double> frame_times_;  ///< t of every recorded frame (for dropping the stop gesture)
   bool started_ = false;
   bool have_last_t_ = false;
@@ -133,5 +138,10 @@ class Recorder {
 /// Offline capture of a whole landmark sequence: records every frame (command start at the first,
 /// stop after the last) or, with control = kGesture, what the gesture circle selects.
 Capture captureSequence(const std::vector<LandmarkFrame>& frames, const RecorderOptions& opt);
+
+/// Offline (zero-lag) smoothing of a finished capture: every track's poses (and its `recorded`
+/// copy) by forward-backward One Euro filtering (filterPosesOffline); with mode.key_positions the
+/// key positions are detected again on the smoothed poses with `keys`.
+void smoothCaptureOffline(Capture& c, const PoseFilterOptions& filter, const KeyPositionOptions& keys);
 
 }  // namespace dqm::capture
