@@ -9,9 +9,11 @@
 
 #include "dqm/capture/body_parts.hpp"
 #include "dqm/capture/recorder.hpp"
+#include "dqm/io/atomic_file.hpp"
 #include "dqm/io/error.hpp"
 #include "dqm/io/landmarks_jsonl.hpp"
 #include "dqm/io/number_format.hpp"
+#include "dqm/io/pose_values.hpp"
 #include "dqm/io/text.hpp"
 #if __has_include("dqm/io/pose_csv.hpp")
 #include "dqm/io/pose_csv.hpp"
@@ -471,7 +473,7 @@ TrcTrajectories trajectoriesFromTracks(const TrackSet& all) {
                                                           : static_cast<double>(k) / 30.0));
     std::vector<std::optional<Vec3>> row;
     for (const auto& t : set.tracks)
-      row.push_back(t.poses[k] ? std::optional<Vec3>(translation(*t.poses[k])) : std::nullopt);
+      row.push_back(t.poses[k] ? std::optional<Vec3>(translation(safePose(*t.poses[k], "TRC export"))) : std::nullopt);
     d.positions.push_back(std::move(row));
   }
   return d;
@@ -518,6 +520,14 @@ SeedFile seedFileFromTracks(const TrackSet& all) {
   return f;
 }
 
+std::vector<std::filesystem::path> outputPaths(const std::filesystem::path& out, const TrackSet& set) {
+  if (outputFormatFromExtension(out) != FileFormat::PoseCsv || set.tracks.size() <= 1) return {out};
+  std::vector<std::filesystem::path> paths;
+  for (const auto& t : set.tracks)
+    paths.push_back(out.parent_path() / (out.stem().string() + "-" + fileSlug(t.name) + out.extension().string()));
+  return paths;
+}
+
 std::vector<std::filesystem::path> writeTracks(const std::filesystem::path& out, const TrackSet& set,
                                                const ConvertOptions& o) {
   const FileFormat fmt = outputFormatFromExtension(out);
@@ -546,15 +556,16 @@ std::vector<std::filesystem::path> writeTracks(const std::filesystem::path& out,
     }
     case FileFormat::PoseCsv: {
 #ifdef DQM_IO_HAVE_POSE_CSV
-      std::vector<std::filesystem::path> written;
-      for (const auto& t : set.tracks) {
-        std::filesystem::path p = out;
-        if (set.tracks.size() > 1)
-          p = out.parent_path() / (out.stem().string() + "-" + fileSlug(t.name) + out.extension().string());
-        writeTrackCsv(p, t, set, o.columns);
-        written.push_back(p);
+      const auto paths = outputPaths(out, set);
+      std::vector<std::string> texts;  // every part formatted (and checked) before any is written
+      for (const auto& t : set.tracks) texts.push_back(formatTrackCsv(t, set, o.columns));
+      AtomicFileSet files;
+      for (std::size_t i = 0; i < paths.size(); ++i) {
+        AtomicFile& f = files.add(paths[i]);
+        f.stream() << texts[i];
       }
-      return written;
+      files.commit();
+      return paths;
 #else
       throw std::invalid_argument("pose CSV writing is not built in this version");
 #endif

@@ -9,6 +9,7 @@
 
 #include "dqm/io/error.hpp"
 #include "dqm/io/number_format.hpp"
+#include "dqm/io/text.hpp"
 
 namespace dqm::io {
 
@@ -124,9 +125,9 @@ LandmarkFrame parseLandmarkLine(std::string_view text, const std::string& file, 
   try {
     j = json::parse(text.begin(), text.end());
   } catch (const json::parse_error& e) {
-    w.fail("", std::string("not valid JSON (") + e.what() + ")");
+    w.fail("", "not valid JSON (" + excerpt(e.what(), 200) + ")");
   } catch (const json::exception& e) {  // e.g. 1e400: number overflow (not finite)
-    w.fail("", std::string("not a finite number (") + e.what() + ")");
+    w.fail("", "not a finite number (" + excerpt(e.what(), 200) + ")");
   }
   if (!j.is_object()) w.fail("", "a landmark frame must be a JSON object");
   LandmarkFrame f;

@@ -81,7 +81,7 @@ PaperTable readPaperTable(const std::filesystem::path& path) {
     for (int i = 0; i < 8; ++i) {
       const auto v = parseFinite(f[i + 1]);
       if (!v) throw ParseError(file, lineNo, names[i], "not a finite number: '" +
-                                                           std::string(trim(f[i + 1])) + "'");
+                                                           excerpt(trim(f[i + 1])) + "'");
       row.printed[i] = *v;
     }
     t.rows.push_back(row);

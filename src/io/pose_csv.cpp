@@ -9,10 +9,12 @@
 #include <stdexcept>
 
 #include "dqm/geometry/euler.hpp"
+#include "dqm/io/atomic_file.hpp"
 #include "dqm/io/convert.hpp"
 #include "dqm/io/error.hpp"
 #include "dqm/io/number_format.hpp"
 #include "dqm/io/paper_tables.hpp"
+#include "dqm/io/pose_values.hpp"
 #include "dqm/io/text.hpp"
 
 namespace dqm::io {
@@ -33,7 +35,8 @@ void checkText(const std::string& s, const char* what) {
 }
 
 /// The pose as the numbers of a column set.
-std::vector<double> poseCells(const DualQuaternion& q, PoseColumns c) {
+std::vector<double> poseCells(const DualQuaternion& pose, PoseColumns c) {
+  const DualQuaternion q = safePose(pose, "pose CSV");  // never a NaN or a zero Q written
   if (c == PoseColumns::DualQuat) {
     const auto a = q.array();
     return {a.begin(), a.end()};
@@ -89,10 +92,14 @@ Header parseHeader(std::string_view line, const std::string& file, std::size_t l
       idx.push_back(it->second);
     }
     if (idx.size() == want.size()) {
+      // two complete sets could disagree, and which one is the pose would be a guess
+      if (found)
+        throw ParseError(file, lineNo, "",
+                         std::string("the header holds two pose column sets (") + toString(h.set) + " and " +
+                             toString(c) + "); keep one");
       h.set = c;
       h.poseIdx = std::move(idx);
       found = true;
-      break;
     }
   }
   if (!found)
@@ -116,16 +123,22 @@ DualQuaternion poseFromCells(const std::vector<double>& v, PoseColumns c, const 
                              std::size_t lineNo) {
   switch (c) {
     case PoseColumns::DualQuat: {
+      // homogeneous: scaled before anything squares it (pose_values.hpp), so Q = (1e200, 0, 0,
+      // 1e200) is a pose and only Q = 0 is degenerate
       const DualQuaternion q{{v[0], v[1], v[2], v[3]}, {v[4], v[5], v[6], v[7]}};
-      if (q.real.norm2() <= kDegenerateNorm2)
-        throw ParseError(file, lineNo, "q1", "degenerate pose: the real part Q is zero");
-      return q;
+      if (const std::string why = poseProblem(q); !why.empty())
+        throw ParseError(file, lineNo, "q1", "degenerate pose: " + why);
+      return safePose(q);
     }
     case PoseColumns::Quat: {
-      const Quaternion r{v[0], v[1], v[2], v[3]};
-      if (r.norm2() <= kDegenerateNorm2)
+      const DualQuaternion rot = {{v[0], v[1], v[2], v[3]}, Quaternion::zero()};
+      if (!poseProblem(rot).empty())
         throw ParseError(file, lineNo, "qx", "the rotation quaternion is zero");
-      return dualQuatFromRotationTranslation(r, Vec3(v[4], v[5], v[6]));  // seed eqn 2.7
+      const DualQuaternion q =
+          dualQuatFromRotationTranslation(safePose(rot).real, Vec3(v[4], v[5], v[6]));  // seed eqn 2.7
+      if (const std::string why = poseProblem(q); !why.empty())
+        throw ParseError(file, lineNo, "x", why);
+      return q;
     }
     case PoseColumns::Euler: {
       const Mat3 R = matrixFromEulerXYZ(Vec3(v[0], v[1], v[2]) * kDeg);
@@ -263,7 +276,6 @@ std::string formatPoseCsv(const PoseTable& table, PoseColumns columns) {
       cells.push_back(r.label);
     }
     if (r.pose) {
-      if (!r.pose->finite()) throw std::invalid_argument("pose CSV: a pose is not finite");
       for (double v : poseCells(*r.pose, columns)) cells.push_back(cell(v));
     } else {
       for (std::size_t i = 0; i < width; ++i) cells.emplace_back();
@@ -275,12 +287,7 @@ std::string formatPoseCsv(const PoseTable& table, PoseColumns columns) {
 }
 
 void writePoseCsv(const std::filesystem::path& path, const PoseTable& table, PoseColumns columns) {
-  const std::string text = formatPoseCsv(table, columns);
-  std::ofstream f(path, std::ios::binary);
-  if (!f) throw std::runtime_error("cannot write " + path.string());
-  f << text;
-  f.close();
-  if (!f) throw std::runtime_error("writing " + path.string() + " failed");
+  writeFileAtomically(path, formatPoseCsv(table, columns));
 }
 
 void writePoseCsv(const std::filesystem::path& path, const PoseTable& table) {
@@ -341,7 +348,7 @@ PoseTable parsePoseCsv(std::string_view text, const std::string& file) {
       const auto s = trim(f[i]);
       if (s.empty()) return std::nullopt;
       const auto v = parseFinite(s);
-      if (!v) throw ParseError(file, lineNo, h->names[i], "not a finite number: '" + std::string(s) + "'");
+      if (!v) throw ParseError(file, lineNo, h->names[i], "not a finite number: '" + excerpt(s) + "'");
       return v;
     };
     if (h->t) row.t = number(*h->t);
@@ -356,7 +363,7 @@ PoseTable parsePoseCsv(std::string_view text, const std::string& file) {
         std::int64_t v = 0;
         const auto [p, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
         if (ec != std::errc() || p != s.data() + s.size())
-          throw ParseError(file, lineNo, "frame", "not an integer frame number: '" + std::string(s) + "'");
+          throw ParseError(file, lineNo, "frame", "not an integer frame number: '" + excerpt(s) + "'");
         row.frame = v;
       }
     }
@@ -455,6 +462,10 @@ TrackSet tracksFromPoseCsv(const std::filesystem::path& path) {
 
 void writeTrackCsv(const std::filesystem::path& path, const PoseTrack& track, const TrackSet& set,
                    const std::string& columns) {
+  writeFileAtomically(path, formatTrackCsv(track, set, columns));
+}
+
+std::string formatTrackCsv(const PoseTrack& track, const TrackSet& set, const std::string& columns) {
   PoseTable t;
   t.metadata.set("kind", track.what.empty() ? (track.motion ? "motion" : "captured") : track.what);
   if (!track.name.empty()) t.metadata.set("body part", track.name);
@@ -480,7 +491,7 @@ void writeTrackCsv(const std::filesystem::path& path, const PoseTrack& track, co
     r.pose = track.poses[i];
     t.rows.push_back(std::move(r));
   }
-  writePoseCsv(path, t, parsePoseColumns(columns));
+  return formatPoseCsv(t, parsePoseColumns(columns));
 }
 
 }  // namespace dqm::io

@@ -11,8 +11,10 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "dqm/io/atomic_file.hpp"
 #include "dqm/io/error.hpp"
 #include "dqm/io/number_format.hpp"
+#include "dqm/io/pose_values.hpp"
 #include "dqm/io/text.hpp"
 
 namespace dqm::io {
@@ -92,18 +94,22 @@ Line parsePoseLine(std::string_view s, std::size_t ln, const std::string& file) 
     const auto v = parseFinite(q[k]);
     if (!v)
       throw ParseError(file, ln, "r" + std::to_string(k),
-                       "not a finite number: '" + std::string(q[k]) + "'");
+                       "not a finite number: '" + excerpt(q[k]) + "'");
     out.r[k] = *v;
   }
   static const char* dn[] = {"dx", "dy", "dz"};
   for (int k = 0; k < 3; ++k) {
     const auto v = parseFinite(d[k]);
-    if (!v) throw ParseError(file, ln, dn[k], "not a finite number: '" + std::string(d[k]) + "'");
+    if (!v) throw ParseError(file, ln, dn[k], "not a finite number: '" + excerpt(d[k]) + "'");
     out.d[k] = *v;
   }
-  const double n2 = out.r[0] * out.r[0] + out.r[1] * out.r[1] + out.r[2] * out.r[2] +
-                    out.r[3] * out.r[3];
-  if (!(n2 > 1e-24)) throw ParseError(file, ln, "r0", "zero quaternion (degenerate pose)");
+  // A quaternion is homogeneous (pose_values.hpp): scale by max|r_k| before squaring, so that
+  // (1e200, 0, 0, 1e200) is a rotation and only an exact zero is degenerate.
+  double m = 0;
+  for (double v : out.r) m = std::max(m, std::abs(v));
+  if (m == 0) throw ParseError(file, ln, "r0", "zero quaternion (degenerate pose)");
+  if (m < 0x1p-40 || m > 0x1p40)
+    for (double& v : out.r) v = std::ldexp(v, -(std::ilogb(m) + 1));
   return out;
 }
 
@@ -129,7 +135,8 @@ struct Decomposed {
   Quaternion q;  // unit
   Vec3 p;        // W
 };
-Decomposed decompose(const DualQuaternion& dq) {
+Decomposed decompose(const DualQuaternion& pose) {
+  const DualQuaternion dq = safePose(pose, "seed .txt export");  // no NaN, no zero Q written
   const RigidTransform T = rigidFromDualQuat(dq);  // throws DegeneratePose
   return {dq.real.normalized(), T.d};
 }
@@ -444,11 +451,7 @@ std::string formatSeedTxt(const SeedFile& f, const SeedOptions& opt) {
 
 void writeSeedTxt(const std::filesystem::path& path, const SeedFile& file,
                   const SeedOptions& options) {
-  const std::string text = formatSeedTxt(file, options);
-  std::ofstream out(path, std::ios::binary);
-  if (!out) throw std::runtime_error("cannot write " + path.string());
-  out << text;
-  if (!out) throw std::runtime_error("error writing " + path.string());
+  writeFileAtomically(path, formatSeedTxt(file, options));
 }
 
 }  // namespace dqm::io

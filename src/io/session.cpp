@@ -9,7 +9,9 @@
 
 #include <nlohmann/json.hpp>
 
+#include "dqm/io/atomic_file.hpp"
 #include "dqm/io/error.hpp"
+#include "dqm/io/pose_values.hpp"
 #include "dqm/io/text.hpp"
 
 namespace dqm::io {
@@ -37,10 +39,7 @@ std::string list(const std::set<std::string>& s) {
 
 Json poseJson(const DualQuaternion& q) {
   Json a = Json::array();
-  for (double v : q.array()) {
-    if (!std::isfinite(v)) throw std::invalid_argument("session: non-finite pose value");
-    a.push_back(v);
-  }
+  for (double v : safePose(q, "session").array()) a.push_back(v);  // never a NaN or zero Q
   return a;
 }
 
@@ -218,8 +217,8 @@ class Reader {
     std::array<double, 8> a{};
     for (std::size_t i = 0; i < 8; ++i) a[i] = number(j[i], ptr + "/" + std::to_string(i));
     const DualQuaternion q = DualQuaternion::fromArray(a);
-    if (q.real.norm() < 1e-12) fail(ptr, "degenerate pose (|Q| = 0)");
-    return q;
+    if (const std::string why = poseProblem(q); !why.empty()) fail(ptr, "degenerate pose: " + why);
+    return safePose(q);  // scaled when |Q| would overflow or underflow (pose_values.hpp)
   }
 
   capture::LandmarkFrame frame(const Json& j, const std::string& p) const {
@@ -509,11 +508,7 @@ std::string formatSession(const Session& s, bool pretty) {
 }
 
 void writeSession(const std::filesystem::path& path, const Session& s, bool pretty) {
-  const std::string text = formatSession(s, pretty);
-  std::ofstream f(path, std::ios::binary);
-  if (!f) throw std::runtime_error("cannot write " + path.string());
-  f << text;
-  if (!f) throw std::runtime_error("error writing " + path.string());
+  writeFileAtomically(path, formatSession(s, pretty));
 }
 
 Session parseSession(const std::string& text, const std::string& file) {

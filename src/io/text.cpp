@@ -37,8 +37,20 @@ std::optional<double> parseFinite(std::string_view s) {
   if (s.front() == '+') s.remove_prefix(1);
   double v = 0;
   const auto [p, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
-  if (ec != std::errc() || p != s.data() + s.size() || !std::isfinite(v)) return std::nullopt;
+  if (p != s.data() + s.size()) return std::nullopt;
+  if (ec == std::errc::result_out_of_range) {
+    // out of range: underflow (a negative exponent) reads as 0, overflow is refused
+    const std::size_t e = s.find_first_of("eE");
+    if (e == std::string_view::npos || e + 1 >= s.size() || s[e + 1] != '-') return std::nullopt;
+    return s.front() == '-' ? -0.0 : 0.0;
+  }
+  if (ec != std::errc() || !std::isfinite(v)) return std::nullopt;
   return v;
+}
+
+std::string excerpt(std::string_view s, std::size_t keep) {
+  if (s.size() <= keep + 16) return std::string(s);
+  return std::string(s.substr(0, keep)) + "... (" + std::to_string(s.size()) + " characters)";
 }
 
 std::string readFile(const std::string& path) {

@@ -7,6 +7,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "dqm/io/atomic_file.hpp"
 #include "dqm/io/error.hpp"
 #include "dqm/io/number_format.hpp"
 #include "dqm/io/text.hpp"
@@ -155,11 +156,7 @@ void writeTrc(const std::filesystem::path& path, const TrcTrajectories& data,
               const TrcWriteOptions& options) {
   TrcWriteOptions opt = options;
   if (opt.file_name.empty()) opt.file_name = path.filename().string();
-  const std::string text = formatTrc(data, opt);
-  std::ofstream f(path, std::ios::binary);
-  if (!f) throw std::runtime_error("cannot write " + path.string());
-  f << text;
-  if (!f) throw std::runtime_error("error writing " + path.string());
+  writeFileAtomically(path, formatTrc(data, opt));
 }
 
 TrcFile parseTrc(const std::string& text, const std::string& file, const TrcReadOptions& ropt) {
@@ -241,13 +238,13 @@ TrcFile parseTrc(const std::string& text, const std::string& file, const TrcRead
     if (!hv.count(k)) throw ParseError(file, 2, k, "header key missing");
   auto num = [&](const char* k) {
     const auto v = parseFinite(hv[k]);
-    if (!v) throw ParseError(file, 3, k, "not a finite number: '" + hv[k] + "'");
+    if (!v) throw ParseError(file, 3, k, "not a finite number: '" + excerpt(hv[k]) + "'");
     return *v;
   };
   auto count = [&](const char* k) {
     const double v = num(k);
     if (v < 0 || v != std::floor(v) || v > 1e9)
-      throw ParseError(file, 3, k, "not a non-negative whole number: '" + hv[k] + "'");
+      throw ParseError(file, 3, k, "not a non-negative whole number: '" + excerpt(hv[k]) + "'");
     return static_cast<long>(v);
   };
   out.data.data_rate = num("DataRate");
@@ -313,7 +310,7 @@ TrcFile parseTrc(const std::string& text, const std::string& file, const TrcRead
     if (!fr || *fr != std::floor(*fr) || std::abs(*fr) > 9.0e18)
       throw ParseError(file, li + 1, "Frame#", "not a frame number");
     const auto t = parseFinite(f[1]);
-    if (!t) throw ParseError(file, li + 1, "Time", "not a finite number: '" + std::string(f[1]) + "'");
+    if (!t) throw ParseError(file, li + 1, "Time", "not a finite number: '" + excerpt(f[1]) + "'");
     std::vector<std::optional<Vec3>> row;
     for (long j = 0; j < nm; ++j) {
       const std::size_t c = 2 + 3 * static_cast<std::size_t>(j);
@@ -329,7 +326,7 @@ TrcFile parseTrc(const std::string& text, const std::string& file, const TrcRead
         if (!x)
           throw ParseError(file, li + 1, field,
                            trim(f[c + a]).empty() ? "missing while the marker's other coordinates are present"
-                                                  : "not a finite number: '" + std::string(trim(f[c + a])) + "'");
+                                                  : "not a finite number: '" + excerpt(trim(f[c + a])) + "'");
         v[a] = *x;
       }
       row.emplace_back(fromAxes(v / k, out.axes));

@@ -85,7 +85,12 @@ struct ConvertOptions {
 /// Read any supported input (format detected from content). Throws ParseError for bad files and
 /// std::invalid_argument for an unsupported format.
 TrackSet readTracks(const std::filesystem::path& path, const ConvertOptions& options = {});
-/// Write to `out` in the format of its extension; returns the files written.
+/// The files writeTracks(out, set) writes: `out`, or OUT-<part>.csv per track for several tracks
+/// in a CSV.
+std::vector<std::filesystem::path> outputPaths(const std::filesystem::path& out, const TrackSet& set);
+/// Write to `out` in the format of its extension; returns the files written. Every file goes
+/// through a temporary (io/atomic_file.hpp); several per-part CSVs are committed together, after
+/// all are written, so a failure leaves every earlier file as it was.
 /// Throws std::invalid_argument when the tracks do not fit that format.
 std::vector<std::filesystem::path> writeTracks(const std::filesystem::path& out, const TrackSet& set,
                                                const ConvertOptions& options = {});

@@ -8,7 +8,8 @@
 
 namespace dqm::io {
 
-/// Shortest round-trip decimal form of a finite double ("-0" is printed as "0").
+/// Shortest round-trip decimal form of a finite double ("-0" is printed as "0"); a NaN or an
+/// infinity throws std::invalid_argument (never written to a file).
 std::string formatDouble(double v);
 
 }  // namespace dqm::io

@@ -100,7 +100,9 @@ struct PoseTrack;
 struct TrackSet;
 /// One track from a pose CSV (name from `body part`/`name` metadata or the file stem).
 TrackSet tracksFromPoseCsv(const std::filesystem::path& path);
-/// One track as a pose CSV in the column set named by `columns` (dq | quat | euler | matrix).
+/// One track as pose CSV text in the column set named by `columns` (dq | quat | euler | matrix).
+std::string formatTrackCsv(const PoseTrack& track, const TrackSet& set, const std::string& columns);
+/// formatTrackCsv written to a file (through an AtomicFile: whole or not at all).
 void writeTrackCsv(const std::filesystem::path& path, const PoseTrack& track, const TrackSet& set,
                    const std::string& columns);
 

@@ -12,8 +12,13 @@ namespace dqm::io {
 std::vector<std::string_view> split(std::string_view s, char delim);
 /// Trim ASCII whitespace (and a trailing '\r').
 std::string_view trim(std::string_view s);
-/// Parse a finite double from the whole of s (after trimming); nullopt for non-numbers, NaN, inf.
+/// Parse a finite double from the whole of s (after trimming); nullopt for non-numbers, NaN, inf
+/// and numbers too large for a double. A number too small for one (1e-400) underflows to a
+/// signed zero, as strtod and JavaScript read it.
 std::optional<double> parseFinite(std::string_view s);
+/// `s` for an error message: itself when short, else its first `keep` characters, "..." and its
+/// length (a 10 MB field is never echoed whole).
+std::string excerpt(std::string_view s, std::size_t keep = 40);
 /// Read a whole file; throws ParseError(file, 0, "", "cannot open") on failure.
 std::string readFile(const std::string& path);
 
