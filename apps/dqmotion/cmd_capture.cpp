@@ -2,8 +2,10 @@
 //
 //   dqmotion capture LANDMARKS.jsonl --mode hand-planar|hand-spatial|joints|limbs
 //       [--hand right|left] [--space planar|spatial] [--key-positions]
-//       [--parts right-knee,left-upper-leg,...] [--threshold X --hold S --radius R]
-//       [--point-threshold PX] [--seed-preset] [--gesture] [--columns dq|quat|euler|matrix]
+//       [--parts right-knee,left-upper-leg,...] [--angle-threshold DEG] [--distance-threshold PX]
+//       [--threshold X --radius R] [--hysteresis F] [--window S] [--hold S]
+//       [--point-threshold PX] [--seed-preset] [--smooth off|live|offline]
+//       [--smooth-mincutoff HZ] [--smooth-beta B] [--gesture] [--columns dq|quat|euler|matrix]
 //       [--points] [--poses ALL.csv] -o OUT.csv
 //
 // Output: a pose CSV per body part (SPEC §7; the layout io/pose_csv.hpp reads: '# key: value'
@@ -12,7 +14,11 @@
 // OUT-<slug>.csv each. Joints default to the quat columns (identity rotation, then x,y,z); with
 // --points, joint mode writes one points table instead (t,frame,part,x,y,z,status).
 // With --key-positions OUT holds the key positions and --poses names an optional second file
-// for the continuous poses.
+// for the continuous poses. Key positions: capture/key_positions.hpp (a pause judged against its
+// running mean, with hysteresis). Smoothing: capture/pose_filter.hpp (One Euro filter, Casiez et
+// al. 2012): `live` filters each pose as it is recorded (before key-position detection),
+// `offline` smooths the whole capture forward-backward (zero lag) and detects the key positions
+// again on the smoothed poses.
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -39,7 +45,15 @@ struct CaptureArgs {
   std::string mode, hand = "right", space = "spatial", parts, columns;  // columns "" = mode default
   bool key_positions = false, seed_preset = false, gesture = false, points = false;
   std::optional<double> threshold, hold, radius, point_threshold, min_visibility;
+  std::optional<double> angle, distance, hysteresis, window;
+  std::string smooth = "off";
+  std::optional<double> smooth_mincutoff, smooth_beta;
+  // Resolved by runCapture (for the file headers).
+  capture::KeyPositionOptions keys;
+  capture::PoseFilterOptions filter;
 };
+
+std::string fmt(double v) { return io::formatDouble(v); }
 
 constexpr double kRadToDeg = 180.0 / M_PI;
 
@@ -93,6 +107,21 @@ void header(std::ostream& o, const std::string& what, const capture::Capture& c,
     o << "# rotation order: R = Rz*Ry*Rx (rx, ry, rz in degrees about the fixed x, y, z axes)\n";
   o << "# source: " << a.input << "\n";
   o << "# fps: " << io::formatDouble(estimateFps(c)) << " (from the timestamps)\n";
+  if (a.smooth == "off") {
+    o << "# smoothing: off\n";
+  } else {
+    const capture::PoseFilterOptions f = a.filter;
+    o << "# smoothing: One Euro filter, " << a.smooth << " (mincutoff " << fmt(f.mincutoff)
+      << " Hz, beta " << fmt(f.beta) << ", dcutoff " << fmt(f.dcutoff) << " Hz)\n";
+  }
+  if (a.key_positions) {
+    const capture::KeyPositionOptions& k = a.keys;
+    o << "# key positions: enter within angle " << fmt(k.angle) << " deg, distance " << fmt(k.distance)
+      << " px, pose distance " << fmt(k.threshold) << " (R " << fmt(k.radius) << " px), joints "
+      << fmt(k.point_threshold) << " px (0 = not used) of the pause's running mean over a "
+      << fmt(k.window) << " s window; leave at " << fmt(k.hysteresis) << "x; hold " << fmt(k.hold)
+      << " s\n";
+  }
 }
 
 struct Row {
@@ -238,14 +267,25 @@ int runCapture(const CaptureArgs& a) {
   if (a.hold) ro.keys.hold = *a.hold;
   if (a.radius) ro.keys.radius = *a.radius;
   if (a.point_threshold) ro.keys.point_threshold = *a.point_threshold;
+  if (a.angle) ro.keys.angle = *a.angle;
+  if (a.distance) ro.keys.distance = *a.distance;
+  if (a.hysteresis) ro.keys.hysteresis = *a.hysteresis;
+  if (a.window) ro.keys.window = *a.window;
   if (a.min_visibility) ro.pose.min_visibility = *a.min_visibility;
   ro.keys.validate();  // std::invalid_argument -> exit 2, naming the bad value
+  PoseFilterOptions filter;
+  if (a.smooth_mincutoff) filter.mincutoff = *a.smooth_mincutoff;
+  if (a.smooth_beta) filter.beta = *a.smooth_beta;
+  filter.validate();
+  if (a.smooth == "live") ro.smoothing = filter;
   ro.control = a.gesture ? StartStop::kGesture : StartStop::kCommand;
   if (a.points && kind != CaptureKind::kJoints) {
     std::cerr << "dqmotion capture: --points is for --mode joints\n";
     return kUsage;
   }
   CaptureArgs args = a;
+  args.keys = ro.keys;
+  args.filter = filter;
   if (args.columns.empty()) args.columns = kind == CaptureKind::kJoints ? "quat" : "dq";
   columnNames(args.columns);  // validate before the work
 
@@ -260,7 +300,8 @@ int runCapture(const CaptureArgs& a) {
     ++n;
   }
   if (rec.recording()) rec.stop(last_t);
-  const Capture& c = rec.capture();
+  Capture& c = rec.capture();
+  if (a.smooth == "offline") smoothCaptureOffline(c, filter, ro.keys);  // zero lag, keys again
   if (n == 0) throw std::invalid_argument(a.input + ": no landmark frames");
   if (c.frames == 0) {
     std::cerr << "dqmotion capture: nothing was recorded"
@@ -269,7 +310,8 @@ int runCapture(const CaptureArgs& a) {
   }
 
   std::cerr << "dqmotion capture: " << describe(c.mode) << "; " << c.frames << " of " << n
-            << " frames recorded, " << c.width << "x" << c.height << " px\n";
+            << " frames recorded, " << c.width << "x" << c.height << " px"
+            << (a.smooth == "off" ? "" : ", smoothing " + a.smooth) << "\n";
   for (const auto& tr : c.tracks) {
     std::map<std::string_view, std::size_t> why;
     for (const auto& m : tr.marked) ++why[toString(m.status)];
@@ -308,12 +350,42 @@ static Registrar reg(
       app.add_flag("--key-positions", a->key_positions,
                    "recognise key positions (pauses, SPEC §4.7) and write them to -o");
       app.add_option("--poses", a->poses_output, "with --key-positions: also write the continuous poses here");
-      app.add_option("--threshold", a->threshold, "key positions: pose-distance threshold (default 0.1)");
-      app.add_option("--hold", a->hold, "key positions: seconds the pose must stay (default 4)");
-      app.add_option("--radius", a->radius, "key positions: pose-distance radius R in px (default 100)");
+      const capture::KeyPositionOptions kd;
+      const capture::PoseFilterOptions fd;
+      app.add_option("--angle-threshold", a->angle,
+                     "key positions: a pause's recent mean stays within this rotation of its running "
+                     "mean, degrees (default " + fmt(kd.angle) + "; 0 = not used)");
+      app.add_option("--distance-threshold", a->distance,
+                     "key positions: ... and within this distance, px of frame W (default " +
+                         fmt(kd.distance) + "; 0 = not used)");
+      app.add_option("--threshold", a->threshold,
+                     "key positions: ... and within this pose distance (seed eqns 3.4-3.7; default " +
+                         fmt(kd.threshold) + "; 0 = not used)");
+      app.add_option("--radius", a->radius,
+                     "key positions: pose-distance radius R in px (default " + fmt(kd.radius) + ")");
+      app.add_option("--hysteresis", a->hysteresis,
+                     "key positions: after a key, the pose must leave it by this factor times the "
+                     "thresholds before the next (default " + fmt(kd.hysteresis) + ")");
+      app.add_option("--window", a->window,
+                     "key positions: seconds of poses in a pause's recent mean (default " +
+                         fmt(kd.window) + ")");
+      app.add_option("--hold", a->hold,
+                     "key positions: seconds the pause must last (default " + fmt(kd.hold) + ")");
       app.add_option("--point-threshold", a->point_threshold,
-                     "key positions of joints: distance threshold in px (default 15)");
-      app.add_flag("--seed-preset", a->seed_preset, "key positions with the seed's R = 10000, threshold 0.3");
+                     "key positions of joints: distance threshold in px (default " +
+                         fmt(kd.point_threshold) + ")");
+      app.add_flag("--seed-preset", a->seed_preset,
+                   "key positions with the seed's R = 10000, pose-distance threshold 0.3 and no "
+                   "angle or distance threshold");
+      app.add_option("--smooth", a->smooth,
+                     "One Euro smoothing of the poses: off | live (causal, as recorded) | offline "
+                     "(forward-backward, zero lag) (default off)")
+          ->check(CLI::IsMember({"off", "live", "offline"}));
+      app.add_option("--smooth-mincutoff", a->smooth_mincutoff,
+                     "smoothing: cutoff at rest, Hz (default " + fmt(fd.mincutoff) + ")");
+      app.add_option("--smooth-beta", a->smooth_beta,
+                     "smoothing: cutoff increase per px/s of speed (default " + fmt(fd.beta) +
+                         "; a rotation counts as R = " + fmt(fd.radius) + " px per radian)");
       app.add_option("--min-visibility", a->min_visibility,
                      "body landmarks below this visibility mark the frame (default 0.5)");
       app.add_flag("--gesture", a->gesture,
