@@ -30,6 +30,7 @@
 #include <vector>
 
 #include "command.hpp"
+#include "interrupt.hpp"
 
 #ifdef DQM_HAVE_CAPTURE
 #include "dqm/capture/capture.hpp"
@@ -290,10 +291,13 @@ int runCapture(const CaptureArgs& a) {
   columnNames(args.columns);  // validate before the work
 
   Recorder rec(ro);
+  interrupt::install();  // SIGINT / SIGTERM: stop reading, write what was captured, exit 130 / 143
   io::LandmarkJsonlReader reader(a.input);
   std::size_t n = 0;
   double last_t = 0;
-  while (auto f = reader.next()) {
+  while (!interrupt::requested()) {
+    auto f = reader.next();
+    if (!f) break;
     if (n == 0 && !a.gesture) rec.start(f->t);
     rec.push(*f);
     last_t = f->t;
@@ -302,6 +306,11 @@ int runCapture(const CaptureArgs& a) {
   if (rec.recording()) rec.stop(last_t);
   Capture& c = rec.capture();
   if (a.smooth == "offline") smoothCaptureOffline(c, filter, ro.keys);  // zero lag, keys again
+  if (interrupt::requested() && c.frames == 0) {
+    std::cerr << "dqmotion capture: interrupted (" << interrupt::signalName()
+              << ") before any frame was recorded: nothing written\n";
+    return interrupt::exitCode();
+  }
   if (n == 0) throw std::invalid_argument(a.input + ": no landmark frames");
   if (c.frames == 0) {
     std::cerr << "dqmotion capture: nothing was recorded"
@@ -329,6 +338,13 @@ int runCapture(const CaptureArgs& a) {
   write(a.output, a.key_positions);
   if (!a.poses_output.empty()) write(a.poses_output, false);
   for (const auto& p : written) std::cout << p.string() << "\n";
+  if (interrupt::requested()) {
+    std::cerr << "dqmotion capture: interrupted (" << interrupt::signalName() << "): kept " << c.frames
+              << " frames (of " << n << " read) in";
+    for (const auto& p : written) std::cerr << " " << p.string();
+    std::cerr << "\n";
+    return interrupt::exitCode();
+  }
   return kOk;
 }
 

@@ -2,9 +2,14 @@
 // motion -> files (CSV, TRC, seed .txt, session JSON) and pictures, in one step, for several
 // inputs (SPEC §1.7, issue 6). Each input's results go to OUTDIR/<input-stem>/; a failed input is
 // reported and the others continue; the exit code is the worst failure (2 bad input, 3 runtime).
+// SIGINT / SIGTERM (interrupt.hpp): the tracking in progress is told (the signal is forwarded to
+// `dqmotion track`, which finishes its frame and closes the landmark file and overlay video whole);
+// an input being designed is finished and written; no further input starts; what was kept is
+// said; exit 130 / 143.
 #include <algorithm>
 #include <atomic>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
 #include <map>
 #include <mutex>
@@ -17,6 +22,7 @@
 #include "dqm/io/error.hpp"
 #include "dqm/io/formats.hpp"
 #include "export_common.hpp"
+#include "interrupt.hpp"
 
 namespace dqm::cli {
 namespace {
@@ -52,10 +58,31 @@ std::string stemOf(const std::string& input) {
 struct Outcome {
   int code = kOk;
   std::string report;
+  bool started = false;
+  std::string kept;  ///< interrupted while tracking: what was kept
 };
+
+/// Complete lines of a file (a landmark JSONL: one frame a line).
+std::size_t lineCount(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::size_t n = 0;
+  for (std::string line; std::getline(in, line);)
+    if (!in.eof()) ++n;
+  return n;
+}
+
+/// The "warning:" lines of a log (what `track` said about missing frames).
+std::vector<std::string> warningsIn(const fs::path& log) {
+  std::ifstream in(log);
+  std::vector<std::string> w;
+  for (std::string line; std::getline(in, line);)
+    if (line.find("warning: ") != std::string::npos) w.push_back(line.substr(line.find("warning: ") + 9));
+  return w;
+}
 
 Outcome runOne(const std::string& input, const fs::path& dir, const RunArgs& a) {
   Outcome out;
+  out.started = true;
   std::ostringstream r;
   try {
     fs::path landmarks;
@@ -90,6 +117,16 @@ Outcome runOne(const std::string& input, const fs::path& dir, const RunArgs& a) 
       }
       const fs::path log = dir / "track.log";
       const int rc = runSelf(args, log);
+      if (interrupt::requested()) {  // the signal went on to track, which kept what it had
+        out.code = interrupt::exitCode();
+        const std::size_t n = fs::exists(landmarks) ? lineCount(landmarks) : 0;
+        out.kept = std::to_string(n) + " frames in " + landmarks.string();
+        if (fs::exists(dir / "overlay.mp4")) out.kept += " and " + (dir / "overlay.mp4").string();
+        r << "  interrupted while tracking (dqmotion track exited " << rc << "): kept " << out.kept
+          << "; nothing designed\n";
+        out.report = r.str();
+        return out;
+      }
       if (rc != 0) {
         out.code = rc == kBadInput ? kBadInput : kRuntime;
         r << "  tracking failed (dqmotion track exited " << rc << "); see " << log.string() << "\n";
@@ -97,6 +134,7 @@ Outcome runOne(const std::string& input, const fs::path& dir, const RunArgs& a) 
         return out;
       }
       r << "  tracked " << input << " -> " << landmarks.string() << "\n";
+      for (const auto& w : warningsIn(log)) r << "  warning: " << w << "\n";
       if (fs::exists(dir / "overlay.mp4")) r << "  overlay video " << (dir / "overlay.mp4").string() << "\n";
 #else
       throw std::runtime_error(
@@ -133,6 +171,7 @@ Outcome runOne(const std::string& input, const fs::path& dir, const RunArgs& a) 
 }
 
 int runAll(const RunArgs& a) {
+  interrupt::install();
   const fs::path outdir(a.outdir);
   fs::create_directories(outdir);
   // distinct folders for inputs with the same stem
@@ -150,6 +189,7 @@ int runAll(const RunArgs& a) {
   std::mutex m;
   auto worker = [&] {
     for (;;) {
+      if (interrupt::requested()) return;  // no further input starts
       const std::size_t i = next++;
       if (i >= a.inputs.size()) return;
       results[i] = runOne(a.inputs[i], dirs[i], a);
@@ -163,6 +203,28 @@ int runAll(const RunArgs& a) {
   for (auto& t : pool) t.join();
   progress.finish();
   int worst = kOk, failed = 0;
+  if (interrupt::requested()) {  // SIGINT / SIGTERM: what was kept, exit 130 / 143
+    std::size_t finished = 0, notStarted = 0;
+    std::string kept;
+    for (std::size_t i = 0; i < a.inputs.size(); ++i) {
+      if (!results[i].started) {
+        ++notStarted;
+        results[i].report = "  not started: interrupted\n";
+      } else if (!results[i].kept.empty()) {
+        kept += (kept.empty() ? "" : "; ") + results[i].kept;
+      } else if (results[i].code == kOk) {
+        ++finished;
+      }
+    }
+    for (std::size_t i = 0; i < a.inputs.size(); ++i)
+      std::cout << a.inputs[i] << " -> " << dirs[i].string() << "\n" << results[i].report;
+    std::cerr << "dqmotion run: interrupted (" << interrupt::signalName() << "): " << finished << " of "
+              << a.inputs.size() << " input(s) done";
+    if (!kept.empty()) std::cerr << ", kept " << kept;
+    if (notStarted) std::cerr << ", " << notStarted << " not started";
+    std::cerr << "\n";
+    return interrupt::exitCode();
+  }
   for (std::size_t i = 0; i < a.inputs.size(); ++i) {
     std::cout << a.inputs[i] << " -> " << dirs[i].string() << (results[i].code ? "  [FAILED]" : "") << "\n"
               << results[i].report;
@@ -186,7 +248,9 @@ Registrar reg(
           "Each input's results go to OUTDIR/<input-stem>/: landmarks.jsonl (tracked inputs),\n"
           "overlay.mp4, one CSV per captured track and designed motion, joints.trc, seed-*.txt,\n"
           "session.json and PNG pictures/plots. A failed input is reported and the others go on;\n"
-          "the exit code is the worst failure (2 bad input, 3 runtime).\n\n"
+          "the exit code is the worst failure (2 bad input, 3 runtime). SIGINT / SIGTERM stop the\n"
+          "run after the current frame (tracking) or input (design): the files are closed whole, what\n"
+          "was kept is said, and the exit code is 130 / 143.\n\n"
           "Examples:\n"
           "  dqmotion run /usr/share/doc/opencv-doc/examples/data/vtest.avi -o out/run --frames 100\n"
           "  dqmotion run a.jsonl b.jsonl c.mp4 -o out/batch --jobs 2 --parts all-limbs --space planar");

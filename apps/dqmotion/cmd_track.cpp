@@ -1,7 +1,11 @@
 // dqmotion track: the native Holistic tracker over a camera, video, image or folder of images
 // (SPEC §1.1, §5; issue 5). Writes one landmark line per input frame, in order (SPEC §7).
 // A camera lost mid-stream (vision/source.hpp) ends the run with one error line and exit 3; the
-// frames read before it are tracked and written.
+// frames read before it are tracked and written. SIGINT / SIGTERM (interrupt.hpp) end it after the
+// current frame: the landmark file and the overlay video are closed as on a normal end, what was
+// kept is said, exit 130 / 143. A video that ends before its container's frame count (cut or
+// damaged) and images of a folder that cannot be decoded are warnings on stderr (exit 0; the
+// frames that could be read are tracked, each under its own frame number).
 //
 //   dqmotion track INPUT -o LANDMARKS.jsonl [--complexity 0|1|2] [--fps F] [--overlay OUT.mp4]
 //                  [--no-hands] [--models DIR] [--frames N] [--width W --height H]
@@ -11,6 +15,7 @@
 #include <string>
 
 #include "command.hpp"
+#include "interrupt.hpp"
 
 #if DQM_HAVE_VISION
 #include <opencv2/videoio.hpp>
@@ -38,6 +43,7 @@ struct TrackArgs {
 using Writer = io::LandmarkJsonlWriter;  // SPEC §7 landmark lines
 
 int runTrack(const TrackArgs& a) {
+  interrupt::install();
   vision::SourceOptions so;
   so.fps = a.fps;
   so.width = a.width;
@@ -91,7 +97,8 @@ int runTrack(const TrackArgs& a) {
       return false;
     }
   };
-  while ((a.maxFrames <= 0 || read < a.maxFrames) && nextFrame()) {
+  // SIGINT / SIGTERM: checked once per frame; the frame in the tracker is finished below.
+  while ((a.maxFrames <= 0 || read < a.maxFrames) && !interrupt::requested() && nextFrame()) {
     ++read;
     pending.push_back(fr.bgr);
     if (auto done = tracker.push(fr.bgr, fr.t, fr.index)) {
@@ -104,8 +111,23 @@ int runTrack(const TrackArgs& a) {
     pending.erase(pending.begin());
   }
   writer.flush();
+  if (video.isOpened()) video.release();  // writes the MP4's index
   progress.finish();
   const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  if (interrupt::requested()) {
+    std::cerr << "dqmotion track: interrupted (" << interrupt::signalName() << "): kept " << frames
+              << " frames in " << a.output;
+    if (!a.overlay.empty() && frames > 0) std::cerr << " and the overlay video " << a.overlay;
+    std::cerr << "\n";
+    return interrupt::exitCode();
+  }
+  // Frames that could not be read: a cut or damaged video, undecodable images of a folder.
+  for (const auto& m : source->missing())
+    std::cerr << "dqmotion track: warning: " << m << ": cannot decode the image; its frame is missing\n";
+  if (lost.empty() && source->kind() == vision::SourceKind::kVideo && source->count() &&
+      (a.maxFrames <= 0 || read < a.maxFrames) && read < *source->count())
+    std::cerr << "dqmotion track: warning: the video ended after " << read << " of " << *source->count()
+              << " frames: truncated or damaged (" << a.input << ")\n";
   if (!lost.empty()) {  // one error line; the landmark file holds every frame read before
     std::cerr << "dqmotion track: error: " << lost << "; " << frames << " frames tracked and written to "
               << a.output << "\n";
@@ -141,8 +163,15 @@ static Registrar reg("track", "Track body and hand landmarks in a camera, video,
                        app.add_option("--frames", a->maxFrames, "stop after N frames");
                        app.add_option("--width", a->width, "requested camera width");
                        app.add_option("--height", a->height, "requested camera height");
-                       app.footer("Example: dqmotion track /usr/share/doc/opencv-doc/examples/data/vtest.avi "
-                                  "-o vtest.jsonl --overlay vtest_overlay.mp4");
+                       app.footer(
+                           "Exit status: 0 done (a video that ends before its container's frame count, or\n"
+                           "images of a folder that cannot be decoded, are a warning on stderr naming what is\n"
+                           "missing: \"the video ended after N of M frames: truncated or damaged\"), 1 usage,\n"
+                           "2 bad input, 3 runtime failure (a camera lost: the frames before it are kept),\n"
+                           "130 / 143 interrupted by SIGINT / SIGTERM (the current frame is finished, the\n"
+                           "landmark file and the overlay video are closed whole, what was kept is said).\n\n"
+                           "Example: dqmotion track /usr/share/doc/opencv-doc/examples/data/vtest.avi "
+                           "-o vtest.jsonl --overlay vtest_overlay.mp4");
                        return [a] { return runTrack(*a); };
                      });
 #else

@@ -12,6 +12,7 @@
 #include <unistd.h>
 
 #include "dqm/io/formats.hpp"
+#include "interrupt.hpp"
 
 #if DQM_HAVE_MOTION
 #include "dqm/motion/motion.hpp"
@@ -322,8 +323,8 @@ int runSelf(const std::vector<std::string>& args, const fs::path& log) {
   const int rc = posix_spawn(&pid, "/proc/self/exe", &fa, nullptr, cargs.data(), environ);
   posix_spawn_file_actions_destroy(&fa);
   if (rc != 0) return 127;
-  int status = 0;
-  if (waitpid(pid, &status, 0) < 0) return 127;
+  const int status = interrupt::waitChild(pid);  // forwards SIGINT/SIGTERM to the child (issue 19)
+  if (status < 0) return 127;
   return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + (WIFSIGNALED(status) ? WTERMSIG(status) : 0);
 }
 

@@ -1,0 +1,144 @@
+// Key positions that survive jitter, independent of the frame rate (issue 12 item 4, SPEC §4.7):
+// synthetic right hands (hand_pauses.hpp), 4 pauses of 5 s and 2 s moves, Gaussian jitter of
+// sigma px on every landmark coordinate, 15/30/60/120 fps, fixed RNG seeds, through the whole
+// capture path (landmarks -> W -> hand pose -> recorder -> detector).
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "capture/hand_pauses.hpp"
+#include "dqm/capture/capture.hpp"
+
+using namespace dqm;
+using namespace dqm::capture;
+
+namespace {
+constexpr double kSigmas[] = {0.0, 0.5, 1.0, 2.0};
+constexpr double kFps[] = {15.0, 30.0, 60.0, 120.0};
+constexpr std::uint64_t kSeeds[] = {11, 12, 13};
+}  // namespace
+
+TEST(KeyPositionsJitter, PlanarHandExactlyFourKeysWithinOneDegreeAndTwoPixels) {
+  for (double sigma : kSigmas)
+    for (double fps : kFps)
+      for (std::uint64_t seed : kSeeds) {
+        const auto seq = test::handPausesAndMoves(fps, sigma, seed);
+        const auto keys = test::captureHandKeys(seq, Space::kPlanar);
+        const auto s = test::scorePauses(keys, seq, Space::kPlanar, 1.0, 2.0);
+        SCOPED_TRACE("sigma " + std::to_string(sigma) + " fps " + std::to_string(fps) + " seed " +
+                     std::to_string(seed));
+        EXPECT_EQ(s.keys, 4u);
+        EXPECT_EQ(s.during_move, 0u);
+        EXPECT_EQ(s.matched, 4u) << "worst " << s.max_angle_deg << " deg, " << s.max_distance << " px";
+        EXPECT_LE(s.max_angle_deg, 1.0);
+        EXPECT_LE(s.max_distance, 2.0);
+      }
+}
+
+TEST(KeyPositionsJitter, SpatialHandExactlyFourKeysNoneDuringTheMoves) {
+  // The spatial frame is built from P5, P9, P10 (SPEC §3), 22-30 px apart: sigma px of landmark
+  // jitter gives ~5 sigma deg of rotation noise per frame (P10 - P9 has sigma sqrt(2) per axis
+  // over 30 px; P5 - P9 over 22 px), so the mean over the ~3.5 s averaged has an error of
+  // ~5 sigma / sqrt(3.5 fps) deg: below 1 deg for sigma <= 0.5 at every frame rate, and for
+  // sigma 1-2 only at high frame rates. Translation (P9) is within 2 px everywhere.
+  for (double sigma : kSigmas)
+    for (double fps : kFps)
+      for (std::uint64_t seed : kSeeds) {
+        const auto seq = test::handPausesAndMoves(fps, sigma, seed);
+        const auto keys = test::captureHandKeys(seq, Space::kSpatial);
+        const auto s = test::scorePauses(keys, seq, Space::kSpatial, 1.0, 2.0);
+        SCOPED_TRACE("sigma " + std::to_string(sigma) + " fps " + std::to_string(fps) + " seed " +
+                     std::to_string(seed));
+        EXPECT_EQ(s.keys, 4u);
+        EXPECT_EQ(s.detected, 4u);
+        EXPECT_EQ(s.during_move, 0u);
+        EXPECT_LE(s.max_distance, 2.0);
+        if (sigma <= 0.5) {
+          EXPECT_EQ(s.matched, 4u);
+          EXPECT_LE(s.max_angle_deg, 1.0);
+        } else {
+          // ~3.5 x the expected error of the mean (see above).
+          EXPECT_LE(s.max_angle_deg, 2.5 * sigma * std::sqrt(15.0 / fps));
+        }
+      }
+}
+
+TEST(KeyPositionsJitter, KeysAreTakenTheSameTimeIntoThePauseAtEveryFrameRate) {
+  // Frame-rate independence: the hold is in seconds, so each key is taken ~4 s after its pause
+  // began (the candidate may begin up to ~0.3 s before the move ends, once the hand is within the
+  // thresholds of where it stops), at the same time whatever the fps.
+  std::vector<std::vector<double>> into(4);
+  for (double fps : kFps) {
+    const auto seq = test::handPausesAndMoves(fps, 1.0, 5);
+    const auto keys = test::captureHandKeys(seq, Space::kPlanar);
+    ASSERT_EQ(keys.size(), 4u) << fps;
+    for (std::size_t i = 0; i < keys.size(); ++i) {
+      into[i].push_back(keys[i].t - seq.begin[i]);
+      EXPECT_GE(into[i].back(), 3.6) << "fps " << fps << " key " << i;
+      EXPECT_LE(into[i].back(), 4.6) << "fps " << fps << " key " << i;
+    }
+  }
+  for (std::size_t i = 0; i < into.size(); ++i) {
+    const auto [lo, hi] = std::minmax_element(into[i].begin(), into[i].end());
+    EXPECT_LT(*hi - *lo, 0.2) << "key " << i;
+  }
+}
+
+TEST(KeyPositionsJitter, DegenerateInputs) {
+  // Empty: nothing.
+  EXPECT_TRUE(detectKeyPositions({}).empty());
+  EXPECT_TRUE(test::captureHandKeys(test::PauseSequence{}, Space::kPlanar).empty());
+  // One frame: no pause of 4 s; with hold 0 it is its own key.
+  const auto seq = test::handPausesAndMoves(30, 1.0, 3);
+  test::PauseSequence one;
+  one.frames = {seq.frames.front()};
+  EXPECT_TRUE(test::captureHandKeys(one, Space::kSpatial).empty());
+  KeyPositionOptions zero;
+  zero.hold = 0;
+  EXPECT_EQ(test::captureHandKeys(one, Space::kSpatial, zero).size(), 1u);
+
+  // All still (one pose held for 30 s with 2 px jitter): exactly one key, at the held pose.
+  const std::vector<test::HandPause> still = {test::fourHandPauses()[1]};
+  for (double fps : kFps) {
+    const auto s = test::handPausesAndMoves(fps, 2.0, 8, still, 30.0, 2.0);
+    const auto keys = test::captureHandKeys(s, Space::kPlanar);
+    ASSERT_EQ(keys.size(), 1u) << fps;
+    const auto score = test::scorePauses(keys, s, Space::kPlanar);
+    EXPECT_EQ(score.matched, 1u) << fps;
+  }
+
+  // Missing frames: every third frame without the hand (tracking dropouts), and one 0.8 s loss
+  // (< max_gap) inside every pause: the same 4 key positions.
+  for (double fps : {15.0, 60.0}) {
+    auto s = test::handPausesAndMoves(fps, 1.0, 21);
+    for (std::size_t k = 0; k < s.frames.size(); ++k) {
+      const double t = s.frames[k].t;
+      const double local = std::fmod(t, 7.0);
+      if (k % 3 == 1 || (local > 2.0 && local < 2.8)) s.frames[k].right_hand.reset();
+    }
+    const auto keys = test::captureHandKeys(s, Space::kPlanar);
+    const auto score = test::scorePauses(keys, s, Space::kPlanar);
+    EXPECT_EQ(score.keys, 4u) << fps;
+    EXPECT_EQ(score.matched, 4u) << fps;
+  }
+
+  // A gap longer than max_gap (1.5 s without the hand at 1.0-2.5 s of each pause) leaves 2.5 s
+  // after it: too short for the 4 s hold, so no key for any pause, and none during the moves.
+  {
+    auto s = test::handPausesAndMoves(30, 1.0, 22);
+    for (auto& f : s.frames) {
+      const double local = std::fmod(f.t, 7.0);
+      if (local > 1.0 && local < 2.5) f.right_hand.reset();
+    }
+    EXPECT_TRUE(test::captureHandKeys(s, Space::kPlanar).empty());
+  }
+
+  // Frames whose timestamps step back are marked by the recorder; the pause survives them.
+  {
+    auto s = test::handPausesAndMoves(30, 0.5, 23);
+    for (std::size_t k = 50; k < s.frames.size(); k += 97) s.frames[k].t -= 0.5;
+    const auto keys = test::captureHandKeys(s, Space::kPlanar);
+    EXPECT_EQ(test::scorePauses(keys, s, Space::kPlanar).matched, 4u);
+  }
+}
