@@ -1,0 +1,13 @@
+# SIGINT / SIGTERM during `dqmotion track`, `run` and `capture` (issue 19 item 3), and `track` on
+# damaged media (item 10): real runs of the built binary.
+if(TARGET vision AND TARGET io AND TARGET capture)
+  foreach(t interrupt track_media)
+    add_executable(apps_${t}_test ${CMAKE_CURRENT_LIST_DIR}/${t}_test.cpp)
+    target_link_libraries(apps_${t}_test PRIVATE vision capture io geometry GTest::gtest)
+    target_include_directories(apps_${t}_test PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+    dqm_warnings(apps_${t}_test)
+    add_dependencies(apps_${t}_test dqmotion)
+    add_test(NAME apps_${t} COMMAND apps_${t}_test --dqmotion=$<TARGET_FILE:dqmotion>)
+    set_tests_properties(apps_${t} PROPERTIES TIMEOUT 900)
+  endforeach()
+endif()
