@@ -30,11 +30,13 @@
 #include <vector>
 
 #include "command.hpp"
+#include "paths.hpp"
 #include "interrupt.hpp"
 
 #ifdef DQM_HAVE_CAPTURE
 #include "dqm/capture/capture.hpp"
 #include "dqm/geometry/geometry.hpp"
+#include "dqm/io/atomic_file.hpp"
 #include "dqm/io/landmarks_jsonl.hpp"
 #include "dqm/io/number_format.hpp"
 
@@ -154,11 +156,11 @@ std::vector<Row> rowsOf(const capture::Track& tr, bool keys) {
   return rows;
 }
 
-std::ofstream openOut(const std::filesystem::path& p) {
+// Every file goes to a temporary beside it; all of a run's files are committed together at the
+// end (io/atomic_file.hpp), so a failure leaves the earlier files as they were.
+std::ostream& openOut(io::AtomicFileSet& files, const std::filesystem::path& p) {
   if (p.has_parent_path()) std::filesystem::create_directories(p.parent_path());
-  std::ofstream out(p, std::ios::binary | std::ios::trunc);
-  if (!out) throw std::runtime_error("cannot write '" + p.string() + "'");
-  return out;
+  return files.add(p).stream();
 }
 
 std::filesystem::path partPath(const std::filesystem::path& out, const capture::Track& tr,
@@ -168,14 +170,14 @@ std::filesystem::path partPath(const std::filesystem::path& out, const capture::
          (out.stem().string() + "-" + capture::slug(tr.part) + out.extension().string());
 }
 
-std::vector<std::filesystem::path> writePoseCsv(const std::filesystem::path& out,
+std::vector<std::filesystem::path> writePoseCsv(io::AtomicFileSet& files, const std::filesystem::path& out,
                                                 const capture::Capture& c, bool keys,
                                                 const CaptureArgs& a) {
   const auto names = columnNames(a.columns);
   std::vector<std::filesystem::path> written;
   for (const auto& tr : c.tracks) {
     const auto path = partPath(out, tr, c.tracks.size());
-    std::ofstream o = openOut(path);
+    std::ostream& o = openOut(files, path);
     header(o, keys ? "key positions" : "captured poses", c,
            capture::name(tr.part) + " (" + capture::slug(tr.part) + ")", a);
     o << "t,frame";
@@ -196,9 +198,9 @@ std::vector<std::filesystem::path> writePoseCsv(const std::filesystem::path& out
   return written;
 }
 
-std::filesystem::path writePointsCsv(const std::filesystem::path& out, const capture::Capture& c,
-                                     bool keys, const CaptureArgs& a) {
-  std::ofstream o = openOut(out);
+std::filesystem::path writePointsCsv(io::AtomicFileSet& files, const std::filesystem::path& out,
+                                     const capture::Capture& c, bool keys, const CaptureArgs& a) {
+  std::ostream& o = openOut(files, out);
   std::string parts;
   for (const auto& tr : c.tracks) parts += (parts.empty() ? "" : ", ") + capture::slug(tr.part);
   header(o, keys ? "joint key positions (points)" : "joint trajectories (points)", c, parts, a);
@@ -290,6 +292,8 @@ int runCapture(const CaptureArgs& a) {
   if (args.columns.empty()) args.columns = kind == CaptureKind::kJoints ? "quat" : "dq";
   columnNames(args.columns);  // validate before the work
 
+  if (int rc = checkPaths("capture", {{"input", a.input}}, {{"-o", a.output}, {"--poses", a.poses_output}}))
+    return rc;
   Recorder rec(ro);
   interrupt::install();  // SIGINT / SIGTERM: stop reading, write what was captured, exit 130 / 143
   io::LandmarkJsonlReader reader(a.input);
@@ -330,13 +334,23 @@ int runCapture(const CaptureArgs& a) {
     std::cerr << "\n";
   }
 
+  // no file written may be the input or another of the files (each part's name included)
+  std::vector<NamedPath> outs;
+  for (const auto& [label, out] : {std::pair<std::string, std::string>{"-o", a.output}, {"--poses", a.poses_output}}) {
+    if (out.empty()) continue;
+    if (args.points) outs.push_back({label, out});
+    else for (const auto& tr : c.tracks) outs.push_back({label, partPath(out, tr, c.tracks.size())});
+  }
+  if (int rc = checkPaths("capture", {{"input", a.input}}, outs)) return rc;
   std::vector<std::filesystem::path> written;
+  io::AtomicFileSet files;
   auto write = [&](const std::filesystem::path& out, bool keys) {
-    if (args.points) written.push_back(writePointsCsv(out, c, keys, args));
-    else for (auto& p : writePoseCsv(out, c, keys, args)) written.push_back(p);
+    if (args.points) written.push_back(writePointsCsv(files, out, c, keys, args));
+    else for (auto& p : writePoseCsv(files, out, c, keys, args)) written.push_back(p);
   };
   write(a.output, a.key_positions);
   if (!a.poses_output.empty()) write(a.poses_output, false);
+  files.commit();
   for (const auto& p : written) std::cout << p.string() << "\n";
   if (interrupt::requested()) {
     std::cerr << "dqmotion capture: interrupted (" << interrupt::signalName() << "): kept " << c.frames

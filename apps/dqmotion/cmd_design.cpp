@@ -5,8 +5,10 @@
 
 #include "command.hpp"
 #include "design_jobs.hpp"
+#include "dqm/io/atomic_file.hpp"
 #include "dqm/io/paper_tables.hpp"
 #include "dqm/io/number_format.hpp"
+#include "paths.hpp"
 
 namespace dqm::cli {
 
@@ -96,7 +98,9 @@ DesignResult runDesignJob(const DesignJob& job) {
     out.rows.push_back(std::move(r));
   }
   if (job.output.has_parent_path()) std::filesystem::create_directories(job.output.parent_path());
-  io::writePoseCsv(job.output, out, job.columns);
+  // the samples and the control points are committed together, after both are written
+  io::AtomicFileSet files;
+  files.add(job.output).stream() << io::formatPoseCsv(out, job.columns);
   res.written.push_back(job.output);
 
   if (job.controlPoints) {
@@ -124,9 +128,10 @@ DesignResult runDesignJob(const DesignJob& job) {
     }
     if (job.controlPoints->has_parent_path())
       std::filesystem::create_directories(job.controlPoints->parent_path());
-    io::writePoseCsv(*job.controlPoints, cp, job.columns);
+    files.add(*job.controlPoints).stream() << io::formatPoseCsv(cp, job.columns);
     res.written.push_back(*job.controlPoints);
   }
+  files.commit();
   return res;
 }
 
@@ -212,6 +217,9 @@ Registrar reg(
         job.spec.samples = a->samples;
         if (job.spec.method == motion::Method::Fit && a->fitControls == 0 && !(a->fitTolerance > 0))
           throw std::invalid_argument("--method fit needs --fit-controls H or --fit-tolerance T");
+        if (int rc = checkPaths("design", {{"input", a->input}},
+                                {{"-o", a->output}, {"--control-points", a->controlPoints}}))
+          return rc;
         const DesignResult r = runDesignJob(job);
         for (const auto& n : r.notes) std::cerr << "dqmotion design: " << n << "\n";
         for (const auto& p : r.written) std::cout << p.string() << "\n";

@@ -10,6 +10,7 @@
 #include "dqm/io/convert.hpp"
 #include "dqm/io/formats.hpp"
 #include "export_common.hpp"
+#include "paths.hpp"
 
 namespace dqm::cli {
 namespace {
@@ -42,6 +43,7 @@ int runExport(const ExportArgs& a) {
               << "': the output name must end in .csv, .trc, .txt or .json\n";
     return kUsage;
   }
+  if (int rc = checkPaths("export", {{"input", a.input}}, {{"-o", a.output}})) return rc;
   const auto inFmt = io::detectInputFormat(a.input);
   io::TrackSet set = io::readTracks(a.input, o);
   std::cerr << "dqmotion export: read " << a.input << " (" << io::toString(inFmt) << "): "
@@ -52,6 +54,9 @@ int runExport(const ExportArgs& a) {
     for (const auto& n : notes) std::cerr << "  note: " << n << "\n";
   }
   const std::filesystem::path out(a.output);
+  std::vector<NamedPath> outs;
+  for (const auto& p : io::outputPaths(out, set)) outs.push_back({"-o", p});
+  if (int rc = checkPaths("export", {{"input", a.input}}, outs)) return rc;
   if (out.has_parent_path()) std::filesystem::create_directories(out.parent_path());
   const auto written = io::writeTracks(out, set, o);
   for (const auto& p : written) std::cout << p.string() << "\n";

@@ -10,7 +10,9 @@
 #include <vector>
 
 #include "command.hpp"
+#include "dqm/io/atomic_file.hpp"
 #include "dqm/io/convert.hpp"
+#include "paths.hpp"
 
 #if DQM_HAVE_RENDER
 #include "dqm/render/color.hpp"
@@ -288,7 +290,9 @@ int renderPlotFile(const Options& o, const Built& b, int w, int h) {
     plot.xlabel = anyTime && !anyU ? "t (s)" : anyTime ? "t (s) / motion parameter u" : "motion parameter u";
     images.push_back(render::renderPlot(plot));
   }
-  render::writePng(render::stackImages(images), o.output);
+  io::AtomicFile out(o.output);  // the PNG goes to a temporary renamed over OUT when whole
+  render::writePng(render::stackImages(images), out.tempPath());
+  out.commit();
   std::cout << "wrote " << o.output << " (" << panels << " panels, " << b.parts.size()
             << " series each)\n";
   return kOk;
@@ -302,14 +306,20 @@ int run(const Options& o) {
   if (ext != ".png" && ext != ".mp4")
     throw std::invalid_argument("-o " + o.output + ": the output must end in .png or .mp4");
   if (o.plot && ext != ".png") throw std::invalid_argument("--plot writes a .png");
+  std::vector<NamedPath> inputs;
+  for (const auto& in : o.inputs) inputs.push_back({"input", in});
+  if (int rc = checkPaths("render", inputs, {{"-o", o.output}})) return rc;
   Built b = build(o);
   if (o.plot) return renderPlotFile(o, b, w, h);
 
   render::OffscreenRenderer renderer;
   render::OrbitCamera camera;
   camera.frame(b.scene.bounds(), *view, double(w) / h);
+  if (fs::path(o.output).has_parent_path()) fs::create_directories(fs::path(o.output).parent_path());
+  io::AtomicFile out(o.output);  // PNG or MP4 written to a temporary (same extension), then renamed
   if (ext == ".png") {
-    render::writePng(renderer.render(b.scene, camera, w, h), o.output);
+    render::writePng(renderer.render(b.scene, camera, w, h), out.tempPath());
+    out.commit();
     std::cout << "wrote " << o.output << " (" << w << "x" << h << ", "
               << renderer.lastStats().instances << " glyphs, " << b.scene.layers.size()
               << " layers)\n";
@@ -323,7 +333,7 @@ int run(const Options& o) {
       longestLayer = i;
     }
   const auto steps = render::densityIndices(longest, std::min(1.0, 300.0 / double(longest)));
-  render::VideoFile video(o.output, w, h, o.fps);
+  render::VideoFile video(out.tempPath(), w, h, o.fps);
   Progress progress("render", static_cast<long>(steps.size()));
   for (std::size_t s = 0; s < steps.size(); ++s) {
     render::Scene frame = b.scene;
@@ -338,6 +348,7 @@ int run(const Options& o) {
   }
   progress.finish();
   video.close();
+  out.commit();
   std::cout << "wrote " << o.output << " (" << steps.size() << " frames, " << w << "x" << h
             << ", " << o.fps << " fps)\n";
   return kOk;

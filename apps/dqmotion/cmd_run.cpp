@@ -12,6 +12,7 @@
 #include <fstream>
 #include <iostream>
 #include <map>
+#include <optional>
 #include <mutex>
 #include <sstream>
 #include <string>
@@ -19,10 +20,12 @@
 #include <vector>
 
 #include "command.hpp"
+#include "dqm/io/atomic_file.hpp"
 #include "dqm/io/error.hpp"
 #include "dqm/io/formats.hpp"
 #include "export_common.hpp"
 #include "interrupt.hpp"
+#include "paths.hpp"
 
 namespace dqm::cli {
 namespace {
@@ -170,6 +173,60 @@ Outcome runOne(const std::string& input, const fs::path& dir, const RunArgs& a) 
   return out;
 }
 
+void replaceAll(std::string& s, const std::string& from, const std::string& to) {
+  for (std::size_t p = 0; !from.empty() && (p = s.find(from, p)) != std::string::npos; p += to.size())
+    s.replace(p, from.size(), to);
+}
+
+/// runOne into a fresh hidden folder beside `dir`, moved into place whole when the input is done
+/// (io::AtomicFolder), so an earlier run's files and this run's never mix; what an earlier run
+/// left there and this one replaced or dropped is said on stderr. A failed input leaves the
+/// earlier results as they were (its track.log, if any, is kept as <dir>.track.log).
+Outcome runInto(const std::string& input, const fs::path& dir, const RunArgs& a) {
+  Outcome out;
+  std::optional<io::AtomicFolder> folder;
+  try {
+    folder.emplace(dir);
+  } catch (const std::exception& e) {
+    out.code = kRuntime;
+    out.report = std::string("  FAILED: ") + e.what() + "\n";
+    return out;
+  }
+  const std::string temp = folder->path().string();
+  out = runOne(input, folder->path(), a);
+  replaceAll(out.report, temp, dir.string());  // the report names the final place
+  replaceAll(out.kept, temp, dir.string());
+  const bool keep = out.code == kOk || !out.kept.empty() || !fs::exists(dir);
+  try {
+    if (!keep) {
+      const fs::path log = folder->path() / "track.log";
+      if (fs::exists(log)) {
+        const fs::path kept = dir.string() + ".track.log";
+        fs::copy_file(log, kept, fs::copy_options::overwrite_existing);
+        replaceAll(out.report, (dir / "track.log").string(), kept.string());
+      }
+      out.report += "  the results of an earlier run in " + dir.string() + " were kept as they were\n";
+      return out;
+    }
+    const io::FolderReplacement r = folder->commit();
+    if (r.existed) {
+      static std::mutex m;
+      std::lock_guard<std::mutex> lock(m);
+      std::cerr << "dqmotion run: replaced the earlier results in " << dir.string() << ": "
+                << r.replaced.size() << " file(s) rewritten, " << r.removed.size()
+                << " no longer produced and removed";
+      for (std::size_t i = 0; i < r.removed.size() && i < 20; ++i)
+        std::cerr << (i ? ", " : " (") << r.removed[i];
+      if (!r.removed.empty()) std::cerr << (r.removed.size() > 20 ? ", ...)" : ")");
+      std::cerr << "\n";
+    }
+  } catch (const std::exception& e) {
+    out.code = kRuntime;
+    out.report += std::string("  FAILED: ") + e.what() + "\n";
+  }
+  return out;
+}
+
 int runAll(const RunArgs& a) {
   interrupt::install();
   const fs::path outdir(a.outdir);
@@ -183,6 +240,22 @@ int runAll(const RunArgs& a) {
     if (k > 1) s += "-" + std::to_string(k);
     dirs.push_back(outdir / s);
   }
+  // an input inside the folder it would be replaced by (or the output folder itself) is refused
+  for (const auto& in : a.inputs) {
+    if (isCamera(in)) continue;
+    if (samePath(in, outdir)) {
+      std::cerr << "dqmotion run: -o " << outdir.string() << " is the input " << in
+                << ": refusing to overwrite an input; choose another output folder\n";
+      return kUsage;
+    }
+    for (const auto& d : dirs)
+      if (isInside(in, d)) {
+        std::cerr << "dqmotion run: the input " << in << " lies in " << d.string()
+                  << ", which this run replaces with its results: refusing to overwrite an input; "
+                     "choose another output folder\n";
+        return kUsage;
+      }
+  }
   std::vector<Outcome> results(a.inputs.size());
   std::atomic<std::size_t> next{0}, done{0};
   Progress progress("run", static_cast<long>(a.inputs.size()));
@@ -192,7 +265,7 @@ int runAll(const RunArgs& a) {
       if (interrupt::requested()) return;  // no further input starts
       const std::size_t i = next++;
       if (i >= a.inputs.size()) return;
-      results[i] = runOne(a.inputs[i], dirs[i], a);
+      results[i] = runInto(a.inputs[i], dirs[i], a);
       std::lock_guard<std::mutex> lock(m);
       progress.update(static_cast<long>(++done));
     }

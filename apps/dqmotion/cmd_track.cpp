@@ -12,9 +12,11 @@
 #include <chrono>
 #include <cstdio>
 #include <iostream>
+#include <optional>
 #include <string>
 
 #include "command.hpp"
+#include "paths.hpp"
 #include "interrupt.hpp"
 
 #if DQM_HAVE_VISION
@@ -25,6 +27,7 @@
 #include "dqm/vision/overlay.hpp"
 #include "dqm/vision/source.hpp"
 #include "dqm/io/landmarks_jsonl.hpp"
+#include "dqm/io/atomic_file.hpp"
 #endif
 
 namespace dqm::cli {
@@ -43,6 +46,12 @@ struct TrackArgs {
 using Writer = io::LandmarkJsonlWriter;  // SPEC §7 landmark lines
 
 int runTrack(const TrackArgs& a) {
+  // never the input as an output, nor both outputs one file; one writer per output at a time
+  if (int rc = checkPaths("track", {{"input", a.input}}, {{"-o", a.output}, {"--overlay", a.overlay}}))
+    return rc;
+  const io::OutputLock outputLock(a.output);
+  std::optional<io::OutputLock> overlayLock;
+  if (!a.overlay.empty()) overlayLock.emplace(a.overlay);
   interrupt::install();
   vision::SourceOptions so;
   so.fps = a.fps;

@@ -1,0 +1,35 @@
+// dqmotion CLI: no command overwrites its input or one of its outputs with another (issue 19).
+//
+// Every subcommand names its inputs and outputs before it writes anything:
+//
+//   if (int rc = checkPaths("design", {{"input", in}}, {{"-o", out}, {"--control-points", cp}})) return rc;
+//
+// Two names are the same file when they reach the same inode on the same device (hard links,
+// symbolic links, "./x" and "x"), compared by std::filesystem::equivalent (stat's st_dev and
+// st_ino); a name that does not exist yet is compared by its weakly_canonical absolute form.
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace dqm::cli {
+
+/// A path and how the user gave it ("-o", "--overlay", "input").
+struct NamedPath {
+  std::string label;
+  std::filesystem::path path;  ///< empty: not given (skipped)
+};
+
+/// True when `a` and `b` name the same file (see the file comment).
+bool samePath(const std::filesystem::path& a, const std::filesystem::path& b);
+
+/// True when `p` is `dir` or lies inside it (by real paths).
+bool isInside(const std::filesystem::path& p, const std::filesystem::path& dir);
+
+/// kOk when no output is one of the inputs and no two outputs are the same file; otherwise
+/// prints "dqmotion CMD: ..." naming both to stderr and returns kUsage (exit 1).
+int checkPaths(const std::string& command, const std::vector<NamedPath>& inputs,
+               const std::vector<NamedPath>& outputs);
+
+}  // namespace dqm::cli
