@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "common/scratch_dir.hpp"
+#include "capture/hand_pauses.hpp"
 #include "common/synthetic_landmarks.hpp"
 #include "dqm/io/landmarks_jsonl.hpp"
 #if __has_include("dqm/io/pose_csv.hpp")
@@ -315,6 +316,72 @@ TEST(CaptureCli, GestureSelectsTheRecording) {
   frames.resize(10);
   io::writeLandmarksJsonl(p.string(), frames);
   EXPECT_EQ(run("capture '" + p.string() + "' --mode hand-spatial --gesture -o '" + out.string() + "'").rc, 2);
+}
+
+TEST(CaptureCli, KeyPositionsSurviveJitterWithEverySmoothing) {
+  // Issue 12: a right hand pausing 4 times for 5 s, 2 s moves, 1 px of Gaussian jitter on every
+  // landmark coordinate at 30 fps: 4 key positions within 1 deg and 2 px of the truth, with
+  // smoothing off, live and offline.
+  const fs::path in = workDir() / "pauses.jsonl", out = workDir() / "pause-keys.csv";
+  const auto seq = test::handPausesAndMoves(30, 1.0, 77);
+  io::writeLandmarksJsonl(in.string(), seq.frames);
+  for (const std::string smooth : {"off", "live", "offline"}) {
+    const CliRun r = run("capture '" + in.string() + "' --mode hand-planar --key-positions --smooth " +
+                         smooth + " -o '" + out.string() + "'");
+    ASSERT_EQ(r.rc, 0) << r.err;
+    EXPECT_NE(r.err.find("4 key positions"), std::string::npos) << smooth << ": " << r.err;
+    const Csv c = readCsv(out);
+    EXPECT_TRUE(hasComment(c, smooth == "off" ? "# smoothing: off" : "# smoothing: One Euro filter, " + smooth))
+        << smooth;
+    EXPECT_TRUE(hasComment(c, "# key positions: enter within angle 10 deg, distance 10 px")) << smooth;
+    ASSERT_EQ(c.rows.size(), 4u) << smooth;
+    std::vector<PoseSample> keys;
+    for (const auto& row : c.rows) keys.push_back({std::stod(row[0]), std::stoll(row[1]), dqOf(c, row)});
+    const auto score = test::scorePauses(keys, seq, Space::kPlanar);
+    EXPECT_EQ(score.matched, 4u) << smooth << ": " << score.max_angle_deg << " deg, "
+                                 << score.max_distance << " px";
+    EXPECT_EQ(score.during_move, 0u) << smooth;
+  }
+  // The thresholds are options: a distance threshold of 0.05 px is below the jitter of the
+  // window mean, so no pause lasts 4 s; the seed's preset (rotation only, 0.3 ~ 24 deg) still
+  // finds the 4 pauses, whose rotations differ by 30-70 deg.
+  CliRun r = run("capture '" + in.string() + "' --mode hand-planar --key-positions --distance-threshold 0.05 "
+                 "--threshold 0 -o '" + out.string() + "'");
+  ASSERT_EQ(r.rc, 0) << r.err;
+  EXPECT_NE(r.err.find(" 0 key positions"), std::string::npos) << r.err;
+  r = run("capture '" + in.string() + "' --mode hand-planar --key-positions --seed-preset -o '" + out.string() + "'");
+  ASSERT_EQ(r.rc, 0) << r.err;
+  EXPECT_NE(r.err.find("4 key positions"), std::string::npos) << r.err;
+  EXPECT_TRUE(hasComment(readCsv(out), "angle 0 deg, distance 0 px, pose distance 0.3 (R 10000 px)"));
+}
+
+TEST(CaptureCli, SmoothingAndThresholdOptions) {
+  const std::string hand = handFile().string();
+  const fs::path out = workDir() / "s.csv";
+  CliRun r = run("capture --help");
+  ASSERT_EQ(r.rc, 0);
+  for (const char* want : {"--angle-threshold", "(default 10; 0 = not used)", "--distance-threshold",
+                           "--hysteresis", "(default 1.5)", "--smooth ", "live", "offline",
+                           "--smooth-mincutoff", "(default 1)", "--smooth-beta", "(default 0.02"})
+    EXPECT_NE(r.out.find(want), std::string::npos) << want;
+  // Smoothed continuous poses: as many rows, each pose unit.
+  r = run("capture '" + hand + "' --mode hand-spatial --smooth live --smooth-mincutoff 2 --smooth-beta 0.1 -o '" +
+          out.string() + "'");
+  ASSERT_EQ(r.rc, 0) << r.err;
+  const Csv c = readCsv(out);
+  EXPECT_EQ(c.rows.size(), 90u);
+  EXPECT_TRUE(hasComment(c, "# smoothing: One Euro filter, live (mincutoff 2 Hz, beta 0.1, dcutoff 1 Hz)"));
+  // Bad values: exit 1 for an unknown choice, 2 for a bad number, naming the option.
+  EXPECT_EQ(run("capture '" + hand + "' --mode hand-spatial --smooth sometimes -o '" + out.string() + "'").rc, 1);
+  r = run("capture '" + hand + "' --mode hand-spatial --smooth live --smooth-mincutoff 0 -o '" + out.string() + "'");
+  EXPECT_EQ(r.rc, 2);
+  EXPECT_NE(r.err.find("mincutoff"), std::string::npos) << r.err;
+  r = run("capture '" + hand + "' --mode hand-spatial --key-positions --angle-threshold -3 -o '" + out.string() + "'");
+  EXPECT_EQ(r.rc, 2);
+  EXPECT_NE(r.err.find("angle"), std::string::npos) << r.err;
+  r = run("capture '" + hand + "' --mode hand-spatial --key-positions --hysteresis 0.5 -o '" + out.string() + "'");
+  EXPECT_EQ(r.rc, 2);
+  EXPECT_NE(r.err.find("hysteresis"), std::string::npos) << r.err;
 }
 
 TEST(CaptureCli, BadInputAndUsageExitCodes) {
