@@ -59,7 +59,7 @@ void LiveSource::close() {
   status_.state = LiveState::Closed;
 }
 
-void LiveSource::open(const std::string& input) {
+void LiveSource::open(const std::string& input, bool paused) {
   close();
   {
     std::lock_guard<std::mutex> lock(m_);
@@ -67,7 +67,7 @@ void LiveSource::open(const std::string& input) {
     lastFrame_ = -1;
     status_ = LiveStatus{};
   }
-  start(input, 0, 0);
+  start(input, 0, 0, paused);
 }
 
 void LiveSource::reconnect() {
@@ -89,16 +89,16 @@ void LiveSource::reconnect() {
   start(input, t0, f0);
 }
 
-void LiveSource::start(const std::string& input, double tOffset, std::int64_t frameOffset) {
+void LiveSource::start(const std::string& input, double tOffset, std::int64_t frameOffset, bool paused) {
   {
     std::lock_guard<std::mutex> lock(m_);
     stop_ = false;
-    paused_ = false;
+    paused_ = paused;
     steps_ = 0;
     const long delivered = status_.delivered;
     const bool loop = loop_;
     status_ = LiveStatus{};
-    status_.state = LiveState::Running;
+    status_.state = paused ? LiveState::Paused : LiveState::Running;
     status_.input = input;
     status_.delivered = delivered;
     status_.loop = loop;
@@ -207,7 +207,10 @@ void LiveSource::run(std::string input, double tOffset, std::int64_t frameOffset
   while (true) {
     {
       std::unique_lock<std::mutex> lock(m_);
-      cv_.wait(lock, [&] { return stop_ || !paused_ || steps_ > 0; });
+      auto go = [&] { return stop_ || !paused_ || steps_ > 0; };
+      status_.idle = !go();  // every frame read before is in the queue (tests wait for this)
+      cv_.wait(lock, go);
+      status_.idle = false;
       if (stop_) return;
       if (paused_) {
         --steps_;

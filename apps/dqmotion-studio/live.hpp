@@ -64,6 +64,7 @@ struct LiveStatus {
   double cameraFps = 0, trackerFps = 0;  ///< measured (exponential moving averages)
   int width = 0, height = 0;
   bool loop = false;
+  bool idle = false;                 ///< the reader waits (paused, no step asked): nothing is in flight
   std::string error;                 ///< why it is Lost
   std::string trackerProblem;        ///< why frames carry no landmarks ("" = tracking)
   /// "video vtest.avi 120/795 paused, camera 10.0 fps, tracker 35.2 fps" / "camera 0 LOST: ...".
@@ -79,7 +80,7 @@ class LiveSource {
 
   /// Opens `input` (camera number, /dev/videoN, video file, image, image folder) on the worker
   /// thread; failures are reported by status() (state Lost), never thrown. Starts unpaused.
-  void open(const std::string& input);
+  void open(const std::string& input, bool paused = false);
   /// Opens the last input again; the clock continues after the last frame delivered.
   void reconnect();
   void close();
@@ -94,7 +95,7 @@ class LiveSource {
   bool active() const;
 
  private:
-  void start(const std::string& input, double tOffset, std::int64_t frameOffset);
+  void start(const std::string& input, double tOffset, std::int64_t frameOffset, bool paused = false);
   void run(std::string input, double tOffset, std::int64_t frameOffset);
   void lost(const std::string& why);
 

@@ -75,6 +75,7 @@ lost camera or a damaged file is reported and Reconnect opens it again. While re
 live source its frames, with the landmarks drawn, go to an MP4 that "Download camera recording"
 saves. Shell script actions:
   open-media INPUT | open-camera N   a camera number, /dev/videoN or a video / image file
+  open-media-paused INPUT            the same, paused before its first frame (then step / play)
   close-media | reconnect | list-cameras | print-status (the status line, on stdout)
   wait-frames N                      wait until N more live frames arrived (or the source ends)
   wait-end                           wait until the live source ends or is lost, print its state
@@ -148,12 +149,12 @@ struct App {
   std::string lastLiveError;
 
   /// Opens a camera / video as the source (not while recording: the recording's source stays).
-  void openMedia(const std::string& input) {
+  void openMedia(const std::string& input, bool paused = false) {
     const bool camera = !input.empty() && (std::all_of(input.begin(), input.end(), [](char ch) { return ch >= '0' && ch <= '9'; }) ||
                                            input.rfind("/dev/video", 0) == 0);
     c.setLiveSource(camera ? "camera " + input : fs::path(input).filename().string());
     lastLiveError.clear();
-    live.open(input);
+    live.open(input, paused);
   }
 
   void reconnect() {
@@ -1001,9 +1002,9 @@ int main(int argc, char** argv) {
       return true;
     }
 #if DQM_HAVE_VISION
-    if (name == "open-media" || name == "open-camera") {
+    if (name == "open-media" || name == "open-media-paused" || name == "open-camera") {
       if (arg.empty()) throw std::invalid_argument(name + " needs an input");
-      app.openMedia(arg);
+      app.openMedia(arg, name == "open-media-paused");  // paused: no frame until 'step' or 'play'
       return true;
     }
     if (name == "close-media") {

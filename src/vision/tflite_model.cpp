@@ -210,7 +210,26 @@ std::vector<float> densify(const std::vector<float>& values, const Sparsity& sp,
 
 }  // namespace
 
+namespace {
+Model parseChecked(std::span<const std::uint8_t> bytes, const std::string& file);
+}  // namespace
+
+/// Every failure of the reader is a ModelError: a library exception (bad_alloc on an absurd size,
+/// out_of_range from a container) is turned into one here, so no caller ever sees another type.
 Model parseTfliteModel(std::span<const std::uint8_t> bytes, const std::string& file) {
+  try {
+    return parseChecked(bytes, file);
+  } catch (const ModelError&) {
+    throw;
+  } catch (const std::bad_alloc&) {
+    throw ModelError(file, "the model asks for more memory than is available");
+  } catch (const std::exception& e) {
+    throw ModelError(file, std::string("malformed model (") + e.what() + ")");
+  }
+}
+
+namespace {
+Model parseChecked(std::span<const std::uint8_t> bytes, const std::string& file) {
   Reader r(bytes, file);
   Model model;
   model.file = file;
@@ -488,6 +507,8 @@ Model parseTfliteModel(std::span<const std::uint8_t> bytes, const std::string& f
   }
   return model;
 }
+
+}  // namespace
 
 Model loadTfliteModel(const std::filesystem::path& path) {
   std::ifstream in(path, std::ios::binary);

@@ -125,12 +125,12 @@ struct Network::Impl {
 
   /// Checks that a unary op's output has as many elements as its input.
   void sameSize(const OpInfo& op, const TensorInfo& outInfo) const {
-    if (model.tensor(op.inputs.at(0)).elements() != outInfo.elements())
+    if (model.tensor(required(op, 0)).elements() != outInfo.elements())
       fail(std::string(opName(op.code)) + ": output size differs from the input's");
   }
   /// Checks that a binary op's output has the numpy-broadcast shape of its inputs.
   void broadcastShape(const OpInfo& op, const TensorInfo& outInfo) const {
-    auto a = model.tensor(op.inputs.at(0)).shape, b = model.tensor(op.inputs.at(1)).shape;
+    auto a = model.tensor(required(op, 0)).shape, b = model.tensor(required(op, 1)).shape;
     const std::size_t r = std::max(a.size(), b.size());
     a.insert(a.begin(), r - a.size(), 1);
     b.insert(b.begin(), r - b.size(), 1);
@@ -160,7 +160,7 @@ struct Network::Impl {
 
   /// Bias value or zeros when the optional input is absent.
   std::uint32_t bias(const OpInfo& op, std::size_t index, std::size_t n) {
-    if (op.inputs.size() > index && op.inputs[index] >= 0) {
+    if (op.inputs.size() > index && op.inputs[index] != -1) {  // -1: TFLite's omitted optional input
       const TensorInfo& b = model.tensor(op.inputs[index]);
       if (!b.constant || b.elements() != n) fail(std::string(opName(op.code)) + ": bias is not a constant of " + std::to_string(n));
       return defineValue({n}, constData(b));
@@ -174,12 +174,24 @@ struct Network::Impl {
     return model.tensor(op.inputs[i]);
   }
 
+  /// Input `i` of `op`, which this operator requires: a ModelError when the operator has fewer
+  /// inputs or names it absent (-1, TFLite's "optional input omitted"). Optional inputs (a bias, a
+  /// PAD constant) are read through bias() / their own checks instead.
+  int required(const OpInfo& op, std::size_t i) const {
+    if (i >= op.inputs.size())
+      fail(std::string(opName(op.code)) + " has " + std::to_string(op.inputs.size()) + " inputs, needs at least " +
+           std::to_string(i + 1));
+    if (op.inputs[i] < 0) fail(std::string(opName(op.code)) + ": required input " + std::to_string(i) + " is absent");
+    return op.inputs[i];
+  }
+
   void define(const OpInfo& op) {
     const auto [lo, hi] = clampRange(op.activation);
-    const int out = op.outputs.at(0);
+    if (op.outputs.empty() || op.outputs[0] < 0) fail(std::string(opName(op.code)) + " has no output");
+    const int out = op.outputs[0];
     const TensorInfo& outInfo = model.tensor(out);
-    auto in = [&](std::size_t i) { return value(op.inputs.at(i)); };
-    auto inShape = [&](std::size_t i) -> const std::vector<int>& { return model.tensor(op.inputs.at(i)).shape; };
+    auto in = [&](std::size_t i) { return value(required(op, i)); };
+    auto inShape = [&](std::size_t i) -> const std::vector<int>& { return model.tensor(required(op, i)).shape; };
     const std::uint32_t same = op.padding == Padding::kSame ? XNN_FLAG_TENSORFLOW_SAME_PADDING : 0;
     switch (op.code) {
       case OpCode::kConv2D: {
@@ -242,6 +254,7 @@ struct Network::Impl {
         return;
       case OpCode::kPRelu: {
         const TensorInfo& s = constInput(op, 1, "slope");
+        if (inShape(0).empty()) fail("PRELU of a scalar");
         const auto c = static_cast<std::size_t>(inShape(0).back());
         if (s.elements() != c) fail("PRELU: slope must have one value per channel");
         sameSize(op, outInfo);
@@ -253,7 +266,7 @@ struct Network::Impl {
         const TensorInfo& p = constInput(op, 1, "paddings");
         const std::size_t rank = inShape(0).size();
         if (p.ints.size() != 2 * rank) fail("PAD: paddings must be [rank, 2] INT32");
-        if (op.inputs.size() > 2 && op.inputs[2] >= 0) fail("PAD with a constant value is not supported");
+        if (op.inputs.size() > 2 && op.inputs[2] != -1) fail("PAD with a constant value is not supported");
         std::vector<std::size_t> pre(rank), post(rank);
         for (std::size_t i = 0; i < rank; ++i) {
           if (p.ints[2 * i] < 0 || p.ints[2 * i + 1] < 0) fail("PAD: negative padding");
@@ -275,8 +288,9 @@ struct Network::Impl {
         const std::uint32_t flags = op.align_corners ? XNN_FLAG_ALIGN_CORNERS
                                     : op.half_pixel_centers ? 0u
                                                             : XNN_FLAG_TENSORFLOW_LEGACY_MODE;
-        check(xnn_define_static_resize_bilinear_2d(subgraph, static_cast<std::size_t>(outInfo.shape.at(1)),
-                                                   static_cast<std::size_t>(outInfo.shape.at(2)), in(0), value(out), flags),
+        if (outInfo.shape.size() != 4 || inShape(0).size() != 4) fail("RESIZE_BILINEAR needs 4-D input and output");
+        check(xnn_define_static_resize_bilinear_2d(subgraph, static_cast<std::size_t>(outInfo.shape[1]),
+                                                   static_cast<std::size_t>(outInfo.shape[2]), in(0), value(out), flags),
               op, "static_resize_bilinear_2d");
         return;
       }
@@ -288,7 +302,7 @@ struct Network::Impl {
         const TensorInfo& w = constInput(op, 1, "weights");  // [out, in]
         if (w.shape.size() != 2) fail("FULLY_CONNECTED: weights must be 2-D");
         {
-          const std::size_t inElems = model.tensor(op.inputs.at(0)).elements();
+          const std::size_t inElems = model.tensor(required(op, 0)).elements();
           const auto k = static_cast<std::size_t>(w.shape[1]), n = static_cast<std::size_t>(w.shape[0]);
           if (k == 0 || inElems % k != 0 || outInfo.elements() != inElems / k * n)
             fail("FULLY_CONNECTED: input, weights and output sizes do not agree");
@@ -385,6 +399,7 @@ struct Network::Impl {
         const int rank = static_cast<int>(model.tensor(t).shape.size());
         concats.push_back({w, c.axis < 0 ? c.axis + rank : c.axis, c.inputs});
         hostOps.insert(p->second);
+        if (c.inputs.empty()) fail("CONCATENATION without inputs");
         for (int part : c.inputs) {
           if (model.tensor(part).constant) fail("CONCATENATION of a constant is not supported");
           externalOutputs.push_back(part);
@@ -417,8 +432,18 @@ struct Network::Impl {
     }
     if (xnn_create_subgraph(nextExternal, 0, &subgraph) != xnn_status_success) fail("xnn_create_subgraph failed");
     for (int t : model.inputs) value(t);
-    for (std::size_t i = 0; i < ops.size(); ++i)
-      if (keep[i]) define(ops[i]);
+    // Dataflow, again here (the reader checks it too, but a Model may be made by hand): an
+    // operator reads only graph inputs, constants and what an earlier operator wrote.
+    std::set<int> written(model.inputs.begin(), model.inputs.end());
+    for (std::size_t i = 0; i < ops.size(); ++i) {
+      if (!keep[i]) continue;
+      for (int t : ops[i].inputs)
+        if (t != -1 && !model.tensor(t).constant && !written.count(t))
+          fail(std::string(opName(ops[i].code)) + " (operator " + std::to_string(i) + ") reads tensor '" +
+               model.tensor(t).name + "' before any operator writes it");
+      define(ops[i]);
+      written.insert(ops[i].outputs.begin(), ops[i].outputs.end());
+    }
     for (int t : externalOutputs)
       if (!values.count(t)) fail("output tensor '" + model.tensor(t).name + "' is produced by no operator");
 
@@ -452,9 +477,19 @@ struct Network::Impl {
   }
 };
 
+/// Every failure of the builder is a ModelError (a library exception from a container or an
+/// allocation is turned into one), so a bad model never ends in std::terminate.
 Network::Network(const Model& model, std::vector<int> outputs, int threads) : impl_(std::make_unique<Impl>()) {
   impl_->model = model;
-  impl_->build(outputs, threads);
+  try {
+    impl_->build(outputs, threads);
+  } catch (const ModelError&) {
+    throw;
+  } catch (const std::bad_alloc&) {
+    throw ModelError(model.file, "the network needs more memory than is available");
+  } catch (const std::exception& e) {
+    throw ModelError(model.file, std::string("malformed model (") + e.what() + ")");
+  }
 }
 Network::~Network() = default;
 Network::Network(Network&&) noexcept = default;

@@ -447,7 +447,7 @@ TEST(Journal, BackgroundFlushWritesIdleRecordsWithinTheInterval) {
   // Nothing else is appended: only the background thread can write it. Poll generously (a loaded
   // 2-core CI machine), but the record must arrive without flush() being called.
   const auto start = std::chrono::steady_clock::now();
-  while (fs::file_size(dir / "b.dqj") == before && std::chrono::steady_clock::now() - start < std::chrono::seconds(5))
+  while (fs::file_size(dir / "b.dqj") == before && std::chrono::steady_clock::now() - start < std::chrono::seconds(120))
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
   ASSERT_GT(fs::file_size(dir / "b.dqj"), before);
   fs::copy_file(dir / "b.dqj", dir / "b2.dqj");

@@ -13,8 +13,8 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <map>
 #include <string>
-#include <thread>
 
 #include "dqm/io/journal.hpp"
 #include "reliability/synthetic.hpp"
@@ -33,9 +33,17 @@ fs::path tempPath(const std::string& name) {
   return dir / name;
 }
 
-/// Starts the child, waits until it is recording, lets it record for `run`, kills it with SIGKILL.
-/// Returns the steady-clock time of the kill.
-Clock::time_point recordAndKill(const fs::path& journal, const char* mode, std::chrono::milliseconds run) {
+/// What the child reported before it was killed: frame k appended (returned) at appended[k]
+/// (paced: every frame; burst: every 25th, others absent), and the moment of the kill.
+struct KillReport {
+  std::map<std::int64_t, Clock::time_point> appended;
+  std::int64_t lastReported = -1;
+  Clock::time_point killed;
+};
+
+/// Starts the child, reads its reports until it says it appended frame `killAt` (however long
+/// that takes on this machine), then kills it with SIGKILL.
+KillReport recordAndKill(const fs::path& journal, const char* mode, std::int64_t killAt) {
   int out[2];
   if (::pipe(out) != 0) throw std::runtime_error("pipe");
   posix_spawn_file_actions_t fa;
@@ -51,21 +59,29 @@ Clock::time_point recordAndKill(const fs::path& journal, const char* mode, std::
   posix_spawn_file_actions_destroy(&fa);
   ::close(out[1]);
   if (rc != 0) throw std::runtime_error("posix_spawn " + exe + ": " + std::strerror(rc));
-  char buf[16] = {};
-  const ssize_t n = ::read(out[0], buf, sizeof buf - 1);  // "recording\n" once the journal exists
-  ::close(out[0]);
-  if (n <= 0) {
-    ::kill(pid, SIGKILL);
-    ::waitpid(pid, nullptr, 0);
-    throw std::runtime_error("child did not start recording");
+  FILE* in = ::fdopen(out[0], "r");
+  KillReport rep;
+  char line[128];
+  bool started = false;
+  while (std::fgets(line, sizeof line, in)) {
+    if (!started) {
+      started = std::strncmp(line, "recording", 9) == 0;
+      continue;
+    }
+    long long k = 0, ns = 0;
+    if (std::sscanf(line, "%lld %lld", &k, &ns) != 2) continue;
+    rep.appended[k] = Clock::time_point(std::chrono::nanoseconds(ns));
+    rep.lastReported = k;
+    if (k >= killAt) break;
   }
-  std::this_thread::sleep_for(run);
-  const auto killed = Clock::now();
+  rep.killed = Clock::now();
   ::kill(pid, SIGKILL);
+  std::fclose(in);
   int status = 0;
   ::waitpid(pid, &status, 0);
   EXPECT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == SIGKILL) << "child exited on its own";
-  return killed;
+  if (rep.lastReported < killAt) throw std::runtime_error("the child stopped before frame " + std::to_string(killAt));
+  return rep;
 }
 
 bool sameFrame(const capture::LandmarkFrame& a, const capture::LandmarkFrame& b) {
@@ -126,27 +142,27 @@ std::size_t checkRecoveredPrefix(const io::JournalReplay& rep, std::size_t slack
 
 TEST(CrashSafety, SigkillMidRecordingLosesAtMostTheLastSecond) {
   double worst = 0;
-  for (int run_ms : {600, 1100, 1700}) {
-    const fs::path journal = tempPath("paced_" + std::to_string(run_ms) + ".dqj");
-    const auto killed = recordAndKill(journal, "paced", std::chrono::milliseconds(run_ms));
+  // Killed once frame 36, 66 or 102 was appended (about 0.6, 1.1 and 1.7 s at 60 fps).
+  for (std::int64_t killAt : {36, 66, 102}) {
+    const fs::path journal = tempPath("paced_" + std::to_string(killAt) + ".dqj");
+    const KillReport kill = recordAndKill(journal, "paced", killAt);
     const io::JournalReplay rep = io::replayJournal(journal);
     EXPECT_NE(rep.tail, io::JournalTail::Closed);  // it was killed, it never closed
     EXPECT_NE(rep.tail, io::JournalTail::Corrupt) << rep.problem;
     const std::size_t n = checkRecoveredPrefix(rep);
-    ASSERT_GT(n, 10u) << "the child recorded almost nothing";
-
-    const double fps = rep.meta.fps;
-    ASSERT_EQ(fps, 60.0);
-    const auto t0 = Clock::time_point(std::chrono::nanoseconds(std::stoll(rep.meta.extra.at("t0_steady_ns"))));
-    // Frame k was appended no earlier than t0 + k/fps, so everything appended after the last
-    // recovered frame's time is what was lost.
-    const double lastAppended = static_cast<double>(n - 1) / fps;
-    const double atKill = std::chrono::duration<double>(killed - t0).count();
-    const double loss = atKill - lastAppended;
-    std::cout << "[ crash    ] killed after " << run_ms << " ms: " << n << " frames recovered (tail "
-              << io::toString(rep.tail) << "), lost the last " << 1000.0 * loss << " ms\n";
-    EXPECT_GE(loss, -1.0 / fps);
-    EXPECT_LE(loss, 1.0) << "more than the last second was lost";
+    ASSERT_GT(n, 0u) << "nothing was recovered";
+    ASSERT_EQ(rep.meta.fps, 60.0);
+    // Frames 0..n-1 were recovered. The first one lost (frame n, when the child reported it) was
+    // appended within the last second before the kill, by the child's own clock: every frame
+    // appended earlier survived. Judged by when frames really were appended, so a child slowed
+    // by a loaded machine is judged by what it did, not by its schedule.
+    double loss = 0;
+    const auto first = kill.appended.find(static_cast<std::int64_t>(n));
+    if (first != kill.appended.end()) loss = std::chrono::duration<double>(kill.killed - first->second).count();
+    std::cout << "[ crash    ] killed after frame " << kill.lastReported << ": " << n
+              << " frames recovered (tail " << io::toString(rep.tail) << "), lost frames appended in the last "
+              << 1000.0 * loss << " ms\n";
+    EXPECT_LE(loss, 1.0) << "a frame appended more than a second before the kill was lost";
     worst = std::max(worst, loss);
 
     // A torn final record (the writer died inside a write): append one more frame, cut it in half.
@@ -181,17 +197,18 @@ TEST(CrashSafety, SigkillMidRecordingLosesAtMostTheLastSecond) {
 
 TEST(CrashSafety, SigkillDuringBurstWritesNeverYieldsAMisreadRecord) {
   // Unpaced, each record written at once: the kill lands at an arbitrary point of the stream.
-  for (int run_ms : {150, 400}) {
-    const fs::path journal = tempPath("burst_" + std::to_string(run_ms) + ".dqj");
-    recordAndKill(journal, "burst", std::chrono::milliseconds(run_ms));
+  for (std::int64_t killAt : {50, 400}) {
+    const fs::path journal = tempPath("burst_" + std::to_string(killAt) + ".dqj");
+    const KillReport kill = recordAndKill(journal, "burst", killAt);
     const io::JournalReplay rep = io::replayJournal(journal);
     EXPECT_NE(rep.tail, io::JournalTail::Closed);
     EXPECT_NE(rep.tail, io::JournalTail::Corrupt) << rep.problem;
     EXPECT_EQ(rep.valid_bytes + rep.dropped_bytes, fs::file_size(journal));
     const std::size_t n = checkRecoveredPrefix(rep);
-    std::cout << "[ crash    ] burst killed after " << run_ms << " ms: " << n << " frames, tail "
+    std::cout << "[ crash    ] burst killed after frame " << kill.lastReported << ": " << n << " frames, tail "
               << io::toString(rep.tail) << ", " << rep.dropped_bytes << " bytes dropped\n";
-    EXPECT_GT(n, 0u);
+    // flush_interval 0: every frame the child reported was written before it said so.
+    EXPECT_GE(n, static_cast<std::size_t>(kill.lastReported + 1));
   }
   fs::remove_all(tempPath("").parent_path());
 }

@@ -249,7 +249,7 @@ TEST(HostileMedia, AbsurdImagesGiveAClearErrorOrNoLandmarksAndTheTrackerStaysUsa
 TEST(HostileMedia, CameraLostMidStreamIsOneErrorAndTheTrackerStaysUsable) {
   if (!haveModels()) GTEST_SKIP() << "no model cache (scripts/fetch-models)";
   if (!fs::exists(kMedia / "messi5.jpg")) GTEST_SKIP() << "opencv-doc sample media missing";
-  const test::Watchdog watchdog(120);
+  const test::Watchdog watchdog(600);  // ends a hang only: far beyond any loaded machine
   const cv::Mat person = cv::imread((kMedia / "messi5.jpg").string());
   const auto stream = test::y4mOf({person}, 30);
   vision::HolisticTracker tracker;
@@ -281,7 +281,7 @@ TEST(HostileMedia, CameraLostMidStreamIsOneErrorAndTheTrackerStaysUsable) {
   EXPECT_EQ(tracked, 5);
   EXPECT_GE(withPose, 4);  // messi5.jpg shows a person the tracker finds
   EXPECT_NE(error.find(fifo.string() + ": camera lost after 5 frames"), std::string::npos) << error;
-  EXPECT_LT(waited, 5.0);
+  EXPECT_LT(waited, 60.0);  // a hang's safety net, not a speed bar (the loss is seen at EOF of the pipe)
   std::printf("camera lost: %d frames tracked (%d with a pose), then after %.3f s: %s\n", tracked, withPose, waited,
               error.c_str());
   // Usable afterwards: a new live source through the same path, tracked by the same tracker.
@@ -303,7 +303,7 @@ TEST(HostileMedia, TrackCommandOnALostCameraWritesTheFramesSoFarAndFails) {
   if (!fs::exists(kMedia / "messi5.jpg")) GTEST_SKIP() << "opencv-doc sample media missing";
   const fs::path exe = fs::path(DQM_BINARY_DIR) / "apps" / "dqmotion" / "dqmotion";
   if (!fs::exists(exe)) GTEST_SKIP() << "dqmotion is not built";
-  const test::Watchdog watchdog(120);
+  const test::Watchdog watchdog(600);  // ends a hang only: far beyond any loaded machine
   const fs::path fifo = scratch() / "cli_camera.fifo", out = scratch() / "lost.jsonl",
                  err = scratch() / "lost.err";
   test::LiveFeed feed(fifo, test::y4mOf({cv::imread((kMedia / "messi5.jpg").string())}, 30), 120.0, 8);

@@ -3,8 +3,10 @@
 //   paced  frame k is appended at t0 + k/fps (real time, like a camera), default journal options
 //   burst  frames are appended as fast as possible, each written at once (flush_interval 0), so a
 //          SIGKILL is likely to land inside a write
-// The steady-clock time of frame 0 (ns, CLOCK_MONOTONIC) is stored in the meta as "t0_steady_ns",
-// so the parent can compare it with the moment it sent SIGKILL.
+// The steady-clock time of frame 0 (ns, CLOCK_MONOTONIC) is stored in the meta as "t0_steady_ns".
+// After appending frame k (and its pose) the child reports "k NS" on stdout, NS the steady-clock
+// time the append returned (paced: every frame; burst: every 25th), so the parent kills it at a
+// chosen frame and knows when each frame really was appended, whatever the machine's speed.
 #include <sys/prctl.h>
 
 #include <chrono>
@@ -58,6 +60,11 @@ int main(int argc, char** argv) {
     const dqm::Quaternion q = dqm::quatFromAxisAngle(dqm::Vec3(0, 0, 1), hp.angle);
     journal.append(dqm::io::JournalPose{0, frame.t, k,
                                         dqm::dualQuatFromRotationTranslation(q, dqm::Vec3(hp.cx, hp.cy, hp.cz))});
+    if (mode == "paced" || k % 25 == 0) {
+      const auto ns = std::chrono::duration_cast<std::chrono::nanoseconds>(Clock::now().time_since_epoch()).count();
+      std::printf("%lld %lld\n", static_cast<long long>(k), static_cast<long long>(ns));
+      std::fflush(stdout);
+    }
   }
   journal.close();
   return 0;

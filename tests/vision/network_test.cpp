@@ -126,5 +126,71 @@ TEST(VisionNetwork, OnlyRequestedOutputsAreAvailable) {
   EXPECT_THROW((void)net.output(0), ModelError);
 }
 
+/// Builds `m` and reports how it ended: "ok", "ModelError", or the other exception's type (a
+/// failure): every exception path of the builder must end in a ModelError.
+std::string buildOutcome(const Model& m) {
+  try {
+    Network net(m);
+    return "ok";
+  } catch (const ModelError&) {
+    return "ModelError";
+  } catch (const std::exception& e) {
+    return std::string("std::exception: ") + e.what();
+  } catch (...) {
+    return "an unknown exception";
+  }
+}
+
+// TFLite names an omitted optional input -1 (a scan once found std::out_of_range escaping the
+// builder, then std::terminate). Every input of every operator of a real model, made absent (-1)
+// and then out of range: the build succeeds where the input is optional (a bias: zeros) or fails
+// with a ModelError; nothing else.
+TEST(VisionNetwork, EveryAbsentOrBadOperatorInputIsAModelErrorOrOptional) {
+  const Model base = loadTfliteModel(model("hand_recrop.tflite"));
+  ASSERT_FALSE(base.ops.empty());
+  int optional = 0, refused = 0;
+  for (std::size_t o = 0; o < base.ops.size(); ++o) {
+    for (std::size_t i = 0; i < base.ops[o].inputs.size(); ++i) {
+      for (const int bad : {-1, static_cast<int>(base.tensors.size()), -7}) {
+        Model m = base;
+        m.ops[o].inputs[i] = bad;
+        const std::string outcome = buildOutcome(m);
+        ASSERT_TRUE(outcome == "ok" || outcome == "ModelError")
+            << "op " << o << " (" << opName(m.ops[o].code) << ") input " << i << " = " << bad << ": " << outcome;
+        (outcome == "ok" ? optional : refused) += 1;
+        // Only an absent bias (input 2 of a convolution / fully connected layer) is optional.
+        if (outcome == "ok") {
+          EXPECT_EQ(bad, -1);
+          EXPECT_EQ(i, 2u) << opName(m.ops[o].code);
+        }
+      }
+    }
+    // An operator with its inputs or outputs cut away is refused the same way.
+    for (const bool cutOutputs : {false, true}) {
+      Model m = base;
+      (cutOutputs ? m.ops[o].outputs : m.ops[o].inputs).clear();
+      const std::string outcome = buildOutcome(m);
+      EXPECT_TRUE(outcome == "ModelError") << "op " << o << (cutOutputs ? " without outputs: " : " without inputs: ") << outcome;
+    }
+  }
+  EXPECT_GT(optional, 0);  // the model's convolutions have biases: an absent one becomes zeros
+  EXPECT_GT(refused, optional);
+  // A model input or output index out of range, too.
+  for (const bool outputs : {false, true}) {
+    Model m = base;
+    (outputs ? m.outputs : m.inputs).at(0) = static_cast<int>(m.tensors.size()) + 3;
+    EXPECT_EQ(buildOutcome(m), "ModelError");
+  }
+}
+
+TEST(VisionTfliteModel, TensorIndexOutOfRangeIsAModelError) {
+  Model m;
+  m.file = "x.tflite";
+  m.tensors.resize(2);
+  EXPECT_NO_THROW((void)m.tensor(1));
+  EXPECT_THROW((void)m.tensor(-1), ModelError);
+  EXPECT_THROW((void)m.tensor(2), ModelError);
+}
+
 }  // namespace
 }  // namespace dqm::vision

@@ -88,7 +88,13 @@ struct Model {
   std::vector<TensorInfo> tensors;
   std::vector<OpInfo> ops;  ///< in execution order, DEQUANTIZE/DENSIFY of constants removed
   std::vector<int> inputs, outputs;
-  const TensorInfo& tensor(int i) const { return tensors.at(static_cast<std::size_t>(i)); }
+  /// Tensor `i`; ModelError (never std::out_of_range) for an absent (-1) or out-of-range index.
+  const TensorInfo& tensor(int i) const {
+    if (i < 0 || static_cast<std::size_t>(i) >= tensors.size())
+      throw ModelError(file, i == -1 ? "an operator's required input is absent (tensor index -1)"
+                                     : "tensor index " + std::to_string(i) + " is out of range");
+    return tensors[static_cast<std::size_t>(i)];
+  }
 };
 
 /// Parses a TFLite flatbuffer; `file` is used in messages only. Throws ModelError when the buffer

@@ -44,10 +44,10 @@ fs::path shortVideo(int frames) {
   return p;
 }
 
-/// Takes frames until `n` arrived or the state is `until` (or 20 s passed).
+/// Takes frames until `n` arrived or the state is `until` (or 120 s passed).
 std::vector<LiveFrame> collect(LiveSource& s, std::size_t n, std::optional<LiveState> until = std::nullopt) {
   std::vector<LiveFrame> out;
-  const auto deadline = std::chrono::steady_clock::now() + 20s;
+  const auto deadline = std::chrono::steady_clock::now() + 120s;  // a hang's safety net
   while (out.size() < n && std::chrono::steady_clock::now() < deadline) {
     for (auto& f : s.take()) out.push_back(std::move(f));
     if (until && s.status().state == *until) {
@@ -60,12 +60,23 @@ std::vector<LiveFrame> collect(LiveSource& s, std::size_t n, std::optional<LiveS
 }
 
 bool waitFor(LiveSource& s, LiveState state) {
-  const auto deadline = std::chrono::steady_clock::now() + 20s;
+  const auto deadline = std::chrono::steady_clock::now() + 120s;  // a hang's safety net
   while (s.status().state != state && std::chrono::steady_clock::now() < deadline) {
     s.take();
     std::this_thread::sleep_for(2ms);
   }
   return s.status().state == state;
+}
+
+/// Takes (and drops) frames until the reader waits with nothing in flight (or 120 s passed: a
+/// safety net for a hang, never what a passing run waits for).
+bool waitIdle(LiveSource& s) {
+  const auto deadline = std::chrono::steady_clock::now() + 120s;
+  while (!s.status().idle && std::chrono::steady_clock::now() < deadline) {
+    s.take();
+    std::this_thread::sleep_for(2ms);
+  }
+  return s.status().idle;
 }
 }  // namespace
 
@@ -101,7 +112,8 @@ TEST(LiveSource, PauseAndStepDeliverExactlyTheFramesAskedFor) {
   LiveSource s(fast());
   s.open(shortVideo(40).string());
   s.setPaused(true);
-  std::this_thread::sleep_for(100ms);  // what was read before the pause arrives; then nothing
+  // The frame being read when the pause came is delivered; then the reader waits (idle).
+  ASSERT_TRUE(waitIdle(s));
   s.take();
   const long before = s.status().delivered;
   std::this_thread::sleep_for(100ms);

@@ -185,7 +185,9 @@ TEST(StudioApp, SigkillMidRecordingIsRecoveredAtTheNextStart) {
   long studioPid = -1;
   bool killed = false;
   int status = 0;
-  for (int i = 0; i < 3000 && !killed; ++i) {
+  // Polled until 75 frames are recorded however slow the machine; the deadline only ends a hang.
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(300);
+  while (!killed && std::chrono::steady_clock::now() < deadline) {
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
     const std::string text = readText(log);
     studioPid = numberAfter(text, "pid ");
@@ -334,7 +336,9 @@ TEST(StudioApp, VideoPauseStepAndLoop) {
     ASSERT_TRUE(w.isOpened());
     for (int k = 0; k < 12; ++k) w.write(cv::Mat(240, 320, CV_8UC3, cv::Scalar(20.0 * k, 100, 50)));
   }
-  const int rc = runStudio("open-media " + clip.string() + "\nwait-frames 2\npause\nwait 0.4\nprint-status\nwait 0.4\nprint-status\n"
+  // Opened paused, so a slow machine cannot play the clip to its end before the script looks
+  // (a 'wait-frames 2' then 'pause' once raced a loaded CI machine and lost).
+  const int rc = runStudio("open-media-paused " + clip.string() + "\nstep 2\nwait 0.4\nprint-status\nwait 0.4\nprint-status\n"
                            "step 3\nprint-status\nloop on\nplay on\nwait-frames 16\nprint-status\n",
                            {}, "1280x800", "", log, dir / "journal.dqj");
   if (rc == 3) GTEST_SKIP() << "no OpenGL window could be made";
@@ -355,6 +359,7 @@ TEST(StudioApp, VideoPauseStepAndLoop) {
       EXPECT_NE(line.find("paused"), std::string::npos) << line;
     }
   }
+  EXPECT_EQ(p[0], 2);  // two steps from before the first frame: frames 1 and 2 shown
   EXPECT_EQ(p[0], p[1]);
   EXPECT_EQ(p[2], p[1] + 3);
   EXPECT_NE(st[3].find("loop"), std::string::npos) << st[3];
