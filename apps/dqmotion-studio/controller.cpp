@@ -526,6 +526,8 @@ void Controller::openJournal(bool byGesture, double startT) {
   }
   meta.extra = {{"type", toString(type_)}, {"control", byGesture ? "gesture" : "command"},
                 {"start_t", exact(startT)}, {"parts", parts}, {"writer", "dqmotion-studio"}};
+  moveKeptJournalAside();  // never overwrite a recovered recording that is not saved yet
+  journal_failed_ = false;
   try {
     if (!journal_path_.parent_path().empty()) fs::create_directories(journal_path_.parent_path());
     io::JournalOptions jo;
@@ -533,17 +535,29 @@ void Controller::openJournal(bool byGesture, double startT) {
     journal_ = std::make_unique<io::JournalWriter>(io::JournalWriter::create(journal_path_, meta, jo));
   } catch (const std::exception& e) {
     journal_.reset();
+    journal_failed_ = true;  // whatever create() left there is removed at the stop
     message_ += " (no crash journal: " + std::string(e.what()) + ")";
   }
 }
 
 void Controller::journalFailed(const std::exception& e) {
   journal_.reset();  // its destructor swallows a second error
+  journal_failed_ = true;
   message_ = std::string("the crash journal failed (") + e.what() + "); recording goes on without it";
 }
 
 void Controller::closeJournal(double t) {
-  if (!journal_) return;
+  if (!journal_) {
+    if (journal_failed_) {
+      // The recording is whole in memory; the journal that failed holds a stale part of it,
+      // which a later start must not offer as an unfinished recording.
+      std::error_code ec;
+      if (fs::is_regular_file(journal_path_, ec)) fs::remove(journal_path_, ec);  // never a device or folder
+      journal_failed_ = false;
+      message_ += " (the crash journal had failed: its incomplete file was removed)";
+    }
+    return;
+  }
   try {
     journal_->append(io::JournalEvent{t, "stop"});
     journal_->close();
@@ -556,10 +570,53 @@ void Controller::closeJournal(double t) {
 }
 
 void Controller::syncJournal() {
-  if (journal_) journal_->sync();
+  if (!journal_) return;
+  try {
+    journal_->sync();
+  } catch (const std::exception& e) {
+    journalFailed(e);  // said at once; the recording goes on in memory
+  }
+}
+
+namespace {
+/// `base` + suffix, + "-2", "-3", ... until no such file exists.
+fs::path freshName(const fs::path& base, const std::string& suffix) {
+  std::error_code ec;
+  fs::path p = base.string() + suffix;
+  for (int n = 2; fs::exists(p, ec); ++n) p = base.string() + suffix + "-" + std::to_string(n);
+  return p;
+}
+}  // namespace
+
+void Controller::releaseKeptJournal(const char* why) {
+  if (kept_journal_.empty()) return;
+  std::error_code ec;
+  fs::remove(kept_journal_, ec);
+  if (!ec) message_ += std::string(" (the recovered recording is ") + why + ": its journal was removed)";
+  kept_journal_.clear();
+}
+
+void Controller::moveKeptJournalAside() {
+  if (kept_journal_.empty()) return;
+  std::error_code ec;
+  if (fs::exists(kept_journal_, ec)) {
+    const fs::path aside = freshName(kept_journal_, ".recovered");
+    fs::rename(kept_journal_, aside, ec);
+    message_ += ec ? " (could not move the recovered recording's journal aside: " + ec.message() + ")"
+                   : " (the recovered recording, not saved, is kept in " + aside.string() + ")";
+  }
+  kept_journal_.clear();
 }
 
 void Controller::discardRecovery() {
+  if (!pending_ && !kept_journal_.empty()) {
+    std::error_code ec;
+    fs::remove(kept_journal_, ec);
+    if (ec) throw std::runtime_error("cannot remove " + kept_journal_.string() + ": " + ec.message());
+    kept_journal_.clear();
+    message_ = "the recovered recording's journal was discarded (the capture stays open until replaced)";
+    return;
+  }
   if (!pending_) throw std::invalid_argument("no unfinished recording to discard");
   std::error_code ec;
   fs::remove(pending_->path, ec);
@@ -612,12 +669,31 @@ void Controller::recover() {
   if (!frames.empty()) live_ = frames.back();
   source_ = rep.meta.source;
   newCapture(rec.capture());
-  std::error_code ec;
-  fs::remove(pending_->path, ec);
+  const fs::path journal = pending_->path;
   pending_.reset();
   message_ = "recovered the unfinished recording: " + std::to_string(frames.size()) + " frames, " +
              std::to_string(poseCount()) + " poses, " + std::to_string(keyCount()) + " key positions (journal " +
              io::toString(rep.tail) + ")";
+  if (rep.tail == io::JournalTail::Corrupt) {
+    // Damaged inside: keep the whole file as it was, and make its good prefix the journal, so a
+    // second crash recovers the same frames again.
+    const fs::path damaged = freshName(journal, ".damaged");
+    std::error_code ec;
+    fs::rename(journal, damaged, ec);
+    if (ec) throw std::runtime_error("cannot keep the damaged journal as " + damaged.string() + ": " + ec.message());
+    fs::copy_file(damaged, journal, ec);
+    if (!ec) fs::resize_file(journal, rep.valid_bytes, ec);
+    message_ += "; the journal is damaged after byte " + std::to_string(rep.valid_bytes) + " (" +
+                std::to_string(rep.dropped_bytes) + " bytes could not be read: " + rep.problem +
+                "), the whole file is kept as " + damaged.string();
+    if (ec) {
+      fs::remove(journal, ec);
+      message_ += " (its good part could not be copied back: save the capture now)";
+      return;
+    }
+  }
+  kept_journal_ = journal;  // until the capture is saved, exported or discarded
+  message_ += "; its journal is kept until you save or export the capture";
 }
 
 bool Controller::recording() const { return recorder_ != nullptr; }
@@ -1109,13 +1185,15 @@ std::string Controller::wroteFiles(const std::vector<fs::path>& files) {
   return files.empty() ? "wrote nothing" : s;
 }
 
-std::vector<fs::path> Controller::exportCaptured(const fs::path& out) const {
+std::vector<fs::path> Controller::exportCaptured(const fs::path& out) {
   if (!capture_) throw std::invalid_argument("Export Captured Motion: nothing captured");
   const auto set = captureTracks(*capture_, source_, sourceFps(), false);
   bool any = false;
   for (const auto& t : set.tracks) any = any || t.present() > 0;
   if (!any) throw std::invalid_argument("Export Captured Motion: the capture has no continuous poses");
-  return io::writeTracks(out, set);
+  auto files = io::writeTracks(out, set);
+  releaseKeptJournal("exported");
+  return files;
 }
 
 std::vector<fs::path> Controller::exportMotion(MotionType type, const fs::path& out) const {
@@ -1170,7 +1248,7 @@ void Controller::exportViewVideo(const fs::path& out, int width, int height) con
   }
 }
 
-void Controller::saveSession(const fs::path& path) const {
+void Controller::saveSession(const fs::path& path) {
   io::Session s;
   if (capture_) s = io::sessionFromTracks(io::tracksFromCapture(*capture_, source_, sourceFps()));
   s.created_by = "dqmotion-studio";
@@ -1220,6 +1298,7 @@ void Controller::saveSession(const fs::path& path) const {
   s.view.camera.pitch_deg = camera.pitch * 180 / 3.14159265358979323846;
   s.view.camera.fov_deg = camera.fovy * 180 / 3.14159265358979323846;
   io::writeSession(path, s);
+  releaseKeptJournal("saved");
 }
 
 void Controller::openSession(const fs::path& path) {
@@ -1458,6 +1537,7 @@ std::string Controller::statusLine() const {
   } else {
     s << "not recording";
     if (pending_) s << " (unfinished recording in " << pending_->path.string() << ")";
+    else if (!kept_journal_.empty()) s << " (recovered recording not saved yet, journal kept in " << kept_journal_.string() << ")";
   }
   if (trackCount()) s << " | " << poseCount() << " poses, " << keyCount() << " key positions";
   if (!message_.empty()) s << " | " << message_;

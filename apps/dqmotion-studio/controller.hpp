@@ -207,13 +207,15 @@ class Controller {
   // ---- files ---------------------------------------------------------------------------------
   /// Export in the format of the extension (SPEC §7: .csv .json .txt .trc); returns files written.
   std::vector<std::filesystem::path> exportKeyPositions(const std::filesystem::path& out) const;
-  std::vector<std::filesystem::path> exportCaptured(const std::filesystem::path& out) const;
+  /// Writes the captured poses; a recovered recording's kept journal is then removed (it is safe).
+  std::vector<std::filesystem::path> exportCaptured(const std::filesystem::path& out);
   /// "wrote A, B": the message for the files an export wrote (one per body part when several).
   static std::string wroteFiles(const std::vector<std::filesystem::path>& files);
   std::vector<std::filesystem::path> exportMotion(MotionType t, const std::filesystem::path& out) const;
   /// "Download Video": the skeleton / 3D view rendered frame by frame (headless) to MP4.
   void exportViewVideo(const std::filesystem::path& out, int width = 640, int height = 480) const;
-  void saveSession(const std::filesystem::path& path) const;
+  /// Saves the session; a recovered recording's kept journal is then removed (it is safe).
+  void saveSession(const std::filesystem::path& path);
   void openSession(const std::filesystem::path& path);
 
   // ---- the crash-safe recording journal (SPEC §6, io/journal.hpp) ---------------------------
@@ -230,6 +232,7 @@ class Controller {
   /// True while a recording is being journaled.
   bool journaling() const { return journal_ != nullptr; }
   /// Writes what is buffered to the journal and fdatasyncs it (a crash after this loses nothing).
+  /// A failure (disk full) ends the journal and says so in the message; it does not throw.
   void syncJournal();
   /// A journal the studio did not finish: a crash, a kill, or a quit while recording (a recording
   /// stopped normally removes its journal).
@@ -245,10 +248,17 @@ class Controller {
   const std::optional<Recovery>& pendingRecovery() const { return pending_; }
   /// Rebuilds the capture from the journal: its landmark frames pushed through a recorder made
   /// with the journaled settings (type, planar/spatial, parts, start), stopped after the last
-  /// frame; then removes the journal. Throws std::invalid_argument when there is none.
+  /// frame. The journal is KEPT until the recovered capture is safe (saveSession, exportCaptured
+  /// or discardRecovery): a second crash before that recovers it again. A damaged journal (a
+  /// record failing its check, data after it) is kept as `<journal>.damaged[-N]` and its good
+  /// prefix becomes the journal; the message says what was recovered and what was not. Throws
+  /// std::invalid_argument when there is none.
   void recover();
-  /// Removes the unfinished journal without recovering it.
+  /// Removes the unfinished journal without recovering it, or, after recover(), the journal kept
+  /// for the recovered capture (the user gives it up).
   void discardRecovery();
+  /// The journal kept for a recovered capture that is not saved yet (empty: none).
+  const std::filesystem::path& keptJournal() const { return kept_journal_; }
 
   // ---- scripting -----------------------------------------------------------------------------
   /// One action of the script language (see scriptHelp()); throws std::invalid_argument for an
@@ -309,7 +319,11 @@ class Controller {
   double live_fps_ = 0;
   std::filesystem::path journal_path_;
   std::unique_ptr<io::JournalWriter> journal_;
+  bool journal_failed_ = false;        ///< the recording's journal failed: its partial file is stale
   std::optional<Recovery> pending_;
+  std::filesystem::path kept_journal_;  ///< a recovered capture's journal, until the capture is safe
+  void releaseKeptJournal(const char* why);
+  void moveKeptJournalAside();
 };
 
 }  // namespace dqm::studio

@@ -9,11 +9,15 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <signal.h>
+#include <sys/resource.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include "cameras.hpp"
 
 #include "dqm/geometry/pose_distance.hpp"
+#include "dqm/io/journal.hpp"
 #include "dqm/io/landmarks_jsonl.hpp"
 #include "dqm/io/session.hpp"
 #include "dqm/io/convert.hpp"
@@ -416,7 +420,17 @@ TEST(ControllerJournal, RecoversAKeyPositionRecordingAfterTheControllerIsDropped
   EXPECT_THROW(c.runAction("record"), std::invalid_argument);
   c.runAction("recover");
   EXPECT_FALSE(c.pendingRecovery());
-  EXPECT_FALSE(fs::exists(j));
+  // The journal stays until the recovered capture is safe: a second crash now loses nothing.
+  EXPECT_TRUE(fs::exists(j));
+  EXPECT_EQ(c.keptJournal(), j);
+  EXPECT_NE(c.statusLine().find("recovered recording not saved yet, journal kept in " + j.string()), std::string::npos)
+      << c.statusLine();
+  {
+    Controller again;  // the studio died again before anything was saved
+    again.setJournalPath(j);
+    ASSERT_TRUE(again.pendingRecovery());
+    EXPECT_EQ(again.pendingRecovery()->frames, crashAt);
+  }
   EXPECT_EQ(c.captureType(), CaptureType::KeyPosition);  // the journaled settings are back
   EXPECT_EQ(c.space(), capture::Space::kSpatial);
   ASSERT_NE(c.capture(), nullptr);
@@ -425,6 +439,139 @@ TEST(ControllerJournal, RecoversAKeyPositionRecordingAfterTheControllerIsDropped
   c.runAction("motion bspline 2");
   ASSERT_EQ(c.motions().size(), 1u);
   EXPECT_TRUE(c.motions()[0].error.empty()) << c.motions()[0].error;
+  // Saving the session makes it safe: then the journal goes.
+  c.saveSession(tmpDir() / "recovered.dqs.json");
+  EXPECT_FALSE(fs::exists(j));
+  EXPECT_TRUE(c.keptJournal().empty());
+}
+
+namespace {
+/// A journal of `frames` recorded frames of a continuous spatial capture, left unfinished.
+void crashedRecording(const fs::path& j, std::size_t frames) {
+  Controller c;
+  c.setJournalPath(j);
+  c.setLandmarks(testdata::makeSequence().frames, "hand.jsonl");
+  c.runAction("capture continuous spatial");
+  c.runAction("record");
+  c.advance(frames);
+  c.syncJournal();
+}
+}  // namespace
+
+TEST(ControllerJournal, ANewRecordingMovesAnUnsavedRecoveredJournalAsideAndExportReleasesIt) {
+  const fs::path j = tmpDir() / "aside" / "recording.dqj";
+  fs::remove_all(j.parent_path());
+  crashedRecording(j, 50);
+  Controller c;
+  c.setJournalPath(j);
+  c.recover();
+  ASSERT_EQ(c.keptJournal(), j);
+  // Recording again before saving: the recovered journal is moved, never overwritten.
+  c.setLandmarks(testdata::makeSequence().frames, "hand.jsonl");
+  c.runAction("record");
+  c.advance(20);
+  c.runAction("stop");
+  EXPECT_FALSE(fs::exists(j));  // the new recording stopped normally
+  const fs::path aside = j.string() + ".recovered";
+  ASSERT_TRUE(fs::exists(aside));
+  EXPECT_EQ(io::replayJournal(aside).frames().size(), 50u);
+  EXPECT_TRUE(c.keptJournal().empty());
+  // Export of a recovered capture releases its journal.
+  crashedRecording(j, 30);
+  Controller d;
+  d.setJournalPath(j);
+  d.recover();
+  ASSERT_TRUE(fs::exists(j));
+  d.exportCaptured(tmpDir() / "aside" / "captured.csv");
+  EXPECT_FALSE(fs::exists(j));
+  // Discard after recovery gives the journal up on purpose.
+  crashedRecording(j, 30);
+  Controller e;
+  e.setJournalPath(j);
+  e.recover();
+  e.runAction("discard-recovery");
+  EXPECT_FALSE(fs::exists(j));
+  EXPECT_NE(e.capture(), nullptr);  // the capture in memory stays
+}
+
+TEST(ControllerJournal, ADamagedJournalIsKeptAndItsGoodPartSurvivesASecondCrash) {
+  const fs::path j = tmpDir() / "damaged" / "recording.dqj";
+  fs::remove_all(j.parent_path());
+  crashedRecording(j, 42);
+  const auto size = fs::file_size(j);
+  {
+    // One byte flipped in the middle: a record fails its check; everything after it is dropped.
+    std::fstream f(j, std::ios::in | std::ios::out | std::ios::binary);
+    f.seekg(static_cast<std::streamoff>(size / 2));
+    char ch = 0;
+    f.get(ch);
+    f.seekp(static_cast<std::streamoff>(size / 2));
+    f.put(static_cast<char>(ch ^ 0x5a));
+  }
+  Controller c;
+  c.setJournalPath(j);
+  ASSERT_TRUE(c.pendingRecovery());
+  EXPECT_EQ(c.pendingRecovery()->tail, "corrupt");
+  const std::size_t good = c.pendingRecovery()->frames;
+  ASSERT_GT(good, 0u);
+  ASSERT_LT(good, 42u);
+  c.recover();
+  const fs::path damaged = j.string() + ".damaged";
+  ASSERT_TRUE(fs::exists(damaged)) << c.message();
+  EXPECT_EQ(fs::file_size(damaged), size);  // kept whole, as it was
+  EXPECT_NE(c.message().find("damaged after byte"), std::string::npos) << c.message();
+  EXPECT_NE(c.message().find(damaged.string()), std::string::npos) << c.message();
+  // The good part is the journal now: a second crash recovers the same frames, cleanly.
+  ASSERT_TRUE(fs::exists(j));
+  Controller again;
+  again.setJournalPath(j);
+  ASSERT_TRUE(again.pendingRecovery());
+  EXPECT_EQ(again.pendingRecovery()->frames, good);
+  EXPECT_NE(again.pendingRecovery()->tail, "corrupt");
+}
+
+TEST(ControllerJournal, AJournalThatFailsMidRecordingSaysSoAndIsRemovedAtTheStop) {
+  // The journal hits a file size limit (as a full disk would stop it) in a child process.
+  const fs::path j = tmpDir() / "failing" / "recording.dqj";
+  fs::remove_all(j.parent_path());
+  fs::create_directories(j.parent_path());
+  const fs::path lm = landmarkFile();
+  const pid_t pid = fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {
+    struct rlimit lim {};
+    lim.rlim_cur = lim.rlim_max = 48 * 1024;
+    ::signal(SIGXFSZ, SIG_IGN);  // write(2) then fails with EFBIG instead of killing the process
+    if (::setrlimit(RLIMIT_FSIZE, &lim) != 0) _exit(10);
+    try {
+      Controller c;
+      c.setJournalPath(j);
+      c.loadLandmarks(lm);
+      c.runAction("capture continuous spatial");
+      c.runAction("record");
+      if (!c.journaling()) _exit(11);
+      bool said = false;
+      for (std::size_t k = 0; k < c.sourceFrames() && !said; ++k) {
+        c.advance(1);
+        c.syncJournal();  // written now, not when the flusher's interval comes round
+        said = c.message().find("the crash journal failed") != std::string::npos;  // at once
+      }
+      if (!said || c.journaling()) _exit(12);
+      c.advance(c.sourceFrames());
+      c.runAction("stop");
+      if (fs::exists(j)) _exit(13);  // no stale journal for the next start to offer
+      _exit(0);
+    } catch (...) {
+      _exit(14);
+    }
+  }
+  int status = 0;
+  ASSERT_EQ(waitpid(pid, &status, 0), pid);
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 0) << "10 setrlimit, 11 no journal, 12 failure not said, 13 stale journal, 14 threw";
+  Controller next;
+  next.setJournalPath(j);
+  EXPECT_FALSE(next.pendingRecovery());
 }
 
 TEST(ControllerJournal, RecoversACrashImageWithATornTail) {
@@ -460,7 +607,7 @@ TEST(ControllerJournal, RecoversACrashImageWithATornTail) {
     ASSERT_TRUE(after.pendingRecovery());
     EXPECT_EQ(after.pendingRecovery()->tail, "torn");
     EXPECT_EQ(after.pendingRecovery()->frames, frames);
-    after.recover();
+      after.recover();
     EXPECT_EQ(after.captureType(), CaptureType::Joint);
     EXPECT_TRUE(after.jointSelected(capture::Joint::kRightWrist));
     EXPECT_TRUE(after.jointSelected(capture::Joint::kLeftKnee));
