@@ -344,13 +344,21 @@ int runCapture(const CaptureArgs& a) {
   if (int rc = checkPaths("capture", {{"input", a.input}}, outs)) return rc;
   std::vector<std::filesystem::path> written;
   io::AtomicFileSet files;
+  std::vector<io::PartsManifest> manifests;  // an earlier capture's parts that this one lacks go
   auto write = [&](const std::filesystem::path& out, bool keys) {
-    if (args.points) written.push_back(writePointsCsv(files, out, c, keys, args));
-    else for (auto& p : writePoseCsv(files, out, c, keys, args)) written.push_back(p);
+    std::vector<std::filesystem::path> paths;
+    if (args.points) paths.push_back(writePointsCsv(files, out, c, keys, args));
+    else paths = writePoseCsv(files, out, c, keys, args);
+    manifests.emplace_back(out).record(files, paths);
+    written.insert(written.end(), paths.begin(), paths.end());
   };
   write(a.output, a.key_positions);
   if (!a.poses_output.empty()) write(a.poses_output, false);
   files.commit();
+  for (auto& m : manifests)
+    for (const auto& p : m.finish())
+      std::cerr << "dqmotion capture: removed " << p.string()
+                << " (a part of an earlier capture to the same name that this one does not have)\n";
   for (const auto& p : written) std::cout << p.string() << "\n";
   if (interrupt::requested()) {
     std::cerr << "dqmotion capture: interrupted (" << interrupt::signalName() << "): kept " << c.frames

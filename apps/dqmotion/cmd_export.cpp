@@ -58,7 +58,14 @@ int runExport(const ExportArgs& a) {
   for (const auto& p : io::outputPaths(out, set)) outs.push_back({"-o", p});
   if (int rc = checkPaths("export", {{"input", a.input}}, outs)) return rc;
   if (out.has_parent_path()) std::filesystem::create_directories(out.parent_path());
-  const auto written = io::writeTracks(out, set, o);
+  std::vector<std::filesystem::path> existed, removed;
+  for (const auto& p : outs)
+    if (std::filesystem::is_regular_file(p.path)) existed.push_back(p.path);
+  const auto written = io::writeTracks(out, set, o, &removed);
+  for (const auto& p : existed) std::cerr << "dqmotion export: replaced " << p.string() << "\n";
+  for (const auto& p : removed)
+    std::cerr << "dqmotion export: removed " << p.string() << " (a part of an earlier export to "
+              << out.filename().string() << " that this one does not have)\n";
   for (const auto& p : written) std::cout << p.string() << "\n";
   return kOk;
 }

@@ -297,6 +297,44 @@ void AtomicFileSet::commit() {
   for (auto& f : files_) f->commit();
 }
 
+// ---------------------------------------------------------------------------- PartsManifest
+
+fs::path PartsManifest::pathFor(const fs::path& out) {
+  return folderOf(out) / ("." + out.filename().string() + ".parts");
+}
+
+PartsManifest::PartsManifest(fs::path out) : out_(std::move(out)), manifest_(pathFor(out_)) {
+  std::ifstream in(manifest_);
+  for (std::string line; std::getline(in, line);)
+    // only plain names of this folder (a damaged manifest can name nothing else)
+    if (!line.empty() && line.find('/') == std::string::npos && line != "." && line != "..")
+      earlier_.push_back(line);
+}
+
+void PartsManifest::record(AtomicFileSet& files, const std::vector<fs::path>& written) {
+  now_.clear();
+  for (const auto& p : written) now_.push_back(p.filename().string());
+  if (written.size() <= 1) {
+    dropManifest_ = true;
+    return;
+  }
+  std::ostream& o = files.add(manifest_).stream();
+  for (const auto& n : now_) o << n << "\n";
+}
+
+std::vector<fs::path> PartsManifest::finish() {
+  std::vector<fs::path> removed;
+  const std::set<std::string> now(now_.begin(), now_.end());
+  std::error_code ec;
+  for (const auto& n : earlier_) {
+    if (now.count(n)) continue;
+    const fs::path p = folderOf(out_) / n;
+    if (fs::is_regular_file(p, ec) && fs::remove(p, ec)) removed.push_back(p);
+  }
+  if (dropManifest_) fs::remove(manifest_, ec);
+  return removed;
+}
+
 // ----------------------------------------------------------------------------- AtomicFolder
 
 namespace {

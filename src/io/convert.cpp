@@ -529,7 +529,8 @@ std::vector<std::filesystem::path> outputPaths(const std::filesystem::path& out,
 }
 
 std::vector<std::filesystem::path> writeTracks(const std::filesystem::path& out, const TrackSet& set,
-                                               const ConvertOptions& o) {
+                                               const ConvertOptions& o,
+                                               std::vector<std::filesystem::path>* removed) {
   const FileFormat fmt = outputFormatFromExtension(out);
   if (set.tracks.empty()) throw std::invalid_argument("nothing to write: no tracks");
   switch (fmt) {
@@ -564,7 +565,11 @@ std::vector<std::filesystem::path> writeTracks(const std::filesystem::path& out,
         AtomicFile& f = files.add(paths[i]);
         f.stream() << texts[i];
       }
+      PartsManifest manifest(out);  // an earlier write's parts that this one lacks go
+      manifest.record(files, paths);
       files.commit();
+      const auto gone = manifest.finish();
+      if (removed) removed->insert(removed->end(), gone.begin(), gone.end());
       return paths;
 #else
       throw std::invalid_argument("pose CSV writing is not built in this version");

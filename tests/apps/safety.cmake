@@ -2,7 +2,8 @@
 # outputs with another (same file by inode: hard and symbolic links included) — exit 1, nothing
 # written; a failed write (the file-size limit: a full disk) leaves the previous file whole and no
 # temporary; a second writer to a locked output fails with a message; a re-run of `run` replaces
-# its folder whole and says what it replaced; /dev/null stays a device.
+# its folder whole and says what it replaced, a re-export drops its earlier parts; /dev/null stays
+# a device.
 # Included by tests/apps/CMakeLists.txt (registers the test) and run as the test's script (cmake -P).
 if(NOT CMAKE_SCRIPT_MODE_FILE)
   add_test(NAME apps_safety
@@ -150,7 +151,18 @@ endif()
 dqm_expect_file(${WORK}/rerun/arm_raise/spine.csv)
 no_leftovers(${WORK}/rerun)
 
-# ---- 5. a device output is written, not replaced
+# ---- 5. per-part CSVs: a later export to the same name removes the parts it no longer has
+dqm_expect(0 out export ${LM} -o ${WORK}/parts/w.csv --parts right-wrist,left-wrist,head)
+dqm_expect_file(${WORK}/parts/w-head.csv)
+dqm_expect(0 out export ${LM} -o ${WORK}/parts/w.csv --parts right-wrist,left-wrist)
+dqm_expect_match("${out}" "replaced [^\n]*w-right-wrist.csv" "export says what it replaced")
+dqm_expect_match("${out}" "removed [^\n]*w-head.csv" "export says what it removed")
+if(EXISTS ${WORK}/parts/w-head.csv)
+  message(FATAL_ERROR "a stale part of the earlier export was left beside the new ones")
+endif()
+no_leftovers(${WORK}/parts)
+
+# ---- 6. a device output is written, not replaced
 dqm_expect(0 out design ${T31} -o /dev/null)
 if(NOT EXISTS /dev/null OR IS_DIRECTORY /dev/null)
   message(FATAL_ERROR "/dev/null was replaced")

@@ -255,3 +255,27 @@ TEST(AtomicFolder, WithoutCommitTheOldFolderStaysAndTheTemporaryGoes) {
   }
   EXPECT_EQ(slurp(d / "new" / "b.csv"), "b\n");
 }
+
+TEST(PartsManifest, ALaterWriteRemovesTheEarlierPartsItNoLongerHas) {
+  const fs::path d = fresh("parts");
+  put(d / "keys-spine.csv", "a user's own file, never listed\n");
+  auto writeParts = [&](const std::vector<std::string>& parts) {
+    std::vector<fs::path> paths;
+    for (const auto& p : parts) paths.push_back(d / ("keys-" + p + ".csv"));
+    if (parts.size() == 1) paths = {d / "keys.csv"};
+    AtomicFileSet files;
+    for (const auto& p : paths) files.add(p).stream() << p.filename().string() << "\n";
+    PartsManifest m(d / "keys.csv");
+    m.record(files, paths);
+    files.commit();
+    return m.finish();
+  };
+  EXPECT_TRUE(writeParts({"right-hand", "left-hand", "head"}).empty());
+  EXPECT_TRUE(fs::exists(PartsManifest::pathFor(d / "keys.csv")));
+  const auto removed = writeParts({"right-hand", "left-hand"});
+  EXPECT_EQ(removed, std::vector<fs::path>{d / "keys-head.csv"});
+  EXPECT_FALSE(fs::exists(d / "keys-head.csv"));
+  const auto single = writeParts({"right-hand"});  // one part: OUT itself, no manifest left
+  EXPECT_EQ(single.size(), 2u);
+  EXPECT_EQ(names(d), (std::vector<std::string>{"keys-spine.csv", "keys.csv"}));
+}

@@ -115,6 +115,32 @@ class AtomicFileSet {
   std::vector<std::unique_ptr<AtomicFile>> files_;
 };
 
+/// The part files written for one output name (OUT-<part>.csv, one per track) are listed in
+/// <dir>/.<name>.parts, so that a later write of the same name removes the earlier parts it no
+/// longer produces: old and new parts never mix.
+///
+///   PartsManifest m(out);          // reads the earlier list
+///   m.record(files, paths);        // the new list joins the set (committed with the parts)
+///   files.commit();
+///   auto removed = m.finish();     // the earlier parts not written now, removed
+class PartsManifest {
+ public:
+  explicit PartsManifest(std::filesystem::path out);
+  /// The manifest of `out`: <dir>/.<name>.parts.
+  static std::filesystem::path pathFor(const std::filesystem::path& out);
+  /// Adds the list of `written` to `files` when there are several; a single file needs none
+  /// (an earlier manifest is then removed by finish()).
+  void record(AtomicFileSet& files, const std::vector<std::filesystem::path>& written);
+  /// After the set is committed: removes the earlier parts that were not written now and returns
+  /// them.
+  std::vector<std::filesystem::path> finish();
+
+ private:
+  std::filesystem::path out_, manifest_;
+  std::vector<std::string> earlier_, now_;
+  bool dropManifest_ = false;
+};
+
 /// What replacing a folder did: the files of the old folder (relative names) that the new one
 /// replaced, and those the new one no longer has (removed with the old folder).
 struct FolderReplacement {

@@ -91,9 +91,12 @@ std::vector<std::filesystem::path> outputPaths(const std::filesystem::path& out,
 /// Write to `out` in the format of its extension; returns the files written. Every file goes
 /// through a temporary (io/atomic_file.hpp); several per-part CSVs are committed together, after
 /// all are written, so a failure leaves every earlier file as it was.
+/// The parts of an earlier CSV write of `out` that this one does not produce are removed
+/// (io::PartsManifest) and, when `removed` is given, added to it.
 /// Throws std::invalid_argument when the tracks do not fit that format.
 std::vector<std::filesystem::path> writeTracks(const std::filesystem::path& out, const TrackSet& set,
-                                               const ConvertOptions& options = {});
+                                               const ConvertOptions& options = {},
+                                               std::vector<std::filesystem::path>* removed = nullptr);
 
 /// Keep only the tracks whose name, slug or part matches one of `parts` (case-insensitive;
 /// ' ', '_' and '-' equivalent; all-joints / all-limbs / all-hands match by kind). Throws std::invalid_argument naming a part that matches nothing.
