@@ -6,8 +6,8 @@
 // and lies within 1 degree and 2 px of that pause's truth (pixels frame W), one per pause.
 //   recall = true positives / pauses, precision = true positives / key positions found.
 // Also printed: keys found, pauses with a key inside them whatever its accuracy (detected),
-// keys taken during a move, the worst angle and distance error of the keys taken inside a pause, and the
-// One Euro filter's noise reduction on a still hand (variance of the pose's translation and
+// keys taken during a move, the worst angle and distance error of the keys taken inside a pause,
+// and the One Euro filter's noise reduction on a still hand (variance of the pose's translation and
 // rotation, raw / filtered), live and offline.
 //
 //   driver_key_positions [--seeds N] [--angle DEG] [--distance PX] [--threshold X]
@@ -30,7 +30,9 @@ struct Cell {
   double max_deg = 0, max_px = 0;
 };
 
-const char* smoothName(int s) { return s == 0 ? "off" : s == 1 ? "live" : "offline"; }
+const char* smoothName(int s) {
+  return s == 0 ? "off" : s == 1 ? "live" : "offline";
+}
 
 std::vector<PoseSample> keysOf(const test::PauseSequence& seq, Space space,
                                const KeyPositionOptions& keys, int smooth,
@@ -45,8 +47,10 @@ std::vector<PoseSample> keysOf(const test::PauseSequence& seq, Space space,
 }
 
 void noiseReduction(const PoseFilterOptions& filter) {
-  std::printf("\nOne Euro filter on a still spatial right hand (sigma 1 px, 20 s; mincutoff %g Hz, "
-              "beta %g, dcutoff %g Hz):\n", filter.mincutoff, filter.beta, filter.dcutoff);
+  std::printf(
+      "\nOne Euro filter on a still spatial right hand (sigma 1 px, 20 s; mincutoff %g Hz, "
+      "beta %g, dcutoff %g Hz):\n",
+      filter.mincutoff, filter.beta, filter.dcutoff);
   std::printf("%6s  %-8s %14s %14s\n", "fps", "filter", "var(d) ratio", "var(rot) ratio");
   for (double fps : {15.0, 30.0, 60.0, 120.0}) {
     std::mt19937_64 rng(99);
@@ -97,27 +101,39 @@ int main(int argc, char** argv) {
   for (int i = 1; i + 1 < argc; i += 2) {
     const std::string a = argv[i];
     const double v = std::atof(argv[i + 1]);
-    if (a == "--seeds") seeds = std::atoi(argv[i + 1]);
-    else if (a == "--angle") keys.angle = v;
-    else if (a == "--distance") keys.distance = v;
-    else if (a == "--threshold") keys.threshold = v;
-    else if (a == "--window") keys.window = v;
-    else if (a == "--hysteresis") keys.hysteresis = v;
-    else if (a == "--mincutoff") filter.mincutoff = v;
-    else if (a == "--beta") filter.beta = v;
-    else if (a == "--smooth") smooth = std::string(argv[i + 1]) == "live" ? 1 : std::string(argv[i + 1]) == "offline" ? 2 : 0;
+    if (a == "--seeds")
+      seeds = std::atoi(argv[i + 1]);
+    else if (a == "--angle")
+      keys.angle = v;
+    else if (a == "--distance")
+      keys.distance = v;
+    else if (a == "--threshold")
+      keys.threshold = v;
+    else if (a == "--window")
+      keys.window = v;
+    else if (a == "--hysteresis")
+      keys.hysteresis = v;
+    else if (a == "--mincutoff")
+      filter.mincutoff = v;
+    else if (a == "--beta")
+      filter.beta = v;
+    else if (a == "--smooth")
+      smooth = std::string(argv[i + 1]) == "live"      ? 1
+               : std::string(argv[i + 1]) == "offline" ? 2
+                                                       : 0;
     else {
       std::fprintf(stderr, "unknown option %s\n", argv[i]);
       return 2;
     }
   }
   keys.validate();
-  std::printf("Key positions over the jitter sweep: 4 pauses of 5 s, 2 s moves, %d seeds per cell;\n"
-              "angle %g deg, distance %g px, pose distance %g (R %g), hysteresis %g, window %g s, "
-              "hold %g s; smoothing %s.\n"
-              "TP: inside a pause, within 1 deg and 2 px of its truth (pixels frame W).\n",
-              seeds, keys.angle, keys.distance, keys.threshold, keys.radius, keys.hysteresis,
-              keys.window, keys.hold, smoothName(smooth));
+  std::printf(
+      "Key positions over the jitter sweep: 4 pauses of 5 s, 2 s moves, %d seeds per cell;\n"
+      "angle %g deg, distance %g px, pose distance %g (R %g), hysteresis %g, window %g s, "
+      "hold %g s; smoothing %s.\n"
+      "TP: inside a pause, within 1 deg and 2 px of its truth (pixels frame W).\n",
+      seeds, keys.angle, keys.distance, keys.threshold, keys.radius, keys.hysteresis, keys.window,
+      keys.hold, smoothName(smooth));
   for (Space space : {Space::kPlanar, Space::kSpatial}) {
     std::printf("\n%s hand\n", std::string(toString(space)).c_str());
     std::printf("%6s %5s %7s %9s %6s %8s %7s %9s %8s\n", "sigma", "fps", "recall", "precision",
@@ -126,7 +142,8 @@ int main(int argc, char** argv) {
       for (double fps : {15.0, 30.0, 60.0, 120.0}) {
         Cell c;
         for (int s = 0; s < seeds; ++s) {
-          const auto seq = test::handPausesAndMoves(fps, sigma, 1000 + static_cast<std::uint64_t>(s));
+          const auto seq =
+              test::handPausesAndMoves(fps, sigma, 1000 + static_cast<std::uint64_t>(s));
           const auto found = keysOf(seq, space, keys, smooth, filter);
           const auto score = test::scorePauses(found, seq, space);
           c.pauses += seq.begin.size();
@@ -137,10 +154,12 @@ int main(int argc, char** argv) {
           c.max_deg = std::max(c.max_deg, score.max_angle_deg);
           c.max_px = std::max(c.max_px, score.max_distance);
         }
-        const double recall = c.pauses ? static_cast<double>(c.tp) / static_cast<double>(c.pauses) : 0;
-        const double precision = c.keys ? static_cast<double>(c.tp) / static_cast<double>(c.keys) : 0;
-        std::printf("%6.1f %5.0f %7.3f %9.3f %6zu %5zu/%-2zu %7zu %9.3f %8.3f\n", sigma, fps, recall,
-                    precision, c.keys, c.detected, c.pauses, c.moves, c.max_deg, c.max_px);
+        const double recall =
+            c.pauses ? static_cast<double>(c.tp) / static_cast<double>(c.pauses) : 0;
+        const double precision =
+            c.keys ? static_cast<double>(c.tp) / static_cast<double>(c.keys) : 0;
+        std::printf("%6.1f %5.0f %7.3f %9.3f %6zu %5zu/%-2zu %7zu %9.3f %8.3f\n", sigma, fps,
+                    recall, precision, c.keys, c.detected, c.pauses, c.moves, c.max_deg, c.max_px);
       }
     }
   }

@@ -17,7 +17,8 @@ constexpr double kDegToRad = M_PI / 180.0;
 
 void KeyPositionOptions::validate() const {
   auto bad = [](double v) { return !std::isfinite(v); };
-  if (bad(radius) || radius <= 0) throw std::invalid_argument("key positions: radius R must be > 0");
+  if (bad(radius) || radius <= 0)
+    throw std::invalid_argument("key positions: radius R must be > 0");
   if (bad(threshold) || threshold < 0)
     throw std::invalid_argument("key positions: threshold must be >= 0 (0 = not used)");
   if (bad(angle) || angle < 0 || angle >= 180)
@@ -31,9 +32,11 @@ void KeyPositionOptions::validate() const {
     throw std::invalid_argument("key positions: point threshold must be > 0");
   if (bad(hysteresis) || hysteresis < 1)
     throw std::invalid_argument("key positions: hysteresis must be >= 1");
-  if (bad(window) || window < 0) throw std::invalid_argument("key positions: window must be >= 0 s");
+  if (bad(window) || window < 0)
+    throw std::invalid_argument("key positions: window must be >= 0 s");
   if (bad(hold) || hold < 0) throw std::invalid_argument("key positions: hold must be >= 0 s");
-  if (bad(max_gap) || max_gap <= 0) throw std::invalid_argument("key positions: max gap must be > 0 s");
+  if (bad(max_gap) || max_gap <= 0)
+    throw std::invalid_argument("key positions: max gap must be > 0 s");
 }
 
 void KeyPositionDetector::Mean::add(const Quaternion& q, const Vec3& d) {
@@ -76,7 +79,9 @@ bool KeyPositionDetector::within(const DualQuaternion& a, const DualQuaternion& 
   return true;
 }
 
-double KeyPositionDetector::settle() const { return std::min(opt_.window, 0.25 * opt_.hold); }
+double KeyPositionDetector::settle() const {
+  return std::min(opt_.window, 0.25 * opt_.hold);
+}
 
 void KeyPositionDetector::reset() {
   armed_ = true;

@@ -12,8 +12,12 @@ bool validSample(double t, const DualQuaternion& p) {
   return std::isfinite(t) && p.finite() && p.real.norm2() > kDegenerateNorm2;
 }
 
-Eigen::Vector4d vec4(const Quaternion& q) { return {q.x, q.y, q.z, q.w}; }
-Quaternion quat(const Eigen::Vector4d& v) { return {v[0], v[1], v[2], v[3]}; }
+Eigen::Vector4d vec4(const Quaternion& q) {
+  return {q.x, q.y, q.z, q.w};
+}
+Quaternion quat(const Eigen::Vector4d& v) {
+  return {v[0], v[1], v[2], v[3]};
+}
 
 // Splits [0, n) into segments at gaps longer than max_gap and steps back in time.
 template <class F>
@@ -29,9 +33,11 @@ void forEachSegment(const std::vector<PoseSample>& p, double max_gap, F&& f) {
 
 void PoseFilterOptions::validate() const {
   auto bad = [](double v) { return !std::isfinite(v); };
-  if (bad(mincutoff) || mincutoff <= 0) throw std::invalid_argument("smoothing: mincutoff must be > 0 Hz");
+  if (bad(mincutoff) || mincutoff <= 0)
+    throw std::invalid_argument("smoothing: mincutoff must be > 0 Hz");
   if (bad(beta) || beta < 0) throw std::invalid_argument("smoothing: beta must be >= 0");
-  if (bad(dcutoff) || dcutoff <= 0) throw std::invalid_argument("smoothing: dcutoff must be > 0 Hz");
+  if (bad(dcutoff) || dcutoff <= 0)
+    throw std::invalid_argument("smoothing: dcutoff must be > 0 Hz");
   if (bad(radius) || radius <= 0) throw std::invalid_argument("smoothing: radius must be > 0");
   if (bad(max_gap) || max_gap <= 0) throw std::invalid_argument("smoothing: max gap must be > 0 s");
 }
@@ -69,7 +75,9 @@ double OneEuroFilter::filter(double t, double x) {
   return x_;
 }
 
-PoseFilter::PoseFilter(PoseFilterOptions opt) : opt_(opt) { opt_.validate(); }
+PoseFilter::PoseFilter(PoseFilterOptions opt) : opt_(opt) {
+  opt_.validate();
+}
 
 DualQuaternion PoseFilter::filter(double t, const DualQuaternion& pose) {
   if (!validSample(t, pose)) return pose;
@@ -129,7 +137,8 @@ std::vector<PoseSample> filterPosesOffline(const std::vector<PoseSample>& poses,
     for (std::size_t i = e; i-- > b;) out[i].pose = bwd.filter(-poses[i].t, out[i].pose);
   });
   // Keep the sequence's signs continuous (SPEC §3).
-  for (std::size_t i = 1; i < out.size(); ++i) out[i].pose = alignedTo(out[i - 1].pose, out[i].pose);
+  for (std::size_t i = 1; i < out.size(); ++i)
+    out[i].pose = alignedTo(out[i - 1].pose, out[i].pose);
   return out;
 }
 

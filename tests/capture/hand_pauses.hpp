@@ -38,7 +38,7 @@ inline RigidTransform handPauseTransform(const HandPause& p) {
 
 struct PauseSequence {
   std::vector<capture::LandmarkFrame> frames;
-  std::vector<double> begin, end;             ///< pause i spans [begin[i], end[i]] s
+  std::vector<double> begin, end;               ///< pause i spans [begin[i], end[i]] s
   std::vector<DualQuaternion> planar, spatial;  ///< the truth of pause i in each mode
 };
 
@@ -65,9 +65,9 @@ inline PauseSequence handPausesAndMoves(double fps, double sigma, std::uint64_t 
     out.planar.push_back(
         *capture::partPose(w, capture::BodyPart::of(capture::Hand::kRight), capture::Space::kPlanar)
              .pose);
-    out.spatial.push_back(
-        *capture::partPose(w, capture::BodyPart::of(capture::Hand::kRight), capture::Space::kSpatial)
-             .pose);
+    out.spatial.push_back(*capture::partPose(w, capture::BodyPart::of(capture::Hand::kRight),
+                                             capture::Space::kSpatial)
+                               .pose);
   }
   std::mt19937_64 rng(seed);
   for (std::int64_t k = 0;; ++k) {
@@ -101,8 +101,8 @@ struct PauseScore {
 };
 
 inline PauseScore scorePauses(const std::vector<capture::PoseSample>& keys,
-                              const PauseSequence& seq, capture::Space space,
-                              double tol_deg = 1.0, double tol_px = 2.0) {
+                              const PauseSequence& seq, capture::Space space, double tol_deg = 1.0,
+                              double tol_px = 2.0) {
   PauseScore s;
   s.keys = keys.size();
   const auto& truth = space == capture::Space::kPlanar ? seq.planar : seq.spatial;
@@ -130,8 +130,8 @@ inline PauseScore scorePauses(const std::vector<capture::PoseSample>& keys,
 }
 
 /// Key-position capture of the right hand over a PauseSequence (command start and stop).
-inline std::vector<capture::PoseSample> captureHandKeys(const PauseSequence& seq, capture::Space space,
-                                                        const capture::KeyPositionOptions& keys = {}) {
+inline std::vector<capture::PoseSample> captureHandKeys(
+    const PauseSequence& seq, capture::Space space, const capture::KeyPositionOptions& keys = {}) {
   capture::RecorderOptions o;
   o.mode = capture::CaptureMode::hand(capture::Hand::kRight, space, true);
   o.keys = keys;

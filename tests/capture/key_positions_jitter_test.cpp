@@ -30,7 +30,8 @@ TEST(KeyPositionsJitter, PlanarHandExactlyFourKeysWithinOneDegreeAndTwoPixels) {
                      std::to_string(seed));
         EXPECT_EQ(s.keys, 4u);
         EXPECT_EQ(s.during_move, 0u);
-        EXPECT_EQ(s.matched, 4u) << "worst " << s.max_angle_deg << " deg, " << s.max_distance << " px";
+        EXPECT_EQ(s.matched, 4u) << "worst " << s.max_angle_deg << " deg, " << s.max_distance
+                                 << " px";
         EXPECT_LE(s.max_angle_deg, 1.0);
         EXPECT_LE(s.max_distance, 2.0);
       }

@@ -43,7 +43,8 @@ std::vector<PoseSample> holdsAndMoves(const std::vector<Hold>& holds, double fps
       double s = (local - hold_s) / move_s;
       s = s * s * (3 - 2 * s);
       const Hold& n = holds[i + 1];
-      h = {h.angle + s * (n.angle - h.angle), h.tilt + s * (n.tilt - h.tilt), h.d + s * (n.d - h.d)};
+      h = {h.angle + s * (n.angle - h.angle), h.tilt + s * (n.tilt - h.tilt),
+           h.d + s * (n.d - h.d)};
     }
     const Vec3 jitter = Vec3(u(rng), u(rng), u(rng)) * (wobble_px / std::sqrt(3.0));
     out.push_back({t, k,
@@ -68,8 +69,8 @@ TEST(KeyPositions, DefaultsMatchTheDocumentedSensitivity) {
   KeyPositionDetector d(o);
   const DualQuaternion a = poseOf(0, 0, {0, 0, 0});
   EXPECT_NEAR(d.distance(a, poseOf(0, 0, {10, 0, 0})), 10 / (std::sqrt(2.0) * 100), 1e-3);
-  EXPECT_NEAR(d.distance(a, poseOf(5 * kDeg, 0, {0, 0, 0})), std::sqrt(2.0) * 2 * std::sin(5 * kDeg / 4),
-              1e-9);
+  EXPECT_NEAR(d.distance(a, poseOf(5 * kDeg, 0, {0, 0, 0})),
+              std::sqrt(2.0) * 2 * std::sin(5 * kDeg / 4), 1e-9);
   // Enter thresholds: 10 deg, 10 px, pose distance 0.15 (all must hold).
   EXPECT_NEAR(o.angle, 10.0, 0);
   EXPECT_NEAR(o.distance, 10.0, 0);
@@ -108,7 +109,8 @@ TEST(KeyPositions, FindsExactlyThePausesAtEveryFrameRate) {
       const double start = static_cast<double>(i) * 6.0;
       const DualQuaternion truth = poseOf(kHolds[i].angle, kHolds[i].tilt, kHolds[i].d);
       // The mean of the pause is within the wobble of the held pose.
-      EXPECT_LT(poseDistance(keys[i].key.pose, truth, 100.0), 0.03) << "fps " << fps << " key " << i;
+      EXPECT_LT(poseDistance(keys[i].key.pose, truth, 100.0), 0.03)
+          << "fps " << fps << " key " << i;
       EXPECT_LT((translation(keys[i].key.pose) - kHolds[i].d).norm(), 3.0);
       EXPECT_NEAR(keys[i].key.pose.real.norm(), 1.0, 1e-12);
       // Taken 4 s (hold) after the pause began, within a frame; the pause began near its start.
@@ -195,7 +197,8 @@ TEST(KeyPositions, MissingFramesAndGaps) {
   EXPECT_FALSE(d.push({10.0, 0, DualQuaternion::identity()}));
   EXPECT_FALSE(d.push({5.0, 1, DualQuaternion::identity()}));
   EXPECT_NEAR(d.pauseSeconds(5.0), 0.0, 0);
-  for (int k = 1; k < 8; ++k) EXPECT_FALSE(d.push({5.0 + 0.5 * k, 1 + k, DualQuaternion::identity()}));
+  for (int k = 1; k < 8; ++k)
+    EXPECT_FALSE(d.push({5.0 + 0.5 * k, 1 + k, DualQuaternion::identity()}));
   EXPECT_TRUE(d.push({9.0, 9, DualQuaternion::identity()}));
 }
 
@@ -224,8 +227,9 @@ TEST(KeyPositions, PointMetricForJoints) {
     const std::int64_t n = static_cast<std::int64_t>(seconds * 30);
     for (std::int64_t i = 0; i < n; ++i, ++k) {
       const double s = static_cast<double>(i) / static_cast<double>(n);
-      seq.push_back({static_cast<double>(k) / 30.0, k,
-                     point(from + s * (to - from) + wobble * Vec3(u(rng), u(rng), u(rng)) / std::sqrt(3.0))});
+      seq.push_back(
+          {static_cast<double>(k) / 30.0, k,
+           point(from + s * (to - from) + wobble * Vec3(u(rng), u(rng), u(rng)) / std::sqrt(3.0))});
     }
   };
   add(4.5, {0, 0, 0}, {0, 0, 0}, 5);
@@ -236,8 +240,9 @@ TEST(KeyPositions, PointMetricForJoints) {
   ASSERT_EQ(keys.size(), 2u);
   EXPECT_LT(translation(keys[0].key.pose).norm(), 2.5);
   EXPECT_LT((translation(keys[1].key.pose) - Vec3(100, 0, 0)).norm(), 2.5);
-  EXPECT_NEAR(KeyPositionDetector({}, KeyMetric::kPoint).distance(point({0, 0, 0}), point({3, 4, 0})),
-              5.0, 1e-12);
+  EXPECT_NEAR(
+      KeyPositionDetector({}, KeyMetric::kPoint).distance(point({0, 0, 0}), point({3, 4, 0})), 5.0,
+      1e-12);
   // A slower drift (2 px/s: 8 px over the hold, 3.5 px from the running mean) is a pause.
   seq.clear();
   k = 0;
@@ -294,7 +299,9 @@ TEST(KeyPositions, InvalidOptionsAreRejected) {
   bad([](KeyPositionOptions& o) { o.distance = std::nan(""); });
   bad([](KeyPositionOptions& o) { o.hysteresis = 0.9; });
   bad([](KeyPositionOptions& o) { o.window = -0.1; });
-  bad([](KeyPositionOptions& o) { o.threshold = o.angle = o.distance = 0; });  // nothing to judge by
+  bad([](KeyPositionOptions& o) {
+    o.threshold = o.angle = o.distance = 0;
+  });  // nothing to judge by
   KeyPositionOptions angle_only;
   angle_only.threshold = angle_only.distance = 0;
   EXPECT_NO_THROW(KeyPositionDetector{angle_only});

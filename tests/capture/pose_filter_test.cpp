@@ -6,9 +6,9 @@
 #include <limits>
 #include <random>
 
+#include "capture/hand_pauses.hpp"
 #include "dqm/capture/pose_filter.hpp"
 #include "dqm/capture/recorder.hpp"
-#include "capture/hand_pauses.hpp"
 
 using namespace dqm;
 using namespace dqm::capture;
@@ -34,8 +34,8 @@ double meanSquaredError(const std::vector<PoseSample>& v, const DualQuaternion& 
   std::size_t n = 0;
   for (const auto& p : v) {
     if (p.t < from) continue;
-    const double e = rotation ? rotationAngle(p.pose, truth)
-                              : (translation(p.pose) - translation(truth)).norm();
+    const double e =
+        rotation ? rotationAngle(p.pose, truth) : (translation(p.pose) - translation(truth)).norm();
     s += e * e;
     ++n;
   }
@@ -49,7 +49,7 @@ TEST(OneEuro, AlphaAndScalarFilter) {
   OneEuroFilter f(1.0, 0.0, 1.0);
   EXPECT_EQ(f.filter(0.0, 5.0), 5.0);  // the first sample passes
   const double a = oneEuroAlpha(0.1, 1.0);
-  EXPECT_NEAR(f.filter(0.1, 6.0), a * 6 + (1 - a) * 5, 1e-15);  // beta 0: plain low-pass
+  EXPECT_NEAR(f.filter(0.1, 6.0), a * 6 + (1 - a) * 5, 1e-15);    // beta 0: plain low-pass
   EXPECT_NEAR(f.filter(0.1, 100.0), a * 6 + (1 - a) * 5, 1e-15);  // repeated time: unchanged
   EXPECT_EQ(f.filter(0.05, 7.0), 7.0);                            // back in time: restart
   EXPECT_THROW(OneEuroFilter(0, 0, 1), std::invalid_argument);
@@ -114,8 +114,10 @@ TEST(OneEuro, NoiseVarianceReducedOnAStillPose) {
   const auto live = filterPoses(in), offline = filterPosesOffline(in);
   for (bool rot : {false, true}) {
     const double raw = meanSquaredError(in, truth, 2.0, rot);
-    EXPECT_GT(raw / meanSquaredError(live, truth, 2.0, rot), 5.0) << (rot ? "rotation" : "translation");
-    EXPECT_GT(raw / meanSquaredError(offline, truth, 2.0, rot), 10.0) << (rot ? "rotation" : "translation");
+    EXPECT_GT(raw / meanSquaredError(live, truth, 2.0, rot), 5.0)
+        << (rot ? "rotation" : "translation");
+    EXPECT_GT(raw / meanSquaredError(offline, truth, 2.0, rot), 10.0)
+        << (rot ? "rotation" : "translation");
   }
 }
 

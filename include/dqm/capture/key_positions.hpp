@@ -28,13 +28,13 @@
 // Defaults: angle 10 deg, distance 10 px, pose distance 0.15 (R = 100 px), hysteresis 1.5,
 // window 0.5 s, hold 4 s; joints 10 px. (Near the image centre 10 deg and 10 px together give a
 // pose distance of 0.141, so the default 0.15 only backs the other two up; the seed preset and
-// users who set it lower judge by it.) A slow drift reads as a pause only while it stays within the enter
-// thresholds of the running mean over the hold, i.e. below ~2 x threshold / hold (5 px/s or
-// 4 deg/s at the defaults). The window mean of frame jitter of sigma per landmark coordinate is
-// ~sigma / sqrt(window * fps) per coordinate: the spatial hand frame, built from P5, P9 and P10
-// 22-30 px apart (SPEC §3), turns 2 px of landmark jitter at 15 fps into ~10 deg of rotation per
-// frame, ~3.7 deg in the window mean; 10 deg keeps every pause of the issue-12 sweep (see
-// bench/driver_key_positions.cpp).
+// users who set it lower judge by it.)
+// A slow drift at v reads as a pause only while v (hold - window) / 2 stays below the threshold
+// (its distance from the running mean): v below ~5.7 px/s or ~5.7 deg/s at the defaults.
+// The window mean of jitter of sigma per frame is ~sigma / sqrt(window * fps). The spatial hand
+// frame, built from P5, P9 and P10 22-30 px apart (SPEC §3), turns 2 px of landmark jitter at
+// 15 fps into ~10 deg of rotation per frame, ~3.7 deg in the window mean; 10 deg keeps every
+// pause of the issue-12 sweep (bench/driver_key_positions.cpp, docs/key_positions.md).
 // The seed's values (R = 10000, threshold 0.3 ~ 24 deg of rotation, translation almost ignored,
 // no angle or distance threshold) are seedPreset().
 #pragma once
@@ -54,13 +54,13 @@ enum class KeyMetric : std::uint8_t { kPose, kPoint };
 struct KeyPositionOptions {
   double radius = kBodyDistanceRadius;  ///< R of the pose distance, px (SPEC §4.7)
   double threshold = 0.15;              ///< enter threshold, pose distance (kPose); 0 = not used
-  double angle = 10.0;                  ///< enter threshold, rotation in degrees (kPose); 0 = not used
-  double distance = 10.0;               ///< enter threshold, translation (px in W) (kPose); 0 = not used
-  double point_threshold = 10.0;        ///< enter threshold, px (kPoint)
-  double hysteresis = 1.5;              ///< leave thresholds = hysteresis x enter (>= 1)
-  double window = 0.5;                  ///< s of poses in the recent estimate
-  double hold = 4.0;                    ///< s the pause must last (SPEC §4.7 default)
-  double max_gap = 1.0;                 ///< s without a pose that break a pause
+  double angle = 10.0;            ///< enter threshold, rotation in degrees (kPose); 0 = not used
+  double distance = 10.0;         ///< enter threshold, translation (px in W) (kPose); 0 = not used
+  double point_threshold = 10.0;  ///< enter threshold, px (kPoint)
+  double hysteresis = 1.5;        ///< leave thresholds = hysteresis x enter (>= 1)
+  double window = 0.5;            ///< s of poses in the recent estimate
+  double hold = 4.0;              ///< s the pause must last (SPEC §4.7 default)
+  double max_gap = 1.0;           ///< s without a pose that break a pause
   /// The seed's values (seed §3.2): R = 10000, pose-distance threshold 0.3, hold 4 s; no angle or
   /// distance threshold.
   static KeyPositionOptions seedPreset() {
@@ -85,8 +85,8 @@ struct PoseSample {
 
 /// What the detector reports when it takes a key position.
 struct KeyPositionEvent {
-  PoseSample key;            ///< mean pose (unit); t/frame of the frame that completed the hold
-  double t_begin = 0;        ///< time of the first pose of the pause
+  PoseSample key;      ///< mean pose (unit); t/frame of the frame that completed the hold
+  double t_begin = 0;  ///< time of the first pose of the pause
   std::int64_t frame_begin = 0;
   std::size_t count = 0;     ///< poses in the pause
   std::size_t averaged = 0;  ///< poses averaged into the key (those after the settling time)

@@ -36,11 +36,11 @@
 namespace dqm::capture {
 
 struct PoseFilterOptions {
-  double mincutoff = 1.0;   ///< Hz: cutoff at rest
-  double beta = 0.02;       ///< cutoff slope: Hz per (px/s) of speed
-  double dcutoff = 1.0;     ///< Hz: cutoff of the speed estimate (Casiez et al. 2012 use 1 Hz)
+  double mincutoff = 1.0;  ///< Hz: cutoff at rest
+  double beta = 0.02;      ///< cutoff slope: Hz per (px/s) of speed
+  double dcutoff = 1.0;    ///< Hz: cutoff of the speed estimate (Casiez et al. 2012 use 1 Hz)
   double radius = kBodyDistanceRadius;  ///< px per radian: a rotation's speed as R * omega
-  double max_gap = 1.0;     ///< s: a longer gap restarts the filter
+  double max_gap = 1.0;                 ///< s: a longer gap restarts the filter
   /// Throws std::invalid_argument for mincutoff, dcutoff, radius or max_gap <= 0, beta < 0, NaN.
   void validate() const;
 };
