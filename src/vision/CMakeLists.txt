@@ -2,7 +2,7 @@
 if(NOT DQM_BUILD_VISION)
   return()
 endif()
-find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs videoio)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs videoio calib3d)  # calib3d: calibration.cpp
 find_package(Threads REQUIRED)
 find_path(XNNPACK_INCLUDE_DIR xnnpack.h REQUIRED)
 find_library(XNNPACK_LIBRARY XNNPACK REQUIRED)
