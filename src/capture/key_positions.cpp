@@ -134,13 +134,16 @@ std::optional<KeyPositionEvent> KeyPositionDetector::push(const PoseSample& s) {
   have_last_ = true;
 
   // The recent estimate: the poses of the last `window` seconds.
+  if (recent_.empty()) recent_since_ = s.t;
   recent_.push_back({s.t, q, d});
   while (recent_.front().t < s.t - opt_.window - kTimeSlack) recent_.pop_front();
   const DualQuaternion r = recentMean();
 
   if (!armed_) {
     // After a key position the recent estimate must leave it by the LEAVE thresholds
-    // (hysteresis x enter) before the next can be taken (SPEC §4.7).
+    // (hysteresis x enter) before the next can be taken (SPEC §4.7). After a gap it is judged
+    // only once it spans the settling time again (not on one noisy pose).
+    if (s.t - recent_since_ + kTimeSlack < settle()) return std::nullopt;
     if (within(last_key_, r, opt_.hysteresis)) return std::nullopt;
     armed_ = true;
     have_pause_ = false;

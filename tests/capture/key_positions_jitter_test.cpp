@@ -135,6 +135,17 @@ TEST(KeyPositionsJitter, DegenerateInputs) {
     EXPECT_TRUE(test::captureHandKeys(s, Space::kPlanar).empty());
   }
 
+  // Gaps (> max_gap) after the key of a long still pause: the poses after each gap are the same
+  // pause, judged on a full window again (not on the first, noisy pose), so no second key
+  // (2 px jitter, spatial, 15 fps; a 1.2 s gap every 6 s of a 60 s pause).
+  for (std::uint64_t seed : kSeeds) {
+    auto s = test::handPausesAndMoves(15, 2.0, seed, still, 60.0, 2.0);
+    std::erase_if(s.frames, [](const LandmarkFrame& f) {
+      return f.t > 6.0 && std::fmod(f.t, 6.0) < 1.2;
+    });
+    EXPECT_EQ(test::captureHandKeys(s, Space::kSpatial).size(), 1u) << seed;
+  }
+
   // Frames whose timestamps step back are marked by the recorder; the pause survives them.
   {
     auto s = test::handPausesAndMoves(30, 0.5, 23);

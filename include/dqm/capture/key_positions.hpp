@@ -144,6 +144,7 @@ class KeyPositionDetector {
   std::int64_t frame_begin_ = 0;
   Mean all_, settled_;
   std::deque<Entry> recent_;
+  double recent_since_ = 0;  ///< time of the first pose since recent_ was last cleared
   double last_t_ = 0;
   bool have_last_ = false;
   DualQuaternion last_key_;
