@@ -15,7 +15,8 @@
 // - the detector then disarms until r lies beyond the LEAVE thresholds (hysteresis x enter) of
 //   that key position (hysteresis: a pause is entered within `enter`, left beyond `leave`, so
 //   jitter around a held pose never takes it twice).
-// A gap without poses longer than max_gap, or a step back in time, restarts the candidate.
+// A gap without poses longer than max_gap, or a step back in time, restarts the candidate and
+// the recent estimate; a disarmed detector then re-arms only once r spans the settling time again.
 //
 // Thresholds (enter; all that are > 0 must hold; 0 = not used):
 // - angle: the rotation between r and m, degrees;
