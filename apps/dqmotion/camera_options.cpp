@@ -14,10 +14,11 @@ void addCameraOptions(CLI::App& app, CameraOptions& o) {
                 "horizontal field of view of the camera in degrees when there is no calibration "
                 "(default %g: a typical laptop webcam; docs/camera.md)",
                 capture::kDefaultHorizontalFovDeg);
-  auto* cal = app.add_option("--calibration", o.calibration,
-                             "camera intrinsics from 'dqmotion calibrate' (.yaml or .json); scaled to "
-                             "the input's size when it has the same aspect ratio")
-                  ->type_name("FILE");
+  auto* cal =
+      app.add_option("--calibration", o.calibration,
+                     "camera intrinsics from 'dqmotion calibrate' (.yaml or .json); scaled to "
+                     "the input's size when it has the same aspect ratio")
+          ->type_name("FILE");
   o.fovOption = app.add_option("--fov", o.fov, fovHelp)
                     ->type_name("DEG")
                     ->check(CLI::Validator(

@@ -23,9 +23,9 @@
 namespace dqm::cli {
 
 struct CameraOptions {
-  std::string calibration;                        ///< --calibration FILE ("" = none)
+  std::string calibration;                         ///< --calibration FILE ("" = none)
   double fov = capture::kDefaultHorizontalFovDeg;  ///< --fov DEG
-  CLI::Option* fovOption = nullptr;               ///< set by addCameraOptions
+  CLI::Option* fovOption = nullptr;                ///< set by addCameraOptions
   /// True when --fov was given on the command line.
   bool fovGiven() const { return fovOption != nullptr && fovOption->count() > 0; }
 };

@@ -38,14 +38,16 @@ struct CalibrateArgs {
 
 int runCalibrate(const CalibrateArgs& a) {
   if (!io::calibrationFormatFor(a.output)) {
-    std::cerr << "dqmotion calibrate: -o " << a.output << ": a calibration file is .yaml, .yml or .json\n";
+    std::cerr << "dqmotion calibrate: -o " << a.output
+              << ": a calibration file is .yaml, .yml or .json\n";
     return kUsage;
   }
   vision::CalibrationOptions o;
   {
     int cols = 0, rows = 0;
     char x = 0, extra = 0;
-    if (std::sscanf(a.board.c_str(), "%d%c%d%c", &cols, &x, &rows, &extra) != 3 || (x != 'x' && x != 'X')) {
+    if (std::sscanf(a.board.c_str(), "%d%c%d%c", &cols, &x, &rows, &extra) != 3 ||
+        (x != 'x' && x != 'X')) {
       std::cerr << "dqmotion calibrate: --board " << a.board
                 << ": expected COLSxROWS inner corners, e.g. 9x6 (a board of 10x7 squares)\n";
       return kUsage;
@@ -86,8 +88,8 @@ int runCalibrate(const CalibrateArgs& a) {
         [&](long frames, int views) {
           progress.update(frames);
           if (live && views != lastViews) {
-            std::cerr << "dqmotion calibrate: view " << views << " of " << a.maxViews << " (frame " << frames
-                      << ")\n";
+            std::cerr << "dqmotion calibrate: view " << views << " of " << a.maxViews << " (frame "
+                      << frames << ")\n";
             lastViews = views;
           }
         },
@@ -114,18 +116,21 @@ int runCalibrate(const CalibrateArgs& a) {
   io::writeCalibrationFile(a.output, rec);
 
   const auto& k = result.intrinsics;
-  std::printf("calibrate: board %s found in %d of %ld frames looked at, %d views used\n", a.board.c_str(),
-              result.views_found, result.frames, result.views);
-  std::printf("calibrate: %dx%d  fx %.2f fy %.2f cx %.2f cy %.2f px (horizontal fov %.1f deg)\n", k.width,
-              k.height, k.fx, k.fy, k.cx, k.cy, capture::horizontalFovDeg(k));
-  std::printf("calibrate: distortion k1 %.5g k2 %.5g p1 %.5g p2 %.5g k3 %.5g\n", k.k1, k.k2, k.p1, k.p2, k.k3);
+  std::printf("calibrate: board %s found in %d of %ld frames looked at, %d views used\n",
+              a.board.c_str(), result.views_found, result.frames, result.views);
+  std::printf("calibrate: %dx%d  fx %.2f fy %.2f cx %.2f cy %.2f px (horizontal fov %.1f deg)\n",
+              k.width, k.height, k.fx, k.fy, k.cx, k.cy, capture::horizontalFovDeg(k));
+  std::printf("calibrate: distortion k1 %.5g k2 %.5g p1 %.5g p2 %.5g k3 %.5g\n", k.k1, k.k2, k.p1,
+              k.p2, k.k3);
   std::printf("calibrate: rms reprojection error %.3f px -> %s\n", result.rms_px, a.output.c_str());
   if (result.rms_px > 1.0)
-    std::cerr << "dqmotion calibrate: warning: the rms reprojection error is above 1 px: blurred or mis-detected "
+    std::cerr << "dqmotion calibrate: warning: the rms reprojection error is above 1 px: blurred "
+                 "or mis-detected "
                  "views (check --board and --square, hold the board still)\n";
   if (interrupt::requested()) {
-    std::cerr << "dqmotion calibrate: interrupted (" << interrupt::signalName() << "): calibrated from the "
-              << result.views << " views found and written to " << a.output << "\n";
+    std::cerr << "dqmotion calibrate: interrupted (" << interrupt::signalName()
+              << "): calibrated from the " << result.views << " views found and written to "
+              << a.output << "\n";
     return interrupt::exitCode();
   }
   return kOk;
@@ -137,48 +142,64 @@ static Registrar reg(
     "calibrate", "Camera intrinsics from a chessboard in a video, image folder or live camera", 5,
     [](CLI::App& app) -> Handler {
       auto a = std::make_shared<CalibrateArgs>();
-      app.add_option("input", a->input,
-                     "camera index (0, 1, ...), /dev/videoN or a FIFO, a video file, or a folder of images "
-                     "(sorted by name) showing the chessboard")
+      app.add_option(
+             "input", a->input,
+             "camera index (0, 1, ...), /dev/videoN or a FIFO, a video file, or a folder of images "
+             "(sorted by name) showing the chessboard")
           ->required();
-      app.add_option("-o,--output", a->output, "calibration file to write: .yaml / .yml or .json (docs/camera.md)")
+      app.add_option("-o,--output", a->output,
+                     "calibration file to write: .yaml / .yml or .json (docs/camera.md)")
           ->required();
-      app.add_option("--board", a->board,
-                     "the board's INNER corners, columns x rows (default 9x6: a board of 10x7 squares)")
+      app.add_option(
+             "--board", a->board,
+             "the board's INNER corners, columns x rows (default 9x6: a board of 10x7 squares)")
           ->type_name("COLSxROWS");
-      app.add_option("--square", a->square, "side of one square in mm (default 25; sets the units of the "
-                                            "board poses only, not the intrinsics)")
+      app.add_option("--square", a->square,
+                     "side of one square in mm (default 25; sets the units of the "
+                     "board poses only, not the intrinsics)")
           ->type_name("MM")
           ->check(CLI::PositiveNumber);
       app.add_option("--every", a->every, "look at every N-th frame (default 1: all)")
           ->type_name("N")
           ->check(CLI::PositiveNumber);
-      app.add_option("--max-views", a->maxViews,
-                     "use at most N views (default 40), spread evenly over a video or folder; a camera "
-                     "stops when it has N")
+      app.add_option(
+             "--max-views", a->maxViews,
+             "use at most N views (default 40), spread evenly over a video or folder; a camera "
+             "stops when it has N")
           ->type_name("N")
           ->check(CLI::Range(3, 1000));
-      app.add_option("--fps", a->fps, "frame rate of an image folder (default 30)")->check(CLI::PositiveNumber);
+      app.add_option("--fps", a->fps, "frame rate of an image folder (default 30)")
+          ->check(CLI::PositiveNumber);
       app.add_option("--width", a->width, "requested camera width");
       app.add_option("--height", a->height, "requested camera height");
       app.footer(
-          "Print a chessboard (e.g. OpenCV's pattern.png: 10x7 squares, 9x6 inner corners), hold it flat\n"
-          "and show it at 10-40 different angles (tilted 15-45 deg) and distances, filling much of the\n"
-          "picture; calibrate at the size you will capture at (another size of the same aspect ratio is\n"
-          "scaled; another aspect ratio is refused). Without a calibration, commands assume a horizontal\n"
+          "Print a chessboard (e.g. OpenCV's pattern.png: 10x7 squares, 9x6 inner corners), hold "
+          "it flat\n"
+          "and show it at 10-40 different angles (tilted 15-45 deg) and distances, filling much of "
+          "the\n"
+          "picture; calibrate at the size you will capture at (another size of the same aspect "
+          "ratio is\n"
+          "scaled; another aspect ratio is refused). Without a calibration, commands assume a "
+          "horizontal\n"
           "field of view of 60 deg (--fov), a typical laptop webcam.\n\n"
-          "Exit status: 0 written, 1 usage, 2 bad input (a missing or unreadable input; the board found\n"
-          "in fewer than 3 frames: the message says in how many frames it was looked for), 3 runtime\n"
-          "failure, 130 / 143 interrupted (the views found are calibrated and written when enough).\n\n"
-          "Example: dqmotion calibrate board_video.mp4 -o calib.yaml --board 9x6 --square 25 --every 5");
+          "Exit status: 0 written, 1 usage, 2 bad input (a missing or unreadable input; the board "
+          "found\n"
+          "in fewer than 3 frames: the message says in how many frames it was looked for), 3 "
+          "runtime\n"
+          "failure, 130 / 143 interrupted (the views found are calibrated and written when "
+          "enough).\n\n"
+          "Example: dqmotion calibrate board_video.mp4 -o calib.yaml --board 9x6 --square 25 "
+          "--every 5");
       return [a] { return runCalibrate(*a); };
     });
 #else
-static Registrar reg("calibrate", "Camera intrinsics from a chessboard (not built: needs the vision library)", 5,
+static Registrar reg("calibrate",
+                     "Camera intrinsics from a chessboard (not built: needs the vision library)", 5,
                      [](CLI::App& app) -> Handler {
                        app.allow_extras();
                        return [] {
-                         std::cerr << "dqmotion calibrate: this build has no vision library (OpenCV)\n";
+                         std::cerr
+                             << "dqmotion calibrate: this build has no vision library (OpenCV)\n";
                          return kRuntime;
                        };
                      });

@@ -10,7 +10,9 @@
 namespace dqm::capture {
 namespace {
 
-std::string sizeText(int w, int h) { return std::to_string(w) + "x" + std::to_string(h); }
+std::string sizeText(int w, int h) {
+  return std::to_string(w) + "x" + std::to_string(h);
+}
 
 std::string fmt(double v, const char* spec = "%.6g") {
   char buf[64];
@@ -18,7 +20,9 @@ std::string fmt(double v, const char* spec = "%.6g") {
   return buf;
 }
 
-constexpr double deg2rad(double d) { return d * std::numbers::pi / 180.0; }
+constexpr double deg2rad(double d) {
+  return d * std::numbers::pi / 180.0;
+}
 
 }  // namespace
 
@@ -74,7 +78,8 @@ CameraIntrinsics scaledTo(const CameraIntrinsics& k, int width, int height) {
 }
 
 std::optional<std::string> intrinsicsProblem(const CameraIntrinsics& k) {
-  if (k.width <= 0 || k.height <= 0) return "image size " + sizeText(k.width, k.height) + " is not positive";
+  if (k.width <= 0 || k.height <= 0)
+    return "image size " + sizeText(k.width, k.height) + " is not positive";
   if (!std::isfinite(k.fx) || !std::isfinite(k.fy) || k.fx <= 0 || k.fy <= 0)
     return "focal lengths fx " + fmt(k.fx) + ", fy " + fmt(k.fy) + " must be finite and positive";
   if (!std::isfinite(k.cx) || !std::isfinite(k.cy) || k.cx < 0 || k.cx > k.width || k.cy < 0 ||
@@ -124,7 +129,8 @@ Eigen::Vector2d projectPinhole(const CameraIntrinsics& k, const Vec3& p) {
 }
 
 Eigen::Vector2d project(const CameraIntrinsics& k, const Vec3& p) {
-  if (!(p.z() > 0)) throw std::domain_error("project: the point is not in front of the camera (z <= 0)");
+  if (!(p.z() > 0))
+    throw std::domain_error("project: the point is not in front of the camera (z <= 0)");
   // OpenCV calib3d docs: u = fx x'' + cx, v = fy y'' + cy with (x'', y'') the distorted x/z, y/z
   const Eigen::Vector2d d = distortNormalized(k, {p.x() / p.z(), p.y() / p.z()});
   return {k.fx * d.x() + k.cx, k.fy * d.y() + k.cy};
@@ -132,7 +138,8 @@ Eigen::Vector2d project(const CameraIntrinsics& k, const Vec3& p) {
 
 Vec3 unprojectRay(const CameraIntrinsics& k, const Eigen::Vector2d& uv) {
   // inverse pinhole: x'' = (u - cx) / fx, y'' = (v - cy) / fy, then the distortion removed
-  const Eigen::Vector2d n = undistortNormalized(k, {(uv.x() - k.cx) / k.fx, (uv.y() - k.cy) / k.fy});
+  const Eigen::Vector2d n =
+      undistortNormalized(k, {(uv.x() - k.cx) / k.fx, (uv.y() - k.cy) / k.fy});
   return {n.x(), n.y(), 1.0};
 }
 

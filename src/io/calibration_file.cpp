@@ -56,7 +56,9 @@ std::string_view stripComment(std::string_view line) {
   return line;
 }
 
-bool isKeyChar(char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-'; }
+bool isKeyChar(char c) {
+  return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-';
+}
 
 Fields parseYaml(std::string_view text, const std::string& file) {
   Fields fields;
@@ -68,8 +70,9 @@ Fields parseYaml(std::string_view text, const std::string& file) {
     if (line.empty()) continue;
     if (line == "---" || line == "..." || line.starts_with("%YAML")) continue;
     if (body.front() == ' ' || body.front() == '\t' || line.starts_with("- "))
-      throw ParseError(file, lineNo, "",
-                       "nested YAML is not part of the calibration format (one 'key: value' a line)");
+      throw ParseError(
+          file, lineNo, "",
+          "nested YAML is not part of the calibration format (one 'key: value' a line)");
     const auto colon = line.find(':');
     if (colon == std::string_view::npos)
       throw ParseError(file, lineNo, "", "expected 'key: value', found '" + excerpt(line) + "'");
@@ -77,11 +80,13 @@ Fields parseYaml(std::string_view text, const std::string& file) {
     if (key.empty() || !std::all_of(key.begin(), key.end(), isKeyChar))
       throw ParseError(file, lineNo, "", "expected 'key: value', found '" + excerpt(line) + "'");
     const std::string_view value = trim(line.substr(colon + 1));
-    if (value.empty()) throw ParseError(file, lineNo, key, "no value (nested YAML is not supported)");
+    if (value.empty())
+      throw ParseError(file, lineNo, key, "no value (nested YAML is not supported)");
     Field f;
     f.line = lineNo;
     if (value.front() == '[') {
-      if (value.back() != ']') throw ParseError(file, lineNo, key, "a list must end with ']' on its line");
+      if (value.back() != ']')
+        throw ParseError(file, lineNo, key, "a list must end with ']' on its line");
       f.kind = Field::kList;
       const std::string_view inner = trim(value.substr(1, value.size() - 2));
       if (!inner.empty())
@@ -93,24 +98,28 @@ Fields parseYaml(std::string_view text, const std::string& file) {
       f.text = std::string(value.substr(1, value.size() - 2));
     } else if (value.front() == '{' || value.front() == '&' || value.front() == '*' ||
                value.front() == '!' || value.front() == '|' || value.front() == '>') {
-      throw ParseError(file, lineNo, key, "'" + excerpt(value) + "' is not part of the calibration format");
+      throw ParseError(file, lineNo, key,
+                       "'" + excerpt(value) + "' is not part of the calibration format");
     } else {
       f.text = std::string(value);
     }
-    if (!fields.emplace(key, std::move(f)).second) throw ParseError(file, lineNo, key, "given twice");
+    if (!fields.emplace(key, std::move(f)).second)
+      throw ParseError(file, lineNo, key, "given twice");
   }
   return fields;
 }
 
 // ---- JSON ---------------------------------------------------------------------------------
 
-std::string jsonScalarText(const nlohmann::json& v, const std::string& file, const std::string& key) {
+std::string jsonScalarText(const nlohmann::json& v, const std::string& file,
+                           const std::string& key) {
   if (v.is_number()) return v.dump();
   throw ParseError(file, 0, key, "expected a number, found " + excerpt(v.dump()));
 }
 
 Fields parseJson(std::string_view text, const std::string& file) {
-  const auto j = nlohmann::json::parse(text.begin(), text.end(), nullptr, /*allow_exceptions=*/false);
+  const auto j =
+      nlohmann::json::parse(text.begin(), text.end(), nullptr, /*allow_exceptions=*/false);
   if (j.is_discarded()) throw ParseError(file, 0, "", "not valid JSON");
   if (!j.is_object()) throw ParseError(file, 0, "", "expected a JSON object with the calibration");
   Fields fields;
@@ -145,15 +154,17 @@ class Reader {
   }
   const Field& required(const std::string& key) const {
     if (const Field* f = find(key)) return *f;
-    throw ParseError(file_, 0, key, "missing (a calibration file needs image_width, image_height, fx, fy, "
-                                    "cx, cy and distortion; docs/camera.md)");
+    throw ParseError(file_, 0, key,
+                     "missing (a calibration file needs image_width, image_height, fx, fy, "
+                     "cx, cy and distortion; docs/camera.md)");
   }
   double toNumber(const Field& f, const std::string& key, const std::string& text) const {
     if (auto v = parseFinite(text)) return *v;
     throw ParseError(file_, f.line, key, "expected a finite number, found '" + excerpt(text) + "'");
   }
   double number(const Field& f, const std::string& key) const {
-    if (f.kind == Field::kList) throw ParseError(file_, f.line, key, "expected a number, found a list");
+    if (f.kind == Field::kList)
+      throw ParseError(file_, f.line, key, "expected a number, found a list");
     if (f.kind != Field::kScalar)
       throw ParseError(file_, f.line, key, "expected a number, found '" + excerpt(f.text) + "'");
     return toNumber(f, key, f.text);
@@ -174,7 +185,8 @@ class Reader {
     return std::nullopt;
   }
   std::vector<double> list(const Field& f, const std::string& key) const {
-    if (f.kind != Field::kList) throw ParseError(file_, f.line, key, "expected a list [k1, k2, p1, p2, k3]");
+    if (f.kind != Field::kList)
+      throw ParseError(file_, f.line, key, "expected a list [k1, k2, p1, p2, k3]");
     std::vector<double> out;
     for (const auto& item : f.items) out.push_back(toNumber(f, key, item));
     return out;
@@ -199,21 +211,24 @@ class Reader {
 CalibrationRecord interpret(const Reader& in, const std::string& file) {
   CalibrationRecord r;
   if (auto v = in.optInteger("dqmotion_calibration", 0); v && *v != kVersion)
-    in.fail("dqmotion_calibration", "version " + std::to_string(*v) + " is not known (this dqmotion reads version " +
+    in.fail("dqmotion_calibration", "version " + std::to_string(*v) +
+                                        " is not known (this dqmotion reads version " +
                                         std::to_string(kVersion) + ")");
   auto& k = r.intrinsics;
   k.width = static_cast<int>(in.integer(in.required("image_width"), "image_width", 1));
   k.height = static_cast<int>(in.integer(in.required("image_height"), "image_height", 1));
   if (k.width > 100000 || k.height > 100000)
-    in.fail("image_width", "image size " + std::to_string(k.width) + "x" + std::to_string(k.height) + " is too large");
+    in.fail("image_width", "image size " + std::to_string(k.width) + "x" +
+                               std::to_string(k.height) + " is too large");
   k.fx = in.number(in.required("fx"), "fx");
   k.fy = in.number(in.required("fy"), "fy");
   k.cx = in.number(in.required("cx"), "cx");
   k.cy = in.number(in.required("cy"), "cy");
   const auto d = in.list(in.required("distortion"), "distortion");
   if (d.size() != 4 && d.size() != 5)
-    in.fail("distortion", "expected 5 coefficients k1, k2, p1, p2, k3 (OpenCV's order; or 4 without k3), found " +
-                              std::to_string(d.size()));
+    in.fail("distortion",
+            "expected 5 coefficients k1, k2, p1, p2, k3 (OpenCV's order; or 4 without k3), found " +
+                std::to_string(d.size()));
   k.k1 = d[0];
   k.k2 = d[1];
   k.p1 = d[2];
@@ -226,13 +241,13 @@ CalibrationRecord interpret(const Reader& in, const std::string& file) {
   if (auto v = in.optInteger("views", 1)) r.views = static_cast<int>(*v);
   r.frames = in.optInteger("frames", 1);
   if (r.views && r.frames && *r.frames < *r.views)
-    in.fail("frames", "fewer frames looked at (" + std::to_string(*r.frames) + ") than views used (" +
-                          std::to_string(*r.views) + ")");
+    in.fail("frames", "fewer frames looked at (" + std::to_string(*r.frames) +
+                          ") than views used (" + std::to_string(*r.views) + ")");
   if (auto b = in.optString("board")) {
     int cols = 0, rows = 0;
     char x = 0, extra = 0;
-    if (std::sscanf(b->c_str(), "%d%c%d%c", &cols, &x, &rows, &extra) != 3 || (x != 'x' && x != 'X') ||
-        cols < 2 || rows < 2)
+    if (std::sscanf(b->c_str(), "%d%c%d%c", &cols, &x, &rows, &extra) != 3 ||
+        (x != 'x' && x != 'X') || cols < 2 || rows < 2)
       in.fail("board", "expected COLSxROWS inner corners (e.g. 9x6), found '" + excerpt(*b) + "'");
     r.board_cols = cols;
     r.board_rows = rows;
@@ -242,7 +257,9 @@ CalibrationRecord interpret(const Reader& in, const std::string& file) {
   return r;
 }
 
-std::string num(double v) { return formatDouble(v); }
+std::string num(double v) {
+  return formatDouble(v);
+}
 
 }  // namespace
 
@@ -255,10 +272,11 @@ std::optional<CalibrationFormat> calibrationFormatFor(const std::filesystem::pat
 
 std::string formatCalibration(const CalibrationRecord& r, CalibrationFormat format) {
   const auto& k = r.intrinsics;
-  if (auto problem = capture::intrinsicsProblem(k)) throw std::invalid_argument("calibration: " + *problem);
-  const std::string board = r.board_cols && r.board_rows
-                                ? std::to_string(*r.board_cols) + "x" + std::to_string(*r.board_rows)
-                                : std::string();
+  if (auto problem = capture::intrinsicsProblem(k))
+    throw std::invalid_argument("calibration: " + *problem);
+  const std::string board = r.board_cols && r.board_rows ? std::to_string(*r.board_cols) + "x" +
+                                                               std::to_string(*r.board_rows)
+                                                         : std::string();
   std::ostringstream s;
   if (format == CalibrationFormat::kJson) {
     nlohmann::ordered_json j;
@@ -288,8 +306,8 @@ std::string formatCalibration(const CalibrationRecord& r, CalibrationFormat form
   s << "fy: " << num(k.fy) << "\n";
   s << "cx: " << num(k.cx) << "\n";
   s << "cy: " << num(k.cy) << "\n";
-  s << "distortion: [" << num(k.k1) << ", " << num(k.k2) << ", " << num(k.p1) << ", " << num(k.p2) << ", "
-    << num(k.k3) << "]  # k1, k2, p1, p2, k3 (OpenCV's order)\n";
+  s << "distortion: [" << num(k.k1) << ", " << num(k.k2) << ", " << num(k.p1) << ", " << num(k.p2)
+    << ", " << num(k.k3) << "]  # k1, k2, p1, p2, k3 (OpenCV's order)\n";
   if (r.rms_px) s << "rms_px: " << num(*r.rms_px) << "  # RMS reprojection error\n";
   if (r.views) s << "views: " << *r.views << "  # frames with the board, used\n";
   if (r.frames) s << "frames: " << *r.frames << "  # frames looked at\n";
@@ -298,8 +316,10 @@ std::string formatCalibration(const CalibrationRecord& r, CalibrationFormat form
   return s.str();
 }
 
-CalibrationRecord parseCalibration(std::string_view text, const std::string& file, CalibrationFormat format) {
-  Fields fields = format == CalibrationFormat::kJson ? parseJson(text, file) : parseYaml(text, file);
+CalibrationRecord parseCalibration(std::string_view text, const std::string& file,
+                                   CalibrationFormat format) {
+  Fields fields =
+      format == CalibrationFormat::kJson ? parseJson(text, file) : parseYaml(text, file);
   if (fields.empty()) throw ParseError(file, 0, "", "empty: not a calibration file");
   return interpret(Reader(std::move(fields), file), file);
 }
@@ -349,7 +369,8 @@ capture::CameraIntrinsics loadIntrinsics(const std::filesystem::path& path, int 
   if (!capture::sameAspectRatio(k.width, k.height, width, height))
     throw ParseError(path.string(), 0, "",
                      "calibrated for " + std::to_string(k.width) + "x" + std::to_string(k.height) +
-                         " images, the input is " + std::to_string(width) + "x" + std::to_string(height) +
+                         " images, the input is " + std::to_string(width) + "x" +
+                         std::to_string(height) +
                          " (another aspect ratio): calibrate the camera at this size");
   return capture::scaledTo(k, width, height);
 }

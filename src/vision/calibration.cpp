@@ -25,8 +25,9 @@ std::vector<std::size_t> spread(std::size_t n, std::size_t max) {
   }
   for (std::size_t i = 0; i < max; ++i)
     idx.push_back(max == 1 ? 0
-                           : static_cast<std::size_t>(std::llround(static_cast<double>(i) * static_cast<double>(n - 1) /
-                                                                   static_cast<double>(max - 1))));
+                           : static_cast<std::size_t>(
+                                 std::llround(static_cast<double>(i) * static_cast<double>(n - 1) /
+                                              static_cast<double>(max - 1))));
   return idx;
 }
 
@@ -34,11 +35,14 @@ std::vector<std::size_t> spread(std::size_t n, std::size_t max) {
 
 void CalibrationOptions::validate() const {
   if (board_cols < 2 || board_rows < 2 || board_cols * board_rows < 6)
-    throw std::invalid_argument("board " + boardText(*this) +
-                                ": needs at least 2 inner corners each way (e.g. 9x6 for 10x7 squares)");
+    throw std::invalid_argument(
+        "board " + boardText(*this) +
+        ": needs at least 2 inner corners each way (e.g. 9x6 for 10x7 squares)");
   if (!std::isfinite(square_mm) || square_mm <= 0)
-    throw std::invalid_argument("square size " + std::to_string(square_mm) + " mm: must be positive");
-  if (every < 1) throw std::invalid_argument("--every " + std::to_string(every) + ": must be at least 1");
+    throw std::invalid_argument("square size " + std::to_string(square_mm) +
+                                " mm: must be positive");
+  if (every < 1)
+    throw std::invalid_argument("--every " + std::to_string(every) + ": must be at least 1");
   if (min_views < 1 || max_views < min_views)
     throw std::invalid_argument("--max-views " + std::to_string(max_views) + ": must be at least " +
                                 std::to_string(std::max(1, min_views)));
@@ -61,7 +65,8 @@ std::optional<std::vector<cv::Point2f>> findChessboard(const cv::Mat& image, int
   cv::Mat small = gray;
   if (scale < 1) cv::resize(gray, small, cv::Size(), scale, scale, cv::INTER_AREA);
   std::vector<cv::Point2f> corners;
-  const int flags = cv::CALIB_CB_ADAPTIVE_THRESH | cv::CALIB_CB_NORMALIZE_IMAGE | cv::CALIB_CB_FAST_CHECK;
+  const int flags =
+      cv::CALIB_CB_ADAPTIVE_THRESH | cv::CALIB_CB_NORMALIZE_IMAGE | cv::CALIB_CB_FAST_CHECK;
   if (!cv::findChessboardCorners(small, pattern, corners, flags)) return std::nullopt;
   if (scale < 1)
     for (auto& c : corners) c *= 1.0 / scale;
@@ -71,8 +76,12 @@ std::optional<std::vector<cv::Point2f>> findChessboard(const cv::Mat& image, int
   for (int r = 0; r < rows; ++r)
     for (int c = 0; c < cols; ++c) {
       const auto& p = corners[static_cast<std::size_t>(r * cols + c)];
-      if (c + 1 < cols) spacing = std::min<double>(spacing, cv::norm(p - corners[static_cast<std::size_t>(r * cols + c + 1)]));
-      if (r + 1 < rows) spacing = std::min<double>(spacing, cv::norm(p - corners[static_cast<std::size_t>((r + 1) * cols + c)]));
+      if (c + 1 < cols)
+        spacing = std::min<double>(
+            spacing, cv::norm(p - corners[static_cast<std::size_t>(r * cols + c + 1)]));
+      if (r + 1 < rows)
+        spacing = std::min<double>(
+            spacing, cv::norm(p - corners[static_cast<std::size_t>((r + 1) * cols + c)]));
     }
   const int half = std::clamp(static_cast<int>(spacing * 0.4), 2, 11);
   cv::cornerSubPix(gray, corners, cv::Size(half, half), cv::Size(-1, -1),
@@ -88,8 +97,8 @@ std::vector<cv::Point3f> chessboardCorners(int cols, int rows, double square_mm)
   return grid;
 }
 
-CalibrationResult calibrateViews(const std::vector<std::vector<cv::Point2f>>& views, int width, int height,
-                                 const CalibrationOptions& options) {
+CalibrationResult calibrateViews(const std::vector<std::vector<cv::Point2f>>& views, int width,
+                                 int height, const CalibrationOptions& options) {
   if (views.empty()) throw std::invalid_argument("calibration: no views");
   const auto grid = chessboardCorners(options.board_cols, options.board_rows, options.square_mm);
   std::vector<std::vector<cv::Point3f>> objects(views.size(), grid);
@@ -99,8 +108,9 @@ CalibrationResult calibrateViews(const std::vector<std::vector<cv::Point2f>>& vi
   try {
     // OpenCV calib3d docs: calibrateCamera (Zhang 2000, then Levenberg-Marquardt over all views),
     // the 5-coefficient model k1 k2 p1 p2 k3
-    rms = cv::calibrateCamera(objects, views, cv::Size(width, height), K, dist, rvecs, tvecs, 0,
-                              cv::TermCriteria(cv::TermCriteria::COUNT + cv::TermCriteria::EPS, 100, 1e-12));
+    rms = cv::calibrateCamera(
+        objects, views, cv::Size(width, height), K, dist, rvecs, tvecs, 0,
+        cv::TermCriteria(cv::TermCriteria::COUNT + cv::TermCriteria::EPS, 100, 1e-12));
   } catch (const cv::Exception& e) {
     throw std::invalid_argument(std::string("calibration failed: ") + e.what());
   }
@@ -112,7 +122,9 @@ CalibrationResult calibrateViews(const std::vector<std::vector<cv::Point2f>>& vi
   k.fy = K.at<double>(1, 1);
   k.cx = K.at<double>(0, 2);
   k.cy = K.at<double>(1, 2);
-  const auto d = [&](int i) { return i < static_cast<int>(dist.total()) ? dist.at<double>(i) : 0.0; };
+  const auto d = [&](int i) {
+    return i < static_cast<int>(dist.total()) ? dist.at<double>(i) : 0.0;
+  };
   k.k1 = d(0);
   k.k2 = d(1);
   k.p1 = d(2);
@@ -124,7 +136,8 @@ CalibrationResult calibrateViews(const std::vector<std::vector<cv::Point2f>>& vi
   std::snprintf(buf, sizeof buf, "calibration (rms %.3g px, %d views)", rms, r.views);
   k.source = buf;
   if (auto problem = capture::intrinsicsProblem(k))
-    throw std::invalid_argument("calibration failed: " + *problem + " (the views are too few or too alike)");
+    throw std::invalid_argument("calibration failed: " + *problem +
+                                " (the views are too few or too alike)");
   return r;
 }
 
@@ -143,10 +156,11 @@ CalibrationResult calibrate(FrameSource& source, const CalibrationOptions& optio
     if (size.empty()) {
       size = frame.bgr.size();
     } else if (frame.bgr.size() != size) {
-      throw MediaError(source.name(), "frame " + std::to_string(frame.index) + " is " +
-                                          std::to_string(frame.bgr.cols) + "x" + std::to_string(frame.bgr.rows) +
-                                          ", the first was " + std::to_string(size.width) + "x" +
-                                          std::to_string(size.height) + ": a calibration needs one image size");
+      throw MediaError(source.name(),
+                       "frame " + std::to_string(frame.index) + " is " +
+                           std::to_string(frame.bgr.cols) + "x" + std::to_string(frame.bgr.rows) +
+                           ", the first was " + std::to_string(size.width) + "x" +
+                           std::to_string(size.height) + ": a calibration needs one image size");
     }
     ++looked;
     if (auto corners = findChessboard(frame.bgr, options.board_cols, options.board_rows)) {
@@ -160,13 +174,15 @@ CalibrationResult calibrate(FrameSource& source, const CalibrationOptions& optio
   if (static_cast<int>(found.size()) < options.min_views) {
     const std::string board = "a " + boardText(options) + " chessboard (inner corners)";
     if (found.empty())
-      throw ChessboardNotFound(source.name() + ": no " + boardText(options) +
-                               " chessboard (inner corners) found in any of the " + std::to_string(looked) +
-                               (looked == 1 ? " frame" : " frames") +
-                               " looked at (check --board: a board of 10x7 squares has 9x6 inner corners)");
-    throw ChessboardNotFound(source.name() + ": " + board + " found in only " + std::to_string(found.size()) +
-                             " of the " + std::to_string(looked) + " frames looked at; at least " +
-                             std::to_string(options.min_views) + " views are needed");
+      throw ChessboardNotFound(
+          source.name() + ": no " + boardText(options) +
+          " chessboard (inner corners) found in any of the " + std::to_string(looked) +
+          (looked == 1 ? " frame" : " frames") +
+          " looked at (check --board: a board of 10x7 squares has 9x6 inner corners)");
+    throw ChessboardNotFound(source.name() + ": " + board + " found in only " +
+                             std::to_string(found.size()) + " of the " + std::to_string(looked) +
+                             " frames looked at; at least " + std::to_string(options.min_views) +
+                             " views are needed");
   }
   std::vector<std::vector<cv::Point2f>> views;
   std::vector<std::int64_t> viewFrames;

@@ -36,7 +36,9 @@ std::string g_dqmotion;
 constexpr int kCols = 9, kRows = 6;
 constexpr double kSquare = 20;
 
-fs::path workDir() { return dqm::testing::scratchDir("apps_calibrate"); }
+fs::path workDir() {
+  return dqm::testing::scratchDir("apps_calibrate");
+}
 
 struct CliRun {
   int rc;
@@ -52,12 +54,15 @@ std::string slurp(const fs::path& p) {
 
 CliRun run(const std::string& args) {
   const fs::path out = workDir() / "stdout.txt", err = workDir() / "stderr.txt";
-  const std::string cmd = "'" + g_dqmotion + "' " + args + " >'" + out.string() + "' 2>'" + err.string() + "'";
+  const std::string cmd =
+      "'" + g_dqmotion + "' " + args + " >'" + out.string() + "' 2>'" + err.string() + "'";
   const int status = std::system(cmd.c_str());
   return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(out), slurp(err)};
 }
 
-std::string q(const fs::path& p) { return "'" + p.string() + "'"; }
+std::string q(const fs::path& p) {
+  return "'" + p.string() + "'";
+}
 
 const TrueCamera& truth() {
   static const TrueCamera cam;  // fx = fy = 800, cx 330, cy 235, k1 -0.1, 640x480
@@ -100,7 +105,8 @@ const fs::path& noBoards() {
   return dir;
 }
 
-void expectTruth(const io::CalibrationRecord& r, double fTolerance = 0.01, double cTolerance = 2.0) {
+void expectTruth(const io::CalibrationRecord& r, double fTolerance = 0.01,
+                 double cTolerance = 2.0) {
   const auto& k = r.intrinsics;
   EXPECT_NEAR(k.fx, truth().fx, fTolerance * truth().fx);
   EXPECT_NEAR(k.fy, truth().fy, fTolerance * truth().fy);
@@ -118,12 +124,15 @@ TEST(CalibrateCli, RecoversTheKnownIntrinsicsAsYamlAndJson) {
   const fs::path yaml = workDir() / "calib.yaml", json = workDir() / "calib.json";
   const auto a = run("calibrate " + q(boards()) + " -o " + q(yaml) + " --board 9x6 --square 20");
   ASSERT_EQ(a.rc, 0) << a.out << a.err;
-  EXPECT_NE(a.out.find("found in 15 of 15 frames looked at, 15 views used"), std::string::npos) << a.out;
+  EXPECT_NE(a.out.find("found in 15 of 15 frames looked at, 15 views used"), std::string::npos)
+      << a.out;
   EXPECT_NE(a.out.find("rms reprojection error"), std::string::npos) << a.out;
   const auto r = io::readCalibrationFile(yaml);
   const auto& k = r.intrinsics;
-  std::printf("CLI recovered fx %.3f fy %.3f cx %.3f cy %.3f k1 %.5f, rms %.4f px (truth 800 800 330 235 -0.1)\n",
-              k.fx, k.fy, k.cx, k.cy, k.k1, *r.rms_px);
+  std::printf(
+      "CLI recovered fx %.3f fy %.3f cx %.3f cy %.3f k1 %.5f, rms %.4f px (truth 800 800 330 235 "
+      "-0.1)\n",
+      k.fx, k.fy, k.cx, k.cy, k.k1, *r.rms_px);
   expectTruth(r);
   EXPECT_NEAR(k.k1, truth().k1, 0.02);
   EXPECT_EQ(r.views, 15);
@@ -154,13 +163,15 @@ TEST(CalibrateCli, EveryNthFrameAndMaxViews) {
   EXPECT_EQ(r.frames, 5);  // frames 0, 3, 6, 9, 12
   EXPECT_EQ(r.views, 4);
   EXPECT_EQ(r.square_mm, 25);  // the default
-  EXPECT_NE(a.out.find("found in 5 of 5 frames looked at, 4 views used"), std::string::npos) << a.out;
+  EXPECT_NE(a.out.find("found in 5 of 5 frames looked at, 4 views used"), std::string::npos)
+      << a.out;
 }
 
 TEST(CalibrateCli, AVideoWorksToo) {
   const fs::path video = workDir() / "boards.avi";
   {
-    cv::VideoWriter w(video.string(), cv::VideoWriter::fourcc('M', 'J', 'P', 'G'), 10, cv::Size(640, 480));
+    cv::VideoWriter w(video.string(), cv::VideoWriter::fourcc('M', 'J', 'P', 'G'), 10,
+                      cv::Size(640, 480));
     if (!w.isOpened()) GTEST_SKIP() << "this OpenCV cannot write MJPEG AVI";
     w.set(cv::VIDEOWRITER_PROP_QUALITY, 100);
     const auto poses = renderer().poses(12, kCols, kRows, kSquare, 33);
@@ -188,15 +199,18 @@ TEST(CalibrateCli, OpenCvsOwnSampleViews) {
   fs::create_directories(dir);
   for (const auto& e : fs::directory_iterator(samples)) {
     const std::string n = e.path().filename().string();
-    if (n.size() == 10 && n.starts_with("left") && n.ends_with(".jpg")) fs::copy_file(e.path(), dir / n);
+    if (n.size() == 10 && n.starts_with("left") && n.ends_with(".jpg"))
+      fs::copy_file(e.path(), dir / n);
   }
   const fs::path out = workDir() / "left.yaml";
   const auto a = run("calibrate " + q(dir) + " -o " + q(out));
   ASSERT_EQ(a.rc, 0) << a.out << a.err;
   const auto r = io::readCalibrationFile(out);
-  std::printf("OpenCV samples: fx %.2f fy %.2f cx %.2f cy %.2f, rms %.3f px, %d views (OpenCV: 535.9 535.9 342.3 "
-              "235.6)\n",
-              r.intrinsics.fx, r.intrinsics.fy, r.intrinsics.cx, r.intrinsics.cy, *r.rms_px, *r.views);
+  std::printf(
+      "OpenCV samples: fx %.2f fy %.2f cx %.2f cy %.2f, rms %.3f px, %d views (OpenCV: 535.9 535.9 "
+      "342.3 "
+      "235.6)\n",
+      r.intrinsics.fx, r.intrinsics.fy, r.intrinsics.cx, r.intrinsics.cy, *r.rms_px, *r.views);
   EXPECT_NEAR(r.intrinsics.fx, 535.9, 0.015 * 535.9);
   EXPECT_NEAR(r.intrinsics.fy, 535.9, 0.015 * 535.9);
   EXPECT_NEAR(r.intrinsics.cx, 342.3, 3);
@@ -216,7 +230,8 @@ TEST(CalibrateCli, NoChessboardSaysInHowManyFramesAndKeepsTheOldFile) {
   EXPECT_EQ(std::count(a.err.begin(), a.err.end(), '\n'), 1) << "one error line:\n" << a.err;
   EXPECT_EQ(slurp(out), before);
   // the wrong board size: not found either, and said so with the size asked for
-  const auto b = run("calibrate " + q(boards()) + " -o " + q(workDir() / "x.yaml") + " --board 8x6 --every 5");
+  const auto b =
+      run("calibrate " + q(boards()) + " -o " + q(workDir() / "x.yaml") + " --board 8x6 --every 5");
   EXPECT_EQ(b.rc, 2) << b.err;
   EXPECT_NE(b.err.find("no 8x6 chessboard (inner corners) found in any of the 3 frames looked at"),
             std::string::npos)
@@ -271,7 +286,8 @@ TEST(CameraOptions, DefaultFovIsSaid) {
   const auto k = cli::resolveCamera(o, 640, 480);
   EXPECT_NEAR(k.fx, 320 / std::tan(30 * 3.14159265358979323846 / 180), 1e-9);
   EXPECT_EQ(k.source, "fov 60 deg (default)");
-  EXPECT_EQ(cli::cameraLine("capture", k).rfind("capture: camera: fov 60 deg (default): fx 554.3", 0), 0)
+  EXPECT_EQ(
+      cli::cameraLine("capture", k).rfind("capture: camera: fov 60 deg (default): fx 554.3", 0), 0)
       << cli::cameraLine("capture", k);
   EXPECT_NE(app.help().find("default 60"), std::string::npos) << app.help();
 }

@@ -18,7 +18,9 @@ namespace fs = std::filesystem;
 
 namespace {
 
-fs::path dir() { return dqm::testing::scratchDir("io_calibration_file"); }
+fs::path dir() {
+  return dqm::testing::scratchDir("io_calibration_file");
+}
 
 void writeText(const fs::path& p, const std::string& text) {
   std::ofstream f(p, std::ios::binary);
@@ -150,9 +152,11 @@ TEST(CalibrationFile, ReadsTheDocumentedSubset) {
   EXPECT_EQ(r.intrinsics.k1, -0.1);
   EXPECT_FALSE(r.rms_px);
   // four coefficients: k3 = 0; quoted strings, unknown keys and CRLF line ends are fine
-  writeText(p,
-            "%YAML 1.2\r\nimage_width: 640\r\nimage_height: 480\r\nfx: 800\r\nfy: 800\r\ncx: 320\r\n"
-            "cy: 240\r\ndistortion: [-0.1, 0.01, 0, 0]\r\nboard: \"7x5\"\r\nmade_by: 'someone # not a comment'\r\n");
+  writeText(
+      p,
+      "%YAML 1.2\r\nimage_width: 640\r\nimage_height: 480\r\nfx: 800\r\nfy: 800\r\ncx: 320\r\n"
+      "cy: 240\r\ndistortion: [-0.1, 0.01, 0, 0]\r\nboard: \"7x5\"\r\nmade_by: 'someone # not a "
+      "comment'\r\n");
   const auto q = readCalibrationFile(p);
   EXPECT_EQ(q.intrinsics.k2, 0.01);
   EXPECT_EQ(q.intrinsics.k3, 0);
@@ -194,11 +198,13 @@ TEST(CalibrationFile, MalformedFilesAreOneErrorNamingTheFile) {
       {"negative_fy.yaml", with("fy", "-800"), "focal lengths"},
       {"cx_outside.yaml", with("cx", "700"), "principal point"},
       {"cy_negative.yaml", with("cy", "-1"), "principal point"},
-      {"width_fraction.yaml", with("image_width", "640.5"), "'image_width': expected a whole number"},
+      {"width_fraction.yaml", with("image_width", "640.5"),
+       "'image_width': expected a whole number"},
       {"width_zero.yaml", with("image_width", "0"), "'image_width'"},
       {"short_distortion.yaml", with("distortion", "[-0.1, 0]"), "found 2"},
       {"long_distortion.yaml", with("distortion", "[0, 0, 0, 0, 0, 0, 0, 0]"), "found 8"},
-      {"bad_coefficient.yaml", with("distortion", "[-0.1, x, 0, 0, 0]"), "'distortion': expected a finite number"},
+      {"bad_coefficient.yaml", with("distortion", "[-0.1, x, 0, 0, 0]"),
+       "'distortion': expected a finite number"},
       {"open_list.yaml", with("distortion", "[-0.1, 0, 0"), "must end with ']'"},
       {"scalar_distortion.yaml", with("distortion", "-0.1"), "expected a list"},
       {"nested.yaml", with("distortion", "\n  - -0.1\n  - 0"), "nested"},

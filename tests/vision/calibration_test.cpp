@@ -44,7 +44,8 @@ fs::path scratch() {
     fs::create_directories(p);
     std::atexit([] {
       std::error_code ec;
-      fs::remove_all(fs::temp_directory_path() / ("dqm_vision_calibration_" + std::to_string(::getpid())), ec);
+      fs::remove_all(
+          fs::temp_directory_path() / ("dqm_vision_calibration_" + std::to_string(::getpid())), ec);
     });
     return p;
   }();
@@ -60,7 +61,8 @@ fs::path boardFolder(const std::string& name, int n, unsigned seed = 1) {
   for (int i = 0; i < n; ++i) {
     char file[32];
     std::snprintf(file, sizeof file, "view_%03d.png", i);
-    cv::imwrite((dir / file).string(), renderer().render(kCols, kRows, kSquare, poses[static_cast<std::size_t>(i)]));
+    cv::imwrite((dir / file).string(),
+                renderer().render(kCols, kRows, kSquare, poses[static_cast<std::size_t>(i)]));
   }
   return dir;
 }
@@ -111,9 +113,11 @@ TEST(Calibration, RecoversTheKnownIntrinsicsFromAFolder) {
   long calls = 0;
   const auto r = calibrate(*source, boardOptions(), [&](long, int) { ++calls; });
   const auto& k = r.intrinsics;
-  std::printf("recovered fx %.3f fy %.3f cx %.3f cy %.3f k1 %.5f k2 %.5f p1 %.6f p2 %.6f k3 %.5f, rms %.4f px, "
-              "%d views of %ld frames (truth fx 800 fy 800 cx 330 cy 235 k1 -0.1)\n",
-              k.fx, k.fy, k.cx, k.cy, k.k1, k.k2, k.p1, k.p2, k.k3, r.rms_px, r.views, r.frames);
+  std::printf(
+      "recovered fx %.3f fy %.3f cx %.3f cy %.3f k1 %.5f k2 %.5f p1 %.6f p2 %.6f k3 %.5f, rms %.4f "
+      "px, "
+      "%d views of %ld frames (truth fx 800 fy 800 cx 330 cy 235 k1 -0.1)\n",
+      k.fx, k.fy, k.cx, k.cy, k.k1, k.k2, k.p1, k.p2, k.k3, r.rms_px, r.views, r.frames);
   EXPECT_NEAR(k.fx, truth().fx, 0.01 * truth().fx);
   EXPECT_NEAR(k.fy, truth().fy, 0.01 * truth().fy);
   EXPECT_NEAR(k.cx, truth().cx, 2.0);
@@ -173,7 +177,8 @@ TEST(Calibration, EveryNthFrameAndAtMostMaxViews) {
 TEST(Calibration, NoChessboardSaysInHowManyFrames) {
   const fs::path dir = scratch() / "no_board";
   fs::create_directories(dir);
-  for (int i = 0; i < 6; ++i) cv::imwrite((dir / ("f" + std::to_string(i) + ".png")).string(), noise(i + 1));
+  for (int i = 0; i < 6; ++i)
+    cv::imwrite((dir / ("f" + std::to_string(i) + ".png")).string(), noise(i + 1));
   auto source = openSource(dir.string());
   try {
     calibrate(*source, boardOptions());

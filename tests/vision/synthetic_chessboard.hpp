@@ -37,7 +37,8 @@ struct BoardPose {
 
 class ChessboardRenderer {
  public:
-  explicit ChessboardRenderer(const TrueCamera& cam, int supersample = 4) : cam_(cam), s_(supersample) {
+  explicit ChessboardRenderer(const TrueCamera& cam, int supersample = 4)
+      : cam_(cam), s_(supersample) {
     std::vector<cv::Point2f> px;
     px.reserve(static_cast<std::size_t>(cam.width) * cam.height * s_ * s_);
     for (int v = 0; v < cam.height; ++v)
@@ -46,8 +47,9 @@ class ChessboardRenderer {
           for (int i = 0; i < s_; ++i)  // sub-pixel centres; pixel centres at integers (OpenCV)
             px.emplace_back(static_cast<float>(u - 0.5 + (i + 0.5) / s_),
                             static_cast<float>(v - 0.5 + (j + 0.5) / s_));
-    cv::undistortPoints(px, rays_, cam.K(), cam.dist(), cv::noArray(), cv::noArray(),
-                        cv::TermCriteria(cv::TermCriteria::COUNT | cv::TermCriteria::EPS, 100, 1e-12));
+    cv::undistortPoints(
+        px, rays_, cam.K(), cam.dist(), cv::noArray(), cv::noArray(),
+        cv::TermCriteria(cv::TermCriteria::COUNT | cv::TermCriteria::EPS, 100, 1e-12));
   }
 
   /// The BGR picture of the board at `pose`.
@@ -55,8 +57,8 @@ class ChessboardRenderer {
     cv::Matx33d R;
     cv::Rodrigues(pose.rvec, R);
     // homography board (x, y, 1) -> camera ray: [r1 r2 t] (Zhang 2000)
-    const cv::Matx33d H(R(0, 0), R(0, 1), pose.tvec[0], R(1, 0), R(1, 1), pose.tvec[1], R(2, 0), R(2, 1),
-                        pose.tvec[2]);
+    const cv::Matx33d H(R(0, 0), R(0, 1), pose.tvec[0], R(1, 0), R(1, 1), pose.tvec[1], R(2, 0),
+                        R(2, 1), pose.tvec[2]);
     const cv::Matx33d Hi = H.inv();
     cv::Mat gray(cam_.height, cam_.width, CV_8UC1);
     const double x0 = -2 * square, x1 = (cols + 1) * square;  // board with its white margin
@@ -130,7 +132,8 @@ class ChessboardRenderer {
   bool inView(int cols, int rows, double square, const BoardPose& p) const {
     // the outline of the board with its margin, sampled along each edge (distortion bends it)
     std::vector<cv::Point3f> outline;
-    const double x0 = -2 * square, x1 = (cols + 1) * square, y0 = -2 * square, y1 = (rows + 1) * square;
+    const double x0 = -2 * square, x1 = (cols + 1) * square, y0 = -2 * square,
+                 y1 = (rows + 1) * square;
     for (int i = 0; i <= 20; ++i) {
       const double a = i / 20.0;
       outline.emplace_back(static_cast<float>(x0 + a * (x1 - x0)), static_cast<float>(y0), 0.f);
@@ -141,7 +144,9 @@ class ChessboardRenderer {
     std::vector<cv::Point2f> px;
     cv::projectPoints(outline, p.rvec, p.tvec, cam_.K(), cam_.dist(), px);
     for (const auto& q : px)
-      if (q.x < 8 || q.y < 8 || q.x > static_cast<float>(cam_.width - 9) || q.y > static_cast<float>(cam_.height - 9)) return false;
+      if (q.x < 8 || q.y < 8 || q.x > static_cast<float>(cam_.width - 9) ||
+          q.y > static_cast<float>(cam_.height - 9))
+        return false;
     return true;
   }
 

@@ -1,6 +1,6 @@
-// dqmotion capture: the pinhole camera model with lens distortion (issue 12 item 1; docs/camera.md).
-// Pure code: no I/O, no OpenCV. The calibration file is read by io/calibration_file.hpp and made
-// by vision/calibration.hpp (`dqmotion calibrate`).
+// dqmotion capture: the pinhole camera model with lens distortion (issue 12 item 1;
+// docs/camera.md). Pure code: no I/O, no OpenCV. The calibration file is read by
+// io/calibration_file.hpp and made by vision/calibration.hpp (`dqmotion calibrate`).
 //
 // Coordinates. Pixels (u, v): OpenCV's convention, u right, v down, the centre of the top-left
 // pixel at (0, 0). Camera points (x, y, z): OpenCV's camera frame, x right, y down, z forward
@@ -55,7 +55,8 @@ struct CameraIntrinsics {
 CameraIntrinsics intrinsicsFromFov(int width, int height,
                                    double horizontalFovDeg = kDefaultHorizontalFovDeg);
 
-/// The horizontal field of view of `k` in degrees: 2 atan((w/2) / fx) (pinhole, distortion ignored).
+/// The horizontal field of view of `k` in degrees: 2 atan((w/2) / fx) (pinhole, distortion
+/// ignored).
 double horizontalFovDeg(const CameraIntrinsics& k);
 
 /// True when w1 x h1 and w2 x h2 have the same aspect ratio within `tolerance` (relative), e.g.
@@ -66,7 +67,8 @@ bool sameAspectRatio(int w1, int h1, int w2, int h2, double tolerance = 0.01);
 /// fy, cy by height / k.height (continuous pixel coordinates; the half-pixel shift of OpenCV's
 /// pixel-centre origin is ignored, at most |s - 1| / 2 px); distortion is unchanged (it acts on
 /// normalised coordinates). The source gains " scaled from WxH". Throws std::invalid_argument
-/// (naming both sizes) for another aspect ratio or a size <= 0. The same size returns `k` unchanged.
+/// (naming both sizes) for another aspect ratio or a size <= 0. The same size returns `k`
+/// unchanged.
 CameraIntrinsics scaledTo(const CameraIntrinsics& k, int width, int height);
 
 /// What is wrong with `k`, or nullopt: width and height > 0; fx, fy finite and > 0; cx in
@@ -95,8 +97,12 @@ Vec3 unprojectPinhole(const CameraIntrinsics& k, const Eigen::Vector2d& uv, doub
 
 /// OpenCV camera frame (x right, y down, z forward) -> SPEC §3's camera frame C (x right, y up,
 /// z toward the viewer): (x, -y, -z). Its own inverse.
-inline Vec3 toFrameC(const Vec3& p) { return {p.x(), -p.y(), -p.z()}; }
-inline Vec3 fromFrameC(const Vec3& p) { return {p.x(), -p.y(), -p.z()}; }
+inline Vec3 toFrameC(const Vec3& p) {
+  return {p.x(), -p.y(), -p.z()};
+}
+inline Vec3 fromFrameC(const Vec3& p) {
+  return {p.x(), -p.y(), -p.z()};
+}
 
 /// One line for outputs: "<source>: fx 800.0 fy 800.0 cx 320.0 cy 240.0 px, 640x480[, distortion
 /// k1 .. k3]".

@@ -24,7 +24,8 @@
 // or quoted strings; anything else (nesting, block lists, anchors) is an error naming the line.
 // Required: image_width, image_height, fx, fy, cx, cy, distortion (4 or 5 numbers; k3 = 0 when
 // 4). The rest is optional; unknown keys are ignored (later versions may add some); a key given
-// twice is an error in YAML (JSON keeps the last). Numbers are written in their shortest round-trip form (number_format.hpp).
+// twice is an error in YAML (JSON keeps the last). Numbers are written in their shortest round-trip
+// form (number_format.hpp).
 #pragma once
 
 #include <filesystem>
@@ -38,10 +39,10 @@ namespace dqm::io {
 
 /// What a calibration file holds.
 struct CalibrationRecord {
-  capture::CameraIntrinsics intrinsics;  ///< width/height: the image size calibrated
-  std::optional<double> rms_px;          ///< RMS reprojection error over the views, pixels
-  std::optional<int> views;              ///< views (frames with the board) used
-  std::optional<long> frames;            ///< frames looked at
+  capture::CameraIntrinsics intrinsics;       ///< width/height: the image size calibrated
+  std::optional<double> rms_px;               ///< RMS reprojection error over the views, pixels
+  std::optional<int> views;                   ///< views (frames with the board) used
+  std::optional<long> frames;                 ///< frames looked at
   std::optional<int> board_cols, board_rows;  ///< the board's INNER corners (OpenCV patternSize)
   std::optional<double> square_mm;            ///< the board's square size
 };

@@ -37,12 +37,12 @@ struct CalibrationOptions {
 };
 
 struct CalibrationResult {
-  capture::CameraIntrinsics intrinsics;  ///< source "calibration (rms R px, N views)"
-  double rms_px = 0;                     ///< RMS reprojection error over every corner of the views
-  int views = 0;                         ///< views used by calibrateCamera
-  int views_found = 0;                   ///< frames where the board was found (>= views)
-  long frames = 0;                       ///< frames looked at
-  std::vector<std::int64_t> view_frames; ///< the frame numbers of the views used
+  capture::CameraIntrinsics intrinsics;   ///< source "calibration (rms R px, N views)"
+  double rms_px = 0;                      ///< RMS reprojection error over every corner of the views
+  int views = 0;                          ///< views used by calibrateCamera
+  int views_found = 0;                    ///< frames where the board was found (>= views)
+  long frames = 0;                        ///< frames looked at
+  std::vector<std::int64_t> view_frames;  ///< the frame numbers of the views used
 };
 
 /// The board was not found in enough frames. An invalid_argument (bad input, CLI exit 2); the
@@ -62,8 +62,8 @@ std::vector<cv::Point3f> chessboardCorners(int cols, int rows, double square_mm)
 
 /// cv::calibrateCamera over `views` (corner lists of findChessboard) of image size w x h.
 /// Throws std::invalid_argument when there are fewer than 1 view or the fit fails.
-CalibrationResult calibrateViews(const std::vector<std::vector<cv::Point2f>>& views, int width, int height,
-                                 const CalibrationOptions& options);
+CalibrationResult calibrateViews(const std::vector<std::vector<cv::Point2f>>& views, int width,
+                                 int height, const CalibrationOptions& options);
 
 /// Called after each frame looked at: (frames looked at, views found so far).
 using CalibrationProgress = std::function<void(long frames, int views)>;
@@ -75,6 +75,7 @@ using CalibrationStop = std::function<bool()>;
 /// (inner corners) found in any of the 120 frames looked at ..."), MediaError when no frame can be
 /// read or the frames change size, and whatever the source throws.
 CalibrationResult calibrate(FrameSource& source, const CalibrationOptions& options,
-                            const CalibrationProgress& progress = {}, const CalibrationStop& stop = {});
+                            const CalibrationProgress& progress = {},
+                            const CalibrationStop& stop = {});
 
 }  // namespace dqm::vision
