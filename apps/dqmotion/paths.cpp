@@ -55,13 +55,15 @@ int checkPaths(const std::string& command, const std::vector<NamedPath>& inputs,
     if (o.path.empty()) continue;
     for (const NamedPath& in : inputs)
       if (samePath(o.path, in.path))
-        return refuse(o.label + " " + o.path.string() + " is the " + in.label + " " + in.path.string() +
-                      " (the same file): refusing to overwrite an input; choose another output name");
+        return refuse(
+            o.label + " " + o.path.string() + " is the " + in.label + " " + in.path.string() +
+            " (the same file): refusing to overwrite an input; choose another output name");
     for (std::size_t j = 0; j < i; ++j)
       if (samePath(o.path, outputs[j].path))
-        return refuse(o.label + " " + o.path.string() + " and " + outputs[j].label + " " +
-                      outputs[j].path.string() +
-                      " are the same file: one output would overwrite the other; give them different names");
+        return refuse(
+            o.label + " " + o.path.string() + " and " + outputs[j].label + " " +
+            outputs[j].path.string() +
+            " are the same file: one output would overwrite the other; give them different names");
   }
   return kOk;
 }

@@ -2,7 +2,8 @@
 //
 // Every subcommand names its inputs and outputs before it writes anything:
 //
-//   if (int rc = checkPaths("design", {{"input", in}}, {{"-o", out}, {"--control-points", cp}})) return rc;
+//   if (int rc = checkPaths("design", {{"input", in}}, {{"-o", out}, {"--control-points", cp}}))
+//     return rc;
 //
 // Two names are the same file when they reach the same inode on the same device (hard links,
 // symbolic links, "./x" and "x"), compared by std::filesystem::equivalent (stat's st_dev and

@@ -1,4 +1,5 @@
-// dqmotion io: safe result files (temporary + fsync + rename, exclusive locks); see atomic_file.hpp.
+// dqmotion io: safe result files (temporary + fsync + rename, exclusive locks); see
+// atomic_file.hpp.
 #include "dqm/io/atomic_file.hpp"
 
 #include <fcntl.h>
@@ -22,13 +23,17 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::string reason(int err) { return std::error_code(err, std::generic_category()).message(); }
+std::string reason(int err) {
+  return std::error_code(err, std::generic_category()).message();
+}
 
 [[noreturn]] void fail(const std::string& what, int err) {
   throw std::runtime_error(what + ": " + reason(err));
 }
 
-fs::path folderOf(const fs::path& p) { return p.has_parent_path() ? p.parent_path() : fs::path("."); }
+fs::path folderOf(const fs::path& p) {
+  return p.has_parent_path() ? p.parent_path() : fs::path(".");
+}
 
 /// The path to replace: a symbolic link is followed (the file it names is replaced).
 fs::path resolveTarget(const fs::path& target) {
@@ -143,7 +148,8 @@ OutputLock::OutputLock(const fs::path& target) : path_(lockPathFor(resolveTarget
     }
     // The lock file may have been removed by its previous holder between our open and lock:
     // then this lock guards nothing; retry on the file now at the path.
-    struct stat a {}, b {};
+    struct stat a {
+    }, b{};
     if (::fstat(fd, &a) == 0 && ::stat(path_.c_str(), &b) == 0 && a.st_dev == b.st_dev &&
         a.st_ino == b.st_ino) {
       fd_ = fd;
@@ -155,9 +161,13 @@ OutputLock::OutputLock(const fs::path& target) : path_(lockPathFor(resolveTarget
   throw OutputBusy("cannot lock " + path_.string() + ": its lock file keeps being replaced");
 }
 
-OutputLock::~OutputLock() { release(); }
+OutputLock::~OutputLock() {
+  release();
+}
 
-OutputLock::OutputLock(OutputLock&& o) noexcept : fd_(o.fd_), path_(std::move(o.path_)) { o.fd_ = -1; }
+OutputLock::OutputLock(OutputLock&& o) noexcept : fd_(o.fd_), path_(std::move(o.path_)) {
+  o.fd_ = -1;
+}
 
 OutputLock& OutputLock::operator=(OutputLock&& o) noexcept {
   if (this != &o) {
@@ -233,9 +243,15 @@ std::ostream& AtomicFile::stream() {
   return m.out;
 }
 
-const fs::path& AtomicFile::tempPath() const { return impl_->temp; }
-const fs::path& AtomicFile::target() const { return impl_->target; }
-bool AtomicFile::committed() const { return impl_->committed; }
+const fs::path& AtomicFile::tempPath() const {
+  return impl_->temp;
+}
+const fs::path& AtomicFile::target() const {
+  return impl_->target;
+}
+bool AtomicFile::committed() const {
+  return impl_->committed;
+}
 
 void AtomicFile::commit() {
   Impl& m = *impl_;
@@ -250,7 +266,9 @@ void AtomicFile::commit() {
     m.out.close();
     if (m.out.fail())
       failed("error writing " + m.target.string() + (m.writeErrno || errno ? "" : " (disk full?)"),
-             m.writeErrno ? m.writeErrno : errno ? errno : EIO);
+             m.writeErrno ? m.writeErrno
+             : errno      ? errno
+                          : EIO);
   }
   if (m.inPlace) {
     m.committed = true;
@@ -342,8 +360,8 @@ namespace {
 std::vector<std::string> listFiles(const fs::path& dir) {
   std::vector<std::string> out;
   std::error_code ec;
-  for (auto it = fs::recursive_directory_iterator(dir, ec); !ec && it != fs::recursive_directory_iterator();
-       it.increment(ec))
+  for (auto it = fs::recursive_directory_iterator(dir, ec);
+       !ec && it != fs::recursive_directory_iterator(); it.increment(ec))
     if (!it->is_directory()) out.push_back(fs::relative(it->path(), dir).generic_string());
   std::sort(out.begin(), out.end());
   return out;
@@ -356,11 +374,14 @@ fs::path normalTarget(fs::path t) {
 
 }  // namespace
 
-AtomicFolder::AtomicFolder(fs::path target) : target_(normalTarget(std::move(target))), lock_(target_) {
+AtomicFolder::AtomicFolder(fs::path target)
+    : target_(normalTarget(std::move(target))), lock_(target_) {
   std::error_code ec;
   if (fs::exists(target_, ec) && !fs::is_directory(target_, ec))
-    throw std::runtime_error("cannot write the folder " + target_.string() + ": a file has that name");
-  std::string name = (folderOf(target_) / ("." + target_.filename().string() + ".tmp-XXXXXX")).string();
+    throw std::runtime_error("cannot write the folder " + target_.string() +
+                             ": a file has that name");
+  std::string name =
+      (folderOf(target_) / ("." + target_.filename().string() + ".tmp-XXXXXX")).string();
   if (::mkdtemp(name.data()) == nullptr)
     fail("cannot create a temporary folder beside " + target_.string(), errno);
   (void)::chmod(name.c_str(), static_cast<mode_t>(0777 & ~currentUmask()));
@@ -398,11 +419,13 @@ FolderReplacement AtomicFolder::commit() {
       fs::remove_all(temp_, ec);
       fail("cannot move the results into " + target_.string(), err);
     }
-  } else if (::renameat2(AT_FDCWD, temp_.c_str(), AT_FDCWD, target_.c_str(), RENAME_EXCHANGE) == 0) {
+  } else if (::renameat2(AT_FDCWD, temp_.c_str(), AT_FDCWD, target_.c_str(), RENAME_EXCHANGE) ==
+             0) {
     fs::remove_all(temp_, ec);  // now the old folder
   } else {
     // no atomic exchange on this file system: move the old folder aside, then the new one in
-    std::string old = (folderOf(target_) / ("." + target_.filename().string() + ".old-XXXXXX")).string();
+    std::string old =
+        (folderOf(target_) / ("." + target_.filename().string() + ".old-XXXXXX")).string();
     if (::mkdtemp(old.data()) == nullptr || ::rename(target_.c_str(), old.c_str()) != 0) {
       const int err = errno;
       fs::remove_all(temp_, ec);

@@ -97,7 +97,9 @@ TEST(AtomicFile, AFullDiskLeavesThePreviousFileAndNoFragment) {
   ASSERT_GE(pid, 0);
   if (pid == 0) {
     ::signal(SIGXFSZ, SIG_IGN);
-    struct rlimit rl {4096, 4096};
+    struct rlimit rl {
+      4096, 4096
+    };
     if (::setrlimit(RLIMIT_FSIZE, &rl) != 0) ::_exit(77);
     try {
       writeFileAtomically(d / "big.json", std::string(1 << 20, 'x'));
@@ -139,7 +141,8 @@ TEST(AtomicFile, ModeOfANewFileFollowsTheUmaskAndAnOldFileKeepsItsMode) {
   ::umask(old);
   EXPECT_EQ(fs::status(d / "a.txt").permissions() & fs::perms::all,
             fs::perms::owner_read | fs::perms::owner_write | fs::perms::group_read);
-  fs::permissions(d / "a.txt", fs::perms::owner_read | fs::perms::owner_write | fs::perms::others_read);
+  fs::permissions(d / "a.txt",
+                  fs::perms::owner_read | fs::perms::owner_write | fs::perms::others_read);
   writeFileAtomically(d / "a.txt", "b\n");
   EXPECT_EQ(fs::status(d / "a.txt").permissions() & fs::perms::all,
             fs::perms::owner_read | fs::perms::owner_write | fs::perms::others_read);
@@ -153,7 +156,8 @@ TEST(OutputLock, ASecondWriterFailsWithAMessageWhileTheLockIsHeld) {
     writeFileAtomically(d / "out.trc", "second writer\n");
     ADD_FAILURE() << "the second writer was not stopped";
   } catch (const OutputBusy& e) {
-    EXPECT_NE(std::string(e.what()).find("another writer is writing"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("another writer is writing"), std::string::npos)
+        << e.what();
     EXPECT_NE(std::string(e.what()).find("out.trc"), std::string::npos) << e.what();
   }
   EXPECT_EQ(slurp(d / "out.trc"), "first writer's file\n");

@@ -28,14 +28,18 @@ namespace {
 
 const double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-fs::path scratch(const std::string& name) { return dqm::testing::scratchDir("io_pose_values") / name; }
+fs::path scratch(const std::string& name) {
+  return dqm::testing::scratchDir("io_pose_values") / name;
+}
 
 void put(const fs::path& p, const std::string& text) {
   std::ofstream f(p, std::ios::binary);
   f << text;
 }
 
-bool finiteAndNonZero(const DualQuaternion& q) { return q.finite() && q.real.norm() > 0.1; }
+bool finiteAndNonZero(const DualQuaternion& q) {
+  return q.finite() && q.real.norm() > 0.1;
+}
 
 TrackSet oneTrack(std::vector<std::optional<DualQuaternion>> poses) {
   TrackSet s;
@@ -181,12 +185,14 @@ TEST(PoseValues, AHugeBadFieldIsNotEchoedWhole) {
 TEST(PoseValues, ACsvWithTwoPoseColumnSetsIsRefused) {
   // issue 19: dq and quat with different values silently used dq
   put(scratch("both.csv"),
-      "# kind: test\nq1,q2,q3,q4,q0_1,q0_2,q0_3,q0_4,qx,qy,qz,qw,x,y,z\n0,0,0,1,0,0,0,0,0,0,1,0,1,2,3\n");
+      "# kind: "
+      "test\nq1,q2,q3,q4,q0_1,q0_2,q0_3,q0_4,qx,qy,qz,qw,x,y,z\n0,0,0,1,0,0,0,0,0,0,1,0,1,2,3\n");
   try {
     readPoseCsv(scratch("both.csv"));
     ADD_FAILURE() << "two column sets were read";
   } catch (const ParseError& e) {
     EXPECT_EQ(e.line(), 2u);
-    EXPECT_NE(std::string(e.what()).find("two pose column sets (dq and quat)"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("two pose column sets (dq and quat)"), std::string::npos)
+        << e.what();
   }
 }
