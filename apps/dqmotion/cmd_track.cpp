@@ -50,8 +50,9 @@ int runTrack(const TrackArgs& a) {
   if (int rc = checkPaths("track", {{"input", a.input}}, {{"-o", a.output}, {"--overlay", a.overlay}}))
     return rc;
   const io::OutputLock outputLock(a.output);
-  std::optional<io::OutputLock> overlayLock;
-  if (!a.overlay.empty()) overlayLock.emplace(a.overlay);
+  // the overlay is written to a temporary beside it (same extension) and renamed when whole
+  std::optional<io::AtomicFile> overlayFile;
+  if (!a.overlay.empty()) overlayFile.emplace(a.overlay);
   interrupt::install();
   vision::SourceOptions so;
   so.fps = a.fps;
@@ -80,7 +81,7 @@ int runTrack(const TrackArgs& a) {
     if (f.pose) ++withPose;
     if (!a.overlay.empty()) {
       if (!video.isOpened()) {
-        video.open(a.overlay, cv::VideoWriter::fourcc('m', 'p', '4', 'v'), source->fps(), img.size());
+        video.open(overlayFile->tempPath().string(), cv::VideoWriter::fourcc('m', 'p', '4', 'v'), source->fps(), img.size());
         if (!video.isOpened()) throw std::runtime_error(a.overlay + ": cannot open the overlay video for writing");
       }
       cv::Mat canvas = img.clone();
@@ -119,8 +120,11 @@ int runTrack(const TrackArgs& a) {
     emit(*done, pending.front());
     pending.erase(pending.begin());
   }
-  writer.flush();
-  if (video.isOpened()) video.release();  // writes the MP4's index
+  if (frames > 0) writer.close();  // renamed over -o, whole (with no frame: see the throw below)
+  if (video.isOpened()) {
+    video.release();  // writes the MP4's index
+    overlayFile->commit();
+  }
   progress.finish();
   const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   if (interrupt::requested()) {

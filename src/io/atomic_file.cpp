@@ -218,7 +218,7 @@ AtomicFile::AtomicFile(fs::path target) : impl_(std::make_unique<Impl>()) {
     throw std::runtime_error("cannot write " + m.target.string() + ": no folder " + dir.string());
   m.lock = std::make_unique<OutputLock>(m.target);
   const std::string ext = m.target.extension().string();
-  std::string name = (dir / ("." + m.target.stem().string() + ".tmp-XXXXXX" + ext)).string();
+  std::string name = (dir / ("." + m.target.filename().string() + ".tmp-XXXXXX" + ext)).string();
   const int fd = ::mkstemps(name.data(), static_cast<int>(ext.size()));
   if (fd < 0) fail("cannot create a temporary file beside " + m.target.string(), errno);
   (void)::fchmod(fd, newFileMode(m.target));

@@ -2,6 +2,7 @@
 #include "dqm/io/landmarks_jsonl.hpp"
 
 #include <cmath>
+#include <exception>
 #include <limits>
 #include <stdexcept>
 
@@ -215,7 +216,7 @@ std::vector<LandmarkFrame> readLandmarksJsonl(const std::string& path) {
 void writeLandmarksJsonl(const std::string& path, std::span<const LandmarkFrame> frames) {
   LandmarkJsonlWriter w(path);
   for (const auto& f : frames) w.write(f);
-  w.flush();
+  w.close();
 }
 
 LandmarkJsonlReader::LandmarkJsonlReader(const std::string& path) : path_(path), in_(path, std::ios::binary) {
@@ -238,20 +239,44 @@ std::optional<LandmarkFrame> LandmarkJsonlReader::next() {
 }
 
 LandmarkJsonlWriter::LandmarkJsonlWriter(const std::string& path)
-    : path_(path), out_(path, std::ios::binary | std::ios::trunc) {
-  if (!out_) throw std::runtime_error(path + ": cannot open for writing");
+    : path_(path), exceptions_(std::uncaught_exceptions()) {
+  try {
+    file_ = std::make_unique<AtomicFile>(path);
+    file_->stream();
+  } catch (const OutputBusy&) {
+    throw;
+  } catch (const std::exception& e) {
+    throw std::runtime_error(path + ": cannot open for writing (" + e.what() + ")");
+  }
+}
+
+LandmarkJsonlWriter::~LandmarkJsonlWriter() {
+  if (!file_ || file_->committed()) return;
+  if (std::uncaught_exceptions() > exceptions_) return;  // unwinding: the temporary goes
+  try {
+    file_->commit();
+  } catch (...) {  // no throwing from a destructor; close() reports this
+  }
 }
 
 void LandmarkJsonlWriter::write(const LandmarkFrame& f) {
   const std::string line = formatLandmarkLine(f);  // throws before anything is written
-  out_ << line << '\n';
-  if (!out_) throw std::runtime_error(path_ + ": write failed");
+  std::ostream& out = file_->stream();
+  out << line << '\n';
+  if (!out) throw std::runtime_error(path_ + ": write failed");
   ++count_;
 }
 
 void LandmarkJsonlWriter::flush() {
-  out_.flush();
-  if (!out_) throw std::runtime_error(path_ + ": write failed");
+  std::ostream& out = file_->stream();
+  out.flush();
+  if (!out) throw std::runtime_error(path_ + ": write failed");
+}
+
+void LandmarkJsonlWriter::close() {
+  if (file_->committed()) return;
+  flush();
+  file_->commit();
 }
 
 }  // namespace dqm::io

@@ -8,6 +8,7 @@
 
 #include "dqm/io/error.hpp"
 #include "dqm/io/landmarks_jsonl.hpp"
+#include "dqm/io/text.hpp"
 
 using namespace dqm;
 using namespace dqm::capture;
@@ -219,4 +220,41 @@ TEST(LandmarksJsonl, FilesAndWriterErrors) {
   (*bad.pose)[4].z = std::nan("");
   EXPECT_THROW(formatLandmarkLine(bad), std::invalid_argument);
   EXPECT_THROW(LandmarkJsonlWriter("/nonexistent/dir/x.jsonl"), std::runtime_error);
+}
+
+TEST(LandmarksJsonl, WriterReplacesTheFileOnlyWhenClosed) {
+  // issue 19: the tracker's landmark file is written to a temporary and renamed when whole; an
+  // exception while writing (or a crash) leaves the earlier file as it was
+  const auto dir = std::filesystem::path(DQM_BINARY_DIR) / ("jsonl_atomic_" + std::to_string(::getpid()));
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  const std::string path = (dir / "prev.jsonl").string();
+  std::mt19937_64 rng(5);
+  std::vector<LandmarkFrame> earlier;
+  for (int k = 0; k < 206; ++k) earlier.push_back(randomFrame(rng, k / 30.0, k));
+  writeLandmarksJsonl(path, earlier);
+  try {
+    LandmarkJsonlWriter w(path);
+    w.write(randomFrame(rng, 0, 0));
+    w.flush();
+    EXPECT_EQ(parseLandmarksJsonl(readFile(path), path).size(), 206u);  // not yet replaced
+    throw std::runtime_error("the tracker failed");
+  } catch (const std::runtime_error&) {
+  }
+  EXPECT_EQ(parseLandmarksJsonl(readFile(path), path).size(), 206u);
+  {
+    LandmarkJsonlWriter w(path);
+    for (int k = 0; k < 3; ++k) w.write(randomFrame(rng, k, k));
+    w.close();
+  }
+  EXPECT_EQ(parseLandmarksJsonl(readFile(path), path).size(), 3u);
+  {  // a normal scope end commits
+    LandmarkJsonlWriter w(path);
+    w.write(randomFrame(rng, 0, 0));
+  }
+  EXPECT_EQ(parseLandmarksJsonl(readFile(path), path).size(), 1u);
+  std::size_t names = 0;
+  for ([[maybe_unused]] const auto& e : std::filesystem::directory_iterator(dir)) ++names;
+  EXPECT_EQ(names, 1u);  // no temporary, no lock file
+  std::filesystem::remove_all(dir);
 }

@@ -2,18 +2,18 @@
 //
 // Every file dqmotion writes goes through AtomicFile:
 //
-//   io::AtomicFile f(target);        // locks the target, opens <dir>/.<stem>.tmp-XXXXXX<ext>
+//   io::AtomicFile f(target);        // locks the target, opens <dir>/.<name>.tmp-XXXXXX<ext>
 //   f.stream() << ...;               // or: a library that wants a path writes f.tempPath()
 //   f.commit();                      // flush + fsync, rename over the target, fsync the folder
 //
 // Until commit() the target is untouched: a failure (a full disk, an exception, a signal that
 // ends the process by unwinding) leaves the previous file as it was, and the destructor of an
-// uncommitted AtomicFile removes the temporary (a SIGKILL can leave a hidden .<stem>.tmp-* file,
+// uncommitted AtomicFile removes the temporary (a SIGKILL can leave a hidden .<name>.tmp-* file,
 // never a fragment under the target's name). The temporary keeps the target's extension, so
 // writers that choose a container by the name (OpenCV's VideoWriter, PNG encoders) work on
 // tempPath(). Streaming writers (the tracker's JSONL and overlay video) can write the temporary
 // as they go and commit() when they stop — normally or on SIGINT/SIGTERM — so that the target
-// only ever holds a complete result.
+// only ever holds a complete result (io::LandmarkJsonlWriter does so: the tracker's JSONL).
 //
 // Exclusive outputs: an AtomicFile holds an OutputLock on its target for its lifetime. The lock
 // is an open-file-description lock (fcntl F_OFD_SETLK, which also conflicts with POSIX record

@@ -17,6 +17,7 @@
 
 #include <cstddef>
 #include <fstream>
+#include <memory>
 #include <optional>
 #include <span>
 #include <string>
@@ -24,6 +25,7 @@
 #include <vector>
 
 #include "dqm/capture/landmarks.hpp"
+#include "dqm/io/atomic_file.hpp"
 
 namespace dqm::io {
 
@@ -56,18 +58,29 @@ class LandmarkJsonlReader {
   double last_t_ = 0;
 };
 
-/// Streaming writer (the tracker writes as it goes); each write() is one line. Throws
-/// std::runtime_error when the file cannot be opened or written.
+/// Streaming writer (the tracker writes as it goes); each write() is one line, into a temporary
+/// beside `path` (io/atomic_file.hpp) that close() renames over `path`: until then an earlier
+/// file of that name stays as it was. Destroyed without close(): committed the same way on a
+/// normal scope exit (errors then go unreported: call close()), discarded while an exception
+/// unwinds (the earlier file kept, no fragment). Throws std::runtime_error when the file cannot
+/// be opened or written, io::OutputBusy when another process writes `path`.
 class LandmarkJsonlWriter {
  public:
   explicit LandmarkJsonlWriter(const std::string& path);
+  ~LandmarkJsonlWriter();
+  LandmarkJsonlWriter(const LandmarkJsonlWriter&) = delete;
+  LandmarkJsonlWriter& operator=(const LandmarkJsonlWriter&) = delete;
   void write(const capture::LandmarkFrame& f);
+  /// Flushes the lines written so far into the temporary.
   void flush();
+  /// Flush, fsync and rename: the file appears under its name, whole. Throws on failure.
+  void close();
   std::size_t count() const { return count_; }
 
  private:
   std::string path_;
-  std::ofstream out_;
+  std::unique_ptr<AtomicFile> file_;
+  int exceptions_ = 0;  // std::uncaught_exceptions() at construction
   std::size_t count_ = 0;
 };
 
