@@ -402,3 +402,38 @@ TEST(CameraFrame, NeverReturnsPointsBehindTheCamera) {
   }
   std::printf("straddling the camera plane: %d of 50 refused, the rest fitted in front\n", refused);
 }
+
+// hand_pose.cpp's rule on W as an ideal tracker would give it (x, y the pixels, z the true
+// relative depth on x's scale, SPEC §3) agrees with the rotation in C up to perspective: W is the
+// image, so a hand of depth extent dZ at distance Z is sheared by about dZ / Z (plus the angle of
+// its line of sight off the optical axis, zero here: the hand is on the axis).
+TEST(CameraFrame, HandFrameRotationAgreesWithTheRuleInPixelsOnTheAxis) {
+  const CameraIntrinsics k = intrinsicsFromFov(640, 480, 60);
+  const auto h = centred(syntheticHand(0.2));
+  std::mt19937_64 rng(15);
+  std::uniform_real_distribution<double> dist(1.0, 3.0);
+  double worst = 0, worstBound = 0;
+  for (int t = 0; t < 100; ++t) {
+    const double Z = dist(rng);
+    const RigidTransform T{randomTilt(rng, 1.0), Vec3(0, 0, -Z)};
+    const auto img = imageOf(k, T, h, 0.0, rng);
+    const double zWrist = T.apply(h[hand::kWrist]).z();
+    std::array<Vec3, hand::kCount> w;
+    double extent = 0;
+    for (std::size_t i = 0; i < w.size(); ++i) {
+      const double zc = T.apply(h[i]).z();
+      w[i] =
+          Vec3(img[i].x() - 0.5 * k.width, 0.5 * k.height - img[i].y(), (zc - zWrist) * k.fx / Z);
+      extent = std::max(extent, std::abs(zc - zWrist));
+    }
+    const RigidTransform inW = handFrameSpatial(w, Hand::kRight);
+    const HandPoseC inC = handPoseInC(sp(h), sp(img), k, Hand::kRight);
+    ASSERT_TRUE(inC.pose.ok());
+    const double angle = rotationAngle(inW.R, rigidFromDualQuat(*inC.pose.pose).R);
+    worst = std::max(worst, angle);
+    worstBound = std::max(worstBound, extent / Z);
+    EXPECT_LT(angle, 2.0 * extent / Z + 1e-9);
+  }
+  std::printf("rule in W vs C on the axis: worst %.3f deg (dZ/Z up to %.3f rad)\n",
+              worst * 180 / M_PI, worstBound);
+}
