@@ -54,6 +54,19 @@ void LandmarksSmoother::apply(std::span<NormLandmark> lms, std::int64_t t, int i
   }
 }
 
+void WorldLandmarksSmoother::apply(std::span<capture::WorldLandmark> lms, std::int64_t t) {
+  // OneEuroFilterImpl::Apply with disable_value_scaling (landmarks_smoothing_calculator_utils.cc):
+  // value_scale 1, no object scale, so no minimum object scale either.
+  if (lms.empty()) return;
+  if (filters_.size() != 3 * lms.size()) filters_.assign(3 * lms.size(), OneEuroFilter(p_));
+  for (std::size_t i = 0; i < lms.size(); ++i) {
+    auto& m = lms[i];
+    m.x = filters_[3 * i].apply(t, 1.0, m.x);
+    m.y = filters_[3 * i + 1].apply(t, 1.0, m.y);
+    m.z = filters_[3 * i + 2].apply(t, 1.0, m.z);
+  }
+}
+
 void VisibilitySmoother::apply(std::span<NormLandmark> lms) {
   if (filters_.size() != lms.size()) filters_.assign(lms.size(), LowPassFilter());
   for (std::size_t i = 0; i < lms.size(); ++i)

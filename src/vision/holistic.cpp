@@ -18,7 +18,14 @@
 //   hand_recrop_by_roi_cpu.pbtxt    256×256, [0,1], 2 points, −90°, shift_y −0.1, square_long
 //   hand_tracking.pbtxt             previous-frame ROI (hand_landmarks_to_roi: scale 2, shift_y
 //                                   −0.1) kept unless RoiTracking's requirements fail
-//   hand_landmark_cpu.pbtxt         224×224, [0,1], hand flag ≥ 0.5, normalize_z 0.4
+//   hand_landmark_cpu.pbtxt         224×224, [0,1], hand flag ≥ 0.5, normalize_z 0.4; world
+//                                   landmarks (output 3, 21×3 m) rotated by the hand ROI
+//   tensors_to_pose_landmarks_and_segmentation.pbtxt, pose_landmarks_and_segmentation_inverse_
+//   projection.pbtxt                world landmarks: output 4, 39×3 m, the first 33 kept, rotated
+//                                   by the pose ROI (WorldLandmarkProjectionCalculator)
+//   pose_landmark_filtering.pbtxt   world landmarks: one-euro (0.1, 40, 1), disable_value_scaling
+//                                   (the only world filter MediaPipe has published; the npm
+//                                   build's own cannot be read from holistic.binarypb)
 #include "dqm/vision/holistic.hpp"
 
 #include <chrono>
@@ -27,6 +34,8 @@
 #include <condition_variable>
 #include <mutex>
 #include <numbers>
+#include <span>
+#include <stdexcept>
 #include <thread>
 
 #include "dqm/vision/filters.hpp"
@@ -95,16 +104,16 @@ Network loadNetwork(const std::filesystem::path& dir, const std::string& file, s
 }
 
 const Expected kPoseDetection{{1, 224, 224, 3}, {{0, {1, 2254, 12}}, {1, {1, 2254, 1}}}};
-const Expected kPoseLandmark{{1, 256, 256, 3}, {{0, {1, 195}}, {1, {1, 1}}, {3, {1, 64, 64, 39}}}};
+const Expected kPoseLandmark{{1, 256, 256, 3}, {{0, {1, 195}}, {1, {1, 1}}, {3, {1, 64, 64, 39}}, {4, {1, 117}}}};
 const Expected kHandRecrop{{1, 256, 256, 3}, {{0, {1, 1, 1, 4}}}};
-const Expected kHandLandmark{{1, 224, 224, 3}, {{0, {1, 63}}, {1, {1, 1}}}};
+const Expected kHandLandmark{{1, 224, 224, 3}, {{0, {1, 63}}, {1, {1, 1}}, {3, {1, 63}}}};
 
 class PoseStage {
  public:
   PoseStage(const std::filesystem::path& dir, const TrackerOptions& o)
       : opt_(o),
         detector_(loadNetwork(dir, "pose_detection.tflite", {}, kPoseDetection)),
-        landmarks_(loadNetwork(dir, poseLandmarkModelName(o.complexity), {0, 1, 3}, kPoseLandmark)),
+        landmarks_(loadNetwork(dir, poseLandmarkModelName(o.complexity), {0, 1, 3, 4}, kPoseLandmark)),
         anchors_(ssdAnchors({})) {}
 
   void reset() {
@@ -113,6 +122,7 @@ class PoseStage {
     lm_.reset();
     auxVis_.reset();
     aux_.reset();
+    world_.reset();
   }
 
   PoseResult run(const cv::Mat& bgr, std::int64_t t_us, TrackerStats& st) {
@@ -159,6 +169,8 @@ class PoseStage {
     refineFromHeatmap(all, landmarks_.output(3), 64, 64, 39, 7);
     removeLetterbox(all, pad);
     projectLandmarks(all, roi);
+    // World landmarks: metres about the hips' midpoint, only rotated (no letterbox, no scale).
+    projectWorldLandmarks(landmarks_.output(4), roi.rotation, res.world);
     st.ms_pose += msSince(t1);
 
     std::copy(all.begin(), all.begin() + 33, res.landmarks.begin());
@@ -168,6 +180,7 @@ class PoseStage {
       lm_.apply(res.landmarks, t_us, W, H);
       auxVis_.apply(aux);
       aux_.apply(aux, t_us, W, H);
+      world_.apply(res.world, t_us);
     }
     const auto kp = points(aux);
     prevRoi_ = transformRect(alignmentPointsRect(kp, 0, 1, 90 * kDeg, W, H), {1.25f, 1.25f, 0, 0, true}, W, H);
@@ -187,6 +200,7 @@ class PoseStage {
   std::optional<NormRect> prevRoi_;
   VisibilitySmoother vis_{0.1}, auxVis_{0.1};
   LandmarksSmoother lm_{{0.05, 80.0, 1.0}}, aux_{{0.01, 10.0, 1.0}};
+  WorldLandmarksSmoother world_{{0.1, 40.0, 1.0}};
 };
 
 /// The hands' re-crop half: pose landmarks → hand ROI → hand_recrop → re-crop ROI. Runs on the
@@ -229,11 +243,13 @@ class RecropStage {
 /// The hands' landmark half: tracking ROI (previous frame's hand or the re-crop), hand landmarks.
 class HandStage {
  public:
-  explicit HandStage(const std::filesystem::path& dir) : hand_(loadNetwork(dir, "hand_landmark_full.tflite", {0, 1}, kHandLandmark)) {}
+  explicit HandStage(const std::filesystem::path& dir)
+      : hand_(loadNetwork(dir, "hand_landmark_full.tflite", {0, 1, 3}, kHandLandmark)) {}
 
   void reset() { prev_[0].reset(), prev_[1].reset(); }
 
-  std::optional<Hand> run(const cv::Mat& bgr, const std::optional<NormRect>& recropRoi, int side, TrackerStats& st) {
+  std::optional<HandResult> run(const cv::Mat& bgr, const std::optional<NormRect>& recropRoi, int side,
+                                TrackerStats& st) {
     auto& prev = prev_[side];
     if (!recropRoi) {
       prev.reset();
@@ -254,15 +270,19 @@ class HandStage {
       prev.reset();
       return std::nullopt;
     }
-    Hand h{};
+    HandResult r;
+    Hand& h = r.landmarks;
     const auto raw = hand_.output(0);
     for (std::size_t i = 0; i < 21; ++i)
       h[i] = {raw[3 * i] / 224.0f, raw[3 * i + 1] / 224.0f, raw[3 * i + 2] / 224.0f / 0.4f, 0, 0};
     removeLetterbox(h, pad);
     projectLandmarks(h, roi);
+    // hand_landmark_cpu.pbtxt: world landmarks (metres, origin near the hand's centre) rotated by
+    // the ROI the hand was predicted in.
+    projectWorldLandmarks(hand_.output(3), roi.rotation, r.world);
     prev = h;
     ++st.hands_found;
-    return h;
+    return r;
   }
 
  private:
@@ -280,9 +300,19 @@ struct Job {
 
 }  // namespace
 
-capture::LandmarkFrame toLandmarkFrame(const PoseResult& pose, const std::optional<Hand>& left,
-                                       const std::optional<Hand>& right, double t, std::int64_t frame, int width,
-                                       int height) {
+void projectWorldLandmarks(std::span<const float> raw, float rotation, std::span<capture::WorldLandmark> out) {
+  // WorldLandmarkProjectionCalculator::Process, in float as there.
+  if (raw.size() < 3 * out.size()) throw std::invalid_argument("projectWorldLandmarks: too few values");
+  const float c = std::cos(rotation), s = std::sin(rotation);
+  for (std::size_t i = 0; i < out.size(); ++i) {
+    const float x = raw[3 * i], y = raw[3 * i + 1], z = raw[3 * i + 2];
+    out[i] = {c * x - s * y, s * x + c * y, z};
+  }
+}
+
+capture::LandmarkFrame toLandmarkFrame(const PoseResult& pose, const std::optional<HandResult>& left,
+                                       const std::optional<HandResult>& right, double t, std::int64_t frame,
+                                       int width, int height) {
   capture::LandmarkFrame f;
   f.t = t;
   f.frame = frame;
@@ -295,15 +325,22 @@ capture::LandmarkFrame toLandmarkFrame(const PoseResult& pose, const std::option
       p[i] = {m.x, m.y, m.z, m.visibility};
     }
     f.pose = p;
+    f.pose_world = pose.world;
   }
-  auto hand = [](const std::optional<Hand>& h) -> std::optional<capture::HandLandmarks> {
+  auto hand = [](const std::optional<HandResult>& h) -> std::optional<capture::HandLandmarks> {
     if (!h) return std::nullopt;
     capture::HandLandmarks out;
-    for (std::size_t i = 0; i < out.size(); ++i) out[i] = {(*h)[i].x, (*h)[i].y, (*h)[i].z};
+    for (std::size_t i = 0; i < out.size(); ++i) out[i] = {h->landmarks[i].x, h->landmarks[i].y, h->landmarks[i].z};
     return out;
+  };
+  auto world = [](const std::optional<HandResult>& h) -> std::optional<capture::WorldLandmarks21> {
+    if (!h) return std::nullopt;
+    return h->world;
   };
   f.left_hand = hand(left);
   f.right_hand = hand(right);
+  f.left_hand_world = world(left);
+  f.right_hand_world = world(right);
   return f;
 }
 
@@ -332,7 +369,7 @@ struct HolisticTracker::Impl {
   }
 
   capture::LandmarkFrame handsFor(const Job& j, TrackerStats& st) {
-    std::optional<Hand> left, right;
+    std::optional<HandResult> left, right;
     const double start = CpuClock::now();
     if (hands) {
       left = hands->run(j.image, j.recrop[0], 0, st);

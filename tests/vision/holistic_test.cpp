@@ -125,6 +125,21 @@ void expectSameFrame(const capture::LandmarkFrame& a, const capture::LandmarkFra
         EXPECT_EQ((*(a.*h))[i].z, (*(b.*h))[i].z);
       }
   }
+  // The metric world landmarks likewise (issue 12 item 3).
+  ASSERT_EQ(a.pose_world.has_value(), b.pose_world.has_value());
+  if (a.pose_world)
+    for (std::size_t i = 0; i < a.pose_world->size(); ++i) {
+      EXPECT_EQ((*a.pose_world)[i].x, (*b.pose_world)[i].x);
+      EXPECT_EQ((*a.pose_world)[i].z, (*b.pose_world)[i].z);
+    }
+  for (auto h : {&capture::LandmarkFrame::left_hand_world, &capture::LandmarkFrame::right_hand_world}) {
+    ASSERT_EQ((a.*h).has_value(), (b.*h).has_value());
+    if ((a.*h))
+      for (std::size_t i = 0; i < 21; ++i) {
+        EXPECT_EQ((*(a.*h))[i].y, (*(b.*h))[i].y);
+        EXPECT_EQ((*(a.*h))[i].z, (*(b.*h))[i].z);
+      }
+  }
 }
 
 TEST(VisionHolistic, PipelinedEqualsSynchronousFrameForFrame) {

@@ -5,6 +5,18 @@
 // landmarks z is relative to the hips' midpoint; for hand landmarks z is relative to the hand's
 // wrist. Conversion into the fixed frame W (pixels, origin at the image centre, x right, y up,
 // z toward the camera) is toWorld() below (SPEC §3).
+//
+// Optionally a frame also holds the models' METRIC WORLD landmarks (WorldLandmark below), exactly
+// as MediaPipe gives them: metres, axes those of MediaPipe's image frame (x right, y DOWN, z AWAY
+// from the camera, i.e. smaller z = closer, as the image landmarks' z), already rotated by the ROI
+// rotation so that they line up with the image (MediaPipe world_landmark_projection_calculator.cc);
+// origin at the hips' midpoint for the pose (pose_landmark/tensors_to_pose_landmarks_and_
+// segmentation.pbtxt: "real-world 3D coordinates in meters with the origin at the center between
+// hips") and at the hand's approximate geometric centre for a hand (hand_landmark/
+// hand_landmark_cpu.pbtxt: "origin in the center of the given ROI"; measured ~2 cm from the
+// centroid of the 21 points). They carry no position in the camera: only shape, size and
+// rotation. toWAxes() turns one into W's axes (x right, y up, z toward the camera) without
+// changing its units or origin.
 #pragma once
 
 #include <array>
@@ -94,6 +106,15 @@ struct HandLandmark {
 using PoseLandmarks = std::array<PoseLandmark, pose::kCount>;
 using HandLandmarks = std::array<HandLandmark, hand::kCount>;
 
+/// A metric world landmark: metres, MediaPipe's axes (x right, y down, z away from the camera).
+struct WorldLandmark {
+  double x = 0, y = 0, z = 0;
+};
+/// MediaPipe Pose world landmarks (origin at the hips' midpoint), pose::Index order.
+using WorldLandmarks33 = std::array<WorldLandmark, pose::kCount>;
+/// MediaPipe Hands world landmarks (origin near the hand's centre), hand::Index order.
+using WorldLandmarks21 = std::array<WorldLandmark, hand::kCount>;
+
 /// One frame of tracker output. Absent parts are std::nullopt.
 /// Hands are named as MediaPipe Holistic names them (left_hand = the person's left hand).
 struct LandmarkFrame {
@@ -103,11 +124,22 @@ struct LandmarkFrame {
   std::optional<PoseLandmarks> pose;
   std::optional<HandLandmarks> left_hand;
   std::optional<HandLandmarks> right_hand;
+  /// Metric world landmarks (see the top of this file); absent when the part is absent or the
+  /// source did not provide them (landmark files written before they existed).
+  std::optional<WorldLandmarks33> pose_world{};
+  std::optional<WorldLandmarks21> left_hand_world{};
+  std::optional<WorldLandmarks21> right_hand_world{};
 };
 
 /// Normalised image coordinates -> W (SPEC §3): X = (x - 0.5) w, Y = (0.5 - y) h, Z = -z w.
 inline Vec3 toWorld(double x, double y, double z, int width, int height) {
   return {(x - 0.5) * width, (0.5 - y) * height, -z * width};
+}
+
+/// A world landmark in W's axes (x right, y up, z toward the camera), still metres about the same
+/// origin: (x, -y, -z), a half turn about x (a proper rotation, no mirroring).
+inline Vec3 toWAxes(const WorldLandmark& p) {
+  return {p.x, -p.y, -p.z};
 }
 
 }  // namespace dqm::capture

@@ -7,6 +7,7 @@
 #include <span>
 #include <vector>
 
+#include "dqm/capture/landmarks.hpp"
 #include "dqm/vision/roi.hpp"
 
 namespace dqm::vision {
@@ -51,6 +52,20 @@ class LandmarksSmoother {
  public:
   explicit LandmarksSmoother(OneEuroParams p) : p_(p) {}
   void apply(std::span<NormLandmark> lms, std::int64_t timestamp_us, int image_width, int image_height);
+  void reset() { filters_.clear(); }
+
+ private:
+  OneEuroParams p_;
+  std::vector<OneEuroFilter> filters_;  // 3 per landmark
+};
+
+/// LandmarksSmoothingCalculator on world landmarks with one_euro_filter { disable_value_scaling:
+/// true } (pose_landmark_filtering.pbtxt): a one-euro filter per coordinate on the metres as they
+/// are, the derivative unscaled (world landmarks do not grow with the person's size in the image).
+class WorldLandmarksSmoother {
+ public:
+  explicit WorldLandmarksSmoother(OneEuroParams p) : p_(p) {}
+  void apply(std::span<capture::WorldLandmark> lms, std::int64_t timestamp_us);
   void reset() { filters_.clear(); }
 
  private:

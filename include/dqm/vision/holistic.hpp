@@ -3,7 +3,13 @@
 //
 // Output: dqm::capture::LandmarkFrame in MediaPipe's normalised image coordinates (x, y in [0,1]
 // from the top-left, y down; pose z relative to the hips' midpoint, hand z relative to the wrist,
-// both on the scale of x), hands named as Holistic names them (left_hand = the person's left).
+// both on the scale of x), hands named as Holistic names them (left_hand = the person's left),
+// and, for every part found, the models' metric world landmarks (capture/landmarks.hpp: metres,
+// MediaPipe's axes x right, y down, z away from the camera; pose about the hips' midpoint, hands
+// about the hand's centre), rotated by the ROI's rotation as MediaPipe's
+// WorldLandmarkProjectionCalculator does. With smoothing on, the pose world landmarks get
+// MediaPipe's world filter (pose_landmark_filtering.pbtxt: one-euro 0.1, 40, 1 without value
+// scaling); hand world landmarks, like Holistic's hand landmarks, are not smoothed.
 #pragma once
 
 #include <opencv2/core.hpp>
@@ -13,6 +19,7 @@
 #include <filesystem>
 #include <memory>
 #include <optional>
+#include <span>
 #include <vector>
 
 #include "dqm/capture/landmarks.hpp"
@@ -46,7 +53,14 @@ struct TrackerStats {
 struct PoseResult {
   bool found = false;
   std::array<NormLandmark, 33> landmarks{};  ///< smoothed when smoothing is on
+  capture::WorldLandmarks33 world{};         ///< metric, rotated into the image; smoothed likewise
   NormRect roi;                              ///< the ROI the landmarks were predicted in
+};
+
+/// One hand from the hand landmark model.
+struct HandResult {
+  std::array<NormLandmark, 21> landmarks{};  ///< normalised image landmarks
+  capture::WorldLandmarks21 world{};         ///< metric, rotated into the image by the hand ROI
 };
 
 class HolisticTracker {
@@ -78,8 +92,14 @@ class HolisticTracker {
 };
 
 /// Converts a pose result + hands to the capture layer's frame.
-capture::LandmarkFrame toLandmarkFrame(const PoseResult& pose, const std::optional<std::array<NormLandmark, 21>>& left,
-                                       const std::optional<std::array<NormLandmark, 21>>& right, double t,
-                                       std::int64_t frame, int width, int height);
+capture::LandmarkFrame toLandmarkFrame(const PoseResult& pose, const std::optional<HandResult>& left,
+                                       const std::optional<HandResult>& right, double t, std::int64_t frame,
+                                       int width, int height);
+
+/// MediaPipe's WorldLandmarkProjectionCalculator (world_landmark_projection_calculator.cc): world
+/// landmarks predicted in a rotated ROI are rotated by the ROI's rotation (x' = c x - s y,
+/// y' = s x + c y, z kept), neither scaled nor moved. `raw` holds x, y, z per landmark (the model's
+/// output, as TensorsToLandmarksCalculator without image size reads it); the first out.size() are used.
+void projectWorldLandmarks(std::span<const float> raw, float rotation, std::span<capture::WorldLandmark> out);
 
 }  // namespace dqm::vision
