@@ -1,6 +1,7 @@
 // Landmark JSON Lines (SPEC §7): strict reader, exact writer.
 #include "dqm/io/landmarks_jsonl.hpp"
 
+#include <array>
 #include <cmath>
 #include <exception>
 #include <limits>
@@ -80,6 +81,22 @@ std::optional<capture::HandLandmarks> hand(const json& v, const char* name, cons
   return h;
 }
 
+// An optional world-landmark key (issue 12): absent or null = none; otherwise n x 3 finite
+// metres, allowed only beside its part (`part_present`).
+template <std::size_t N>
+std::optional<std::array<capture::WorldLandmark, N>> world(const json& obj, const char* name,
+                                                           bool part_present, const char* part,
+                                                           const Where& w) {
+  const auto it = obj.find(name);
+  if (it == obj.end() || it->is_null()) return std::nullopt;
+  if (!part_present) w.fail(name, std::string("given without ") + part + " (" + part + " is null)");
+  std::array<capture::WorldLandmark, N> out;
+  table(*it, name, N, 3, w, [&](std::size_t i, std::size_t j, double d) {
+    (j == 0 ? out[i].x : j == 1 ? out[i].y : out[i].z) = d;
+  });
+  return out;
+}
+
 void appendNumber(std::string& s, double v) {
   if (!std::isfinite(v)) throw std::invalid_argument("landmark JSONL: cannot write a non-finite value");
   s += formatDouble(v);
@@ -99,6 +116,32 @@ void appendHand(std::string& s, const std::optional<capture::HandLandmarks>& h) 
     appendNumber(s, (*h)[i].y);
     s += ',';
     appendNumber(s, (*h)[i].z);
+    s += ']';
+  }
+  s += ']';
+}
+
+// `,"name":[[x,y,z],...]` when `lms` holds a value; nothing when it does not (so a frame without
+// world landmarks is written exactly as before they existed).
+template <std::size_t N>
+void appendWorld(std::string& s, const char* name,
+                 const std::optional<std::array<capture::WorldLandmark, N>>& lms, bool part_present,
+                 const char* part) {
+  if (!lms) return;
+  if (!part_present)
+    throw std::invalid_argument(std::string("landmark JSONL: ") + name + " without " + part +
+                                " cannot be written");
+  s += ",\"";
+  s += name;
+  s += "\":[";
+  for (std::size_t i = 0; i < N; ++i) {
+    if (i) s += ',';
+    s += '[';
+    appendNumber(s, (*lms)[i].x);
+    s += ',';
+    appendNumber(s, (*lms)[i].y);
+    s += ',';
+    appendNumber(s, (*lms)[i].z);
     s += ']';
   }
   s += ']';
@@ -148,12 +191,17 @@ LandmarkFrame parseLandmarkLine(std::string_view text, const std::string& file, 
   }
   f.left_hand = hand(member(j, "left_hand", w), "left_hand", w);
   f.right_hand = hand(member(j, "right_hand", w), "right_hand", w);
+  f.pose_world = world<capture::pose::kCount>(j, "pose_world", f.pose.has_value(), "pose", w);
+  f.left_hand_world =
+      world<capture::hand::kCount>(j, "left_hand_world", f.left_hand.has_value(), "left_hand", w);
+  f.right_hand_world = world<capture::hand::kCount>(j, "right_hand_world", f.right_hand.has_value(),
+                                                    "right_hand", w);
   return f;
 }
 
 std::string formatLandmarkLine(const LandmarkFrame& f) {
   std::string s;
-  s.reserve(6000);
+  s.reserve(f.pose_world || f.left_hand_world || f.right_hand_world ? 12000 : 6000);
   s += "{\"t\":";
   appendNumber(s, f.t);
   s += ",\"frame\":" + std::to_string(f.frame);
@@ -183,6 +231,9 @@ std::string formatLandmarkLine(const LandmarkFrame& f) {
   appendHand(s, f.left_hand);
   s += ",\"right_hand\":";
   appendHand(s, f.right_hand);
+  appendWorld(s, "pose_world", f.pose_world, f.pose.has_value(), "pose");
+  appendWorld(s, "left_hand_world", f.left_hand_world, f.left_hand.has_value(), "left_hand");
+  appendWorld(s, "right_hand_world", f.right_hand_world, f.right_hand.has_value(), "right_hand");
   s += '}';
   return s;
 }

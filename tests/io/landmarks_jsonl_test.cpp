@@ -2,6 +2,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <random>
 
 #include <unistd.h>
@@ -35,6 +36,36 @@ LandmarkFrame randomFrame(std::mt19937_64& rng, double t, std::int64_t frame) {
   return f;
 }
 
+// randomFrame with metric world landmarks (issue 12) on most of the parts that are present.
+LandmarkFrame randomWorldFrame(std::mt19937_64& rng, double t, std::int64_t frame) {
+  LandmarkFrame f = randomFrame(rng, t, frame);
+  std::uniform_real_distribution<double> m(-0.9, 0.9);
+  std::bernoulli_distribution world(0.8);
+  if (f.pose && world(rng)) {
+    f.pose_world.emplace();
+    for (auto& l : *f.pose_world) l = {m(rng), m(rng), m(rng) / 3.0};
+  }
+  for (auto [h, w] :
+       {std::pair{&f.left_hand, &f.left_hand_world}, std::pair{&f.right_hand, &f.right_hand_world}})
+    if (*h && world(rng)) {
+      w->emplace();
+      for (auto& l : **w) l = {m(rng) / 9.0, m(rng) / 9.0, m(rng) / 30.0};
+    }
+  return f;
+}
+
+template <std::size_t N>
+void expectSameWorld(const std::optional<std::array<WorldLandmark, N>>& a,
+                     const std::optional<std::array<WorldLandmark, N>>& b) {
+  ASSERT_EQ(a.has_value(), b.has_value());
+  if (a)
+    for (std::size_t i = 0; i < N; ++i) {
+      EXPECT_EQ((*a)[i].x, (*b)[i].x);
+      EXPECT_EQ((*a)[i].y, (*b)[i].y);
+      EXPECT_EQ((*a)[i].z, (*b)[i].z);
+    }
+}
+
 void expectSame(const LandmarkFrame& a, const LandmarkFrame& b) {
   EXPECT_EQ(a.t, b.t);
   EXPECT_EQ(a.frame, b.frame);
@@ -57,6 +88,9 @@ void expectSame(const LandmarkFrame& a, const LandmarkFrame& b) {
         EXPECT_EQ((**ha)[i].z, (**hb)[i].z);
       }
   }
+  expectSameWorld(a.pose_world, b.pose_world);
+  expectSameWorld(a.left_hand_world, b.left_hand_world);
+  expectSameWorld(a.right_hand_world, b.right_hand_world);
 }
 
 std::string validLine(double t = 0.5, std::int64_t frame = 3) {
@@ -257,4 +291,157 @@ TEST(LandmarksJsonl, WriterReplacesTheFileOnlyWhenClosed) {
   for ([[maybe_unused]] const auto& e : std::filesystem::directory_iterator(dir)) ++names;
   EXPECT_EQ(names, 1u);  // no temporary, no lock file
   std::filesystem::remove_all(dir);
+}
+
+// ---- The metric world landmarks (issue 12 item 3) ----
+
+TEST(LandmarksJsonl, WorldLandmarksExactFormat) {
+  LandmarkFrame f;
+  f.t = 0.25;
+  f.frame = 7;
+  f.width = 1280;
+  f.height = 720;
+  f.pose.emplace();
+  f.right_hand.emplace();
+  const std::string without = formatLandmarkLine(f);
+  EXPECT_EQ(without.find("world"), std::string::npos);  // no world landmarks: no new keys at all
+  f.pose_world.emplace();
+  (*f.pose_world)[0] = {0.5, -0.25, 0.125};
+  f.right_hand_world.emplace();
+  (*f.right_hand_world)[20] = {-0.03125, 0.0625, 1e-3};
+  const std::string s = formatLandmarkLine(f);
+  // The old keys come first, unchanged; the world keys follow in the order pose, left, right.
+  EXPECT_EQ(s.substr(0, without.size() - 1), without.substr(0, without.size() - 1));
+  EXPECT_NE(s.find(",\"pose_world\":[[0.5,-0.25,0.125],[0,0,0],"), std::string::npos) << s;
+  EXPECT_NE(s.find(",[0,0,0],[-0.03125,0.0625,0.001]]}"), std::string::npos) << s;
+  EXPECT_LT(s.find("\"pose_world\""), s.find("\"right_hand_world\""));
+  EXPECT_EQ(s.find("left_hand_world"), std::string::npos);
+  const auto back = parseLandmarkLine(s);
+  expectSame(f, back);
+}
+
+TEST(LandmarksJsonl, RoundTripWithAndWithoutWorldLandmarksIsExact) {
+  std::mt19937_64 rng(11);
+  std::vector<LandmarkFrame> frames;
+  int withWorld = 0;
+  for (int k = 0; k < 300; ++k) {
+    frames.push_back(k % 3 == 2 ? randomFrame(rng, k / 30.0, k)
+                                : randomWorldFrame(rng, k / 30.0, k));
+    withWorld += frames.back().pose_world.has_value() + frames.back().left_hand_world.has_value();
+  }
+  EXPECT_GT(withWorld, 100);
+  std::string text;
+  for (const auto& f : frames) text += formatLandmarkLine(f) + "\n";
+  const auto back = parseLandmarksJsonl(text);
+  ASSERT_EQ(back.size(), frames.size());
+  for (std::size_t i = 0; i < frames.size(); ++i) expectSame(frames[i], back[i]);
+
+  const auto path = tempPath("world_rt.jsonl");
+  writeLandmarksJsonl(path.string(), frames);
+  LandmarkJsonlReader r(path.string());
+  std::size_t n = 0;
+  while (auto f = r.next()) expectSame(frames[n++], *f);
+  EXPECT_EQ(n, frames.size());
+  std::filesystem::remove(path);
+}
+
+TEST(LandmarksJsonl, OldFilesWithoutWorldLandmarksReadAsBefore) {
+  // A line as written before the world keys existed (and as written now for a frame without
+  // them): every world field absent; an explicit null reads the same.
+  std::string pose = "[";
+  for (int i = 0; i < 33; ++i) pose += std::string(i ? "," : "") + "[0.5,0.25,-0.001,0.9]";
+  pose += "]";
+  std::string hand = "[";
+  for (int i = 0; i < 21; ++i) hand += std::string(i ? "," : "") + "[0.4,0.6,0.01]";
+  hand += "]";
+  const std::string old = "{\"t\":0.5,\"frame\":3,\"width\":640,\"height\":480,\"pose\":" + pose +
+                          ",\"left_hand\":" + hand + ",\"right_hand\":null}";
+  const auto f = parseLandmarkLine(old, "old.jsonl", 1);
+  ASSERT_TRUE(f.pose && f.left_hand);
+  EXPECT_FALSE(f.right_hand);
+  EXPECT_EQ((*f.pose)[32].visibility, 0.9);
+  EXPECT_EQ((*f.left_hand)[20].z, 0.01);
+  EXPECT_FALSE(f.pose_world);
+  EXPECT_FALSE(f.left_hand_world);
+  EXPECT_FALSE(f.right_hand_world);
+  EXPECT_EQ(formatLandmarkLine(f), old);  // and written back byte for byte
+  const auto nulls = parseLandmarkLine(replaced(
+      old, "}", ",\"pose_world\":null,\"left_hand_world\":null,\"right_hand_world\":null}"));
+  EXPECT_FALSE(nulls.pose_world || nulls.left_hand_world || nulls.right_hand_world);
+  EXPECT_EQ(formatLandmarkLine(nulls), old);
+  // A right_hand_world key with its hand null is no old file: see BadWorldLandmarks.
+  EXPECT_EQ(parseLandmarksJsonl(old + "\n" + old + "\n").size(), 2u);
+}
+
+TEST(LandmarksJsonl, BadWorldLandmarksNameLineAndField) {
+  LandmarkFrame f;
+  f.t = 0.5;
+  f.frame = 1;
+  f.width = 640;
+  f.height = 480;
+  f.pose.emplace();
+  f.left_hand.emplace();
+  f.pose_world.emplace();
+  f.left_hand_world.emplace();
+  const std::string ok = validLine(0.0, 0) + "\n";
+  const std::string line = formatLandmarkLine(f);
+  const std::string pw = "\"pose_world\":[[0,0,0],", lw = "\"left_hand_world\":[[0,0,0],";
+  // Shapes.
+  expectError(ok + replaced(line, pw, "\"pose_world\":[") + "\n", 2, "pose_world");
+  expectError(ok + replaced(line, pw, "\"pose_world\":[[0,0,0,0],") + "\n", 2, "pose_world[0]");
+  expectError(ok + replaced(line, pw, "\"pose_world\":[[0,0],") + "\n", 2, "pose_world[0]");
+  expectError(ok + replaced(line, pw, "\"pose_world\":[0,") + "\n", 2, "pose_world[0]");
+  expectError(ok + replaced(line, lw, "\"left_hand_world\":[[0,0,0],[0,0,0],") + "\n", 2,
+              "left_hand_world");
+  expectError(ok + replaced(line, "\"pose_world\":[", "\"pose_world\":{},\"x\":[") + "\n", 2,
+              "pose_world");
+  expectError(ok + replaced(line, "\"left_hand_world\":[", "\"left_hand_world\":7,\"x\":[") + "\n",
+              2, "left_hand_world");
+  // Non-numbers and non-finite values.
+  expectError(ok + replaced(line, lw, "\"left_hand_world\":[[0,\"0.1\",0],") + "\n", 2,
+              "left_hand_world[0][1]");
+  expectError(ok + replaced(line, pw, "\"pose_world\":[[0,0,null],") + "\n", 2, "pose_world[0][2]");
+  expectError(ok + replaced(line, pw, "\"pose_world\":[[0,0,1e400],") + "\n", 2, "");  // overflow
+  expectError(ok + replaced(line, pw, "\"pose_world\":[[0,0,Infinity],") + "\n", 2,
+              "");  // not JSON
+  // World landmarks of a part that is not there.
+  expectError(ok + replaced(line, "\"left_hand\":[", "\"left_hand\":null,\"x\":[") + "\n", 2,
+              "left_hand_world");
+  std::string rw = "[";
+  for (int i = 0; i < 21; ++i) rw += std::string(i ? "," : "") + "[0,0,0]";
+  rw += "]";
+  expectError(ok + replaced(line, "}", ",\"right_hand_world\":" + rw + "}") + "\n", 2,
+              "right_hand_world");
+  // Through a file: the reader names the file and the line.
+  const auto path = tempPath("world_bad.jsonl");
+  {
+    std::ofstream out(path);
+    out << ok << line << "\n"
+        << replaced(line, "\"t\":0.5", "\"t\":0.6") << "\n"
+        << replaced(replaced(line, "\"t\":0.5", "\"t\":0.7"), lw,
+                    "\"left_hand_world\":[[0,0,\"z\"],")
+        << "\n";
+  }
+  try {
+    readLandmarksJsonl(path.string());
+    ADD_FAILURE();
+  } catch (const ParseError& e) {
+    EXPECT_EQ(e.file(), path.string());
+    EXPECT_EQ(e.line(), 4u);
+    EXPECT_EQ(e.field(), "left_hand_world[0][2]");
+  }
+  std::filesystem::remove(path);
+  // The writer refuses what the reader would refuse.
+  LandmarkFrame bad = f;
+  (*bad.pose_world)[3].y = std::numeric_limits<double>::infinity();
+  EXPECT_THROW(formatLandmarkLine(bad), std::invalid_argument);
+  bad = f;
+  (*bad.left_hand_world)[20].x = std::nan("");
+  EXPECT_THROW(formatLandmarkLine(bad), std::invalid_argument);
+  bad = f;
+  bad.pose.reset();
+  EXPECT_THROW(formatLandmarkLine(bad), std::invalid_argument);
+  bad = f;
+  bad.right_hand_world.emplace();
+  EXPECT_THROW(formatLandmarkLine(bad), std::invalid_argument);
 }

@@ -2,17 +2,27 @@
 //
 //   {"t": seconds, "frame": n, "width": w, "height": h,
 //    "pose": [[x,y,z,visibility] x33] or null,
-//    "left_hand": [[x,y,z] x21] or null, "right_hand": [[x,y,z] x21] or null}
+//    "left_hand": [[x,y,z] x21] or null, "right_hand": [[x,y,z] x21] or null,
+//    optionally "pose_world": [[x,y,z] x33], "left_hand_world": [[x,y,z] x21],
+//    "right_hand_world": [[x,y,z] x21]}
 //
 // with MediaPipe's own normalised values (capture/landmarks.hpp: x, y in [0,1] from the top-left,
-// y down, z relative depth on x's scale; hand z relative to the hand's wrist).
-// Reading is strict: every key must be there (unknown extra keys are ignored, for forward
+// y down, z relative depth on x's scale; hand z relative to the hand's wrist). The three *_world
+// keys (issue 12; docs/landmarks_jsonl.md) hold the models' metric world landmarks as MediaPipe
+// gives them: metres, x right, y down, z away from the camera; pose about the hips' midpoint, a
+// hand about its centre. They are written only when the frame has them (a frame without them is
+// written byte for byte as before they existed) and are optional when reading: absent or null =
+// none, so older files read exactly as before.
+// Reading is strict: every other key must be there (unknown extra keys are ignored, for forward
 // compatibility); t finite and non-decreasing from line to line; frame an integer >= 0; width and
 // height integers > 0; arrays of exactly 33 x 4 / 21 x 3 finite numbers (visibility is not range-
-// checked); a line that is not JSON - a truncated last line included - or an empty line is an
-// error. Every error is io::ParseError(file, line, field), field e.g. "pose[5][2]".
+// checked); a *_world key, when not null, exactly 33 x 3 / 21 x 3 finite numbers and only beside
+// its part (pose_world with "pose" null is an error); a line that is not JSON - a truncated last
+// line included - or an empty line is an error. Every error is io::ParseError(file, line, field),
+// field e.g. "pose[5][2]" or "left_hand_world[20][1]".
 // Writing prints the shortest decimal that reads back to the same double, so write -> read is
-// exact; a non-finite value cannot be written (std::invalid_argument).
+// exact; a non-finite value, or world landmarks without their part, cannot be written
+// (std::invalid_argument).
 #pragma once
 
 #include <cstddef>
