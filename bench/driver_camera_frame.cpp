@@ -18,6 +18,7 @@
 //
 //   driver_camera_frame [--frames N] [--jitter PX] [--seed S]
 // Prints numbers; asserts nothing.
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -162,6 +163,30 @@ int main(int argc, char** argv) {
       std::printf("%4.1f m  %-44s  %7.2f mm  %9.2f  %7.2f%%  %s\n", Z, label, 1e3 * s.sd,
                   1e3 * s.sd, 100 * s.sd / Z, note);
     }
+  }
+  // Cost per frame (numbers only): a hand at 1 m, 0.3 px jitter, unseeded and seeded.
+  {
+    std::mt19937_64 rng(seedValue);
+    const RigidTransform T{Eigen::AngleAxisd(0.35, Vec3::UnitX()).toRotationMatrix(),
+                           Vec3(0, 0, -1.0)};
+    std::vector<std::array<Vec2, hand::kCount>> imgs;
+    for (int f = 0; f < 2000; ++f) imgs.push_back(imageOf(k, T, h, jitter, rng));
+    for (const bool seeded : {false, true}) {
+      std::optional<RigidTransform> seed;
+      double sink = 0;
+      const auto t0 = std::chrono::steady_clock::now();
+      for (const auto& img : imgs) {
+        const HandPoseC r = handPoseInC(h, img, k, Hand::kRight, seed);
+        if (seeded && r.pnp.ok()) seed = r.pnp.object_to_camera;
+        sink += r.pnp.rms_px;
+      }
+      const double us =
+          std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count() /
+          static_cast<double>(imgs.size());
+      std::printf("\nhandPoseInC (%s): %.1f us per frame (mean rms %.3f px)",
+                  seeded ? "seeded" : "unseeded", us, sink / static_cast<double>(imgs.size()));
+    }
+    std::printf("\n");
   }
   return 0;
 }

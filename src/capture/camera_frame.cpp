@@ -150,7 +150,9 @@ Refined refine(const Problem& pb, const Pose& start, int max_iterations) {
         continue;
       }
       const Mat3 dR = expSO3(delta.head<3>());
-      Pose cand{nearestRotation(dR * out.T.R), dR * out.T.t + delta.tail<3>()};
+      // Re-orthonormalised through the unit quaternion (cheaper than an SVD, same to rounding).
+      Pose cand{Eigen::Quaterniond(dR * out.T.R).normalized().toRotationMatrix(),
+                dR * out.T.t + delta.tail<3>()};
       const double c = cost(pb, cand);
       if (c < out.cost) {
         const double decrease = out.cost - c;
@@ -161,7 +163,8 @@ Refined refine(const Problem& pb, const Pose& start, int max_iterations) {
         accepted = true;
         const double step =
             delta.head<3>().norm() + delta.tail<3>().norm() / (1.0 + out.T.t.norm());
-        if (step < 1e-13 || decrease <= 1e-15 * old) out.converged = true;
+        // Converged: the step or the relative decrease is at the level of rounding in the cost.
+        if (step < 1e-12 || decrease <= 1e-14 * old) out.converged = true;
         break;
       }
       lambda *= 10;
