@@ -157,8 +157,9 @@ int main(int argc, char** argv) {
       char label[64];
       std::snprintf(label, sizeof label, "C (PnP, seeded), world noise %.0f mm", 1e3 * worldNoise);
       char note[96];
-      std::snprintf(note, sizeof note, "mean %.4f m (true %.4f), rms %.2f px, predicted sd %.2f mm",
-                    s.mean, -T.apply(h[hand::kMiddleMcp]).z(), rms,
+      std::snprintf(note, sizeof note,
+                    "mean %.4f m (true %.4f), rms %.2f px, predicted sd %.2f mm (centroid)", s.mean,
+                    -T.apply(h[hand::kMiddleMcp]).z(), rms,
                     1e3 * predictedDepthSigma(T, h, jitter, k.fx));
       std::printf("%4.1f m  %-44s  %7.2f mm  %9.2f  %7.2f%%  %s\n", Z, label, 1e3 * s.sd,
                   1e3 * s.sd, 100 * s.sd / Z, note);
