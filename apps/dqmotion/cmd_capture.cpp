@@ -35,6 +35,7 @@
 
 #ifdef DQM_HAVE_CAPTURE
 #include "dqm/capture/capture.hpp"
+#include "dqm/capture/identity.hpp"
 #include "dqm/geometry/geometry.hpp"
 #include "dqm/io/atomic_file.hpp"
 #include "dqm/io/landmarks_jsonl.hpp"
@@ -51,9 +52,12 @@ struct CaptureArgs {
   std::optional<double> angle, distance, hysteresis, window;
   std::string smooth = "off";
   std::optional<double> smooth_mincutoff, smooth_beta;
+  std::string segment = "longest";  ///< longest | first | all | N (1-based): which person's segment
   // Resolved by runCapture (for the file headers).
   capture::KeyPositionOptions keys;
   capture::PoseFilterOptions filter;
+  std::vector<capture::IdentitySplit> splits;  ///< where the tracker switched people
+  std::string segmentLine;                     ///< what was kept, for the header and the summary
 };
 
 std::string fmt(double v) { return io::formatDouble(v); }
@@ -109,6 +113,11 @@ void header(std::ostream& o, const std::string& what, const capture::Capture& c,
   if (a.columns == "euler")
     o << "# rotation order: R = Rz*Ry*Rx (rx, ry, rz in degrees about the fixed x, y, z axes)\n";
   o << "# source: " << a.input << "\n";
+  // One person, never two (capture/identity.hpp): where the tracker switched people, and which
+  // segment this file holds.
+  o << "# identity splits: " << a.splits.size();
+  for (const auto& sp : a.splits) o << "; frame " << sp.frame << " t " << fmt(sp.t) << " s (" << sp.why << ")";
+  o << "\n# segment: " << a.segmentLine << "\n";
   o << "# fps: " << io::formatDouble(estimateFps(c)) << " (from the timestamps)\n";
   if (a.smooth == "off") {
     o << "# smoothing: off\n";
@@ -297,15 +306,52 @@ int runCapture(const CaptureArgs& a) {
   Recorder rec(ro);
   interrupt::install();  // SIGINT / SIGTERM: stop reading, write what was captured, exit 130 / 143
   io::LandmarkJsonlReader reader(a.input);
-  std::size_t n = 0;
-  double last_t = 0;
+  std::vector<LandmarkFrame> frames;  // read once; split where the tracker switched people
   while (!interrupt::requested()) {
     auto f = reader.next();
     if (!f) break;
-    if (n == 0 && !a.gesture) rec.start(f->t);
-    rec.push(*f);
-    last_t = f->t;
-    ++n;
+    frames.push_back(std::move(*f));
+  }
+  const std::size_t n = frames.size();
+  args.splits = findIdentitySplits(frames);
+  // The segments [begin, end) between splits; one is recorded, so no motion joins two people.
+  std::vector<std::pair<std::size_t, std::size_t>> segs;
+  {
+    std::size_t b = 0;
+    for (const auto& sp : args.splits) {
+      segs.emplace_back(b, sp.index);
+      b = sp.index;
+    }
+    segs.emplace_back(b, n);
+  }
+  std::size_t first = 0, last = segs.size() - 1;  // segments kept
+  if (a.segment == "first") {
+    last = 0;
+  } else if (a.segment == "longest") {
+    std::size_t best = 0;
+    for (std::size_t k = 1; k < segs.size(); ++k)
+      if (segs[k].second - segs[k].first > segs[best].second - segs[best].first) best = k;
+    first = last = best;
+  } else if (a.segment != "all") {
+    const long k = std::strtol(a.segment.c_str(), nullptr, 10);
+    if (k < 1 || static_cast<std::size_t>(k) > segs.size())
+      throw std::invalid_argument("--segment " + a.segment + ": the recording has " + std::to_string(segs.size()) +
+                                  " segment(s)");
+    first = last = static_cast<std::size_t>(k - 1);
+  }
+  const std::size_t from = segs[first].first, to = segs[last].second;
+  args.segmentLine = segs.size() == 1 ? std::string("1 of 1 (one person throughout)")
+                     : a.segment == "all"
+                         ? "all " + std::to_string(segs.size()) + " (--segment all: they are joined, though the splits say they are different people)"
+                         : std::to_string(first + 1) + " of " + std::to_string(segs.size()) + " (" + a.segment + "): frames " +
+                               (from < n ? std::to_string(frames[from].frame) : "-") + " to " +
+                               (to > from ? std::to_string(frames[to - 1].frame) : "-") + ", " + std::to_string(to - from) +
+                               " of " + std::to_string(n) + " frames";
+  double last_t = 0;
+  for (std::size_t i = from; i < to; ++i) {
+    if (i == from && !a.gesture) rec.start(frames[i].t);
+    rec.push(frames[i]);
+    last_t = frames[i].t;
   }
   if (rec.recording()) rec.stop(last_t);
   Capture& c = rec.capture();
@@ -325,6 +371,11 @@ int runCapture(const CaptureArgs& a) {
   std::cerr << "dqmotion capture: " << describe(c.mode) << "; " << c.frames << " of " << n
             << " frames recorded, " << c.width << "x" << c.height << " px"
             << (a.smooth == "off" ? "" : ", smoothing " + a.smooth) << "\n";
+  if (!args.splits.empty()) {
+    std::cerr << "  WARNING: the tracker switched people " << args.splits.size() << " time(s):";
+    for (const auto& sp : args.splits) std::cerr << " frame " << sp.frame << " (" << sp.why << ");";
+    std::cerr << " segment " << args.segmentLine << "\n";
+  }
   for (const auto& tr : c.tracks) {
     std::map<std::string_view, std::size_t> why;
     for (const auto& m : tr.marked) ++why[toString(m.status)];
@@ -415,6 +466,16 @@ static Registrar reg(
       app.add_flag("--seed-preset", a->seed_preset,
                    "key positions with the seed's R = 10000, pose-distance threshold 0.3 and no "
                    "angle or distance threshold");
+      app.add_option("--segment", a->segment,
+                     "one person, never two: where the landmarks jump or the body changes size as no "
+                     "person can (the tracker switched people) the recording splits into segments; "
+                     "record the longest | first | all (joined, as before) | N (1-based) (default longest)")
+          ->check([](const std::string& v) {
+            if (v == "longest" || v == "first" || v == "all") return std::string();
+            char* end = nullptr;
+            const long k = std::strtol(v.c_str(), &end, 10);
+            return (end && *end == '\0' && k >= 1) ? std::string() : std::string("longest, first, all or a number >= 1");
+          });
       app.add_option("--smooth", a->smooth,
                      "One Euro smoothing of the poses: off | live (causal, as recorded) | offline "
                      "(forward-backward, zero lag) (default off)")

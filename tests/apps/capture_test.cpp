@@ -427,3 +427,59 @@ int main(int argc, char** argv) {
   fs::remove_all(workDir(), ec);
   return rc;
 }
+
+// One person, never two (issue 12 item 6): a standing body, and from frame 60 another person 250 px
+// to the right, 0.8 times as large (the tracker switched to them); then the first person again at
+// frame 80. 10 fps, 100 frames.
+namespace {
+fs::path twoPeopleFile() {
+  const fs::path p = workDir() / "two_people.jsonl";
+  std::vector<LandmarkFrame> frames;
+  for (int k = 0; k < 100; ++k) {
+    test::BodyPoints b = test::standingBody();
+    if (k >= 60 && k < 80)
+      for (auto& v : b) v = Vec3(0.8 * v.x() + 250, 0.8 * v.y(), 0.8 * v.z());
+    test::FrameSpec s;
+    s.t = k / 10.0;
+    s.frame = k;
+    s.body = b;
+    frames.push_back(test::makeFrame(s));
+  }
+  io::writeLandmarksJsonl(p.string(), frames);
+  return p;
+}
+}  // namespace
+
+TEST(CaptureCli, ATrackerThatSwitchesPeopleIsSplitAndOnlyOneSegmentIsRecorded) {
+  const fs::path in = twoPeopleFile(), out = workDir() / "split.csv";
+  CliRun r = run("capture '" + in.string() + "' --mode limbs --parts spine -o '" + out.string() + "'");
+  ASSERT_EQ(r.rc, 0) << r.err;
+  EXPECT_NE(r.err.find("WARNING: the tracker switched people 2 time(s): frame 60 (body moved"), std::string::npos) << r.err;
+  Csv c = readCsv(out);
+  EXPECT_TRUE(hasComment(c, "# identity splits: 2; frame 60 t 6 s (body moved")) << c.comments.front();
+  EXPECT_TRUE(hasComment(c, "# segment: 1 of 3 (longest): frames 0 to 59, 60 of 100 frames"));
+  ASSERT_EQ(c.rows.size(), 60u);  // the first person only: nothing of the second is joined to it
+  EXPECT_EQ(c.rows.back()[c.col("frame")], "59");
+  // Another segment on request; all of them joined only when asked, and said so.
+  r = run("capture '" + in.string() + "' --mode limbs --parts spine --segment 2 -o '" + out.string() + "'");
+  ASSERT_EQ(r.rc, 0) << r.err;
+  c = readCsv(out);
+  ASSERT_EQ(c.rows.size(), 20u);
+  EXPECT_EQ(c.rows.front()[c.col("frame")], "60");
+  r = run("capture '" + in.string() + "' --mode limbs --parts spine --segment all -o '" + out.string() + "'");
+  ASSERT_EQ(r.rc, 0) << r.err;
+  c = readCsv(out);
+  EXPECT_EQ(c.rows.size(), 100u);
+  EXPECT_TRUE(hasComment(c, "# segment: all 3 (--segment all: they are joined"));
+  // One person throughout: no split, the whole recording.
+  r = run("capture '" + limbFile().string() + "' --mode limbs --parts spine -o '" + out.string() + "'");
+  ASSERT_EQ(r.rc, 0) << r.err;
+  EXPECT_EQ(r.err.find("WARNING"), std::string::npos) << r.err;
+  c = readCsv(out);
+  EXPECT_TRUE(hasComment(c, "# identity splits: 0"));
+  EXPECT_TRUE(hasComment(c, "# segment: 1 of 1 (one person throughout)"));
+  EXPECT_EQ(c.rows.size(), 100u);
+  // Bad choices: a segment that does not exist is bad input, a word that is no choice a usage error.
+  EXPECT_EQ(run("capture '" + in.string() + "' --mode limbs --parts spine --segment 4 -o '" + out.string() + "'").rc, 2);
+  EXPECT_EQ(run("capture '" + in.string() + "' --mode limbs --parts spine --segment middle -o '" + out.string() + "'").rc, 1);
+}
