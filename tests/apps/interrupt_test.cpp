@@ -29,6 +29,7 @@
 #include <thread>
 #include <vector>
 
+#include "common/cli_files.hpp"
 #include "common/scratch_dir.hpp"
 #include "dqm/io/landmarks_jsonl.hpp"
 #include "dqm/io/pose_csv.hpp"
@@ -49,17 +50,8 @@ fs::path workDir() {
   return dqm::testing::scratchDir("apps_interrupt");
 }
 
-bool haveModels() {
-  const fs::path d = vision::modelDirectory();
-  return fs::exists(d / "pose_detection.tflite") && fs::exists(d / "pose_landmark_lite.tflite");
-}
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using dqm::testing::slurp;
+bool haveModels() { return dqm::testing::haveTrackerModels(); }
 
 /// A dqmotion child with stdout / stderr in files.
 struct Child {

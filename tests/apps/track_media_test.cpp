@@ -18,6 +18,7 @@
 #include <string>
 #include <vector>
 
+#include "common/cli_files.hpp"
 #include "common/scratch_dir.hpp"
 #include "dqm/io/landmarks_jsonl.hpp"
 #include "dqm/vision/models.hpp"
@@ -34,17 +35,8 @@ fs::path workDir() {
   return dqm::testing::scratchDir("apps_track_media");
 }
 
-bool haveModels() {
-  const fs::path d = vision::modelDirectory();
-  return fs::exists(d / "pose_detection.tflite") && fs::exists(d / "pose_landmark_lite.tflite");
-}
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using dqm::testing::slurp;
+bool haveModels() { return dqm::testing::haveTrackerModels(); }
 
 struct CliRun {
   int rc;
