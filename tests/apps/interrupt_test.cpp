@@ -21,9 +21,9 @@
 #include <chrono>
 #include <csignal>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <regex>
 #include <sstream>
 #include <string>
 #include <thread>
@@ -229,19 +229,20 @@ TEST_P(Interrupt, CaptureOfALiveStreamWritesWholeCsvs) {
   const std::string err = slurp(c.err);
   EXPECT_EQ(rc, 128 + sig) << err;
   // "kept K frames (of N read) in CSV": it stops after the frame it is on, so N <= what was sent
-  const std::smatch m = [&] {
-    std::smatch x;
-    std::regex_search(err, x,
-                      std::regex(std::string("dqmotion capture: interrupted \\(") + name(sig) +
-                                 "\\): kept ([0-9]+) frames \\(of ([0-9]+) read\\) in (.*)\n"));
-    return x;
-  }();
-  ASSERT_EQ(m.size(), 4u) << err;
-  const std::size_t kept = std::stoul(m[1].str()), read = std::stoul(m[2].str());
+  // Parsed by hand: GCC 12's <regex> warns (-Wmaybe-uninitialized) under the asan preset.
+  const std::string lead = std::string("dqmotion capture: interrupted (") + name(sig) + "): kept ";
+  const auto at = err.find(lead);
+  ASSERT_NE(at, std::string::npos) << err;
+  char* end = nullptr;
+  const std::size_t kept = std::strtoul(err.c_str() + at + lead.size(), &end, 10);
+  ASSERT_EQ(std::string(end).rfind(" frames (of ", 0), 0u) << err;
+  const std::size_t read = std::strtoul(end + 12, &end, 10);
+  ASSERT_EQ(std::string(end).rfind(" read) in ", 0), 0u) << err;
+  const std::string rest = end + 10;
   EXPECT_GT(kept, 0u);
   EXPECT_LE(kept, read);
   EXPECT_LE(read, kFrames);
-  EXPECT_EQ(m[3].str(), csv.string());
+  EXPECT_EQ(rest.substr(0, rest.find('\n')), csv.string());
   const auto table = io::readPoseCsv(csv);  // throws on a cut file
   EXPECT_EQ(table.rows.size(), kept);  // the right hand's pose in every recorded frame
 }
