@@ -14,6 +14,7 @@
 #include <string>
 
 #include "command.hpp"
+#include "source_options.hpp"
 #include "interrupt.hpp"
 #include "paths.hpp"
 
@@ -32,8 +33,7 @@ struct CalibrateArgs {
   std::string input, output, board = "9x6";
   double square = 25;
   int every = 1, maxViews = 40;
-  double fps = 30;
-  int width = 0, height = 0;
+  vision::SourceOptions source;  ///< --fps, --width, --height (source_options.hpp)
 };
 
 int runCalibrate(const CalibrateArgs& a) {
@@ -68,11 +68,7 @@ int runCalibrate(const CalibrateArgs& a) {
   const io::OutputLock outputLock(a.output);  // one writer per output, for the whole run
   interrupt::install();
 
-  vision::SourceOptions so;
-  so.fps = a.fps;
-  so.width = a.width;
-  so.height = a.height;
-  auto source = vision::openSource(a.input, so);
+  auto source = vision::openSource(a.input, a.source);
   const bool live = source->kind() == vision::SourceKind::kCamera;
   const long total = source->count().value_or(0);
   Progress progress("calibrate", total > 0 ? (total + a.every - 1) / a.every : 0);
@@ -168,10 +164,7 @@ static Registrar reg(
              "stops when it has N")
           ->type_name("N")
           ->check(CLI::Range(3, 1000));
-      app.add_option("--fps", a->fps, "frame rate of an image folder (default 30)")
-          ->check(CLI::PositiveNumber);
-      app.add_option("--width", a->width, "requested camera width");
-      app.add_option("--height", a->height, "requested camera height");
+      addSourceOptions(app, a->source);
       app.footer(
           "Print a chessboard (e.g. OpenCV's pattern.png: 10x7 squares, 9x6 inner corners), hold "
           "it flat\n"

@@ -16,6 +16,7 @@
 #include <string>
 
 #include "command.hpp"
+#include "source_options.hpp"
 #include "paths.hpp"
 #include "interrupt.hpp"
 
@@ -37,10 +38,9 @@ namespace {
 struct TrackArgs {
   std::string input, output, overlay, models;
   int complexity = 1;
-  double fps = 30;
   bool noHands = false;
   long maxFrames = 0;
-  int width = 0, height = 0;
+  vision::SourceOptions source;  ///< --fps, --width, --height (source_options.hpp)
 };
 
 using Writer = io::LandmarkJsonlWriter;  // SPEC §7 landmark lines
@@ -54,11 +54,7 @@ int runTrack(const TrackArgs& a) {
   std::optional<io::AtomicFile> overlayFile;
   if (!a.overlay.empty()) overlayFile.emplace(a.overlay);
   interrupt::install();
-  vision::SourceOptions so;
-  so.fps = a.fps;
-  so.width = a.width;
-  so.height = a.height;
-  auto source = vision::openSource(a.input, so);
+  auto source = vision::openSource(a.input, a.source);
   const bool still = source->kind() == vision::SourceKind::kImage;
 
   vision::TrackerOptions to;
@@ -166,16 +162,13 @@ static Registrar reg("track", "Track body and hand landmarks in a camera, video,
                            ->required();
                        app.add_option("--complexity", a->complexity, "pose model: 0 lite, 1 full, 2 heavy")
                            ->check(CLI::Range(0, 2));
-                       app.add_option("--fps", a->fps, "frame rate of an image folder (default 30)")
-                           ->check(CLI::PositiveNumber);
+                       addSourceOptions(app, a->source);
                        app.add_option("--overlay", a->overlay, "also write the video with the landmarks drawn (MP4)");
                        app.add_flag("--no-hands", a->noHands, "track the body only");
                        app.add_option("--models", a->models,
                                       "model folder (default: $DQM_MODEL_DIR, else ~/.cache/dqmotion/models; "
                                       "fill it with scripts/fetch-models)");
                        app.add_option("--frames", a->maxFrames, "stop after N frames");
-                       app.add_option("--width", a->width, "requested camera width");
-                       app.add_option("--height", a->height, "requested camera height");
                        app.footer(
                            "Exit status: 0 done (a video that ends before its container's frame count, or\n"
                            "images of a folder that cannot be decoded, are a warning on stderr naming what is\n"

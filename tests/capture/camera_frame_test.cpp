@@ -2,6 +2,7 @@
 // metric hands and bodies at random poses 0.4-3 m in front of a camera, projected, with and
 // without image noise.
 #include "dqm/capture/camera_frame.hpp"
+#include "common/test_cameras.hpp"
 
 #include <gtest/gtest.h>
 
@@ -20,21 +21,7 @@ using namespace dqm::test;
 
 namespace {
 
-CameraIntrinsics distortedCamera() {
-  CameraIntrinsics k;
-  k.fx = 600;
-  k.fy = 595;
-  k.cx = 330;
-  k.cy = 235;
-  k.k1 = -0.1;
-  k.k2 = 0.02;
-  k.p1 = 0.001;
-  k.p2 = -0.0005;
-  k.k3 = 0.001;
-  k.width = 640;
-  k.height = 480;
-  return k;
-}
+CameraIntrinsics distortedCamera() { return dqm::testing::distortedTestCamera(600, 595); }
 
 std::vector<CameraIntrinsics> cameras() {
   return {intrinsicsFromFov(640, 480, 60), distortedCamera()};

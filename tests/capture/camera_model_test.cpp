@@ -1,6 +1,7 @@
 // The pinhole camera model (capture/camera_model.hpp): FOV intrinsics, scaling, validation,
 // projection and its inverse (issue 12 item 1).
 #include "dqm/capture/camera_model.hpp"
+#include "common/test_cameras.hpp"
 
 #include <gtest/gtest.h>
 
@@ -14,21 +15,7 @@ using namespace dqm::capture;
 
 namespace {
 
-CameraIntrinsics distorted() {
-  CameraIntrinsics k;
-  k.fx = 800;
-  k.fy = 790;
-  k.cx = 330;
-  k.cy = 235;
-  k.k1 = -0.1;
-  k.k2 = 0.02;
-  k.p1 = 0.001;
-  k.p2 = -0.0005;
-  k.k3 = 0.001;
-  k.width = 640;
-  k.height = 480;
-  return k;
-}
+CameraIntrinsics distorted() { return dqm::testing::distortedTestCamera(800, 790); }
 
 }  // namespace
 
