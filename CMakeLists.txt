@@ -40,6 +40,14 @@ foreach(layer geometry motion synthesis capture io vision render)
   endif()
 endforeach()
 
+# Under the sanitizers (the asan preset) the libraries keep the preset's -O1, where the tests' hot
+# code runs; the apps' and the tests' own files are built at -O0. ASan + UBSan at -O1 triples the
+# compile time of header-only code (CLI11, GoogleTest: 23 s against 9 s per file for one CLI11
+# App), and those files are most of the build; the checks are the same at -O0.
+if(CMAKE_CXX_FLAGS MATCHES "-fsanitize=address" AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  add_compile_options(-O0)
+endif()
+
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/apps/CMakeLists.txt)
   add_subdirectory(apps)
 endif()
