@@ -7,7 +7,8 @@ docs/design.md restates the spec with the SAME section numbers and docs/math.md 
 equations and sections with the SAME numbers, so a citation keeps its number and changes its name:
 
     SPEC §4.7            -> design §4.7         SPEC §1.2-1.3, §5   -> design §1.2-1.3, §5
-    SPEC's W             -> design §3's W       (shared/)SPEC.md     -> docs/design.md
+    SPEC's W             -> design §3's W       SPEC hand frame     -> design §3 hand frame
+    (../shared/)SPEC.md  -> docs/design.md
     seed eqn 2.14        -> math (2.14)         seed eqns 3.4-3.7   -> math (3.4)-(3.7)
     seed eqns 2.13, 2.8  -> math (2.13), (2.8)  seed eqn 2.5/2.7    -> math (2.5)/(2.7)
     seed §3.4, §5.4.1    -> math §3.4, §5.4.1   seed §4.1, eqn 4.1  -> math §4.1, (4.1)
@@ -214,6 +215,7 @@ RE_SPEC_SEC = re.compile(r"\bSPEC" + GAP + r"§" + r"(?P<list>" + SEC + r"(?:(?:
 RE_SEED_SEC = re.compile(r"\b[Ss]eed" + GAP + r"§" + r"(?P<list>" + SEC + r"(?:(?:" + SEP + r")(?:§|eqns?\.?[ \t]+)?" + SEC + r")*)")
 RE_SEED_EQN = re.compile(r"\b[Ss]eed" + GAP + r"(?:eqns?\.?|equations?|eq\.)" + GAP + r"(?P<list>" + EQ + r"(?:" + SEP + r"(?:eqns?\.?[ \t]+)?" + EQ + r")*)")
 RE_SPEC_POSS = re.compile(r"\bSPEC's(?=[ \t]+(?:W\b|frame\b|\())")
+RE_SPEC_BARE = re.compile(r"\bSPEC(?=[ \t]+(?:hand[ \t]+frame|frame|W)\b)")
 RE_SPEC_FILE = re.compile(r"(?:\.\./)?(?:shared/)?\bSPEC\.md\b")
 
 # What --check refuses once the rewrite has run: any SPEC (upper case, a word) or a numbered seed
@@ -235,8 +237,24 @@ def rewrite_eqn_list(lst):
 
 
 def rewrite_seed_sec_list(lst):
-    """'4.1, eqn 4.1' -> '4.1, (4.1)'."""
-    return re.sub(r"eqns?\.?[ \t]+(" + SEC + ")", r"(\1)", lst)
+    """'4.1, eqn 4.1' -> '4.1, (4.1)'; '4.2, eqns 4.2-4.6' -> '4.2, (4.2)-(4.6)': after an
+    `eqn` item the list names equations until the next `§` item."""
+    out, pos, in_eqns = [], 0, False
+    for m in re.finditer(r"(?P<sep>" + SEP + r")?(?P<pre>§|eqns?\.?[ \t]+)?(?P<num>" + SEC + ")", lst):
+        out.append(lst[pos:m.start()])
+        pre = m.group("pre") or ""
+        if pre.startswith("eqn"):
+            in_eqns = True
+        elif pre == "§":
+            in_eqns = False
+        sep = m.group("sep") or ""
+        if in_eqns:
+            out.append(sep + "(" + m.group("num") + ")")
+        else:
+            out.append(sep + pre + m.group("num"))
+        pos = m.end()
+    out.append(lst[pos:])
+    return "".join(out)
 
 
 def rewrite(text, mask, counts, capitalise=False):
@@ -260,6 +278,8 @@ def rewrite(text, mask, counts, capitalise=False):
         head = text[m.start():m.start("list")]
         gap = re.match(r"SPEC(" + GAP + ")§", head).group(1)
         add(m, "design" + gap + "§" + m.group("list"), "SPEC §")
+    for m in RE_SPEC_BARE.finditer(text):
+        add(m, "design §3", "SPEC frame")
     for m in RE_SPEC_POSS.finditer(text):
         add(m, "design §3's", "SPEC's")
     for m in RE_SPEC_FILE.finditer(text):
@@ -404,7 +424,7 @@ def main(argv):
         print("%4d  %s" % (k, rel))
     total = sum(counts.values())
     print("%s %d citation(s) in %d file(s): %s" % ("would rewrite" if a.dry_run else "rewrote", total, len(changed),
-          ", ".join("%s %d" % (r, counts[r]) for r in ("SPEC §", "SPEC's", "SPEC.md", "seed eqn", "seed §") if counts[r])))
+          ", ".join("%s %d" % (r, counts[r]) for r in ("SPEC §", "SPEC's", "SPEC frame", "SPEC.md", "seed eqn", "seed §") if counts[r])))
     return 0
 
 
