@@ -28,6 +28,7 @@ Usage:
                                                  SPEC or the seed, or cites a design/math section
                                                  or equation the docs do not define
     --strings (with --check): also list string literals that cite SPEC or the seed (not an error)
+    tools/retarget-citations.py --self-test      the rules on fixed cases (exit 1 if one fails)
 
 ROOT defaults to the repository holding this script. Python 3, standard library only.
 """
@@ -357,6 +358,68 @@ def check_text(text, mask, rel, defs, problems):
 
 
 # ---------------------------------------------------------------------------------------------
+# --self-test: the rules on fixed inputs (each case: kind, input, expected output)
+# ---------------------------------------------------------------------------------------------
+
+SELF_TESTS = [
+    ("cpp", "x = 1;  // SPEC §4.7\n", "x = 1;  // design §4.7\n"),
+    ("cpp", "// (SPEC §1.2-1.3, §4.7-4.9, §7).\n", "// (design §1.2-1.3, §4.7-4.9, §7).\n"),
+    ("cpp", "/// SPEC §3's W (pixels)\n", "/// design §3's W (pixels)\n"),
+    ("cpp", "// pixels = SPEC's W\n", "// pixels = design §3's W\n"),
+    ("cpp", "// seed frame -> SPEC hand frame\n", "// seed frame -> design §3 hand frame\n"),
+    ("cpp", "// seed eqn 2.14\n", "// math (2.14)\n"),
+    ("cpp", "// (seed eqn 2.8.)\n", "// (math (2.8).)\n"),
+    ("cpp", "// seed eqns 3.4-3.7, R\n", "// math (3.4)-(3.7), R\n"),
+    ("cpp", "// seed eqns 2.13, 2.8\n", "// math (2.13), (2.8)\n"),
+    ("cpp", "// seed eqns 2.13 and 2.8\n", "// math (2.13) and (2.8)\n"),
+    ("cpp", "// seed eqn 2.5/2.7, 4 ms\n", "// math (2.5)/(2.7), 4 ms\n"),
+    ("cpp", "// seed §3.4, §5.4.1\n", "// math §3.4, §5.4.1\n"),
+    ("cpp", "// seed §4.1, eqn 4.1\n", "// math §4.1, (4.1)\n"),
+    ("cpp", "// (seed §4.2, eqns 4.2-4.6 with x)\n", "// (math §4.2, (4.2)-(4.6) with x)\n"),
+    ("cpp", "// A (NURBS Book eqn 9.3 / seed eqn\n// 2.18) in band\n",
+     "// A (NURBS Book eqn 9.3 / math\n// (2.18)) in band\n"),
+    ("cpp", "/* SPEC §5\n * seed §3.2 */\n", "/* design §5\n * math §3.2 */\n"),
+    ("cpp", 'f("SPEC §3");  // SPEC §3\n', 'f("SPEC §3");  // design §3\n'),
+    ("cpp", 'auto s = R"(// SPEC §3)";\n', 'auto s = R"(// SPEC §3)";\n'),
+    ("cpp", "char c = '\"'; // SPEC §6\n", "char c = '\"'; // design §6\n"),
+    ("cpp", "int n = 1'000; // seed eqn 2.2\n", "int n = 1'000; // math (2.2)\n"),
+    ("cpp", "// glTF 2.0 spec §3.4, §3.11\n", "// glTF 2.0 spec §3.4, §3.11\n"),
+    ("cpp", "// DQM_FUZZ_SEED, a fixed seed\n", "// DQM_FUZZ_SEED, a fixed seed\n"),
+    ("cmake", 'message("SPEC §2")  # SPEC §2\n', 'message("SPEC §2")  # design §2\n'),
+    ("shell", 'echo "# SPEC §6" ${#x} # SPEC §6\n', 'echo "# SPEC §6" ${#x} # design §6\n'),
+    ("python", 's = "seed eqn 2.8"  # seed eqn 2.8\n', 's = "seed eqn 2.8"  # math (2.8)\n'),
+    ("python", '"""SPEC §3"""\n# SPEC §3\n', '"""SPEC §3"""\n# design §3\n'),
+    ("markdown", "SPEC §3 fixes W. See `SPEC §3`.\n", "Design §3 fixes W. See `SPEC §3`.\n"),
+    ("markdown", "as (SPEC §7 landmarks)\n```\nSPEC §7\n```\n", "as (design §7 landmarks)\n```\nSPEC §7\n```\n"),
+    ("markdown", "the product (../shared/SPEC.md).\n", "the product (docs/design.md).\n"),
+]
+
+
+def self_test():
+    failed = 0
+    for kind, text, want in SELF_TESTS:
+        comments, _ = spans(text, kind)
+        got = rewrite(text, Mask(comments), Counter(), capitalise=(kind == "markdown"))
+        if got != want:
+            failed += 1
+            print("FAIL %s %r\n  got  %r\n  want %r" % (kind, text, got, want))
+    # --check: what is left and what the docs do not define
+    defs = ({"3"}, {"3.2"}, {"2.8"})
+    cases = [("// design §3, math §3.2, math (2.8)\n", 0), ("// design §9\n", 1), ("// math §7.1\n", 1),
+             ("// math (2.99)\n", 1), ("// SPEC §3\n", 1), ("// seed eqn 2.8\n", 1), ('f("SPEC §3");\n', 0),
+             ("// math §3.2, (2.8)\n", 0), ("// math §3.2, (2.9)\n", 1)]
+    for text, want in cases:
+        problems = []
+        check_text(text, Mask(spans(text, "cpp")[0]), "t.cpp", defs, problems)
+        if len(problems) != want:
+            failed += 1
+            print("FAIL check %r: %d problem(s), want %d: %s" % (text, len(problems), want, problems))
+    total = len(SELF_TESTS) + len(cases)
+    print("self-test: %d of %d cases pass" % (total - failed, total))
+    return 1 if failed else 0
+
+
+# ---------------------------------------------------------------------------------------------
 
 
 def files(root):
@@ -376,7 +439,10 @@ def main(argv):
     ap.add_argument("--check", action="store_true", help="list what still cites SPEC/seed; exit 1 if any")
     ap.add_argument("--dry-run", action="store_true", help="say what would change; write nothing")
     ap.add_argument("--strings", action="store_true", help="with --check: also list string literals citing SPEC/seed")
+    ap.add_argument("--self-test", action="store_true", help="run the rules on fixed cases; exit 1 if one fails")
     a = ap.parse_args(argv)
+    if a.self_test:
+        return self_test()
     root = os.path.abspath(a.root)
 
     counts, changed, problems, string_notes = Counter(), [], [], []
