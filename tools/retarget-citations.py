@@ -19,7 +19,8 @@ the prose outside code (fenced blocks and `inline code` are left alone). Strings
 alone. Files: C++ (.cpp .hpp .h .cc), JavaScript (.js .mjs), CMake (CMakeLists.txt, .cmake),
 Python (.py), shell (.sh, or a shebang naming sh/bash), Markdown (.md); docs/design.md,
 docs/math.md and docs/architecture.md (which name the spec and the seed as their origin) and
-data files (CSV, JSON, the fuzz corpus) are not touched.
+data files (CSV, JSON, the fuzz corpus and regressions) are not touched; data/viewer/viewer.js is
+code (embedded in the viewer page) and is.
 
 Usage:
     tools/retarget-citations.py [ROOT]           rewrite in place, print the counts
@@ -40,7 +41,7 @@ import sys
 from collections import Counter
 
 DOCS_EXCLUDED = {"docs/design.md", "docs/math.md", "docs/architecture.md", "tools/retarget-citations.py"}
-SKIP_DIRS = {".git", "build", "out", "node_modules", "data", "corpus", "regressions", "shared"}
+SKIP_DIRS = {".git", "build", "out", "node_modules", "corpus", "regressions", "shared"}
 
 CPP_EXT = {".cpp", ".hpp", ".h", ".cc", ".c", ".cxx", ".js", ".mjs"}
 HASH_EXT = {".cmake", ".py", ".sh"}
