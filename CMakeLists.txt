@@ -11,6 +11,21 @@ option(DQM_BUILD_BENCH "Build the benchmarks" ON)
 option(DQM_BUILD_FUZZ "Build libFuzzer targets (needs clang)" OFF)
 option(DQM_BUILD_GUI "Build the studio and the renderer (needs GLFW, ImGui, EGL)" ON)
 option(DQM_BUILD_VISION "Build the tracker (needs OpenCV, XNNPACK, flatbuffers)" ON)
+# Python bindings (python/): ON by default when pybind11 and Python 3 (with NumPy) are found.
+# Debian's interpreter (whose python3-numpy and dist-packages the package is for), not one first
+# in PATH (pyenv, a virtualenv); -DPython3_EXECUTABLE=... chooses another.
+if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python3_EXECUTABLE /usr/bin/python3)
+endif()
+set(PYBIND11_FINDPYTHON ON)
+find_package(Python3 COMPONENTS Interpreter Development.Module NumPy QUIET)
+find_package(pybind11 2.6 CONFIG QUIET)
+if(Python3_FOUND AND Python3_NumPy_FOUND AND pybind11_FOUND)
+  set(_dqm_python_default ON)
+else()
+  set(_dqm_python_default OFF)
+endif()
+option(DQM_BUILD_PYTHON "Build the Python module dqmotion (needs pybind11, Python 3, NumPy)" ${_dqm_python_default})
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(DqmWarnings)
@@ -42,6 +57,10 @@ endforeach()
 
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/apps/CMakeLists.txt)
   add_subdirectory(apps)
+endif()
+
+if(DQM_BUILD_PYTHON)
+  add_subdirectory(python)
 endif()
 
 if(DQM_BUILD_TESTS)

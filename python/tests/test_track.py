@@ -1,0 +1,53 @@
+# The tracker on Debian's OpenCV sample video (a few frames), against `dqmotion track`.
+import os
+import pathlib
+
+import numpy as np
+import pytest
+
+import dqmotion as dq
+from conftest import VTEST
+
+MODELS = pathlib.Path(os.environ.get("DQM_MODEL_DIR") or pathlib.Path.home() / ".cache" / "dqmotion" / "models")
+needs_tracker = pytest.mark.skipif(
+    not (dq.HAVE_TRACKER and VTEST.exists() and (MODELS / "pose_landmark_full.tflite").exists()),
+    reason="needs the vision library, the models (scripts/fetch-models) and opencv-doc's vtest.avi")
+
+
+@needs_tracker
+def test_track_video_with_progress(cli, tmp_path):
+    calls = []
+    lm = dq.track(VTEST, max_frames=4, progress=lambda done, total: calls.append((done, total)))
+    assert calls == [(1, 4), (2, 4), (3, 4), (4, 4)]
+    assert lm["pose"].shape == (4, 33, 4) and lm["left_hand"].shape == (4, 21, 3)
+    assert lm["source"] == "video"
+    np.testing.assert_array_equal(lm["frame"], [0, 1, 2, 3])
+    out = tmp_path / "v.jsonl"
+    cli("track", VTEST, "--frames", 4, "-o", out)
+    theirs = dq.read_landmarks(out)
+    for k in ("t", "pose", "left_hand", "right_hand", "pose_world"):
+        # the file holds the tracker's numbers rounded for JSON Lines (landmarks_jsonl.cpp)
+        np.testing.assert_allclose(lm[k], theirs[k], atol=1e-5, equal_nan=True, err_msg=k)
+
+
+@needs_tracker
+def test_progress_exception_stops_tracking():
+    def stop(done, total):
+        if done == 2:
+            raise KeyboardInterrupt("enough")
+    with pytest.raises(KeyboardInterrupt):
+        dq.track(VTEST, max_frames=50, progress=stop)
+
+
+@pytest.mark.skipif(not dq.HAVE_TRACKER, reason="built without the vision library")
+def test_track_errors(tmp_path):
+    with pytest.raises(dq.FileError):
+        dq.track(tmp_path / "missing.mp4")
+    junk = tmp_path / "junk.mp4"
+    junk.write_bytes(b"not a video at all")
+    with pytest.raises(dq.InputError):
+        dq.track(junk)
+    with pytest.raises(dq.InputError):
+        dq.track("0")
+    with pytest.raises(dq.InputError):
+        dq.track(junk, complexity=5)
