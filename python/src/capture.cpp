@@ -280,7 +280,7 @@ py::dict runCapture(const std::vector<capture::LandmarkFrame>& frames, const Cap
   out["height"] = c.height;
   out["frames"] = c.frames;
   out["frames_read"] = frames.size();
-  out["camera"] = c.camera ? py::cast(describe(*c.camera)) : py::none();
+  out["camera"] = c.camera ? py::object(py::cast(describe(*c.camera))) : py::object(py::none());
   out["note"] = fc.note;
   py::list sp;
   for (const auto& s : splits) sp.append(py::make_tuple(s.index, s.t, s.frame, s.why));

@@ -4,7 +4,9 @@
 //   vision::MediaError)                              -> dqmotion.InputError (a ValueError)
 //   a malformed file (dqm::io::ParseError)           -> dqmotion.ParseError (an InputError) with
 //                                                       .file, .line (1-based; 0 = whole file), .field
-//   a file that cannot be opened, read or written    -> dqmotion.FileError (an OSError)
+//   a file that cannot be opened, read or written, a missing input, a busy output
+//                                                    -> dqmotion.FileError (an OSError)
+//   any other std::runtime_error                     -> RuntimeError
 #include <cstring>
 #include <filesystem>
 #include <string_view>
@@ -15,11 +17,19 @@
 namespace dqm::py_bind {
 namespace {
 
-bool isFileProblem(std::string_view msg) {
-  for (std::string_view k : {"cannot open", "no such file", "No such file", "cannot write", "write failed",
-                             "cannot rename", "cannot create", "Permission denied", "permission denied"})
-    if (msg.find(k) != std::string_view::npos) return true;
+bool has(std::string_view msg, std::initializer_list<std::string_view> words) {
+  for (std::string_view w : words)
+    if (msg.find(w) != std::string_view::npos) return true;
   return false;
+}
+/// A reader's whole-file error that is about opening, not content.
+bool cannotOpen(std::string_view msg) { return has(msg, {"cannot open", "cannot read", "No such file"}); }
+/// vision::MediaError (an invalid_argument) for an input that is not there.
+bool missingInput(std::string_view msg) { return has(msg, {"no such file", "No such file"}); }
+/// io's runtime errors: atomic_file.cpp's "cannot create/write/replace/move/lock ...", a busy
+/// output, a failed write.
+bool fileProblem(std::string_view msg) {
+  return has(msg, {"cannot ", "write failed", "failed", "another writer", "No such file", "Permission denied"});
 }
 
 }  // namespace
@@ -38,7 +48,7 @@ PYBIND11_MODULE(_dqmotion, m) {
     try {
       if (p) std::rethrow_exception(p);
     } catch (const dqm::io::ParseError& e) {
-      if (e.line() == 0 && isFileProblem(e.what())) {
+      if (e.line() == 0 && cannotOpen(e.what())) {
         fileError(e.what());
         return;
       }
@@ -53,7 +63,7 @@ PYBIND11_MODULE(_dqmotion, m) {
       fileError(e.what());
     } catch (const std::invalid_argument& e) {
       // vision::MediaError is one: a missing input is a file problem, a bad one bad input
-      if (isFileProblem(e.what())) fileError(e.what());
+      if (missingInput(e.what())) fileError(e.what());
       else inputError(e.what());
     } catch (const std::domain_error& e) {
       inputError(e.what());
@@ -62,7 +72,7 @@ PYBIND11_MODULE(_dqmotion, m) {
     } catch (const std::length_error& e) {
       inputError(e.what());
     } catch (const std::runtime_error& e) {
-      if (isFileProblem(e.what())) fileError(e.what());
+      if (fileProblem(e.what())) fileError(e.what());
       else PyErr_SetString(PyExc_RuntimeError, e.what());
     }
   });

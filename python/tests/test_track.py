@@ -26,8 +26,8 @@ def test_track_video_with_progress(cli, tmp_path):
     cli("track", VTEST, "--frames", 4, "-o", out)
     theirs = dq.read_landmarks(out)
     for k in ("t", "pose", "left_hand", "right_hand", "pose_world"):
-        # the file holds the tracker's numbers rounded for JSON Lines (landmarks_jsonl.cpp)
-        np.testing.assert_allclose(lm[k], theirs[k], atol=1e-5, equal_nan=True, err_msg=k)
+        # the same tracker on the same frames; the file holds shortest round-trip decimals
+        np.testing.assert_array_equal(lm[k], theirs[k], err_msg=k)
 
 
 @needs_tracker
