@@ -235,6 +235,22 @@ void requireInput(const std::string& path) {
                                             std::make_error_code(std::errc::no_such_file_or_directory));
 }
 
+/// writeTracks, and the body skeleton for .bvh as `dqmotion export` writes it (cmd_export.cpp's
+/// writeBodyBvh: the 33 body landmarks in C, io::bodyBvh, io::writeBvh).
+std::vector<std::string> writeAny(const std::string& path, const io::TrackSet& set, const io::ConvertOptions& o) {
+  if (io::outputFormatFromExtension(path) != io::FileFormat::Bvh) return strings(io::writeTracks(path, set, o));
+  if (set.frame != capture::PoseFrame::kCamera || !set.body_landmarks)
+    throw std::invalid_argument(
+        "BVH needs the 33 body landmarks in metres in the camera frame C (landmarks with world landmarks, "
+        "without parts or frame='pixels'); this input gives " +
+        std::string(set.body_landmarks ? "them in W pixels" : "no body landmarks") + "; nothing written");
+  const io::BodyBvh b = io::bodyBvh(set.body_landmarks->t, set.body_landmarks->points);
+  const std::filesystem::path out(path);
+  if (out.has_parent_path()) std::filesystem::create_directories(out.parent_path());
+  io::writeBvh(out, b.bvh);
+  return {path};
+}
+
 // The keyword arguments every reader/writer takes (defaults as `dqmotion export`).
 #define DQM_IO_ARGS                                                                                              \
   py::kw_only(), py::arg("format") = "auto", py::arg("width") = 640, py::arg("height") = 480,                    \
@@ -265,7 +281,7 @@ void bindIo(py::module_& m) {
       "write",
       [](const std::string& path, const py::dict& tracks, DQM_IO_PARAMS) {
         const io::TrackSet s = setOf(tracks);
-        return strings(io::writeTracks(path, s, convertOptions(DQM_IO_OPTS)));
+        return writeAny(path, s, convertOptions(DQM_IO_OPTS));
       },
       py::arg("path"), py::arg("tracks"), DQM_IO_ARGS);
   m.def(
@@ -276,7 +292,7 @@ void bindIo(py::module_& m) {
         if (input != "-" && std::filesystem::equivalent(input, output, ec))
           throw std::invalid_argument("convert: the output " + output + " is the input");
         const auto opts = convertOptions(DQM_IO_OPTS);
-        return strings(io::writeTracks(output, io::readTracks(input, opts), opts));
+        return writeAny(output, io::readTracks(input, opts), opts);
       },
       py::arg("input"), py::arg("output"), DQM_IO_ARGS);
   m.def("left_out_by", [](const std::string& path, const py::dict& tracks) {

@@ -72,7 +72,8 @@ PYBIND11_MODULE(_dqmotion, m) {
     } catch (const std::length_error& e) {
       inputError(e.what());
     } catch (const std::runtime_error& e) {
-      if (fileProblem(e.what())) fileError(e.what());
+      if (has(e.what(), {"the extension must be"})) inputError(e.what());  // a name no writer takes
+      else if (fileProblem(e.what())) fileError(e.what());
       else PyErr_SetString(PyExc_RuntimeError, e.what());
     }
   });
