@@ -46,16 +46,18 @@ def test_landmarks_to_every_output(tmp_path, cli):
     s = dq.read(ARM_RAISE)
     assert s["body_landmarks"]["points"].shape[1:] == (33, 3)
     assert s["frame"] == "camera" and s["unit"] == "m"
+    (tmp_path / "ours").mkdir()
+    (tmp_path / "cli").mkdir()
     for ext in (".trc", ".mot", ".bvh", ".glb", ".json"):
-        ours = tmp_path / ("ours" + ext)
-        dq.convert(ARM_RAISE, ours)
-        theirs = tmp_path / ("cli" + ext)
+        ours = tmp_path / "ours" / ("body" + ext)  # one name: a TRC's header names its file
+        assert dq.convert(ARM_RAISE, ours) == [str(ours)]
+        theirs = tmp_path / "cli" / ("body" + ext)
         cli("export", ARM_RAISE, "-o", theirs)
         if ext in (".trc", ".mot", ".bvh"):  # text: the same file, byte for byte
             assert ours.read_text() == theirs.read_text(), ext
-    b = dq.read_bvh(tmp_path / "ours.bvh")
+    b = dq.read_bvh(tmp_path / "ours" / "body.bvh")
     assert b["frames"].shape[1] == sum(len(j["channels"]) for j in b["joints"])
-    session = json.loads((tmp_path / "ours.json").read_text())
+    session = json.loads((tmp_path / "ours" / "body.json").read_text())
     assert session["schema"] == "dqmotion-session"
 
 
