@@ -20,7 +20,10 @@ endif()
 set(PYBIND11_FINDPYTHON ON)
 find_package(Python3 COMPONENTS Interpreter Development.Module NumPy QUIET)
 find_package(pybind11 2.6 CONFIG QUIET)
-if(Python3_FOUND AND Python3_NumPy_FOUND AND pybind11_FOUND)
+# Off by default under the sanitizers and for the fuzz build: an ASan extension cannot be loaded
+# into a plain python3, so there is nothing to test it with.
+if(Python3_FOUND AND Python3_NumPy_FOUND AND pybind11_FOUND AND NOT DQM_BUILD_FUZZ
+   AND NOT CMAKE_CXX_FLAGS MATCHES "-fsanitize")
   set(_dqm_python_default ON)
 else()
   set(_dqm_python_default OFF)
