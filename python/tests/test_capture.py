@@ -28,12 +28,14 @@ def test_landmark_arrays(landmarks, tmp_path):
         np.testing.assert_array_equal(back[k], landmarks[k], err_msg=k)
 
 
-@pytest.mark.parametrize("frame", ["camera", "pixels"])
-def test_capture_matches_the_cli(cli, tmp_path, landmarks, frame):
+@pytest.mark.parametrize("frame, smooth", [("camera", "off"), ("pixels", "off"), ("camera", "offline"),
+                                           ("pixels", "live")])
+def test_capture_matches_the_cli(cli, tmp_path, landmarks, frame, smooth):
     keys_csv, poses_csv = tmp_path / "keys.csv", tmp_path / "poses.csv"
     cli("capture", ARM_RAISE, "--mode", "limbs", "--parts", "right-upper-arm", "--key-positions",
-        "--frame", frame, "--poses", poses_csv, "-o", keys_csv)
-    cap = dq.capture(landmarks, "limbs", parts=["right-upper-arm"], key_positions=True, frame=frame)
+        "--frame", frame, "--smooth", smooth, "--poses", poses_csv, "-o", keys_csv)
+    cap = dq.capture(landmarks, "limbs", parts=["right-upper-arm"], key_positions=True, frame=frame,
+                     smooth=smooth)
     assert cap["frame"] == ("C" if frame == "camera" else "W")
     tr = cap["tracks"]["right-upper-arm"]
     poses = dq.read(poses_csv)["tracks"][0]
@@ -44,7 +46,8 @@ def test_capture_matches_the_cli(cli, tmp_path, landmarks, frame):
     assert len(keys["poses"]) == len(tr["key_poses"])
     assert same_poses(keys["poses"], tr["key_poses"]) < 1e-12
     # the same from the path as from the arrays
-    again = dq.capture(str(ARM_RAISE), "limbs", parts="right-upper-arm", key_positions=True, frame=frame)
+    again = dq.capture(str(ARM_RAISE), "limbs", parts="right-upper-arm", key_positions=True, frame=frame,
+                       smooth=smooth)
     np.testing.assert_array_equal(again["tracks"]["right-upper-arm"]["poses"], tr["poses"])
 
 

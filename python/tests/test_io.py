@@ -77,6 +77,9 @@ def test_track_set_from_arrays(tmp_path):
     back = dq.read(tmp_path / "j.csv")["tracks"][0]
     assert np.isnan(back["poses"][1]).all()
     np.testing.assert_allclose(back["poses"][[0, 2]], poses[[0, 2]], atol=1e-12)
+    assert dq.left_out_by(tmp_path / "j.trc", s) == []
+    two = dict(s, tracks=s["tracks"] + [{"name": "right upper arm", "kind": "limb", "poses": poses}])
+    assert any("right upper arm" in w for w in dq.left_out_by(tmp_path / "j.trc", two))  # no limbs in a TRC
     dq.write(tmp_path / "j.trc", s)
     assert dq.detect_format(tmp_path / "j.trc") == "OpenSim TRC"
 
