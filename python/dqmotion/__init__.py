@@ -49,6 +49,11 @@ __all__ = [
     "read", "write", "convert", "left_out_by", "detect_format", "read_bvh",
 ]
 
+InputError.__doc__ = "Bad input (a ValueError): wrong array shapes, NaN or degenerate poses, unknown options; the C++ message."
+ParseError.__doc__ = ("A malformed file (an InputError): .file, .line (1-based; 0 = the whole file) and .field name "
+                      "the place; the C++ reader's message.")
+FileError.__doc__ = "A file that cannot be opened, read or written, or a missing input (an OSError); the C++ message."
+
 #: True when the module was built with the vision library (:func:`track` exists).
 HAVE_TRACKER = bool(_core.HAVE_TRACKER)
 #: The seed's pose-distance radius R = 10000 (px): a rotation measure in practice (seed §3.2).

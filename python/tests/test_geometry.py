@@ -145,3 +145,10 @@ def test_bad_input_is_input_error(call):
         call()
     assert isinstance(e.value, ValueError)
     assert str(e.value)  # carries the C++ message
+
+
+def test_every_public_name_is_documented():
+    for name in dq.__all__:
+        obj = getattr(dq, name)
+        if callable(obj):
+            assert obj.__doc__ and len(obj.__doc__) > 20, name

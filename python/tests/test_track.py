@@ -51,3 +51,21 @@ def test_track_errors(tmp_path):
         dq.track("0")
     with pytest.raises(dq.InputError):
         dq.track(junk, complexity=5)
+
+
+@needs_tracker
+def test_track_image_and_folder(tmp_path):
+    photo = VTEST.parent / "messi5.jpg"
+    one = dq.track(photo)
+    assert one["source"] == "image" and len(one["t"]) == 1
+    assert not np.isnan(one["pose"][0]).any()  # a person fills the photo
+    folder = tmp_path / "frames"
+    folder.mkdir()
+    for k in range(3):
+        (folder / f"{k:03d}.jpg").write_bytes(photo.read_bytes())
+    (folder / "004.jpg").write_bytes(b"broken")  # an image that cannot be decoded is a missing frame
+    calls = []
+    many = dq.track(folder, fps=10, progress=lambda d, t: calls.append((d, t)))
+    assert many["source"] == "image folder"
+    np.testing.assert_allclose(many["t"], [0, 0.1, 0.2], atol=1e-12)
+    assert calls[-1][0] == 3 and len(many["missing"]) == 1
