@@ -9,7 +9,9 @@
 #include <vector>
 
 #include "dqm/synthesis/planar.hpp"
+#include "dqm/synthesis/spherical.hpp"
 #include "synthesis/known_linkages.hpp"
+#include "synthesis/known_spherical.hpp"
 
 using namespace dqm::synthesis;
 
@@ -68,3 +70,57 @@ BENCHMARK(BM_Synthesize)
     ->Arg(64)
     ->Arg(128)
     ->Unit(benchmark::kMillisecond);
+
+// Spherical four-bars (issue 18 item 3): the rotations of the spherical crank-rocker of
+// tests/synthesis/known_spherical.hpp (ground 60, crank 20, coupler 50, follower 45 deg) over
+// crank angles 0.3..5.3 rad, with noise 1e-3 rad (a rotation vector per key) for n > 5.
+namespace {
+
+std::vector<dqm::Mat3> sphericalKeys(std::size_t n) {
+  const test::KnownSpherical k = test::sphericalCrankRocker();
+  const dqm::Mat3 G = test::axisAngle(dqm::Vec3(0.3, -0.5, 0.8), 0.9);
+  const dqm::Mat3 H = test::axisAngle(dqm::Vec3(-0.7, 0.2, 0.4), 1.3);
+  std::mt19937_64 rng(2);
+  std::normal_distribution<double> nd(0, 1e-3);
+  std::vector<dqm::Mat3> out;
+  for (std::size_t i = 0; i < n; ++i) {
+    dqm::Mat3 R = *k.key(0.3 + 5.0 * double(i) / double(n - 1), 1, 0.3, G, H);
+    if (n > 5) {
+      const dqm::Vec3 w(nd(rng), nd(rng), nd(rng));
+      R = test::axisAngle(w, w.norm()) * R;
+    }
+    out.push_back(R);
+  }
+  return out;
+}
+
+void BM_SphericalDyads(benchmark::State& state) {
+  const auto k = sphericalKeys(std::size_t(state.range(0)));
+  std::size_t found = 0;
+  for (auto _ : state) {
+    const auto d = synthesizeSphericalDyads(k);
+    found = d.size();
+    benchmark::DoNotOptimize(d.data());
+  }
+  state.counters["dyads"] = double(found);
+}
+
+void BM_SphericalSynthesize(benchmark::State& state) {
+  const auto k = sphericalKeys(std::size_t(state.range(0)));
+  std::size_t cands = 0;
+  double best = 0;
+  for (auto _ : state) {
+    const auto r = synthesizeSpherical(k);
+    cands = r.candidates.size();
+    best = r.candidates.empty() ? -1 : r.candidates.front().max_residual;
+    benchmark::DoNotOptimize(r.candidates.data());
+  }
+  state.counters["candidates"] = double(cands);
+  state.counters["best_max_residual_deg"] = best * 180 / 3.141592653589793;
+}
+
+}  // namespace
+
+BENCHMARK(BM_SphericalDyads)->Arg(5)->Arg(8)->Arg(32)->Arg(128)->Arg(1024)->Unit(
+    benchmark::kMicrosecond);
+BENCHMARK(BM_SphericalSynthesize)->Arg(5)->Arg(8)->Arg(32)->Arg(128)->Unit(benchmark::kMillisecond);
