@@ -1110,6 +1110,7 @@ void Controller::newCapture(capture::Capture c, std::vector<bool> timed) {
   timed_ = std::move(timed);
   editor_ = std::make_unique<capture::CaptureEditor>(*capture_);
   track_ = 0;
+  mechanism.clear();  // a new capture: the Mechanism section synthesizes again (issue 18)
   selected_ = -1;
   ++edits_;
   resetView();
@@ -1403,6 +1404,7 @@ render::Scene Controller::motionScene() const {
   }
   if (activeLayer && selected_ >= 0)
     s.selected = render::Scene::Selection{*activeLayer, static_cast<std::size_t>(selected_)};
+  addMechanismToScene(s);
   return s;
 }
 
@@ -1749,6 +1751,7 @@ void Controller::saveSession(const fs::path& path) {
   s.view.camera.yaw_deg = camera.yaw * 180 / 3.14159265358979323846;
   s.view.camera.pitch_deg = camera.pitch * 180 / 3.14159265358979323846;
   s.view.camera.fov_deg = camera.fovy * 180 / 3.14159265358979323846;
+  s.mechanism = mechanismForSession(s);
   io::writeSession(path, s);
   releaseKeptJournal("saved");
 }
@@ -1808,6 +1811,7 @@ void Controller::openSession(const fs::path& path) {
   camera.fovy = s.view.camera.fov_deg * 3.14159265358979323846 / 180;
   camera.setHome();
   message_ = "session " + path.filename().string() + " opened";
+  restoreMechanism(s);
 }
 
 // ---- scripting ------------------------------------------------------------------------------
@@ -1815,6 +1819,12 @@ void Controller::openSession(const fs::path& path) {
 const char* Controller::scriptHelp() {
   return R"(Script actions (one per line; '#' starts a comment):
   load-landmarks FILE          landmark JSON Lines file as the source
+  synthesize                   Mechanism: four-bars through the active track's key positions
+                               (planar keys: planar four-bars, else spherical; docs/synthesis.md)
+  mechanism-pick N             show and animate candidate N (1 = the best)
+  mechanism-phase P            where the linkage is along its circuit, P in [0, 1]
+  mechanism-animate on|off     move it (the shell advances the phase) or hold it
+  mechanism-clear              no mechanism
   import FILE                  pose CSV, paper table, seed .txt, TRC, session, landmark file
   capture continuous|key-position|limb|joint [planar|spatial]
   mode continuous|key-position|limb|joint planar|spatial   (same as capture)
@@ -2004,6 +2014,7 @@ void Controller::runAction(const std::string& rawLine) {
   else if (a == "export-video") { need(1); exportViewVideo(w[1]); message_ = "wrote " + w[1]; }
   else if (a == "save-session") { need(1); saveSession(w[1]); message_ = "session saved to " + w[1] + exportNote(); }
   else if (a == "open-session") { need(1); openSession(w[1]); }
+  else if (runMechanismAction(w)) {}
   else if (shellAction && shellAction(a, w.size() > 1 ? w[1] : "")) {}
   else throw std::invalid_argument("unknown action '" + a + "' (see --help)");
 }

@@ -26,10 +26,13 @@
 #include "dqm/motion/motion.hpp"
 #include "dqm/render/camera.hpp"
 #include "dqm/render/scene.hpp"
+#include "mechanism.hpp"
 
 namespace dqm::io {
 class JournalWriter;
 struct PoseTrack;
+struct Session;
+struct SessionMechanism;
 }
 
 namespace dqm::studio {
@@ -364,7 +367,19 @@ class Controller {
   /// Called for actions the shell handles (screenshot, quit, ...): name, argument.
   std::function<bool(const std::string&, const std::string&)> shellAction;
 
+  // ---- Mechanism section (issue 18 item 5; mechanism_actions.cpp) -----------------------------
+  Mechanism mechanism;
+  /// A four-bar from the active track's key positions (planar or spherical by their space).
+  void synthesizeMechanism();
+  /// Candidate i (0-based) becomes the one shown and animated.
+  void pickMechanism(std::size_t i);
+
  private:
+  bool runMechanismAction(const std::vector<std::string>& words);
+  void addMechanismToScene(render::Scene& s) const;
+  std::optional<io::SessionMechanism> mechanismForSession(const io::Session& s) const;
+  void restoreMechanism(const io::Session& s);
+  void restoreMechanismFrom(const io::SessionMechanism& m);
   /// `timed`: per track, whether its poses have times (empty: all have; see timed_).
   void newCapture(capture::Capture c, std::vector<bool> timed = {});
   capture::RecorderOptions recorderOptions(bool byGesture) const;

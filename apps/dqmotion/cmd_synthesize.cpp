@@ -1,10 +1,12 @@
-// dqmotion synthesize: planar four-bar linkages through key positions (issue 18;
-// docs/synthesis.md). Reads any pose file dqmotion reads (or a session), keeps the key positions,
-// checks they are planar (rotations about z, x-y translations), synthesizes the dyads of the
-// asked types, ranks every pair as a four-bar by its geometric error at the keys with its defects,
-// and writes the linkage JSON atomically; optionally the coupler's motion (pose CSV) and an SVG
-// drawing of the linkage at every key.
+// dqmotion synthesize: planar and spherical four-bar linkages through key positions (issue 18;
+// docs/synthesis.md). Reads any pose file dqmotion reads (or a session), keeps the key positions;
+// planar keys (rotations about z, x-y translations) give planar four-bars of the asked dyad
+// types, spatial keys spherical four-bars from their rotations (--kind forces either); every pair
+// of dyads is ranked as a four-bar by its geometric error at the keys with its defects, and the
+// linkage JSON is written atomically; optionally the coupler's motion (pose CSV), a drawing of
+// the linkage at every key (.svg or .png) and a video of it moving (--animate, H.264 MP4).
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -20,7 +22,16 @@
 #include "dqm/io/number_format.hpp"
 #include "dqm/io/pose_csv.hpp"
 #include "dqm/synthesis/planar.hpp"
+#include "dqm/synthesis/spherical.hpp"
 #include "paths.hpp"
+#include "synth_drawing.hpp"
+
+#if DQM_HAVE_VIDEO
+#include "dqm/render/video_writer.hpp"
+#endif
+#if DQM_HAVE_RENDER
+#include <opencv2/imgcodecs.hpp>
+#endif
 
 namespace dqm::cli {
 
@@ -35,7 +46,10 @@ using synthesis::Vec2;
 constexpr double kDeg = 180.0 / std::numbers::pi;
 
 struct SynthArgs {
-  std::string input, output, format = "auto", track, couplerCsv, drawing;
+  std::string input, output, format = "auto", track, couplerCsv, drawing, animate;
+  std::string kind = "auto";
+  double maxArcDeg = 0;
+  std::size_t animateFrames = 180;
   std::string dyads = "RR,PR,RP,PP";
   std::string region;
   std::size_t candidates = 10;
@@ -230,99 +244,246 @@ std::string couplerCsv(const Evaluation& e, std::size_t n, const Keys& keys) {
   return io::formatPoseCsv(t, io::PoseColumns::Quat);
 }
 
-/// An SVG drawing: the linkage at every key (the reached pose), the keys' frames, the coupler
-/// curve of the frame's origin. y up (the fixed frame's), flipped into SVG's y down.
-std::string drawing(const Evaluation& e, std::span<const PlanarPose> keys) {
-  const auto& L = e.linkage;
-  std::vector<Vec2> pts;
-  for (const auto& k : keys) pts.push_back(k.d);
-  for (const Dyad* d : {&L.a, &L.b})
-    if (d->type == DyadType::RR || d->type == DyadType::RP) pts.push_back(d->fixed_pivot);
-  for (const auto& kf : e.keys)
-    for (const Dyad* d : {&L.a, &L.b})
-      if (d->type == DyadType::RR || d->type == DyadType::PR)
-        pts.push_back(kf.pose.apply(d->moving_pivot));
-  Vec2 lo = pts.front(), hi = pts.front();
-  for (const auto& p : pts) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
-  const double span = std::max({hi.x() - lo.x(), hi.y() - lo.y(), 1e-9});
-  lo -= Vec2::Constant(0.1 * span);
-  hi += Vec2::Constant(0.1 * span);
-  const double W = 800, s = W / std::max(hi.x() - lo.x(), hi.y() - lo.y());
-  const double H = (hi.y() - lo.y()) * s;
-  auto X = [&](const Vec2& p) { return io::formatDouble((p.x() - lo.x()) * s); };
-  auto Y = [&](const Vec2& p) { return io::formatDouble((hi.y() - p.y()) * s); };
-  auto line = [&](const Vec2& a, const Vec2& b, const char* style) {
-    return "<line x1=\"" + X(a) + "\" y1=\"" + Y(a) + "\" x2=\"" + X(b) + "\" y2=\"" + Y(b) +
-           "\" " + style + "/>\n";
-  };
+/// A drawing's bytes by the output's extension: SVG text, or a PNG of the canvas 800 px wide.
+std::string drawingBytes(const Canvas& c, const std::string& path) {
+  if (std::filesystem::path(path).extension() == ".svg") return toSvg(c, 800);
+#if DQM_HAVE_RENDER
+  const auto [w, h] = canvasSize(c, 800);
+  std::vector<unsigned char> buf;
+  if (!cv::imencode(".png", toImage(c, w, h), buf))
+    throw std::runtime_error("--drawing: the PNG encoder failed for " + path);
+  return std::string(buf.begin(), buf.end());
+#else
+  throw std::runtime_error("--drawing " + path + ": this build has no PNG writer (use .svg)");
+#endif
+}
+
+/// The frames of --animate as one H.264 MP4 (render::VideoWriter: written to a temporary and
+/// renamed over the target by finish()); every frame in one view, the union of the frames' views.
+void writeAnimation(std::vector<Canvas> frames, const std::string& path) {
+#if DQM_HAVE_VIDEO
+  if (frames.empty()) throw std::invalid_argument("--animate: the linkage has no motion to show");
+  Vec2 lo = frames.front().lo, hi = frames.front().hi;
+  for (const auto& f : frames) lo = lo.cwiseMin(f.lo), hi = hi.cwiseMax(f.hi);
+  const int W = 800, H = 600;
+  render::VideoWriterOptions vo;
+  vo.fps = 30;
+  vo.onNote = [](const std::string& n) { std::cerr << "dqmotion synthesize: " << n << "\n"; };
+  render::VideoWriter video(path, vo);
+  for (auto& f : frames) {
+    f.lo = lo;
+    f.hi = hi;
+    video.write(toImage(f, W, H));
+  }
+  const render::VideoResult r = video.finish();
+  std::cerr << "dqmotion synthesize: " << path << ": " << r.frames << " frames, " << r.width << "x"
+            << r.height << ", " << render::toString(r.codec) << "\n";
+#else
+  (void)frames;
+  throw std::runtime_error("--animate " + path + ": this build has no video writer");
+#endif
+}
+
+std::string degrees(double rad) {
+  return num(rad * kDeg);
+}
+std::string vec3(const Vec3& v) {
+  return "[" + num(v.x()) + ", " + num(v.y()) + ", " + num(v.z()) + "]";
+}
+
+std::string sphericalDyadJson(const synthesis::SphericalDyad& d) {
+  return "{\"type\": \"RR\", \"fixed_axis\": " + vec3(d.fixed_axis) +
+         ", \"moving_axis\": " + vec3(d.moving_axis) + ", \"arc_deg\": " + degrees(d.arc) +
+         ", \"algebraic_residual\": " + num(d.algebraic_residual) + "}";
+}
+
+std::string sphericalCandidateJson(const synthesis::SphericalEvaluation& e, std::size_t rank,
+                                   const std::string& ind) {
+  const auto& k = e.keys;
   std::ostringstream o;
-  o << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << io::formatDouble(W) << "\" height=\""
-    << io::formatDouble(H) << "\" viewBox=\"0 0 " << io::formatDouble(W) << " "
-    << io::formatDouble(H) << "\">\n";
-  o << "<title>" << L.typeName() << " four-bar at every key (dqmotion synthesize)</title>\n";
-  o << "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
-  // the coupler curve of the frame's origin
-  const auto m = synthesis::couplerMotion(e, 721);
-  if (m.size() > 1) {
-    o << "<polyline fill=\"none\" stroke=\"#bbb\" stroke-width=\"1\" points=\"";
-    for (const auto& [t, p] : m) o << X(p.d) << "," << Y(p.d) << " ";
-    o << "\"/>\n";
-  }
-  const double r = 0.012 * span * s;
-  // fixed lines (PR) across the view
-  for (const Dyad* d : {&L.a, &L.b})
-    if (d->type == DyadType::PR)
-      o << line(d->line_point - 3 * span * d->line_direction,
-                d->line_point + 3 * span * d->line_direction,
-                "stroke=\"#444\" stroke-dasharray=\"6 4\"");
-  const double a = 0.08 * span;
-  for (std::size_t i = 0; i < e.keys.size(); ++i) {
-    const PlanarPose& p = e.keys[i].pose;
-    o << "<g opacity=\"0.8\">\n";
-    std::vector<Vec2> moving;
-    for (const Dyad* d : {&L.a, &L.b}) {
-      if (d->type == DyadType::RR) {
-        const Vec2 P = p.apply(d->moving_pivot);
-        o << line(d->fixed_pivot, P, "stroke=\"#1f77b4\" stroke-width=\"2\"");
-        moving.push_back(P);
-      } else if (d->type == DyadType::PR) {
-        moving.push_back(p.apply(d->moving_pivot));
-      } else if (d->type == DyadType::RP) {
-        const Vec2 q = p.apply(d->line_point);
-        const Vec2 u(
-            std::cos(p.theta) * d->line_direction.x() - std::sin(p.theta) * d->line_direction.y(),
-            std::sin(p.theta) * d->line_direction.x() + std::cos(p.theta) * d->line_direction.y());
-        o << line(q - span * u, q + span * u, "stroke=\"#2ca02c\" stroke-width=\"2\"");
-      }
-    }
-    if (moving.size() == 2)
-      o << line(moving[0], moving[1], "stroke=\"#d62728\" stroke-width=\"3\"");
-    for (const Vec2& P : moving) o << line(P, p.d, "stroke=\"#d62728\" stroke-width=\"1\"");
-    for (const Vec2& P : moving)
-      o << "<circle cx=\"" << X(P) << "\" cy=\"" << Y(P) << "\" r=\"" << io::formatDouble(r)
-        << "\" fill=\"white\" stroke=\"black\"/>\n";
-    // the key's own frame (x red, y green) and its number
-    const PlanarPose& k = keys[i];
-    o << line(k.d, k.apply(Vec2(a, 0)), "stroke=\"red\" stroke-width=\"1.5\"");
-    o << line(k.d, k.apply(Vec2(0, a)), "stroke=\"green\" stroke-width=\"1.5\"");
-    o << "<text x=\"" << X(k.d) << "\" y=\"" << Y(k.d) << "\" font-size=\"12\" dx=\"4\" dy=\"-4\">"
-      << i + 1 << "</text>\n";
-    o << "</g>\n";
-  }
-  for (const Dyad* d : {&L.a, &L.b})
-    if (d->type == DyadType::RR || d->type == DyadType::RP)
-      o << "<rect x=\"" << io::formatDouble((d->fixed_pivot.x() - lo.x()) * s - r) << "\" y=\""
-        << io::formatDouble((hi.y() - d->fixed_pivot.y()) * s - r) << "\" width=\""
-        << io::formatDouble(2 * r) << "\" height=\"" << io::formatDouble(2 * r)
-        << "\" fill=\"black\"/>\n";
-  o << "</svg>\n";
+  const std::string in = ind + "  ";
+  o << "{\n" << in << "\"rank\": " << rank << ",\n";
+  o << in << "\"type\": \"RRRR\",\n";
+  o << in << "\"recommended\": " << boolean(e.recommended) << ",\n";
+  o << in << "\"dyads\": [" << sphericalDyadJson(e.linkage.a) << ", "
+    << sphericalDyadJson(e.linkage.b) << "],\n";
+  o << in << "\"driver\": " << e.driver << ",\n";
+  o << in << "\"key_residuals\": "
+    << list(k.size(), [&](std::size_t i) { return degrees(k[i].residual); }) << ",\n";
+  o << in << "\"max_residual\": " << degrees(e.max_residual) << ",\n";
+  o << in << "\"residual\": \"the coupler's rotation angle from each key (deg)\",\n";
+  o << in << "\"key_driver_parameters\": "
+    << list(k.size(), [&](std::size_t i) { return degrees(k[i].t); }) << ",\n"
+    << in << "\"driver_parameter\": \"angle (deg)\",\n";
+  o << in << "\"key_branches\": "
+    << list(k.size(), [&](std::size_t i) { return std::to_string(k[i].sigma); }) << ",\n";
+  o << in << "\"key_circuits\": "
+    << list(k.size(), [&](std::size_t i) { return std::to_string(k[i].circuit); }) << ",\n";
+  o << in << "\"defects\": {\"circuit\": " << boolean(e.circuit)
+    << ", \"branch\": " << boolean(e.branch) << ", \"order\": " << boolean(e.order)
+    << ", \"transmission\": " << boolean(e.transmission)
+    << ", \"link_ratio\": " << boolean(e.link_ratio_defect)
+    << ", \"unreachable\": " << boolean(e.unreachable) << "},\n";
+  o << in << "\"grashof\": " << str(e.grashof) << ",\n";
+  o << in << "\"grashof_condition\": " << boolean(e.grashof_condition) << ",\n";
+  o << in << "\"driver_full_rotation\": " << boolean(e.driver_full_range) << ",\n";
+  o << in << "\"transmission_angle_deg\": "
+    << (e.transmission_min ? "[" + num(*e.transmission_min) + ", " + num(*e.transmission_max) + "]"
+                           : "null")
+    << ",\n";
+  o << in << "\"link_arcs_deg\": "
+    << list(4, [&](std::size_t i) { return degrees(e.arcs[i]); }) << ",\n";
+  o << in << "\"link_arcs\": \"ground, driver, coupler, follower\",\n";
+  o << in << "\"link_ratio\": " << num(e.link_ratio) << "\n" << ind << "}";
   return o.str();
+}
+
+/// Spherical four-bars from the keys' rotations (docs/synthesis.md §9-11); their translations,
+/// which no spherical linkage moves, are fitted by a sphere centre and reported.
+int runSpherical(const SynthArgs& a, const Keys& k) {
+  if (!a.region.empty())
+    throw std::invalid_argument(
+        "--pivot-region is for planar four-bars; a spherical one's axes meet at its centre");
+  if (a.maxLength > 0)
+    throw std::invalid_argument("--max-length is for planar four-bars; use --max-arc DEG");
+  if (a.dyads.find("RR") == std::string::npos)
+    throw std::invalid_argument("--dyads " + a.dyads +
+                                ": a spherical four-bar here is made of RR dyads only");
+  std::vector<Mat3> rot;
+  std::vector<Vec3> trans;
+  for (const auto& q : k.poses) {
+    rot.push_back(rotationMatrix(q.real));
+    trans.push_back(translation(q));
+  }
+  if (rot.size() < 5)
+    throw std::invalid_argument(k.name + ": found " + std::to_string(rot.size()) +
+                                " key positions; spherical four-bar synthesis needs at least 5");
+  for (const auto& n : k.notes) std::cerr << "dqmotion synthesize: " << n << "\n";
+  synthesis::SphericalRankOptions ropt;
+  ropt.min_transmission_deg = a.minTransmission;
+  ropt.max_link_ratio = a.maxLinkRatio;
+  if (a.maxArcDeg > 0) ropt.max_arc = a.maxArcDeg / kDeg;
+  const synthesis::SphericalSynthesisResult r = synthesis::synthesizeSpherical(rot, ropt);
+  const synthesis::TranslationFit tf = synthesis::translationFit(rot, trans);
+  const synthesis::SphericalEvaluation* best =
+      r.candidates.empty() ? nullptr : &r.candidates.front();
+  const bool anyGood = best && best->recommended;
+  std::ostringstream j;
+  j << "{\n  \"kind\": \"spherical-four-bar\",\n";
+  j << "  \"units\": " << str(k.units) << ",\n";
+  j << "  \"frame\": " << str(k.frame) << ",\n";
+  j << "  \"keys\": " << rot.size() << ",\n";
+  j << "  \"source\": " << str(k.name) << ",\n";
+  j << "  \"method\": \"spherical G-manifold: u . (R v) = cos a linear in (vec(u v^T), cos a), the "
+       "pencil of the five least right singular vectors with its rank-one conditions (McCarthy & "
+       "Soh 2011 ch. 8; Ge et al. 2017); ranked by the coupler's rotation angle from each key "
+       "(docs/synthesis.md)\",\n";
+  j << "  \"residual_units\": \"deg\",\n";
+  j << "  \"translations\": {\"note\": \"a spherical four-bar moves the rotations only; the keys' "
+       "translations are fitted by one sphere centre (R_i q + d_i = c) and what that fit leaves "
+       "is ignored\", \"spread\": "
+    << num(tf.spread) << ", \"centre\": " << vec3(tf.centre)
+    << ", \"moving_centre\": " << vec3(tf.moving_centre)
+    << ", \"key_residuals\": " << list(tf.residuals.size(), [&](std::size_t i) {
+         return num(tf.residuals[i]);
+       }) << ", \"rms\": " << num(tf.rms) << ", \"max\": " << num(tf.max) << "},\n";
+  j << "  \"checks\": {\"min_transmission_deg\": " << num(a.minTransmission)
+    << ", \"max_link_ratio\": " << num(a.maxLinkRatio)
+    << ", \"max_arc_deg\": " << (ropt.max_arc ? num(a.maxArcDeg) : "null") << "},\n";
+  j << "  \"recommended\": " << boolean(anyGood) << ",\n";
+  if (!best)
+    j << "  \"note\": \"no candidate: fewer than two real spherical dyads through the keys, or "
+         "none within --max-arc\",\n";
+  else if (!anyGood)
+    j << "  \"note\": \"no candidate without defects: the linkage below is the best fit and is not "
+         "recommended\",\n";
+  j << "  \"linkage\": " << (best ? sphericalCandidateJson(*best, 1, "  ") : "null") << ",\n";
+  j << "  \"candidates_total\": " << r.candidates.size() << ",\n";
+  j << "  \"excluded\": " << r.excluded << ",\n";
+  const std::size_t nc = std::min(a.candidates, r.candidates.size());
+  j << "  \"candidates\": [";
+  for (std::size_t i = 0; i < nc; ++i)
+    j << (i ? ", " : "") << sphericalCandidateJson(r.candidates[i], i + 1, "  ");
+  j << "],\n";
+  j << "  \"dyads\": "
+    << list(r.dyads.size(), [&](std::size_t i) { return sphericalDyadJson(r.dyads[i]); })
+    << "\n}\n";
+
+  io::AtomicFileSet files;
+  auto parent = [](const std::string& p) {
+    const std::filesystem::path f(p);
+    if (f.has_parent_path()) std::filesystem::create_directories(f.parent_path());
+  };
+  parent(a.output);
+  files.add(a.output).stream() << j.str();
+  if (!a.couplerCsv.empty()) {
+    if (!best) throw std::invalid_argument("--coupler-csv: no candidate linkage to move");
+    // the coupler's full pose: its rotation, and the translation that keeps the fitted moving
+    // centre q on the sphere centre c (d = c - R q, eqn S14)
+    io::PoseTable t;
+    t.lead = io::LeadColumns::Motion;
+    t.hasLabel = true;
+    t.metadata.set("kind", "coupler motion of a spherical RRRR four-bar (dqmotion synthesize)");
+    t.metadata.set("label", "the driver's angle in degrees");
+    t.metadata.set("u", "sample index / (samples - 1) along the first key's circuit");
+    t.metadata.set("units", k.units);
+    t.metadata.set("frame", k.frame);
+    t.metadata.set("source", "synthesized from " + k.name);
+    const auto m = synthesis::sphericalCouplerMotion(*best, a.couplerSamples);
+    for (std::size_t i = 0; i < m.size(); ++i) {
+      io::PoseRow row;
+      row.u = m.size() > 1 ? double(i) / double(m.size() - 1) : 0.0;
+      row.label = io::formatDouble(m[i].first * kDeg);
+      row.pose = dualQuatFromRigid(m[i].second, tf.centre - m[i].second * tf.moving_centre);
+      t.rows.push_back(std::move(row));
+    }
+    parent(a.couplerCsv);
+    files.add(a.couplerCsv).stream() << io::formatPoseCsv(t, io::PoseColumns::Quat);
+  }
+  if (!a.drawing.empty()) {
+    if (!best) throw std::invalid_argument("--drawing: no candidate linkage to draw");
+    parent(a.drawing);
+    files.add(a.drawing).stream() << drawingBytes(sphericalDrawing(*best, rot), a.drawing);
+  }
+  if (!a.animate.empty()) {
+    if (!best) throw std::invalid_argument("--animate: no candidate linkage to move");
+    parent(a.animate);
+    std::vector<Canvas> frames;
+    for (const auto& [t, R] : synthesis::sphericalCouplerMotion(*best, a.animateFrames))
+      frames.push_back(sphericalFrame(
+          *best, rot, R,
+          "spherical RRRR " + best->grashof + "   crank " +
+              io::formatDouble(std::round(t * kDeg * 10) / 10) + " deg"));
+    writeAnimation(std::move(frames), a.animate);
+  }
+  files.commit();
+  if (!best)
+    std::cerr << "dqmotion synthesize: no spherical candidate (" << r.dyads.size() << " dyads, "
+              << r.excluded << " pairs excluded by --max-arc)\n";
+  else if (!anyGood)
+    std::cerr << "dqmotion synthesize: no candidate without defects; the best fit (spherical "
+                 "RRRR, max residual "
+              << degrees(best->max_residual) << " deg) is written, not recommended\n";
+  else
+    std::cerr << "dqmotion synthesize: spherical RRRR " << best->grashof << ", max residual "
+              << degrees(best->max_residual) << " deg (" << r.candidates.size()
+              << " candidates)\n";
+  std::cerr << "dqmotion synthesize: translations ignored: spread " << num(tf.spread)
+            << ", the sphere-centre fit leaves " << num(tf.max) << " " << k.units << " at most\n";
+  std::cout << a.output << "\n";
+  if (!a.couplerCsv.empty()) std::cout << a.couplerCsv << "\n";
+  if (!a.drawing.empty()) std::cout << a.drawing << "\n";
+  if (!a.animate.empty()) std::cout << a.animate << "\n";
+  return kOk;
 }
 
 int runSynthesize(const SynthArgs& a) {
   if (int rc =
           checkPaths("synthesize", {{"input", a.input}},
-                     {{"-o", a.output}, {"--coupler-csv", a.couplerCsv}, {"--drawing", a.drawing}}))
+                     {{"-o", a.output},
+                      {"--coupler-csv", a.couplerCsv},
+                      {"--drawing", a.drawing},
+                      {"--animate", a.animate}}))
     return rc;
   synthesis::DyadOptions dopt;
   dopt.types.clear();
@@ -354,6 +515,15 @@ int runSynthesize(const SynthArgs& a) {
   }
 
   const Keys k = readKeys(a);
+  if (a.kind == "spherical" ||
+      (a.kind == "auto" && std::any_of(k.poses.begin(), k.poses.end(), [&](const auto& q) {
+         return !synthesis::planarPose(q, a.planarTolerance).has_value();
+       }))) {
+    if (a.kind == "auto")
+      std::cerr << "dqmotion synthesize: the key positions are not planar: spherical four-bar "
+                   "synthesis from their rotations (--kind planar insists on planar)\n";
+    return runSpherical(a, k);
+  }
   std::vector<PlanarPose> keys;
   std::vector<std::string> bad;
   for (std::size_t i = 0; i < k.poses.size(); ++i) {
@@ -433,7 +603,21 @@ int runSynthesize(const SynthArgs& a) {
   if (!a.drawing.empty()) {
     if (!best) throw std::invalid_argument("--drawing: no candidate linkage to draw");
     parent(a.drawing);
-    files.add(a.drawing).stream() << drawing(*best, keys);
+    files.add(a.drawing).stream() << drawingBytes(planarDrawing(*best, keys), a.drawing);
+  }
+  if (!a.animate.empty()) {
+    if (!best) throw std::invalid_argument("--animate: no candidate linkage to move");
+    parent(a.animate);
+    std::vector<Canvas> frames;
+    const bool angle = synthesis::driverIsAngle(best->linkage, best->driver);
+    for (const auto& [t, pose] : synthesis::couplerMotion(*best, a.animateFrames))
+      frames.push_back(planarFrame(*best, keys, pose,
+                                   best->linkage.typeName() + " " + best->grashof + "   " +
+                                       (angle ? "crank " + io::formatDouble(
+                                                               std::round(t * kDeg * 10) / 10) +
+                                                    " deg"
+                                              : "slider " + io::formatDouble(t))));
+    writeAnimation(std::move(frames), a.animate);
   }
   files.commit();
   if (!best)
@@ -450,12 +634,15 @@ int runSynthesize(const SynthArgs& a) {
   std::cout << a.output << "\n";
   if (!a.couplerCsv.empty()) std::cout << a.couplerCsv << "\n";
   if (!a.drawing.empty()) std::cout << a.drawing << "\n";
+  if (!a.animate.empty()) std::cout << a.animate << "\n";
   return kOk;
 }
 
 Registrar reg(
     "synthesize",
-    "Synthesize planar four-bar linkages (4R, slider-crank, ...) through key positions", 35,
+    "Synthesize planar (4R, slider-crank, ...) or spherical four-bar linkages through key "
+    "positions",
+    35,
     [](CLI::App& app) -> Handler {
       auto a = std::make_shared<SynthArgs>();
       app.footer(
@@ -473,13 +660,18 @@ Registrar reg(
           "defects,\n"
           "Grashof type, transmission angle and link ratio (docs/synthesis.md). Defective "
           "candidates\n"
-          "are flagged and never recommended; when none is free of defects the JSON says so.\n\n"
+          "are flagged and never recommended; when none is free of defects the JSON says so.\n"
+          "Spatial keys (or --kind spherical) give spherical four-bars from the keys' rotations\n"
+          "(spherical RR dyads: a fixed and a moving axis through one centre, u . R v = cos a);\n"
+          "the translations they ignore are fitted by a sphere centre and reported.\n\n"
           "Examples:\n"
           "  dqmotion synthesize table_3_1_planar.csv -o linkage.json --drawing linkage.svg\n"
           "  dqmotion synthesize keys.csv -o l.json --dyads RR --max-length 400 --pivot-region "
           "-300,-300,300,0\n"
           "  dqmotion synthesize keys.csv -o l.json --coupler-csv coupler.csv --coupler-samples "
-          "721");
+          "721\n"
+          "  dqmotion synthesize table_3_2_spatial.csv -o sph.json --drawing sph.png --animate "
+          "sph.mp4");
       app.add_option("input", a->input,
                      "key positions (any pose file or a session; - = standard input)")
           ->required()
@@ -544,10 +736,30 @@ Registrar reg(
       app.add_option("--coupler-samples", a->couplerSamples, "samples of --coupler-csv")
           ->check(CLI::Range(2, 1000000))
           ->capture_default_str();
-      app.add_option("--drawing", a->drawing, "also draw the linkage at every key (.svg)");
+      app.add_option("--drawing", a->drawing,
+                     "also draw the linkage at every key (.svg or .png)");
+      app.add_option("--animate", a->animate,
+                     "also a video of the linkage moving through its circuit (.mp4, H.264)");
+      app.add_option("--animate-frames", a->animateFrames, "frames of --animate (30 per second)")
+          ->check(CLI::Range(2, 100000))
+          ->capture_default_str();
+      app.add_option("--kind", a->kind,
+                     "auto (planar keys: planar, else spherical), planar or spherical")
+          ->check(CLI::IsMember({"auto", "planar", "spherical"}))
+          ->capture_default_str();
+      app.add_option("--max-arc", a->maxArcDeg,
+                     "spherical: no link arc larger than this (degrees)")
+          ->check(CLI::Range(0.0, 180.0));
       return [a]() -> int {
-        if (!a->drawing.empty() && std::filesystem::path(a->drawing).extension() != ".svg") {
-          std::cerr << "dqmotion synthesize: --drawing must end in .svg\n";
+        const auto ext = std::filesystem::path(a->drawing).extension();
+        if (!a->drawing.empty() && ext != ".svg" && ext != ".png") {
+          std::cerr << "dqmotion synthesize: --drawing must end in .svg or .png\n";
+          return kUsage;
+        }
+        std::string aext = std::filesystem::path(a->animate).extension().string();
+        for (char& ch : aext) ch = char(std::tolower(static_cast<unsigned char>(ch)));
+        if (!a->animate.empty() && aext != ".mp4") {
+          std::cerr << "dqmotion synthesize: --animate must end in .mp4 (H.264)\n";
           return kUsage;
         }
         return runSynthesize(*a);

@@ -344,6 +344,18 @@ void writeJson(std::ostream& out, const Session& s, bool pretty) {
   w.key("fov_deg").number(v.camera.fov_deg);
   w.endObject();
   w.endObject();
+  if (s.mechanism) {  // issue 18 item 5: the studio's Mechanism section
+    const auto& m = *s.mechanism;
+    w.key("mechanism");
+    w.beginObject();
+    w.key("capture").text(m.capture);
+    w.key("kind").text(m.kind);
+    w.key("picked").integer(m.picked);
+    w.key("type").text(m.type);
+    w.key("phase").number(m.phase);
+    w.key("animate").boolean(m.animate);
+    w.endObject();
+  }
   w.endObject();
   w.end();
 }
@@ -483,7 +495,7 @@ class Reader {
 
   Session session(const Json& j) const {
     object(j, "", {"schema", "schema_version", "created_by", "source", "landmarks", "captures",
-                   "motions", "view"});
+                   "motions", "view", "mechanism"});
     Session s;
     if (string(req(j, "schema", ""), "/schema") != kSessionSchema)
       fail("/schema", std::string("not a dqmotion session (expected \"") + kSessionSchema + "\")");
@@ -527,6 +539,23 @@ class Reader {
       for (std::size_t i = 0; i < ms->size(); ++i) s.motions.push_back(motionOf((*ms)[i], "/motions/" + std::to_string(i)));
     }
     if (const Json* v = opt(j, "view")) s.view = viewOf(*v, "/view");
+    if (const Json* m = opt(j, "mechanism")) {  // issue 18 item 5 (absent in older sessions)
+      object(*m, "/mechanism", {"capture", "kind", "picked", "type", "phase", "animate"});
+      SessionMechanism sm;
+      sm.capture = string(req(*m, "capture", "/mechanism"), "/mechanism/capture");
+      sm.kind = string(req(*m, "kind", "/mechanism"), "/mechanism/kind");
+      if (sm.kind != "planar-four-bar" && sm.kind != "spherical-four-bar")
+        fail("/mechanism/kind",
+             "expected planar-four-bar or spherical-four-bar, got '" + sm.kind + "'");
+      if (const Json* x = opt(*m, "picked")) sm.picked = int32(*x, "/mechanism/picked", 0, 1 << 20);
+      if (const Json* x = opt(*m, "type")) sm.type = string(*x, "/mechanism/type");
+      if (const Json* x = opt(*m, "phase")) {
+        sm.phase = number(*x, "/mechanism/phase");
+        if (!(sm.phase >= 0 && sm.phase <= 1)) fail("/mechanism/phase", "must be in [0, 1]");
+      }
+      if (const Json* x = opt(*m, "animate")) sm.animate = boolean(*x, "/mechanism/animate");
+      s.mechanism = sm;
+    }
     // cross-references, each named by its JSON pointer
     std::set<std::string> caps, motions;
     for (std::size_t i = 0; i < s.captures.size(); ++i)
@@ -542,6 +571,8 @@ class Reader {
     for (std::size_t i = 0; i < s.view.shown_motions.size(); ++i)
       if (!motions.count(s.view.shown_motions[i]))
         fail("/view/shown_motions/" + std::to_string(i), "no motion named '" + s.view.shown_motions[i] + "'");
+    if (s.mechanism && !caps.count(s.mechanism->capture))
+      fail("/mechanism/capture", "no capture named '" + s.mechanism->capture + "'");
     return s;
   }
 
@@ -723,6 +754,13 @@ void validateSession(const Session& s) {
   if (s.view.density_percent < 1 || s.view.density_percent > 100) bad("density_percent not in 1..100");
   if (s.view.object_size_percent < 1 || s.view.object_size_percent > 100)
     bad("object_size_percent not in 1..100");
+  if (const auto& m = s.mechanism) {
+    if (!names.count(m->capture)) bad("the mechanism refers to unknown capture '" + m->capture + "'");
+    if (m->kind != "planar-four-bar" && m->kind != "spherical-four-bar")
+      bad("mechanism: unknown kind '" + m->kind + "'");
+    if (m->picked < 0) bad("mechanism: picked must be >= 0");
+    if (!(m->phase >= 0 && m->phase <= 1)) bad("mechanism: phase not in [0, 1]");
+  }
 }
 
 void writeSession(std::ostream& out, const Session& s, bool pretty) {

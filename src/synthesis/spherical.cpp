@@ -3,6 +3,7 @@
 // Zhao, Deshpande, ASME JCISE 17(3) 031011, 2017, carried over to the rotations).
 #include "dqm/synthesis/spherical.hpp"
 
+#include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
 #include <Eigen/LU>
 #include <Eigen/QR>
@@ -68,15 +69,16 @@ SphericalDyad canonical(SphericalDyad d) {
 /// N(u) (rows u^T W_k), each polished by Newton's method on (u^T W_k v, |u|^2 - 1, |v|^2 - 1).
 std::vector<std::pair<Vec3, Vec3>> rankOnePoints(const std::vector<Mat3>& W) {
   const std::size_t m = W.size();
-  auto N = [&](const Vec3& u) {
-    Eigen::MatrixXd M(Eigen::Index(m), 3);
-    for (std::size_t k = 0; k < m; ++k) M.row(Eigen::Index(k)) = (u.transpose() * W[k]);
-    return M;
-  };
+  // sigma_min(N(u)) = sqrt of the least eigenvalue of N^T N = sum_k (W_k^T u)(W_k^T u)^T (3 x 3)
   auto leastSingular = [&](const Vec3& u, Vec3* v) {
-    Eigen::JacobiSVD<Eigen::MatrixXd> svd(N(u), v ? Eigen::ComputeFullV : 0);
-    if (v) *v = svd.matrixV().col(2);
-    return svd.singularValues()(2);
+    Mat3 G = Mat3::Zero();
+    for (const Mat3& w : W) {
+      const Vec3 r = w.transpose() * u;
+      G += r * r.transpose();
+    }
+    Eigen::SelfAdjointEigenSolver<Mat3> es(G, v ? Eigen::ComputeEigenvectors : Eigen::EigenvaluesOnly);
+    if (v) *v = es.eigenvectors().col(0);
+    return std::sqrt(std::max(0.0, es.eigenvalues()(0)));
   };
   // latitude-longitude grid of the upper hemisphere (u and -u are one axis), a little past the
   // equator so a root there has neighbours on both sides

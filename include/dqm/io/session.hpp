@@ -23,7 +23,9 @@
 //              "layers": {"continuous", "key_positions", "trajectory", "frames", "object",
 //                         "motions", "skeleton", "plots"},
 //              "shown_motions": [names], "selected_pose",
-//              "camera": {"target": [x,y,z], "distance", "yaw_deg", "pitch_deg", "fov_deg"}} }
+//              "camera": {"target": [x,y,z], "distance", "yaw_deg", "pitch_deg", "fov_deg"}},
+//     "mechanism": {"capture", "kind": "planar-four-bar|spherical-four-bar", "picked", "type",
+//                   "phase", "animate"} (optional; issue 18) }
 // Readers validate every field: a bad one throws ParseError(file, 0, "<JSON pointer>", message),
 // e.g. field "/captures/0/samples/3/pose/2"; JSON syntax errors give the line number.
 #pragma once
@@ -124,6 +126,19 @@ struct ViewSettings {
   }
 };
 
+/// The studio's Mechanism section (issue 18 item 5): the four-bar synthesized from a capture's key
+/// positions and the candidate picked. The linkage itself is not stored: it is synthesized again
+/// from the capture's key positions when the session is opened (the synthesis is deterministic),
+/// and `type` checks that the pick still names the same kind of candidate.
+struct SessionMechanism {
+  std::string capture;               ///< the capture whose key positions it was made from
+  std::string kind;                  ///< "planar-four-bar" | "spherical-four-bar"
+  int picked = 0;                    ///< the candidate's index in the ranked list (0 = the best)
+  std::string type;                  ///< the picked candidate's type, e.g. "RRRR"
+  double phase = 0;                  ///< the animation's phase in [0, 1)
+  bool animate = true;
+};
+
 struct Session {
   int schema_version = kSessionSchemaVersion;
   std::string created_by = "dqmotion";
@@ -135,6 +150,7 @@ struct Session {
   std::vector<SessionCapture> captures;
   std::vector<MotionDefinition> motions;
   ViewSettings view;
+  std::optional<SessionMechanism> mechanism;  ///< absent in sessions without one (and older ones)
 
   const SessionCapture* findCapture(const std::string& name) const;
 };
