@@ -44,9 +44,9 @@ std::vector<Vec3> arcPoints(const Vec3& c, double r, const Vec3& a, const Vec3& 
   std::vector<Vec3> out;
   for (int i = 0; i <= n; ++i) {
     const double s = double(i) / n;
-    const Vec3 p = ang > 1e-9 ? Vec3((std::sin((1 - s) * ang) * a + std::sin(s * ang) * b) /
-                                     std::sin(ang))
-                              : a;
+    const Vec3 p = ang > 1e-9
+                       ? Vec3((std::sin((1 - s) * ang) * a + std::sin(s * ang) * b) / std::sin(ang))
+                       : a;
     out.push_back(c + r * p);
   }
   return out;
@@ -76,10 +76,10 @@ void Mechanism::synthesize(std::span<const DualQuaternion> keys, const std::stri
     next.kind_ = "planar-four-bar";
     for (const auto& e : next.planar_->candidates) {
       const auto& d = e.defects;
-      next.rows_.push_back({e.linkage.typeName(), e.grashof,
-                            defectList(d.circuit, d.branch, d.order, d.transmission, d.link_ratio,
-                                       d.unreachable),
-                            e.max_residual, e.recommended});
+      next.rows_.push_back(
+          {e.linkage.typeName(), e.grashof,
+           defectList(d.circuit, d.branch, d.order, d.transmission, d.link_ratio, d.unreachable),
+           e.max_residual, e.recommended});
     }
   } else {
     for (const auto& q : keys) {
@@ -127,7 +127,8 @@ std::string Mechanism::summary() const {
   std::ostringstream s;
   s << (kind_ == "spherical-four-bar" ? "spherical " : "") << r.type << " " << r.grashof
     << ", max residual " << io::formatDouble(std::round(r.max_residual * 1e4) / 1e4) << " "
-    << residualUnit() << (r.recommended ? ", recommended" : ", not recommended (" + r.defects + ")");
+    << residualUnit()
+    << (r.recommended ? ", recommended" : ", not recommended (" + r.defects + ")");
   return s.str();
 }
 
@@ -157,7 +158,8 @@ void Mechanism::rebuildPath() {
       pathT_.push_back(t);
     }
   } else if (spherical_ && picked_ < spherical_->candidates.size()) {
-    for (const auto& [t, R] : synthesis::sphericalCouplerMotion(spherical_->candidates[picked_], n)) {
+    for (const auto& [t, R] :
+         synthesis::sphericalCouplerMotion(spherical_->candidates[picked_], n)) {
       path_.push_back({R, fit_.centre - R * fit_.moving_centre});  // eqn S14: d = c - R q
       pathT_.push_back(t);
     }

@@ -21,8 +21,8 @@ void Controller::synthesizeMechanism() {
   mechanism.synthesize(keys, capture::name(t->part), units());
   message_ = "synthesized " + std::to_string(mechanism.candidates().size()) + " " +
              (mechanism.kind() == "spherical-four-bar" ? "spherical" : "planar") +
-             " four-bar candidates from " + std::to_string(keys.size()) + " key positions: " +
-             mechanism.summary();
+             " four-bar candidates from " + std::to_string(keys.size()) +
+             " key positions: " + mechanism.summary();
 }
 
 void Controller::pickMechanism(std::size_t i) {
@@ -131,8 +131,8 @@ void Controller::restoreMechanismFrom(const io::SessionMechanism& m) {
     }
     const std::size_t n = mechanism.candidates().size();
     if (mechanism.kind() != m.kind)
-      message_ = "the session's mechanism was a " + m.kind + "; these keys give a " +
-                 mechanism.kind();
+      message_ =
+          "the session's mechanism was a " + m.kind + "; these keys give a " + mechanism.kind();
     else if (std::size_t(m.picked) < n &&
              (m.type.empty() || mechanism.candidates()[std::size_t(m.picked)].type == m.type)) {
       mechanism.pick(std::size_t(m.picked));

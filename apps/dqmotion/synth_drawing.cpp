@@ -22,9 +22,8 @@ using synthesis::PlanarPose;
 using V2 = Eigen::Vector2d;
 using V3 = Eigen::Vector3d;
 
-constexpr Rgb8 kBlack{0, 0, 0}, kWhite{255, 255, 255}, kGrey{170, 170, 170},
-    kBlue{31, 119, 180}, kRed{214, 39, 40}, kGreen{44, 160, 44}, kKeyX{230, 0, 0},
-    kKeyY{0, 150, 0}, kDark{68, 68, 68};
+constexpr Rgb8 kBlack{0, 0, 0}, kWhite{255, 255, 255}, kGrey{170, 170, 170}, kBlue{31, 119, 180},
+    kRed{214, 39, 40}, kGreen{44, 160, 44}, kKeyX{230, 0, 0}, kKeyY{0, 150, 0}, kDark{68, 68, 68};
 
 std::string hex(Rgb8 c) {
   char b[8];
@@ -129,9 +128,8 @@ void arc(Canvas& c, const View& v, const V3& a, const V3& b, Rgb8 col, double w,
   for (int i = 1; i <= n; ++i) {
     const double s = double(i) / n;
     // slerp (Shoemake 1985): sin((1-s) ang) / sin ang a + sin(s ang) / sin ang b
-    const V3 p = ang > 1e-9 ? V3((std::sin((1 - s) * ang) * a + std::sin(s * ang) * b) /
-                                 std::sin(ang))
-                            : a;
+    const V3 p =
+        ang > 1e-9 ? V3((std::sin((1 - s) * ang) * a + std::sin(s * ang) * b) / std::sin(ang)) : a;
     const bool front = v.front(prev) && v.front(p);
     c.line(v(prev), v(p), col, w, dashed, front ? o : 0.3 * o);
     prev = p;
@@ -153,7 +151,8 @@ void drawSphericalLinkage(Canvas& c, const View& v, const synthesis::SphericalFo
   arc(c, v, L.a.fixed_axis, w1, kBlue, 2, o);
   arc(c, v, L.b.fixed_axis, w2, kBlue, 2, o);
   arc(c, v, w1, w2, kRed, 3, o);
-  for (const V3& w : {w1, w2}) c.dots.push_back({v(w), 4, v.front(w) ? kWhite : kGrey, kBlack, false});
+  for (const V3& w : {w1, w2})
+    c.dots.push_back({v(w), 4, v.front(w) ? kWhite : kGrey, kBlack, false});
 }
 
 void sphericalBackground(Canvas& c, const View& v, const synthesis::SphericalEvaluation& e,
@@ -180,7 +179,8 @@ void sphericalBackground(Canvas& c, const View& v, const synthesis::SphericalEva
 }
 
 void sphericalFixed(Canvas& c, const View& v, const synthesis::SphericalFourBar& L) {
-  for (const V3& u : {L.a.fixed_axis, L.b.fixed_axis}) c.dots.push_back({v(u), 5, kBlack, kBlack, true});
+  for (const V3& u : {L.a.fixed_axis, L.b.fixed_axis})
+    c.dots.push_back({v(u), 5, kBlack, kBlack, true});
 }
 
 }  // namespace
@@ -277,8 +277,8 @@ cv::Mat toImage(const Canvas& c, int w, int h) {
     const int r = int(std::lround(d.radius * kOne));
     if (d.square) {
       const cv::Point q = P(d.c);
-      cv::rectangle(img, cv::Point(q.x - r, q.y - r), cv::Point(q.x + r, q.y + r),
-                    col(d.fill, 1), cv::FILLED, cv::LINE_AA, kShift);
+      cv::rectangle(img, cv::Point(q.x - r, q.y - r), cv::Point(q.x + r, q.y + r), col(d.fill, 1),
+                    cv::FILLED, cv::LINE_AA, kShift);
     } else {
       cv::circle(img, P(d.c), r, col(d.fill, 1), cv::FILLED, cv::LINE_AA, kShift);
       cv::circle(img, P(d.c), r, col(d.stroke, 1), 1, cv::LINE_AA, kShift);
@@ -323,8 +323,9 @@ Canvas planarFrame(const synthesis::Evaluation& e, std::span<const PlanarPose> k
 Canvas sphericalDrawing(const synthesis::SphericalEvaluation& e,
                         std::span<const Eigen::Matrix3d> keys) {
   Canvas c;
-  c.title = "spherical RRRR four-bar at every key, unit sphere seen along the mean fixed axis "
-            "(dqmotion synthesize)";
+  c.title =
+      "spherical RRRR four-bar at every key, unit sphere seen along the mean fixed axis "
+      "(dqmotion synthesize)";
   const View v = viewOf(e.linkage);
   sphericalBackground(c, v, e, keys, 1, true);
   if (!e.unreachable)

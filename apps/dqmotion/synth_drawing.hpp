@@ -80,8 +80,10 @@ Canvas planarFrame(const synthesis::Evaluation& e, std::span<const synthesis::Pl
 
 /// A spherical view: orthographic, looking at the sphere from the direction of the mean fixed
 /// axis. The linkage's great-circle arcs at every key, the keys' moving axes, the crank circle.
-Canvas sphericalDrawing(const synthesis::SphericalEvaluation& e, std::span<const Eigen::Matrix3d> keys);
-Canvas sphericalFrame(const synthesis::SphericalEvaluation& e, std::span<const Eigen::Matrix3d> keys,
-                      const Eigen::Matrix3d& rotation, const std::string& caption);
+Canvas sphericalDrawing(const synthesis::SphericalEvaluation& e,
+                        std::span<const Eigen::Matrix3d> keys);
+Canvas sphericalFrame(const synthesis::SphericalEvaluation& e,
+                      std::span<const Eigen::Matrix3d> keys, const Eigen::Matrix3d& rotation,
+                      const std::string& caption);
 
 }  // namespace dqm::cli

@@ -76,7 +76,8 @@ std::vector<std::pair<Vec3, Vec3>> rankOnePoints(const std::vector<Mat3>& W) {
       const Vec3 r = w.transpose() * u;
       G += r * r.transpose();
     }
-    Eigen::SelfAdjointEigenSolver<Mat3> es(G, v ? Eigen::ComputeEigenvectors : Eigen::EigenvaluesOnly);
+    Eigen::SelfAdjointEigenSolver<Mat3> es(G,
+                                           v ? Eigen::ComputeEigenvectors : Eigen::EigenvaluesOnly);
     if (v) *v = es.eigenvectors().col(0);
     return std::sqrt(std::max(0.0, es.eigenvalues()(0)));
   };
@@ -144,8 +145,7 @@ std::vector<std::pair<Vec3, Vec3>> rankOnePoints(const std::vector<Mat3>& W) {
     if (!(worst <= 1e-10) && !ok) continue;
     if (!(worst <= 1e-9)) continue;
     bool dup = false;
-    for (const auto& [a, b] : out)
-      dup = dup || std::min((a - u).norm(), (a + u).norm()) < 1e-7;
+    for (const auto& [a, b] : out) dup = dup || std::min((a - u).norm(), (a + u).norm()) < 1e-7;
     if (!dup) out.emplace_back(u, v);
   }
   return out;
@@ -177,8 +177,9 @@ double sphericalConstraintError(const SphericalDyad& d, const Mat3& R) {
 
 std::vector<SphericalDyad> synthesizeSphericalDyads(std::span<const Mat3> keys) {
   if (keys.size() < 5)
-    throw std::invalid_argument("spherical four-bar synthesis needs at least 5 key positions, got " +
-                                std::to_string(keys.size()));
+    throw std::invalid_argument(
+        "spherical four-bar synthesis needs at least 5 key positions, got " +
+        std::to_string(keys.size()));
   for (std::size_t i = 0; i < keys.size(); ++i)
     if (!isRotation(keys[i], 1e-6))
       throw std::invalid_argument("key position " + std::to_string(i + 1) +
@@ -322,8 +323,8 @@ int intervalOf(const std::vector<Interval>& iv, double t, double tol) {
   return -1;
 }
 
-SphericalEvaluation evaluateWith(const SphericalFourBar& fb, int driver,
-                                 std::span<const Mat3> keys, const SphericalRankOptions& opt) {
+SphericalEvaluation evaluateWith(const SphericalFourBar& fb, int driver, std::span<const Mat3> keys,
+                                 const SphericalRankOptions& opt) {
   SphericalEvaluation e;
   e.linkage = fb;
   e.driver = driver;

@@ -9,8 +9,8 @@
 
 #include <sys/wait.h>
 
-#include <cstdlib>
 #include <algorithm>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -44,8 +44,8 @@ struct CliRun {
 
 CliRun run(const fs::path& dir, const std::string& args) {
   const fs::path err = dir / "stderr.txt";
-  const std::string cmd = "'" + g_dqmotion + "' synthesize " + args + " >/dev/null 2>'" +
-                          err.string() + "'";
+  const std::string cmd =
+      "'" + g_dqmotion + "' synthesize " + args + " >/dev/null 2>'" + err.string() + "'";
   const int status = std::system(cmd.c_str());
   CliRun r{WIFEXITED(status) ? WEXITSTATUS(status) : -1, dqm::testing::slurp(err)};
   fs::remove(err);

@@ -19,9 +19,9 @@ namespace dqm::synthesis {
 namespace {
 
 using test::axisAngle;
-using test::sphericalCrankRocker;
-using test::KnownSpherical;
 using test::kDeg;
+using test::KnownSpherical;
+using test::sphericalCrankRocker;
 
 const Mat3 kG = axisAngle(Vec3(0.3, -0.5, 0.8), 0.9);
 const Mat3 kH = axisAngle(Vec3(-0.7, 0.2, 0.4), 1.3);
@@ -38,9 +38,9 @@ double dyadDistance(const SphericalDyad& x, const SphericalDyad& y) {
   for (int su : {1, -1})
     for (int sv : {1, -1}) {
       const double arc = su * sv > 0 ? y.arc : std::numbers::pi - y.arc;
-      best = std::min(best, std::max({(x.fixed_axis - su * y.fixed_axis).norm(),
-                                      (x.moving_axis - sv * y.moving_axis).norm(),
-                                      std::abs(x.arc - arc)}));
+      best = std::min(
+          best, std::max({(x.fixed_axis - su * y.fixed_axis).norm(),
+                          (x.moving_axis - sv * y.moving_axis).norm(), std::abs(x.arc - arc)}));
     }
   return best;
 }
@@ -182,8 +182,7 @@ TEST(Spherical, KnownCrankRockerRanksFirstWithoutDefects) {
   const auto& best = r.candidates.front();
   EXPECT_LT(best.max_residual, 1e-6);
   EXPECT_TRUE(best.recommended) << "circuit " << best.circuit << " branch " << best.branch
-                                << " order " << best.order << " transmission "
-                                << best.transmission;
+                                << " order " << best.order << " transmission " << best.transmission;
   EXPECT_TRUE(best.driver_full_range);
   EXPECT_EQ(best.grashof, "crank-rocker");
   const auto want = k.dyads(1, ts.front(), kG, kH);

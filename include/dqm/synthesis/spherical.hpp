@@ -5,13 +5,13 @@
 //   Mat3 R          a key's rotation, the moving frame M seen from the fixed frame W: x_W = R x_M.
 //   Vec3            (x, y, z); axes are unit vectors through the sphere's centre.
 //   SphericalCoefficients p = (p11, p12, p13, p21, ..., p33, p10) = (vec_rowmajor(u v^T), -cos a):
-//                   the spherical G-manifold's 10 coefficients in the basis b(R) = (vec_rowmajor(R),
-//                   1) of sphericalBasis() (docs/synthesis.md eqn S11).
+//                   the spherical G-manifold's 10 coefficients in the basis b(R) =
+//                   (vec_rowmajor(R), 1) of sphericalBasis() (docs/synthesis.md eqn S11).
 //
 // A spherical RR dyad: a fixed axis u (frame W) and a moving axis v (frame M) joined by a link of
-// arc a (the angle between them): u . (R v) = cos a at every pose (McCarthy & Soh, "Geometric Design
-// of Linkages", 2nd ed. 2011, ch. 8; docs eqn S11). A spherical four-bar is two such dyads; every
-// axis passes through one point, the sphere's centre, so the linkage moves only the keys'
+// arc a (the angle between them): u . (R v) = cos a at every pose (McCarthy & Soh, "Geometric
+// Design of Linkages", 2nd ed. 2011, ch. 8; docs eqn S11). A spherical four-bar is two such dyads;
+// every axis passes through one point, the sphere's centre, so the linkage moves only the keys'
 // rotations: their translations are ignored and reported (translationFit()).
 // Pure: no I/O.
 #pragma once
@@ -67,11 +67,11 @@ std::optional<Mat3> sphericalCouplerRotation(const SphericalFourBar& fb, int dri
 double sphericalDriverAngle(const SphericalFourBar& fb, int driver, const Mat3& R);
 
 struct SphericalKeyFit {
-  double t = 0;        ///< the crank angle of the reachable rotation nearest the key
-  int sigma = 1;       ///< its assembly branch
-  int circuit = -1;    ///< the circuit it lies on
+  double t = 0;                      ///< the crank angle of the reachable rotation nearest the key
+  int sigma = 1;                     ///< its assembly branch
+  int circuit = -1;                  ///< the circuit it lies on
   Mat3 rotation = Mat3::Identity();  ///< the coupler rotation the linkage reaches there
-  double residual = 0;  ///< the rotation angle from the key to it (radians)
+  double residual = 0;               ///< the rotation angle from the key to it (radians)
 };
 
 struct SphericalEvaluation {
@@ -86,12 +86,12 @@ struct SphericalEvaluation {
   bool anyDefect() const {
     return circuit || branch || order || transmission || link_ratio_defect || unreachable;
   }
-  std::string grashof;  ///< as planar: crank-rocker, double-crank, ..., non-Grashof
+  std::string grashof;             ///< as planar: crank-rocker, double-crank, ..., non-Grashof
   bool grashof_condition = false;  ///< s + l <= p + q on the arcs (docs §10)
   bool driver_full_range = false;  ///< the crank turns all the way round (position analysis)
   std::optional<double> transmission_min, transmission_max;  ///< degrees, key 1 to key n
   std::array<double, 4> arcs{};  ///< ground, driver, coupler, follower (radians)
-  double link_ratio = 1;          ///< longest / shortest arc
+  double link_ratio = 1;         ///< longest / shortest arc
   bool recommended = false;
   // key 1's circuit: the crank's range [lo, hi] (hi may pass 2 pi), whole circle, direction
   std::array<double, 2> circuit_range{0, 0};
@@ -113,7 +113,7 @@ SphericalEvaluation evaluateSpherical(const SphericalFourBar& fb, std::span<cons
 /// and coupler point q (frame M) with R_i q + d_i = c for every key (docs eqn S14); per key
 /// |R_i q + d_i - c|.
 struct TranslationFit {
-  Vec3 centre = Vec3::Zero();        ///< c, frame W
+  Vec3 centre = Vec3::Zero();         ///< c, frame W
   Vec3 moving_centre = Vec3::Zero();  ///< q, frame M
   std::vector<double> residuals;      ///< per key (lengths)
   double rms = 0, max = 0;

@@ -24,7 +24,9 @@ namespace {
 const std::string kPlanar = dqm::testing::paperTable("table_3_1_planar.csv");
 const std::string kSpatial = dqm::testing::paperTable("table_3_2_spatial.csv");
 
-fs::path dir() { return dqm::testing::scratchDir("studio_mechanism_test"); }
+fs::path dir() {
+  return dqm::testing::scratchDir("studio_mechanism_test");
+}
 
 std::string slurp(const fs::path& p) {
   std::ifstream in(p);
@@ -49,8 +51,9 @@ TEST(StudioMechanism, PlanarKeysGiveARankedListToPickAndAnimate) {
     const auto& a = m.candidates()[i - 1];
     const auto& b = m.candidates()[i];
     EXPECT_TRUE(a.recommended || !b.recommended);
-    if (a.recommended == b.recommended && std::isfinite(b.max_residual))
+    if (a.recommended == b.recommended && std::isfinite(b.max_residual)) {
       EXPECT_LE(a.max_residual, b.max_residual);
+    }
     EXPECT_FALSE(b.defects.empty());
   }
   EXPECT_NE(c.message().find("four-bar candidates"), std::string::npos) << c.message();
