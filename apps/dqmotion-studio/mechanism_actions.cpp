@@ -97,9 +97,14 @@ void Controller::addMechanismToScene(render::Scene& s) const {
 }
 
 std::optional<io::SessionMechanism> Controller::mechanismForSession(const io::Session& s) const {
-  if (mechanism.empty() || !s.findCapture(mechanism.capture())) return std::nullopt;
+  if (mechanism.empty()) return std::nullopt;
+  // the session names a track's key positions "<part> key positions" (io::tracksFromCapture)
+  std::string name;
+  for (const std::string& n : {mechanism.capture() + " key positions", mechanism.capture()})
+    if (name.empty() && s.findCapture(n)) name = n;
+  if (name.empty()) return std::nullopt;
   io::SessionMechanism m;
-  m.capture = mechanism.capture();
+  m.capture = name;
   m.kind = mechanism.kind();
   m.picked = int(mechanism.picked());
   if (mechanism.picked() < mechanism.candidates().size())
@@ -119,7 +124,8 @@ void Controller::restoreMechanism(const io::Session& s) {
 
 void Controller::restoreMechanismFrom(const io::SessionMechanism& m) {
   for (std::size_t i = 0; i < capture_->tracks.size(); ++i) {
-    if (capture::name(capture_->tracks[i].part) != m.capture) continue;
+    const std::string part = capture::name(capture_->tracks[i].part);
+    if (part != m.capture && part + " key positions" != m.capture) continue;
     const std::size_t keep = track_;
     track_ = i;
     try {

@@ -1,6 +1,8 @@
 // The drawings of a synthesized linkage (issue 18 item 4): see synth_drawing.hpp.
 #include "synth_drawing.hpp"
 
+#include <Eigen/Geometry>
+
 #include <algorithm>
 #include <cmath>
 #include <numbers>

@@ -246,12 +246,14 @@ if(NOT nt EQUAL 8)
   message(FATAL_ERROR "spherical drawing: ${nt} key labels, expected 8")
 endif()
 # spherical bad input: 4 keys; keys that are pure translations (no rotation); planar-only options
-file(STRINGS ${T32} lines)
-list(SUBLIST lines 0 6 four)
-string(REPLACE ";" "\n" four "${four}")
-# (a paper table's layout comes from its file name)
-file(WRITE ${WORK}/four/table_3_2_spatial.csv "${four}\n")
-run(2 ${WORK}/four/table_3_2_spatial.csv -o ${WORK}/bad3.json)
+file(WRITE ${WORK}/four32.csv "# kind: key positions
+label,qx,qy,qz,qw,x,y,z
+A,0.1,0.2,0.05,0.97,1,2,3
+B,0.3,-0.1,0.2,0.92,2,1,0
+C,-0.2,0.4,0.1,0.89,0,1,2
+D,0.5,0.1,-0.3,0.8,1,0,1
+")
+run(2 ${WORK}/four32.csv -o ${WORK}/bad3.json)
 dqm_expect_match("${OUT}" "found 4 key positions" "fewer than 5 spatial keys")
 file(WRITE ${WORK}/shift.csv "# kind: key positions
 label,qx,qy,qz,qw,x,y,z

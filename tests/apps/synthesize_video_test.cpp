@@ -52,14 +52,15 @@ CliRun run(const fs::path& dir, const std::string& args) {
   return r;
 }
 
-/// Pixels that are the coupler's red (214, 39, 40), BGR, within a tolerance for anti-aliasing
-/// and H.264's colour loss.
+/// Pixels of the coupler's red (214, 39, 40), BGR: full where the linkage is in front, faint
+/// (30 % over white) where a spherical one passes behind the sphere, blurred by anti-aliasing and
+/// H.264's 4:2:0 chroma; the blue links, green keys, grey and black are not counted.
 int redPixels(const cv::Mat& bgr) {
   int n = 0;
   for (int y = 0; y < bgr.rows; ++y)
     for (int x = 0; x < bgr.cols; ++x) {
       const cv::Vec3b p = bgr.at<cv::Vec3b>(y, x);
-      n += p[2] > 170 && p[1] < 90 && p[0] < 90;
+      n += p[2] > 150 && p[2] - p[1] > 40 && p[2] - p[0] > 40;
     }
   return n;
 }
