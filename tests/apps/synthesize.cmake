@@ -166,7 +166,7 @@ string(REPLACE ";" "\n" four "${four}")
 file(WRITE ${WORK}/four.csv "${four}\n")
 run(2 ${WORK}/four.csv -o ${WORK}/bad1.json)
 dqm_expect_match("${OUT}" "found 4 planar key positions" "fewer than 5 keys")
-run(2 ${SRC}/data/paper_tables/table_3_2_spatial.csv -o ${WORK}/bad2.json)
+run(2 ${SRC}/data/paper_tables/table_3_2_spatial.csv -o ${WORK}/bad2.json --kind planar)
 dqm_expect_match("${OUT}" "are not planar" "spatial keys")
 foreach(f bad1 bad2)
   if(EXISTS ${WORK}/${f}.json)
@@ -174,7 +174,102 @@ foreach(f bad1 bad2)
   endif()
 endforeach()
 # bad usage -> 1
-run(1 ${WORK}/keys.csv -o ${WORK}/u.json --drawing ${WORK}/l.png)
+run(1 ${WORK}/keys.csv -o ${WORK}/u.json --drawing ${WORK}/l.pdf)
+run(1 ${WORK}/keys.csv -o ${WORK}/u.json --animate ${WORK}/l.avi)
+run(1 ${WORK}/keys.csv -o ${WORK}/u.json --kind conic)
 run(1 ${WORK}/keys.csv -o ${WORK}/u.json --dyads RR,XX)
 run(1 ${WORK}/keys.csv -o ${WORK}/keys.csv)
 run(1 ${WORK}/keys.csv -o ${WORK}/u.json --pivot-region 0,0,1)
+
+# Spherical four-bars (issue 18 item 3): the paper's spatial Table 3.2 (8 keys) is not planar, so
+# auto gives a spherical four-bar from the rotations: a ranked list with residuals in degrees, the
+# defects, the arcs, and the translations it ignores (the sphere-centre fit)
+set(T32 ${SRC}/data/paper_tables/table_3_2_spatial.csv)
+run(0 ${T32} -o ${WORK}/t32.json --candidates 50 --coupler-csv ${WORK}/t32_coupler.csv
+    --drawing ${WORK}/t32.svg)
+dqm_expect_match("${OUT}" "spherical four-bar synthesis" "auto kind said")
+dqm_expect_match("${OUT}" "translations ignored" "translations said")
+file(READ ${WORK}/t32.json J)
+string(JSON kind GET "${J}" kind)
+string(JSON keys GET "${J}" keys)
+string(JSON ru GET "${J}" residual_units)
+string(JSON n LENGTH "${J}" candidates)
+string(JSON total GET "${J}" candidates_total)
+string(JSON spread GET "${J}" translations spread)
+string(JSON nres LENGTH "${J}" translations key_residuals)
+if(NOT kind STREQUAL "spherical-four-bar" OR NOT keys EQUAL 8 OR NOT ru STREQUAL "deg" OR n LESS 1
+   OR NOT n EQUAL total OR NOT spread GREATER 0 OR NOT nres EQUAL 8)
+  message(FATAL_ERROR "Table 3.2: kind ${kind}, keys ${keys}, ${n} of ${total} candidates, spread ${spread}\n${J}")
+endif()
+string(JSON ltype GET "${J}" linkage type)
+string(JSON d0 GET "${J}" linkage dyads 0 type)
+string(JSON ax LENGTH "${J}" linkage dyads 0 fixed_axis)
+string(JSON arcs LENGTH "${J}" linkage link_arcs_deg)
+string(JSON kr LENGTH "${J}" linkage key_residuals)
+if(NOT ltype STREQUAL "RRRR" OR NOT d0 STREQUAL "RR" OR NOT ax EQUAL 3 OR NOT arcs EQUAL 4 OR NOT kr EQUAL 8)
+  message(FATAL_ERROR "Table 3.2 linkage: ${ltype} ${d0} axis ${ax} arcs ${arcs} residuals ${kr}")
+endif()
+# ranked as the planar list: recommended first, then by max residual
+math(EXPR last "${n} - 1")
+set(prevRec TRUE)
+set(prevRes 0)
+foreach(i RANGE ${last})
+  string(JSON rec GET "${J}" candidates ${i} recommended)
+  string(JSON res GET "${J}" candidates ${i} max_residual)
+  foreach(d circuit branch order transmission link_ratio unreachable)
+    string(JSON v GET "${J}" candidates ${i} defects ${d})
+  endforeach()
+  if(rec AND NOT prevRec)
+    message(FATAL_ERROR "Table 3.2: candidate ${i} is recommended after a non-recommended one")
+  endif()
+  if(rec STREQUAL prevRec AND NOT res STREQUAL "null" AND res LESS prevRes)
+    message(FATAL_ERROR "Table 3.2: candidate ${i} (max residual ${res}) ranked after ${prevRes}")
+  endif()
+  if(NOT rec STREQUAL prevRec)
+    set(prevRes 0)
+  endif()
+  set(prevRec ${rec})
+  if(NOT res STREQUAL "null")
+    set(prevRes ${res})
+  endif()
+endforeach()
+# the coupler over key 1's circuit: up to 361 poses (samples where it does not assemble left out)
+file(STRINGS ${WORK}/t32_coupler.csv rows REGEX "^[0-9.e-]+,[-0-9.e]+,")
+list(LENGTH rows nrows)
+if(nrows LESS 300 OR nrows GREATER 361)
+  message(FATAL_ERROR "spherical coupler CSV: ${nrows} poses")
+endif()
+file(READ ${WORK}/t32.svg svg)
+string(REGEX MATCHALL "<text " texts "${svg}")
+list(LENGTH texts nt)
+if(NOT nt EQUAL 8)
+  message(FATAL_ERROR "spherical drawing: ${nt} key labels, expected 8")
+endif()
+# spherical bad input: 4 keys; keys that are pure translations (no rotation); planar-only options
+file(WRITE ${WORK}/four32.csv "# kind: key positions
+label,qx,qy,qz,qw,x,y,z
+A,0.1,0.2,0.05,0.97,1,2,3
+B,0.3,-0.1,0.2,0.92,2,1,0
+C,-0.2,0.4,0.1,0.89,0,1,2
+D,0.5,0.1,-0.3,0.8,1,0,1
+")
+run(2 ${WORK}/four32.csv -o ${WORK}/bad3.json)
+dqm_expect_match("${OUT}" "found 4 key positions" "fewer than 5 spatial keys")
+file(WRITE ${WORK}/shift.csv "# kind: key positions
+label,qx,qy,qz,qw,x,y,z
+S1,0,0,0,1,0,0,0
+S2,0,0,0,1,1,0,0.5
+S3,0,0,0,1,2,1,1
+S4,0,0,0,1,0,2,1.5
+S5,0,0,0,1,1,3,2
+S6,0,0,0,1,3,1,0.2
+")
+run(2 ${WORK}/shift.csv -o ${WORK}/bad4.json)
+dqm_expect_match("${OUT}" "pure translations" "pure translations")
+run(2 ${T32} -o ${WORK}/bad5.json --pivot-region 0,0,1,1)
+dqm_expect_match("${OUT}" "planar four-bars" "--pivot-region on spherical")
+foreach(f bad3 bad4 bad5)
+  if(EXISTS ${WORK}/${f}.json)
+    message(FATAL_ERROR "${f}.json was written for bad input")
+  endif()
+endforeach()
