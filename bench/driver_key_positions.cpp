@@ -9,9 +9,13 @@
 // keys taken during a move, the worst angle and distance error of the keys taken inside a pause,
 // and the One Euro filter's noise reduction on a still hand (variance of the pose's translation and
 // rotation, raw / filtered), live and offline.
+// Then the same sweep in the metric camera frame C (hand_pauses.hpp handPausesInC, as
+// bench/driver_depth_noise part 2): the metric hand ~0.6 m away, sigma px on the image landmarks and
+// --world-noise MM (default 1; the tracker gives 1.6-10 mm) on every world-landmark coordinate,
+// metric defaults; TP within 1 deg and 6 mm (1% of the distance). --world-noise -1 skips it.
 //
 //   driver_key_positions [--seeds N] [--angle DEG] [--distance PX] [--threshold X]
-//                        [--window S] [--hysteresis F] [--smooth off|live|offline]
+//                        [--window S] [--hysteresis F] [--smooth off|live|offline] [--world-noise MM]
 // Prints numbers; asserts nothing.
 #include <cstdio>
 #include <cstdlib>
@@ -92,10 +96,42 @@ void noiseReduction(const PoseFilterOptions& filter) {
   }
 }
 
+void sweepInC(int seeds, double worldNoiseMm) {
+  const KeyPositionOptions m = KeyPositionOptions::metricDefaults();
+  std::printf(
+      "\nKey positions in the camera frame C (%d seeds per cell): the metric right hand ~0.6 m away,\n"
+      "sigma px on every image landmark + %g mm on every world coordinate; metric defaults (angle %g deg,\n"
+      "distance %g m, pose distance %g with R %g m). TP: inside a pause, within 1 deg and 6 mm of its truth.\n",
+      seeds, worldNoiseMm, m.angle, m.distance, m.threshold, m.radius);
+  std::printf("%6s %5s %7s %9s %6s %8s %7s %9s %8s\n", "sigma", "fps", "recall", "precision", "keys", "detected",
+              "inmove", "max deg", "max mm");
+  for (double sigma : {0.0, 0.5, 1.0, 2.0}) {
+    for (double fps : {15.0, 30.0, 60.0, 120.0}) {
+      Cell c;
+      for (int s = 0; s < seeds; ++s) {
+        const auto seq = test::handPausesInC(fps, sigma, 1e-3 * worldNoiseMm, 2000 + static_cast<std::uint64_t>(s));
+        const auto score = test::scorePauses(test::captureHandKeysInC(seq), seq, Space::kSpatial, 1.0, 0.006);
+        c.pauses += seq.begin.size();
+        c.keys += score.keys;
+        c.tp += score.matched;
+        c.detected += score.detected;
+        c.moves += score.during_move;
+        c.max_deg = std::max(c.max_deg, score.max_angle_deg);
+        c.max_px = std::max(c.max_px, 1e3 * score.max_distance);
+      }
+      const double recall = c.pauses ? static_cast<double>(c.tp) / static_cast<double>(c.pauses) : 0;
+      const double precision = c.keys ? static_cast<double>(c.tp) / static_cast<double>(c.keys) : 0;
+      std::printf("%6.1f %5.0f %7.3f %9.3f %6zu %5zu/%-2zu %7zu %9.3f %8.3f\n", sigma, fps, recall, precision, c.keys,
+                  c.detected, c.pauses, c.moves, c.max_deg, c.max_px);
+    }
+  }
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   int seeds = 5, smooth = 0;
+  double worldNoiseMm = 1.0;
   KeyPositionOptions keys;
   PoseFilterOptions filter;
   for (int i = 1; i + 1 < argc; i += 2) {
@@ -113,6 +149,8 @@ int main(int argc, char** argv) {
       keys.window = v;
     else if (a == "--hysteresis")
       keys.hysteresis = v;
+    else if (a == "--world-noise")
+      worldNoiseMm = v;
     else if (a == "--mincutoff")
       filter.mincutoff = v;
     else if (a == "--beta")
@@ -164,5 +202,6 @@ int main(int argc, char** argv) {
     }
   }
   noiseReduction(filter);
+  if (worldNoiseMm >= 0) sweepInC(seeds, worldNoiseMm);
   return 0;
 }

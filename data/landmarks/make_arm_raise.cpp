@@ -8,7 +8,12 @@
 // The scene (W px, 640x480, 4 frames/s, 19 s): a person standing facing the camera raises the right
 // arm sideways in two steps, 0 -> 45 -> 90 degrees from hanging, holding each posture 5 s (so the
 // key-position detector, hold 4 s, takes one key position per posture); the right hand follows the
-// wrist, palm to the camera, fingers along the forearm, turning with it. Every landmark carries
+// wrist, palm to the camera, fingers along the forearm, turning with it. The hand is the test
+// helpers' canonical hand scaled by kHandScale = 0.3 (wrist to middle MCP 27 px = 0.10 m, wrist to
+// middle tip 48 px = 0.18 m at 270 px per metre, an adult's hand, as the body's own hand landmarks
+// 15-22 imply; messi5's tracked hands measure 0.094-0.106 m wrist to middle MCP,
+// docs/camera_frame.md). Until 2026-12-17 it was scale 1 (0.59 m long): its PnP, its world
+// landmarks and the body's wrist then disagreed by the 0.33 m from wrist to MCP. Every landmark carries
 // Gaussian noise of 0.5 px (seed 6) and values are rounded to 5 decimals (1/100000 of the image,
 // below 0.01 px) to keep the file small.
 // World landmarks (as the tracker writes them: metres, MediaPipe's axes x right, y down, z away;
@@ -52,13 +57,14 @@ int main(int argc, char** argv) {
     RigidTransform T;
     T.R = test::rotationAbout({0, 0, 1}, std::atan2(-dir.x(), dir.y()));
     const Vec3 wrist = b[capture::pose::kRightWrist];
-    const test::HandPoints canon = test::canonicalHand(capture::Hand::kRight, 1.0);
+    constexpr double kHandScale = 0.3;
+    const test::HandPoints canon = test::canonicalHand(capture::Hand::kRight, kHandScale);
     T.d = wrist - T.R * canon[0];
     test::FrameSpec s;
     s.t = t;
     s.frame = k;
     s.body = b;
-    s.right_hand = test::handInWorld(T, capture::Hand::kRight, 1.0);
+    s.right_hand = test::handInWorld(T, capture::Hand::kRight, kHandScale);
     capture::LandmarkFrame f = test::makeFrame(s);
     test::addNoise(f, rng, 0.5);
     auto r5 = [](double v) { return std::round(v * 1e5) / 1e5; };

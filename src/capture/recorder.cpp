@@ -108,6 +108,7 @@ void Recorder::reset() {
   if (opt_.smoothing)
     for (std::size_t i = 0; i < opt_.mode.parts.size(); ++i) filters_.emplace_back(*opt_.smoothing);
   frame_times_.clear();
+  hand_keys_.assign(opt_.mode.parts.size(), HandKeyState{});
   started_ = false;
   have_last_t_ = false;
 }
@@ -127,6 +128,7 @@ void Recorder::beginCapture(double t) {
   capture_.t_start = t;
   capture_.t_stop = t;
   frame_times_.clear();
+  hand_keys_.assign(opt_.mode.parts.size(), HandKeyState{});
   have_last_t_ = false;
   started_ = true;
 }
@@ -137,7 +139,34 @@ void Recorder::start(double t) {
   beginCapture(t);
 }
 
-void Recorder::stop(double t) { gesture_.commandStop(t); }
+void Recorder::stop(double t) {
+  const bool was = recording();
+  gesture_.commandStop(t);
+  if (was && !recording()) refineHandKeys();
+}
+
+bool Recorder::handKeys(std::size_t track) const {
+  return opt_.mode.key_positions && opt_.mode.space == Space::kSpatial && track < hand_keys_.size() &&
+         capture_.tracks[track].part.kind == PartKind::kHand;
+}
+
+void Recorder::refineHandKeys() {
+  // Every key from the shape of the whole recording (hand_keys.hpp); a pause that fails the shape
+  // test keeps the detector's mean pose.
+  for (std::size_t i = 0; i < capture_.tracks.size(); ++i) {
+    if (!handKeys(i)) continue;
+    HandKeyState& st = hand_keys_[i];
+    Track& tr = capture_.tracks[i];
+    const auto shape = st.shape.shape();
+    if (!shape || st.pauses.size() != tr.key_positions.size()) continue;
+    for (std::size_t k = 0; k < tr.key_positions.size(); ++k) {
+      PoseSample key = st.detected[k];
+      if (auto q = handKeyFromShape(*shape, st.shape.count(), st.pauses[k], tr.part.hand(), key.pose)) key.pose = *q;
+      if (k > 0) key.pose = alignedTo(tr.key_positions[k - 1].pose, key.pose);  // SPEC §3 signs
+      tr.key_positions[k] = key;
+    }
+  }
+}
 
 double Recorder::elapsed() const {
   const GestureState& g = gesture_.state();
@@ -153,6 +182,7 @@ PushResult Recorder::push(const LandmarkFrame& f) {
     if (r.event == GestureEvent::kRecordingStopped) {
       // SPEC §4.8: drop the poses recorded while the stop gesture was held.
       r.dropped = dropFrom(gesture_.state().drop_from);
+      refineHandKeys();
       return r;
     }
   }
@@ -221,9 +251,34 @@ void Recorder::recordFrame(const LandmarkFrame& f, PushResult& r) {
     if (!tr.poses.empty()) s.pose = alignedTo(tr.poses.back().pose, s.pose);  // SPEC §3 signs
     tr.poses.push_back(s);
     tr.recorded.push_back(s);
+    std::optional<HandPoints21> aligned;
+    const bool hk = handKeys(i);
+    if (hk) {
+      const auto& hand = tr.part.hand() == Hand::kLeft ? w.left_hand : w.right_hand;
+      HandKeyState& st = hand_keys_[i];
+      if (hand) aligned = st.shape.add(hand->p);
+      if (aligned) {
+        st.recent.push_back({f.t, hand->p, *aligned});
+        // the frames a key can average: at most those of the last hold (+ 1 s of slack)
+        while (st.recent.front().t < f.t - opt_.keys.hold - 1.0) st.recent.pop_front();
+      }
+    }
     if (i < detectors_.size()) {
       if (auto ev = detectors_[i].push(s)) {
         PoseSample key = ev->key;
+        if (hk) {
+          // The pause: the frames the detector averaged, the last ev->averaged ones.
+          HandKeyState& st = hand_keys_[i];
+          PauseShapeSum sum;
+          const std::size_t n = std::min(ev->averaged, st.recent.size());
+          for (std::size_t j = st.recent.size() - n; j < st.recent.size(); ++j)
+            sum.add(st.recent[j].raw, st.recent[j].aligned);
+          st.pauses.push_back(sum.result());
+          st.detected.push_back(key);
+          if (auto shape = st.shape.shape())
+            if (auto q = handKeyFromShape(*shape, st.shape.count(), st.pauses.back(), tr.part.hand(), key.pose))
+              key.pose = *q;  // live: the shape so far; refined again at the stop
+        }
         if (!tr.key_positions.empty()) key.pose = alignedTo(tr.key_positions.back().pose, key.pose);
         tr.key_positions.push_back(key);
         ++r.new_keys;
@@ -241,6 +296,14 @@ std::size_t Recorder::dropFrom(double t0) {
     dropped += n - tr.poses.size();
     std::erase_if(tr.recorded, late);
     std::erase_if(tr.key_positions, late);
+    const std::size_t idx = static_cast<std::size_t>(&tr - capture_.tracks.data());
+    if (idx < hand_keys_.size()) {
+      HandKeyState& st = hand_keys_[idx];
+      while (!st.detected.empty() && st.detected.back().t >= t0) {
+        st.detected.pop_back();
+        st.pauses.pop_back();
+      }
+    }
     std::erase_if(tr.marked, late);
   }
   std::erase_if(frame_times_, [t0](double t) { return t >= t0; });

@@ -66,6 +66,7 @@ enum class Type : std::uint8_t { Meta = 1, Frame = 2, Pose = 3, KeyPosition = 4,
 
 constexpr std::size_t kPoseValues = 4 * capture::pose::kCount;
 constexpr std::size_t kHandValues = 3 * capture::hand::kCount;
+constexpr std::size_t kPoseWorldValues = 3 * capture::pose::kCount;
 constexpr std::size_t kFrameFixed = 8 + 8 + 4 + 4 + 1;
 constexpr std::size_t kPoseRecord = 4 + 8 + 8 + 8 * 8;
 
@@ -208,8 +209,9 @@ void encodeFrame(Encoder& e, const capture::LandmarkFrame& f) {
   e.i64(f.frame);
   e.i32(f.width);
   e.i32(f.height);
-  const std::uint8_t parts = static_cast<std::uint8_t>((f.pose ? 1u : 0u) | (f.left_hand ? 2u : 0u) |
-                                                       (f.right_hand ? 4u : 0u));
+  const std::uint8_t parts = static_cast<std::uint8_t>(
+      (f.pose ? 1u : 0u) | (f.left_hand ? 2u : 0u) | (f.right_hand ? 4u : 0u) | (f.pose_world ? 8u : 0u) |
+      (f.left_hand_world ? 16u : 0u) | (f.right_hand_world ? 32u : 0u));
   e.u8(parts);
   if (f.pose)
     for (const auto& l : *f.pose) {
@@ -225,6 +227,17 @@ void encodeFrame(Encoder& e, const capture::LandmarkFrame& f) {
           requireFinite(v, "hand landmark");
           e.f64(v);
         }
+  // The world landmarks (metres; issue 12 item 5: a recovered capture is placed in C again).
+  auto world = [&](const auto& w) {
+    for (const auto& l : w)
+      for (double v : {l.x, l.y, l.z}) {
+        requireFinite(v, "world landmark");
+        e.f64(v);
+      }
+  };
+  if (f.pose_world) world(*f.pose_world);
+  if (f.left_hand_world) world(*f.left_hand_world);
+  if (f.right_hand_world) world(*f.right_hand_world);
 }
 
 capture::LandmarkFrame decodeFrame(Decoder& d) {
@@ -234,9 +247,10 @@ capture::LandmarkFrame decodeFrame(Decoder& d) {
   f.width = d.i32();
   f.height = d.i32();
   const std::uint8_t parts = d.u8();
-  if (parts & ~7u) throw std::runtime_error("unknown landmark parts flags");
+  if (parts & ~63u) throw std::runtime_error("unknown landmark parts flags");
   const std::size_t expect = ((parts & 1u) ? kPoseValues : 0) + ((parts & 2u) ? kHandValues : 0) +
-                             ((parts & 4u) ? kHandValues : 0);
+                             ((parts & 4u) ? kHandValues : 0) + ((parts & 8u) ? kPoseWorldValues : 0) +
+                             ((parts & 16u) ? kHandValues : 0) + ((parts & 32u) ? kHandValues : 0);
   if (d.remaining() != 8 * expect) throw std::runtime_error("frame payload has the wrong size");
   if (parts & 1u) {
     f.pose.emplace();
@@ -256,6 +270,16 @@ capture::LandmarkFrame decodeFrame(Decoder& d) {
         l.z = d.f64();
       }
     }
+  auto world = [&](auto& w) {
+    for (auto& l : w) {
+      l.x = d.f64();
+      l.y = d.f64();
+      l.z = d.f64();
+    }
+  };
+  if (parts & 8u) world(f.pose_world.emplace());
+  if (parts & 16u) world(f.left_hand_world.emplace());
+  if (parts & 32u) world(f.right_hand_world.emplace());
   return f;
 }
 

@@ -11,8 +11,10 @@
 #include <random>
 #include <vector>
 
+#include "capture/camera_frame_scenes.hpp"
 #include "common/synthetic_landmarks.hpp"
 #include "dqm/capture/body_pose.hpp"
+#include "dqm/capture/hand_pose.hpp"
 #include "dqm/capture/recorder.hpp"
 
 namespace dqm::test {
@@ -88,6 +90,85 @@ inline PauseSequence handPausesAndMoves(double fps, double sigma, std::uint64_t 
     out.frames.push_back(f);
   }
   return out;
+}
+
+/// The same scene in the metric camera frame C (bench/driver_depth_noise part 2): the metric
+/// synthetic right hand (camera_frame_scenes.hpp, 0.19 m) ~0.6 m from a 60 deg camera at
+/// 640x480, 4 pauses of pause_s with move_s moves, sigma px of jitter on every image landmark and
+/// world_noise_m on every world-landmark coordinate. The truth (spatial) is SPEC §3's rule on the
+/// noise-free hand in C; `planar` is left empty. Fixed seed: reproducible.
+inline PauseSequence handPausesInC(double fps, double sigma, double world_noise_m, std::uint64_t seed,
+                                   double pause_s = 5.0, double move_s = 2.0) {
+  struct PauseC {
+    double angle_z, tilt_x, tilt_y;
+    Vec3 d;  ///< the hand's centroid in C, m
+  };
+  constexpr double deg = M_PI / 180.0;
+  const std::vector<PauseC> pauses{{0.0, 0.0, 0.0, {-0.12, 0.04, -0.60}},
+                                   {40 * deg, 10 * deg, -10 * deg, {0.08, 0.06, -0.57}},
+                                   {-30 * deg, -15 * deg, 15 * deg, {0.02, -0.09, -0.62}},
+                                   {10 * deg, 5 * deg, 0.0, {0.15, 0.0, -0.59}}};
+  auto transformOf = [](const PauseC& p) {
+    return RigidTransform{rotationAbout({0, 0, 1}, p.angle_z) * rotationAbout({1, 0, 0}, p.tilt_x) *
+                              rotationAbout({0, 1, 0}, p.tilt_y),
+                          p.d};
+  };
+  const double period = pause_s + move_s;
+  const double total = static_cast<double>(pauses.size()) * period - move_s;
+  const capture::CameraIntrinsics k = capture::intrinsicsFromFov(640, 480, capture::kDefaultHorizontalFovDeg);
+  const auto obj = centred(syntheticHand());
+  PauseSequence out;
+  for (std::size_t i = 0; i < pauses.size(); ++i) {
+    out.begin.push_back(static_cast<double>(i) * period);
+    out.end.push_back(static_cast<double>(i) * period + pause_s);
+    std::array<Vec3, capture::hand::kCount> inC;
+    for (std::size_t j = 0; j < obj.size(); ++j) inC[j] = transformOf(pauses[i]).apply(obj[j]);
+    out.spatial.push_back(dualQuatFromRigid(capture::handFrameSpatial(inC, capture::Hand::kRight)));
+  }
+  std::mt19937_64 rng(seed);
+  std::normal_distribution<double> g(0, 1);
+  for (std::int64_t n = 0;; ++n) {
+    const double t = static_cast<double>(n) / fps;
+    if (t > total + 1e-9) break;
+    const std::size_t i = std::min(pauses.size() - 1, static_cast<std::size_t>(t / period));
+    const double local = t - static_cast<double>(i) * period;
+    PauseC p = pauses[i];
+    if (local > pause_s && i + 1 < pauses.size()) {
+      double u = (local - pause_s) / move_s;
+      u = u * u * (3 - 2 * u);
+      const PauseC& q = pauses[i + 1];
+      p = {p.angle_z + u * (q.angle_z - p.angle_z), p.tilt_x + u * (q.tilt_x - p.tilt_x),
+           p.tilt_y + u * (q.tilt_y - p.tilt_y), p.d + u * (q.d - p.d)};
+    }
+    const auto img = imageOf(k, transformOf(p), obj, sigma, rng);
+    capture::LandmarkFrame f;
+    f.t = t;
+    f.frame = n;
+    f.width = k.width;
+    f.height = k.height;
+    capture::HandLandmarks h{};
+    capture::WorldLandmarks21 w{};
+    for (std::size_t j = 0; j < obj.size(); ++j) {
+      h[j] = {img[j].x() / k.width, img[j].y() / k.height, 0};
+      // MediaPipe's world axes: x right, y down, z away
+      w[j] = {obj[j].x() + world_noise_m * g(rng), -obj[j].y() + world_noise_m * g(rng),
+              -obj[j].z() + world_noise_m * g(rng)};
+    }
+    f.right_hand = h;
+    f.right_hand_world = w;
+    out.frames.push_back(f);
+  }
+  return out;
+}
+
+/// Key-position capture of the right hand in C over handPausesInC (metric defaults).
+inline std::vector<capture::PoseSample> captureHandKeysInC(const PauseSequence& seq) {
+  capture::RecorderOptions o;
+  o.mode = capture::CaptureMode::hand(capture::Hand::kRight, capture::Space::kSpatial, true);
+  o.frame = capture::PoseFrame::kCamera;
+  o.camera = capture::intrinsicsFromFov(640, 480, capture::kDefaultHorizontalFovDeg);
+  o.keys = capture::KeyPositionOptions::metricDefaults();
+  return capture::captureSequence(seq.frames, o).tracks.at(0).key_positions;
 }
 
 /// How the key positions of one capture compare with the truth of a PauseSequence.

@@ -13,7 +13,9 @@
 #include <thread>
 
 #include "common/random_poses.hpp"
+#include "dqm/capture/recorder.hpp"
 #include "dqm/io/error.hpp"
+#include "dqm/io/landmarks_jsonl.hpp"
 
 namespace fs = std::filesystem;
 using namespace dqm;
@@ -69,7 +71,7 @@ capture::LandmarkFrame randomFrame(std::mt19937_64& rng, std::int64_t k) {
   f.frame = k;
   f.width = 640;
   f.height = 480;
-  const unsigned parts = static_cast<unsigned>(rng() % 8);
+  const unsigned parts = static_cast<unsigned>(rng() % 64);  // bits 3-5: the world landmarks
   if (parts & 1u) {
     f.pose.emplace();
     for (auto& l : *f.pose) l = {u(rng), u(rng), u(rng), u(rng)};
@@ -79,6 +81,11 @@ capture::LandmarkFrame randomFrame(std::mt19937_64& rng, std::int64_t k) {
       hand->emplace();
       for (auto& l : **hand) l = {u(rng), u(rng), u(rng)};
     }
+  if (parts & 8u)
+    for (auto& l : f.pose_world.emplace()) l = {u(rng), u(rng), u(rng)};
+  for (auto [bit, hand] : {std::pair{16u, &f.left_hand_world}, std::pair{32u, &f.right_hand_world}})
+    if (parts & bit)
+      for (auto& l : hand->emplace()) l = {u(rng), u(rng), u(rng)};
   return f;
 }
 
@@ -89,7 +96,9 @@ bool sameFrame(const capture::LandmarkFrame& a, const capture::LandmarkFrame& b)
     return std::memcmp(x->data(), y->data(), sizeof(*x)) == 0;  // bit-exact
   };
   return a.t == b.t && a.frame == b.frame && a.width == b.width && a.height == b.height &&
-         eqPose(a.pose, b.pose) && eqPose(a.left_hand, b.left_hand) && eqPose(a.right_hand, b.right_hand);
+         eqPose(a.pose, b.pose) && eqPose(a.left_hand, b.left_hand) && eqPose(a.right_hand, b.right_hand) &&
+         eqPose(a.pose_world, b.pose_world) && eqPose(a.left_hand_world, b.left_hand_world) &&
+         eqPose(a.right_hand_world, b.right_hand_world);
 }
 
 bool sameRecord(const JournalRecord& a, const JournalRecord& b) {
@@ -476,4 +485,58 @@ TEST(Journal, ConcurrentAppendsAreAllKeptWhole) {
     ASSERT_EQ(poses.size(), 500u);
     for (int k = 0; k < 500; ++k) EXPECT_EQ(poses[static_cast<std::size_t>(k)].frame, k);  // in order per thread
   }
+}
+
+TEST(Journal, WorldLandmarksSurviveSoARecoveredCaptureIsPlacedInCAgain) {
+  // issue 12 item 5: the studio journals every recorded landmark frame and recovers a crash by
+  // pushing the journaled frames through a recorder with the journaled settings. Without the world
+  // landmarks that recorder could not place anything in C (every frame kMissingDepth); with them
+  // the recovered capture's poses are bit-identical to the uninterrupted recording's.
+  const auto frames = readLandmarksJsonl(std::string(DQM_DATA_DIR) + "/landmarks/arm_raise.jsonl");
+  ASSERT_FALSE(frames.empty());
+  ASSERT_TRUE(frames.front().pose_world && frames.front().right_hand_world);
+  TempDir dir;
+  {
+    auto w = JournalWriter::create(dir / "rec.dqj", sampleMeta(), quietOptions());
+    for (const auto& f : frames) w.append(f);
+    w.sync();  // what a crash after the last frame leaves (the replay needs no End record)
+  }
+  const JournalReplay rep = replayJournal(dir / "rec.dqj");
+  const auto back = rep.frames();
+  ASSERT_EQ(back.size(), frames.size());
+  for (std::size_t i = 0; i < frames.size(); ++i) ASSERT_TRUE(sameFrame(frames[i], back[i])) << i;
+  capture::RecorderOptions o;
+  o.mode = capture::CaptureMode::limbs({capture::Limb::kRightUpperArm, capture::Limb::kRightLowerArm},
+                                       capture::Space::kSpatial, true);
+  o.frame = capture::PoseFrame::kCamera;
+  o.camera = capture::intrinsicsFromFov(frames.front().width, frames.front().height);
+  o.keys = capture::KeyPositionOptions::metricDefaults();
+  for (const auto& mode : {o.mode, capture::CaptureMode::hand(capture::Hand::kRight, capture::Space::kSpatial, true)}) {
+    o.mode = mode;
+    const capture::Capture a = capture::captureSequence(frames, o), b = capture::captureSequence(back, o);
+    ASSERT_EQ(a.tracks.size(), b.tracks.size());
+    for (std::size_t t = 0; t < a.tracks.size(); ++t) {
+      EXPECT_EQ(a.tracks[t].poses.size(), frames.size());  // every frame placed in C
+      EXPECT_TRUE(b.tracks[t].marked.empty());
+      ASSERT_EQ(a.tracks[t].poses.size(), b.tracks[t].poses.size());
+      for (std::size_t k = 0; k < a.tracks[t].poses.size(); ++k)
+        EXPECT_EQ(a.tracks[t].poses[k].pose.array(), b.tracks[t].poses[k].pose.array()) << t << " " << k;
+      ASSERT_EQ(a.tracks[t].key_positions.size(), b.tracks[t].key_positions.size());
+      for (std::size_t k = 0; k < a.tracks[t].key_positions.size(); ++k)
+        EXPECT_EQ(a.tracks[t].key_positions[k].pose.array(), b.tracks[t].key_positions[k].pose.array());
+    }
+  }
+  // and a frame without world landmarks reads back without them (the layout of older journals)
+  capture::LandmarkFrame old = frames.front();
+  old.pose_world.reset();
+  old.right_hand_world.reset();
+  {
+    auto w = JournalWriter::create(dir / "old.dqj", sampleMeta(), quietOptions());
+    w.append(old);
+    w.close();
+  }
+  const auto o2 = replayJournal(dir / "old.dqj").frames();
+  ASSERT_EQ(o2.size(), 1u);
+  EXPECT_TRUE(sameFrame(old, o2[0]));
+  EXPECT_FALSE(o2[0].pose_world.has_value());
 }

@@ -11,6 +11,7 @@
 #pragma once
 
 #include <cstdint>
+#include <deque>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -20,6 +21,7 @@
 #include "dqm/capture/camera_frame.hpp"
 #include "dqm/capture/camera_model.hpp"
 #include "dqm/capture/gesture.hpp"
+#include "dqm/capture/hand_keys.hpp"
 #include "dqm/capture/key_positions.hpp"
 #include "dqm/capture/landmarks.hpp"
 #include "dqm/capture/pose_filter.hpp"
@@ -144,6 +146,22 @@ class Recorder {
   std::vector<PoseFilter> filters_;  ///< one per track with opt_.smoothing
   std::optional<CameraFramer> framer_;  ///< PoseFrame::kCamera
   std::vector<double> frame_times_;  ///< t of every recorded frame (for dropping the stop gesture)
+  /// Spatial hand key positions from the pause's landmarks and the recorded shape (hand_keys.hpp):
+  /// per track, the shape so far, the points of the frames of the last hold, and per key its
+  /// pause and its pose as the detector gave it (kept when the shape test fails).
+  struct HandKeyState {
+    HandShapeMean shape;
+    struct Frame {
+      double t;
+      HandPoints21 raw, aligned;  ///< in the track's frame, and aligned to the shape's gauge
+    };
+    std::deque<Frame> recent;  ///< oldest first
+    std::vector<PauseShape> pauses;
+    std::vector<PoseSample> detected;
+  };
+  std::vector<HandKeyState> hand_keys_;  ///< one per track (unused by other than spatial hands)
+  bool handKeys(std::size_t track) const;
+  void refineHandKeys();  ///< every key of every spatial hand track from the final shape
   bool started_ = false;
   bool have_last_t_ = false;
   double last_t_ = 0;

@@ -12,8 +12,13 @@
 // The first record is always Meta (JSON text). Payloads by type:
 //   Meta (1)          UTF-8 JSON object (JournalMeta below)
 //   Frame (2)         f64 t | i64 frame | i32 width | i32 height | u8 parts (bit0 pose, bit1 left
-//                     hand, bit2 right hand) | [pose: 33 x (x,y,z,visibility) f64] |
-//                     [left: 21 x (x,y,z) f64] | [right: 21 x (x,y,z) f64]   (present parts only)
+//                     hand, bit2 right hand, bit3 pose world, bit4 left hand world, bit5 right
+//                     hand world) | [pose: 33 x (x,y,z,visibility) f64] |
+//                     [left: 21 x (x,y,z) f64] | [right: 21 x (x,y,z) f64] |
+//                     [pose world: 33 x (x,y,z) f64] | [left world: 21 x (x,y,z) f64] |
+//                     [right world: 21 x (x,y,z) f64]   (present parts only; the world landmarks
+//                     are metres, capture/landmarks.hpp, so a recovered recording is placed in the
+//                     camera frame C again. Journals written before bits 3-5 existed read as before)
 //   Pose (3)          u32 stream | f64 t | i64 frame | 8 x f64 dual quaternion (Q1..Q4, Q0_1..Q0_4)
 //   KeyPosition (4)   the same layout as Pose
 //   Event (5)         f64 t | UTF-8 text (the rest of the payload), e.g. "drop 12" or "stop"
