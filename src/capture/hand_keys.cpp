@@ -2,10 +2,12 @@
 // (issue 12 item 4; the method and its test are stated in hand_keys.hpp).
 #include "dqm/capture/hand_keys.hpp"
 
+#include <Eigen/LU>
 #include <Eigen/SVD>
 #include <cmath>
 
 #include "dqm/capture/body_pose.hpp"
+#include "dqm/capture/camera_frame.hpp"
 #include "dqm/capture/hand_pose.hpp"
 
 namespace dqm::capture {
@@ -87,16 +89,8 @@ PauseShape PauseShapeSum::result() const {
   return r;
 }
 
-std::optional<DualQuaternion> handKeyFromShape(const HandPoints21& shape, std::size_t shape_frames,
-                                               const PauseShape& pause, Hand side,
-                                               const DualQuaternion& sign_of) {
-  if (pause.n < 2 || shape_frames < 2 || !allFinite(shape) || !allFinite(pause.mean)) return std::nullopt;
-  RigidTransform F;
-  try {
-    F = handFrameSpatial(shape, side);  // SPEC §3's rule on the recorded shape
-  } catch (const DegeneratePose&) {
-    return std::nullopt;
-  }
+bool shapeFits(const HandPoints21& shape, std::size_t shape_frames, const PauseShape& pause) {
+  if (pause.n < 2 || shape_frames < 2 || !allFinite(shape) || !allFinite(pause.mean)) return false;
   const RigidTransform T = fitRigid(shape, pause.mean);
   double r2 = 0;
   for (std::size_t i = 0; i < shape.size(); ++i) r2 += (T.apply(shape[i]) - pause.mean[i]).squaredNorm();
@@ -111,9 +105,45 @@ std::optional<DualQuaternion> handKeyFromShape(const HandPoints21& shape, std::s
   double spread2 = 0;
   for (const Vec3& v : shape) spread2 += (v - c).squaredNorm();
   spread2 /= kCount;
-  if (!(r2 <= kShapeTestFactor * expected + 1e-12 * spread2)) return std::nullopt;
+  return r2 <= kShapeTestFactor * expected + 1e-12 * spread2;
+}
+
+std::optional<DualQuaternion> handKeyFromShape(const HandPoints21& shape, std::size_t shape_frames,
+                                               const PauseShape& pause, Hand side,
+                                               const DualQuaternion& sign_of) {
+  if (!shapeFits(shape, shape_frames, pause)) return std::nullopt;
+  RigidTransform F;
+  try {
+    F = handFrameSpatial(shape, side);  // SPEC §3's rule on the recorded shape
+  } catch (const DegeneratePose&) {
+    return std::nullopt;
+  }
+  const RigidTransform T = fitRigid(shape, pause.mean);
   const RigidTransform K{T.R * F.R, T.R * F.d + T.d};  // key = T F
   return alignedTo(sign_of, dualQuatFromRigid(K));
+}
+
+std::optional<DualQuaternion> handKeyInC(const HandPoints21& shape_world, std::size_t shape_frames,
+                                         const PauseShape& pause_world,
+                                         const std::array<Eigen::Vector2d, hand::kCount>& mean_image,
+                                         const CameraIntrinsics& k, const std::optional<RigidTransform>& seed,
+                                         std::optional<double> wrist_z, Hand side, const DualQuaternion& sign_of) {
+  if (!shapeFits(shape_world, shape_frames, pause_world)) return std::nullopt;
+  for (const auto& q : mean_image)
+    if (!q.allFinite()) return std::nullopt;
+  const PnpResult pnp = solvePnP(shape_world, mean_image, k, seed);  // camera_frame.hpp
+  if (!pnp.ok()) return std::nullopt;
+  HandPoints21 p;
+  for (std::size_t i = 0; i < p.size(); ++i) p[i] = pnp.object_to_camera.apply(shape_world[i]);
+  if (wrist_z && *wrist_z < 0 && p[hand::kWrist].z() < 0) {
+    const Vec3 shift = (*wrist_z / p[hand::kWrist].z() - 1.0) * p[hand::kWrist];  // as CameraFramer
+    for (Vec3& v : p) v += shift;
+  }
+  try {
+    return alignedTo(sign_of, dualQuatFromRigid(handFrameSpatial(p, side)));  // SPEC §3's rule in C
+  } catch (const DegeneratePose&) {
+    return std::nullopt;
+  }
 }
 
 }  // namespace dqm::capture

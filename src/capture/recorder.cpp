@@ -150,6 +150,21 @@ bool Recorder::handKeys(std::size_t track) const {
          capture_.tracks[track].part.kind == PartKind::kHand;
 }
 
+std::optional<DualQuaternion> Recorder::handKey(std::size_t track, const HandKeyState::Pause& p,
+                                                const DualQuaternion& sign_of) const {
+  const HandKeyState& st = hand_keys_[track];
+  const Hand side = capture_.tracks[track].part.hand();
+  if (p.camera) {
+    const auto shape = st.world_shape.shape();
+    if (!shape || !capture_.camera) return std::nullopt;
+    return handKeyInC(*shape, st.world_shape.count(), p.world, p.image, *capture_.camera, p.seed, p.wrist_z, side,
+                      sign_of);
+  }
+  const auto shape = st.shape.shape();
+  if (!shape) return std::nullopt;
+  return handKeyFromShape(*shape, st.shape.count(), p.shape, side, sign_of);
+}
+
 void Recorder::refineHandKeys() {
   // Every key from the shape of the whole recording (hand_keys.hpp); a pause that fails the shape
   // test keeps the detector's mean pose.
@@ -161,7 +176,7 @@ void Recorder::refineHandKeys() {
     if (!shape || st.pauses.size() != tr.key_positions.size()) continue;
     for (std::size_t k = 0; k < tr.key_positions.size(); ++k) {
       PoseSample key = st.detected[k];
-      if (auto q = handKeyFromShape(*shape, st.shape.count(), st.pauses[k], tr.part.hand(), key.pose)) key.pose = *q;
+      if (auto q = handKey(i, st.pauses[k], key.pose)) key.pose = *q;
       if (k > 0) key.pose = alignedTo(tr.key_positions[k - 1].pose, key.pose);  // SPEC §3 signs
       tr.key_positions[k] = key;
     }
@@ -258,7 +273,28 @@ void Recorder::recordFrame(const LandmarkFrame& f, PushResult& r) {
       HandKeyState& st = hand_keys_[i];
       if (hand) aligned = st.shape.add(hand->p);
       if (aligned) {
-        st.recent.push_back({f.t, hand->p, *aligned});
+        HandKeyState::Frame fr;
+        fr.t = f.t;
+        fr.raw = hand->p;
+        fr.aligned = *aligned;
+        const bool left = tr.part.hand() == Hand::kLeft;
+        const auto& wl = left ? f.left_hand_world : f.right_hand_world;
+        const auto& il = left ? f.left_hand : f.right_hand;
+        const std::optional<PnpResult> pnp = !placed ? std::nullopt : left ? placed->left_pnp : placed->right_pnp;
+        if (placed && wl && il && pnp && pnp->ok()) {
+          for (std::size_t j = 0; j < fr.world.size(); ++j) {
+            fr.world[j] = {(*wl)[j].x, (*wl)[j].y, (*wl)[j].z};
+            fr.image[j] = {(*il)[j].x * f.width, (*il)[j].y * f.height};  // px (camera_frame.hpp)
+          }
+          if (auto wa = st.world_shape.add(fr.world)) {
+            fr.camera = true;
+            fr.world_aligned = *wa;
+            fr.depth_from_body = left ? placed->left_depth_from_body : placed->right_depth_from_body;
+            fr.wrist_z = hand->p[hand::kWrist].z();
+            fr.pnp = pnp->object_to_camera;
+          }
+        }
+        st.recent.push_back(fr);
         // the frames a key can average: at most those of the last hold (+ 1 s of slack)
         while (st.recent.front().t < f.t - opt_.keys.hold - 1.0) st.recent.pop_front();
       }
@@ -267,17 +303,43 @@ void Recorder::recordFrame(const LandmarkFrame& f, PushResult& r) {
       if (auto ev = detectors_[i].push(s)) {
         PoseSample key = ev->key;
         if (hk) {
-          // The pause: the frames the detector averaged, the last ev->averaged ones.
+          // The pause's frames: those of the last half of the hold among the ones the detector
+          // averaged (hand_keys.hpp: the move into the pause may still be fading out in the first).
           HandKeyState& st = hand_keys_[i];
-          PauseShapeSum sum;
+          PauseShapeSum sum, world;
+          HandKeyState::Pause pause;
+          pause.camera = placed.has_value();
+          pause.image.fill(Eigen::Vector2d::Zero());
+          std::size_t fromBody = 0;
+          double wristZ = 0;
           const std::size_t n = std::min(ev->averaged, st.recent.size());
-          for (std::size_t j = st.recent.size() - n; j < st.recent.size(); ++j)
-            sum.add(st.recent[j].raw, st.recent[j].aligned);
-          st.pauses.push_back(sum.result());
+          const double from = key.t - 0.5 * opt_.keys.hold - 1e-6;
+          for (std::size_t j = st.recent.size() - n; j < st.recent.size(); ++j) {
+            const HandKeyState::Frame& e = st.recent[j];
+            if (e.t < from) continue;
+            sum.add(e.raw, e.aligned);
+            if (!e.camera) {
+              pause.camera = false;  // C needs every frame's world and image landmarks
+              continue;
+            }
+            world.add(e.world, e.world_aligned);
+            for (std::size_t q = 0; q < pause.image.size(); ++q) pause.image[q] += e.image[q];
+            fromBody += e.depth_from_body ? 1 : 0;
+            wristZ += e.wrist_z;
+            pause.seed = e.pnp;
+          }
+          pause.shape = sum.result();
+          pause.world = world.result();
+          if (pause.camera && world.count() > 0) {
+            const double m = static_cast<double>(world.count());
+            for (auto& q : pause.image) q /= m;
+            // the depth rule of the pause's frames (HandDepth): the mean wrist depth when they
+            // took it from the body (most of them), else the hand's own PnP
+            if (2 * fromBody > world.count()) pause.wrist_z = wristZ / m;
+          }
+          st.pauses.push_back(pause);
           st.detected.push_back(key);
-          if (auto shape = st.shape.shape())
-            if (auto q = handKeyFromShape(*shape, st.shape.count(), st.pauses.back(), tr.part.hand(), key.pose))
-              key.pose = *q;  // live: the shape so far; refined again at the stop
+          if (auto q = handKey(i, st.pauses.back(), key.pose)) key.pose = *q;  // live: the shape so far; again at the stop
         }
         if (!tr.key_positions.empty()) key.pose = alignedTo(tr.key_positions.back().pose, key.pose);
         tr.key_positions.push_back(key);

@@ -50,7 +50,7 @@ TEST(HandKeys, FitRigidRecoversATransformToRounding) {
   for (auto& v : m) v.x() = -v.x();
   EXPECT_NEAR(fitRigid(a, m).R.determinant(), 1.0, 1e-12);
   // coincident points: identity rotation, the translation between them
-  HandPoints21 z{};
+  const HandPoints21 z = zeroHandPoints();
   const RigidTransform I = fitRigid(z, z);
   EXPECT_LT((I.R - Mat3::Identity()).norm(), 1e-15);
 }
@@ -77,11 +77,12 @@ TEST(HandKeys, NoiseFreeKeyIsSpecRuleOnThePause) {
 }
 
 TEST(HandKeys, WithJitterTheKeyBeatsTheRuleOnThePauseMean) {
-  // sigma 2 px on 21 points, 60 frames for the shape and 40 for the pause: the rule on the pause's
-  // mean is off by ~5.3 sigma / sqrt(40) = 1.7 deg RMS (hand_keys.hpp); the shape's key by about
-  // 5.3 sigma / sqrt(60) (the shape) plus the 21-point fit's ~0.3 deg.
+  // sigma 1 px on 21 points, 600 frames for the shape (40 s at 15 fps) and 40 for the pause: the
+  // rule on the pause's mean is off by ~5.3 sigma / sqrt(40) = 0.84 deg RMS (hand_keys.hpp), the
+  // shape's key by ~5.3 sigma / sqrt(600) = 0.22 deg RMS plus the 21-point fit's ~0.1 deg; the worst
+  // of 20 trials of a 3-D error is about 2.2 x its RMS: ~0.5 deg against ~1.8 deg.
   std::mt19937_64 rng(5);
-  std::normal_distribution<double> n(0.0, 2.0);
+  std::normal_distribution<double> n(0.0, 1.0);
   const HandPoints21 truth = test::canonicalHand(Hand::kRight);
   auto noisy = [&](const HandPoints21& p) {
     HandPoints21 q = p;
@@ -91,7 +92,7 @@ TEST(HandKeys, WithJitterTheKeyBeatsTheRuleOnThePauseMean) {
   double worstShape = 0, worstRule = 0;
   for (int trial = 0; trial < 20; ++trial) {
     HandShapeMean mean;
-    for (int k = 0; k < 60; ++k) mean.add(noisy(moved(truth, someTransform(0.05 * k))));
+    for (int k = 0; k < 600; ++k) mean.add(noisy(moved(truth, someTransform(0.01 * k))));
     const RigidTransform P = someTransform(1.0 + 0.1 * trial);
     PauseShapeSum sum;
     for (int k = 0; k < 40; ++k) {
@@ -99,7 +100,7 @@ TEST(HandKeys, WithJitterTheKeyBeatsTheRuleOnThePauseMean) {
       sum.add(f, moved(f, fitRigid(f, truth)));
     }
     const PauseShape pause = sum.result();
-    EXPECT_NEAR(std::sqrt(pause.scatter2), 2.0, 0.2);  // the jitter, less the 6 rigid dof
+    EXPECT_NEAR(std::sqrt(pause.scatter2), 1.0, 0.1);  // the jitter (the 6 rigid dof aligned away)
     const RigidTransform want = handFrameSpatial(moved(truth, P), Hand::kRight);
     const auto key = handKeyFromShape(*mean.shape(), mean.count(), pause, Hand::kRight, DualQuaternion::identity());
     ASSERT_TRUE(key.has_value()) << trial;  // the same shape passes the shape test
@@ -148,7 +149,7 @@ TEST(HandKeys, BadInputsGiveNoKey) {
   // one frame: no scatter to test against
   EXPECT_FALSE(handKeyFromShape(*mean.shape(), mean.count(), one.result(), Hand::kRight, DualQuaternion::identity()));
   // a degenerate shape (every point the same): the rule has no frame
-  HandPoints21 z{};
+  const HandPoints21 z = zeroHandPoints();
   PauseShapeSum zs;
   zs.add(z, z);
   zs.add(z, z);

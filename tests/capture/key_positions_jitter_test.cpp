@@ -37,12 +37,13 @@ TEST(KeyPositionsJitter, PlanarHandExactlyFourKeysWithinOneDegreeAndTwoPixels) {
       }
 }
 
-TEST(KeyPositionsJitter, SpatialHandExactlyFourKeysNoneDuringTheMoves) {
+TEST(KeyPositionsJitter, SpatialHandExactlyFourKeysWithinOneDegreeAndTwoPixels) {
   // The spatial frame is built from P5, P9, P10 (SPEC §3), 22-30 px apart: sigma px of landmark
-  // jitter gives ~5 sigma deg of rotation noise per frame (P10 - P9 has sigma sqrt(2) per axis
-  // over 30 px; P5 - P9 over 22 px), so the mean over the ~3.5 s averaged has an error of
-  // ~5 sigma / sqrt(3.5 fps) deg: below 1 deg for sigma <= 0.5 at every frame rate, and for
-  // sigma 1-2 only at high frame rates. Translation (P9) is within 2 px everywhere.
+  // jitter gives ~5.3 sigma deg of rotation noise per frame, so the mean of a pause's poses alone
+  // is off by ~5.3 sigma / sqrt(3.5 fps) deg (1.4 deg RMS at sigma 2, 15 fps). The key is instead
+  // the rule on the hand's shape over the whole recording, fitted to the pause's 21 mean landmarks
+  // (capture/hand_keys.hpp): ~5.3 sigma / sqrt(N) deg with N the frames recorded (~390 at 15 fps),
+  // 0.5 deg RMS at sigma 2, 15 fps; measured worst 0.82 deg over 10 seeds (bench/driver_key_positions).
   for (double sigma : kSigmas)
     for (double fps : kFps)
       for (std::uint64_t seed : kSeeds) {
@@ -54,14 +55,9 @@ TEST(KeyPositionsJitter, SpatialHandExactlyFourKeysNoneDuringTheMoves) {
         EXPECT_EQ(s.keys, 4u);
         EXPECT_EQ(s.detected, 4u);
         EXPECT_EQ(s.during_move, 0u);
+        EXPECT_EQ(s.matched, 4u) << "worst " << s.max_angle_deg << " deg, " << s.max_distance << " px";
+        EXPECT_LE(s.max_angle_deg, 1.0);
         EXPECT_LE(s.max_distance, 2.0);
-        if (sigma <= 0.5) {
-          EXPECT_EQ(s.matched, 4u);
-          EXPECT_LE(s.max_angle_deg, 1.0);
-        } else {
-          // ~3.5 x the expected error of the mean (see above).
-          EXPECT_LE(s.max_angle_deg, 2.5 * sigma * std::sqrt(15.0 / fps));
-        }
       }
 }
 

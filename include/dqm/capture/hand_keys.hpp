@@ -16,8 +16,13 @@
 //     frame (the gauge); it averages the noise of all N frames recorded, not one pause's n;
 //  2. the rule's frame on the shape, F = handFrameSpatial(S) (so on a noise-free hand the key is
 //     exactly SPEC §3's frame);
-//  3. the pause's mean landmarks L (the frames its key averages) are fitted rigidly by T: S -> L
-//     (21 points: its rotation noise is ~sigma / (sqrt(n) * 45 px RMS spread), a fifth of the rule's);
+//  3. the pause's mean landmarks L are fitted rigidly by T: S -> L (21 points: its rotation noise is
+//     ~sigma / (sqrt(n) * 45 px RMS spread), a fifth of the rule's). L is the mean over the frames of
+//     the LAST HALF of the hold (the recorder's choice, 2 s by default) among those the detector
+//     averaged: a candidate pause can begin while the move into it is still fading out (the
+//     detector's thresholds let 10 deg and 2 cm of drift through), so the first half may hold that
+//     tail and bias the key (measured in C at sigma 0: up to 0.8 deg); halving n costs little here,
+//     since the fit's noise is small beside the shape's;
 //  4. the key is T F.
 // A pause whose mean shape does not fit S within its noise (a hand that changed shape: a fist
 // after an open hand) keeps the mean of its own poses: the fit's mean squared residual per
@@ -32,12 +37,20 @@
 #include <optional>
 
 #include "dqm/capture/body_parts.hpp"
+#include "dqm/capture/camera_model.hpp"
 #include "dqm/capture/landmarks.hpp"
 #include "dqm/geometry/dual_quaternion.hpp"
 
 namespace dqm::capture {
 
 using HandPoints21 = std::array<Vec3, hand::kCount>;
+
+/// 21 zero points (an Eigen vector's default constructor leaves it uninitialised, so `{}` is not zero).
+inline HandPoints21 zeroHandPoints() {
+  HandPoints21 p;
+  p.fill(Vec3::Zero());
+  return p;
+}
 
 /// Least-squares rigid transform T (no scale, det R = +1) with T a_i ~ b_i (Arun et al. 1987,
 /// Umeyama 1991). Identity for coincident points.
@@ -54,13 +67,13 @@ class HandShapeMean {
   std::optional<HandPoints21> shape() const;
 
  private:
-  HandPoints21 gauge_{}, sum_{};
+  HandPoints21 gauge_ = zeroHandPoints(), sum_ = zeroHandPoints();
   std::size_t n_ = 0;
 };
 
 /// What a pause contributes: the mean of its frames' points, how many, and their scatter.
 struct PauseShape {
-  HandPoints21 mean{};
+  HandPoints21 mean = zeroHandPoints();
   std::size_t n = 0;
   double scatter2 = 0;  ///< per-coordinate variance of the frames about `mean` (units^2)
 };
@@ -74,12 +87,32 @@ class PauseShapeSum {
   std::size_t count() const { return n_; }
 
  private:
-  HandPoints21 sum_{}, aligned_sum_{};
+  HandPoints21 sum_ = zeroHandPoints(), aligned_sum_ = zeroHandPoints();
   double aligned_sum2_ = 0;
   std::size_t n_ = 0;
 };
 
 inline constexpr double kShapeTestFactor = 3.0;
+
+/// The shape test above: whether the pause's mean shape fits `shape` (of shape_frames frames)
+/// within its noise. False for fewer than 2 frames on either side or non-finite points.
+bool shapeFits(const HandPoints21& shape, std::size_t shape_frames, const PauseShape& pause);
+
+/// In the camera frame C (PoseFrame::kCamera) the same idea on the tracker's inputs, since a
+/// frame's points in C are its PnP of its own noisy world landmarks (camera_frame.hpp) and that
+/// PnP's out-of-plane rotation of a near-planar hand is biased by the world noise (measured: 0.9 deg
+/// at 1 mm of world noise, not averaging out over a pause): S is the Procrustes mean of the WORLD
+/// landmarks (metres, MediaPipe's axes), the pause gives the mean of its image landmarks (px), and
+/// the key is T F with F = handFrameSpatial(S) and T the PnP of S against the pause's mean image
+/// (solvePnP, seeded); when the pause's frames took their depth from the body's wrist
+/// (HandDepth), the hand is moved along its wrist's ray to the mean wrist depth `wrist_z` (C's z,
+/// < 0) as the framer does. `pause_world` is the pause's world landmarks for the shape test.
+/// nullopt when the test fails, PnP fails or the rule is degenerate.
+std::optional<DualQuaternion> handKeyInC(const HandPoints21& shape_world, std::size_t shape_frames,
+                                         const PauseShape& pause_world,
+                                         const std::array<Eigen::Vector2d, hand::kCount>& mean_image,
+                                         const CameraIntrinsics& k, const std::optional<RigidTransform>& seed,
+                                         std::optional<double> wrist_z, Hand side, const DualQuaternion& sign_of);
 
 /// The key of a pause from the hand's shape (2-4 above), in the sign of `sign_of`; nullopt when
 /// the pause fails the shape test, has fewer than 2 frames, or the rule is degenerate on the shape.

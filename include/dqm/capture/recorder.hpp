@@ -151,14 +151,30 @@ class Recorder {
   /// pause and its pose as the detector gave it (kept when the shape test fails).
   struct HandKeyState {
     HandShapeMean shape;
+    HandShapeMean world_shape;  ///< kCamera: the world landmarks' shape (handKeyInC)
     struct Frame {
-      double t;
-      HandPoints21 raw, aligned;  ///< in the track's frame, and aligned to the shape's gauge
+      double t = 0;
+      HandPoints21 raw = zeroHandPoints(), aligned = zeroHandPoints();  ///< the track's frame; the shape's gauge
+      bool camera = false;        ///< kCamera: the fields below are set
+      HandPoints21 world = zeroHandPoints(), world_aligned = zeroHandPoints();
+      std::array<Eigen::Vector2d, hand::kCount> image;  ///< px (set with `camera`)
+      bool depth_from_body = false;
+      double wrist_z = 0;  ///< the wrist's z in C as placed
+      RigidTransform pnp;  ///< the frame's own PnP (a seed)
     };
     std::deque<Frame> recent;  ///< oldest first
-    std::vector<PauseShape> pauses;
+    struct Pause {
+      PauseShape shape, world;
+      bool camera = false;
+      std::array<Eigen::Vector2d, hand::kCount> image;  ///< mean px (zeroed where it is summed)
+      std::optional<double> wrist_z;                      ///< mean, when the depth came from the body
+      RigidTransform seed;
+    };
+    std::vector<Pause> pauses;
     std::vector<PoseSample> detected;
   };
+  std::optional<DualQuaternion> handKey(std::size_t track, const HandKeyState::Pause& p,
+                                       const DualQuaternion& sign_of) const;
   std::vector<HandKeyState> hand_keys_;  ///< one per track (unused by other than spatial hands)
   bool handKeys(std::size_t track) const;
   void refineHandKeys();  ///< every key of every spatial hand track from the final shape
