@@ -61,6 +61,31 @@ TEST(KeyPositionsJitter, SpatialHandExactlyFourKeysWithinOneDegreeAndTwoPixels) 
       }
 }
 
+TEST(KeyPositionsJitter, CameraFrameHandExactlyFourKeysWithinOneDegreeAndOnePercent) {
+  // The same sweep in C (hand_pauses.hpp handPausesInC: the 0.19 m hand ~0.6 m away, 1 mm of world
+  // noise per coordinate as in bench/driver_key_positions and driver_depth_noise). One seed per cell
+  // here (PnP on every frame: ~1 s per cell under ASan's slowdown would be too long for 3); the
+  // bench runs 10. The key is the PnP of the recorded world shape against the pause's mean image
+  // (capture/hand_keys.hpp handKeyInC); within 1 deg and 6 mm (1% of the distance) of the truth.
+  for (double sigma : kSigmas)
+    for (double fps : kFps) {
+      const auto seq = test::handPausesInC(fps, sigma, 0.001, 2000);
+      const auto s = test::scorePauses(test::captureHandKeysInC(seq), seq, Space::kSpatial, 1.0, 0.006);
+      SCOPED_TRACE("sigma " + std::to_string(sigma) + " fps " + std::to_string(fps));
+      EXPECT_EQ(s.keys, 4u);
+      EXPECT_EQ(s.detected, 4u);
+      EXPECT_EQ(s.during_move, 0u);
+      // Where the bench's 10 seeds all met 1 deg: sigma <= 0.5 px, 1 px from 30 fps, 2 px from 60
+      // fps. Below that the PnP's out-of-plane rotation from the pause's ~30 mean images is the
+      // limit (worst 1.37 deg at sigma 1, 2.25 deg at sigma 2, 15 fps; docs/camera_frame.md).
+      if (sigma <= 0.5 || (sigma <= 1.0 && fps >= 30) || fps >= 60)
+        EXPECT_EQ(s.matched, 4u) << "worst " << s.max_angle_deg << " deg, " << 1e3 * s.max_distance << " mm";
+      else
+        EXPECT_LE(s.max_angle_deg, 2.5);
+      EXPECT_LE(s.max_distance, 0.006);
+    }
+}
+
 TEST(KeyPositionsJitter, KeysAreTakenTheSameTimeIntoThePauseAtEveryFrameRate) {
   // Frame-rate independence: the hold is in seconds, so each key is taken ~4 s after its pause
   // began (the candidate may begin up to ~0.3 s before the move ends, once the hand is within the
