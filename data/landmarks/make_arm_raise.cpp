@@ -1,9 +1,9 @@
 // Generator of data/landmarks/arm_raise.jsonl (a built-in landmark recording for `dqmotion demo`
 // and the `dqmotion run` tests when no tracker is at hand). Not part of the build; to regenerate:
 //
-//   g++ -std=c++20 -O2 -I include -I tests -I /usr/include/eigen3 \
-//       data/landmarks/make_arm_raise.cpp src/geometry/*.cpp src/capture/*.cpp src/io/landmarks_jsonl.cpp \
-//       src/io/text.cpp src/io/number_format.cpp src/io/atomic_file.cpp -o /tmp/make_arm_raise && /tmp/make_arm_raise data/landmarks/arm_raise.jsonl
+//   g++ -std=c++20 -O2 -I include -I tests -I /usr/include/eigen3 data/landmarks/make_arm_raise.cpp \
+//       build/release/src/io/libio.a build/release/src/capture/libcapture.a build/release/src/motion/libmotion.a \
+//       build/release/src/geometry/libgeometry.a -o /tmp/make_arm_raise && /tmp/make_arm_raise data/landmarks/arm_raise.jsonl
 //
 // The scene (W px, 640x480, 4 frames/s, 19 s): a person standing facing the camera raises the right
 // arm sideways in two steps, 0 -> 45 -> 90 degrees from hanging, holding each posture 5 s (so the
@@ -13,9 +13,12 @@
 // middle tip 48 px = 0.18 m at 270 px per metre, an adult's hand, as the body's own hand landmarks
 // 15-22 imply; messi5's tracked hands measure 0.094-0.106 m wrist to middle MCP,
 // docs/camera_frame.md). Until 2026-12-17 it was scale 1 (0.59 m long): its PnP, its world
-// landmarks and the body's wrist then disagreed by the 0.33 m from wrist to MCP. Every landmark carries
-// Gaussian noise of 0.5 px (seed 6) and values are rounded to 5 decimals (1/100000 of the image,
-// below 0.01 px) to keep the file small.
+// landmarks and the body's wrist then disagreed by the 0.33 m from wrist to MCP. Every body
+// landmark carries Gaussian noise of 0.5 px and every hand landmark 0.25 px (seed 6; the issue
+// measured 0.1-0.3 px for the tracker's still hands; at 0.5 px this 13 px RMS hand's PnP flips
+// between its planar twins, up to 35 deg from frame to frame in C, and the 45 deg posture gave no
+// key), and values are rounded to 5 decimals (1/100000 of the image, below 0.01 px) to keep the
+// file small.
 // World landmarks (as the tracker writes them: metres, MediaPipe's axes x right, y down, z away;
 // the pose's about the hips' midpoint, each hand's about its centroid) are the same points scaled
 // to a 1.55 m eye height (270 px per metre, so a 60 deg camera sees the person about 2 m away),
@@ -66,7 +69,23 @@ int main(int argc, char** argv) {
     s.body = b;
     s.right_hand = test::handInWorld(T, capture::Hand::kRight, kHandScale);
     capture::LandmarkFrame f = test::makeFrame(s);
-    test::addNoise(f, rng, 0.5);
+    {
+      // test::addNoise's draws (pose first, then the hand; one N(0, 1) stream, so the body's noise
+      // is the same as with addNoise(f, rng, 0.5)), the hand's at kHandNoisePx
+      std::normal_distribution<double> n(0.0, 1.0);
+      const double w = f.width, h = f.height;
+      for (auto& l : *f.pose) {
+        l.x += 0.5 * n(rng) / w;
+        l.y += 0.5 * n(rng) / h;
+        l.z += 0.5 * n(rng) / w;
+      }
+      constexpr double kHandNoisePx = 0.25;
+      for (auto& l : *f.right_hand) {
+        l.x += kHandNoisePx * n(rng) / w;
+        l.y += kHandNoisePx * n(rng) / h;
+        l.z += kHandNoisePx * n(rng) / w;
+      }
+    }
     auto r5 = [](double v) { return std::round(v * 1e5) / 1e5; };
     for (auto& l : *f.pose) {
       l.x = r5(l.x);

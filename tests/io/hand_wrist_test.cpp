@@ -10,11 +10,11 @@
 // (CameraFramer, 60 deg default FOV, the HandDepth rule):
 //  - the hand's wrist P0 in C lies within kWristGap of the body's wrist (landmark 16). The hand is
 //    small in the image (13 px RMS < 30 px), so HandDepth::kAuto gives it the body wrist's depth and
-//    the gap is across the line of sight: the two wrists are the same point in the generator, each
-//    with 0.5 px of image noise, so their image gap has sd 0.71 px per axis and stays below
-//    5 x 0.71 = 3.5 px (a 2-D gap beyond 5 sd has probability e^-12.5 per frame), plus the hand
-//    PnP's reprojection residual at P0 (~0.5 px with 1 mm world noise; 2 px allowed): 5.5 px, at
-//    Z / f = 2.05 m / 554 px = 3.7 mm per px, 20 mm;
+//    the gap is across the line of sight: the two wrists are the same point in the generator, with
+//    0.5 px (body) and 0.25 px (hand) of image noise, so their image gap has sd 0.56 px per axis and
+//    stays below 5 x 0.56 = 2.8 px (a 2-D gap beyond 5 sd has probability e^-12.5 per frame), plus
+//    the hand PnP's reprojection residual at P0 (~0.5 px with 1 mm world noise; 2.7 px allowed):
+//    5.5 px, at Z / f = 2.05 m / 554 px = 3.7 mm per px, 20 mm;
 //  - the hand track's origin (P9) lies |P9 - P0| of the hand's world landmarks from the body's
 //    wrist, within the same 20 mm.
 #include <gtest/gtest.h>
@@ -74,8 +74,8 @@ TEST(HandWrist, OwnDepthAgreesWithTheBodyOnArmRaise) {
   // The hand's own PnP (HandDepth::kOwn), without the body's depth: the file's hand and body now
   // have one scale, so the hand's own depth lands at the body's wrist too, within PnP's depth noise
   // for a hand 13 px RMS at 2 m: sigma_Z ~ Z^2 sigma / (f sqrt(sum rho^2)) (docs/camera_frame.md)
-  // = 2.05^2 * 0.5 / (554 * sqrt(21) * 0.048) = 17 mm, plus 1 mm of world noise on a 0.05 m RMS
-  // hand (2 %, 41 mm): 5 sd of their sum, 0.25 m. The old file's hand, 3.3x too large in the
+  // = 2.05^2 * 0.25 / (554 * sqrt(21) * 0.048) = 9 mm, plus 1 mm of world noise on a 0.05 m RMS
+  // hand (2 %, 41 mm): 5 sd of their sum, 0.21 m; 0.25 m allowed. The old file's hand, 3.3x too large in the
   // world, was placed at the same depth but its origin 0.33 m off.
   const auto& frames = armRaise();
   CameraFramerOptions fo;
