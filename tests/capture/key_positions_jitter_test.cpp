@@ -61,14 +61,28 @@ TEST(KeyPositionsJitter, SpatialHandExactlyFourKeysWithinOneDegreeAndTwoPixels) 
       }
 }
 
+#if defined(__SANITIZE_ADDRESS__)
+#define DQM_JITTER_ASAN 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define DQM_JITTER_ASAN 1
+#endif
+#endif
+
 TEST(KeyPositionsJitter, CameraFrameHandExactlyFourKeysWithinOneDegreeAndOnePercent) {
   // The same sweep in C (hand_pauses.hpp handPausesInC: the 0.19 m hand ~0.6 m away, 1 mm of world
   // noise per coordinate as in bench/driver_key_positions and driver_depth_noise). One seed per cell
-  // here (PnP on every frame: ~1 s per cell under ASan's slowdown would be too long for 3); the
-  // bench runs 10. The key is the PnP of the recorded world shape against the pause's mean image
+  // here (PnP on every frame); the bench runs 10. The key is the PnP of the recorded world shape against the pause's mean image
   // (capture/hand_keys.hpp handKeyInC); within 1 deg and 6 mm (1% of the distance) of the truth.
+  // Under ASan only 15 and 30 fps (the hardest cells; 60 and 120 fps are 80% of the frames, ~7 s
+  // of PnP in release, several minutes instrumented).
+#ifdef DQM_JITTER_ASAN
+  constexpr double kFpsC[] = {15.0, 30.0};
+#else
+  constexpr double kFpsC[] = {15.0, 30.0, 60.0, 120.0};
+#endif
   for (double sigma : kSigmas)
-    for (double fps : kFps) {
+    for (double fps : kFpsC) {
       const auto seq = test::handPausesInC(fps, sigma, 0.001, 2000);
       const auto s = test::scorePauses(test::captureHandKeysInC(seq), seq, Space::kSpatial, 1.0, 0.006);
       SCOPED_TRACE("sigma " + std::to_string(sigma) + " fps " + std::to_string(fps));
