@@ -8,6 +8,9 @@
 // PoseFrame::kCamera, in the metric camera frame C (metres, camera_frame.hpp), sign-aligned to the previous pose of that track
 // (Q_i . Q_{i-1} >= 0); key positions likewise among themselves. A frame that gives no pose for a
 // track is recorded in that track's `marked` list with the reason; nothing is invented.
+// A spatial hand's key positions are not the detector's mean pose but SPEC §3's rule on the hand's
+// recorded shape fitted to the pause's landmarks (hand_keys.hpp; made again from the whole
+// recording's shape at the stop); every other key position is the detector's (key_positions.hpp).
 #pragma once
 
 #include <cstdint>
