@@ -108,6 +108,7 @@ void Recorder::reset() {
   if (opt_.smoothing)
     for (std::size_t i = 0; i < opt_.mode.parts.size(); ++i) filters_.emplace_back(*opt_.smoothing);
   frame_times_.clear();
+  hand_keys_.assign(opt_.mode.parts.size(), HandKeyState{});
   started_ = false;
   have_last_t_ = false;
 }
@@ -127,6 +128,7 @@ void Recorder::beginCapture(double t) {
   capture_.t_start = t;
   capture_.t_stop = t;
   frame_times_.clear();
+  hand_keys_.assign(opt_.mode.parts.size(), HandKeyState{});
   have_last_t_ = false;
   started_ = true;
 }
@@ -137,7 +139,49 @@ void Recorder::start(double t) {
   beginCapture(t);
 }
 
-void Recorder::stop(double t) { gesture_.commandStop(t); }
+void Recorder::stop(double t) {
+  const bool was = recording();
+  gesture_.commandStop(t);
+  if (was && !recording()) refineHandKeys();
+}
+
+bool Recorder::handKeys(std::size_t track) const {
+  return opt_.mode.key_positions && opt_.mode.space == Space::kSpatial && track < hand_keys_.size() &&
+         capture_.tracks[track].part.kind == PartKind::kHand;
+}
+
+std::optional<DualQuaternion> Recorder::handKey(std::size_t track, const HandKeyState::Pause& p,
+                                                const DualQuaternion& sign_of) const {
+  const HandKeyState& st = hand_keys_[track];
+  const Hand side = capture_.tracks[track].part.hand();
+  if (p.camera) {
+    const auto shape = st.world_shape.shape();
+    if (!shape || !capture_.camera) return std::nullopt;
+    return handKeyInC(*shape, st.world_shape.count(), p.world, p.image, *capture_.camera, p.seed, p.wrist_z, side,
+                      sign_of);
+  }
+  const auto shape = st.shape.shape();
+  if (!shape) return std::nullopt;
+  return handKeyFromShape(*shape, st.shape.count(), p.shape, side, sign_of);
+}
+
+void Recorder::refineHandKeys() {
+  // Every key from the shape of the whole recording (hand_keys.hpp); a pause that fails the shape
+  // test keeps the detector's mean pose.
+  for (std::size_t i = 0; i < capture_.tracks.size(); ++i) {
+    if (!handKeys(i)) continue;
+    HandKeyState& st = hand_keys_[i];
+    Track& tr = capture_.tracks[i];
+    const auto shape = st.shape.shape();
+    if (!shape || st.pauses.size() != tr.key_positions.size()) continue;
+    for (std::size_t k = 0; k < tr.key_positions.size(); ++k) {
+      PoseSample key = st.detected[k];
+      if (auto q = handKey(i, st.pauses[k], key.pose)) key.pose = *q;
+      if (k > 0) key.pose = alignedTo(tr.key_positions[k - 1].pose, key.pose);  // SPEC §3 signs
+      tr.key_positions[k] = key;
+    }
+  }
+}
 
 double Recorder::elapsed() const {
   const GestureState& g = gesture_.state();
@@ -153,6 +197,7 @@ PushResult Recorder::push(const LandmarkFrame& f) {
     if (r.event == GestureEvent::kRecordingStopped) {
       // SPEC §4.8: drop the poses recorded while the stop gesture was held.
       r.dropped = dropFrom(gesture_.state().drop_from);
+      refineHandKeys();
       return r;
     }
   }
@@ -221,9 +266,81 @@ void Recorder::recordFrame(const LandmarkFrame& f, PushResult& r) {
     if (!tr.poses.empty()) s.pose = alignedTo(tr.poses.back().pose, s.pose);  // SPEC §3 signs
     tr.poses.push_back(s);
     tr.recorded.push_back(s);
+    std::optional<HandPoints21> aligned;
+    const bool hk = handKeys(i);
+    if (hk) {
+      const auto& hand = tr.part.hand() == Hand::kLeft ? w.left_hand : w.right_hand;
+      HandKeyState& st = hand_keys_[i];
+      if (hand) aligned = st.shape.add(hand->p);
+      if (aligned) {
+        HandKeyState::Frame fr;
+        fr.t = f.t;
+        fr.raw = hand->p;
+        fr.aligned = *aligned;
+        const bool left = tr.part.hand() == Hand::kLeft;
+        const auto& wl = left ? f.left_hand_world : f.right_hand_world;
+        const auto& il = left ? f.left_hand : f.right_hand;
+        const std::optional<PnpResult> pnp = !placed ? std::nullopt : left ? placed->left_pnp : placed->right_pnp;
+        if (placed && wl && il && pnp && pnp->ok()) {
+          for (std::size_t j = 0; j < fr.world.size(); ++j) {
+            fr.world[j] = {(*wl)[j].x, (*wl)[j].y, (*wl)[j].z};
+            fr.image[j] = {(*il)[j].x * f.width, (*il)[j].y * f.height};  // px (camera_frame.hpp)
+          }
+          if (auto wa = st.world_shape.add(fr.world)) {
+            fr.camera = true;
+            fr.world_aligned = *wa;
+            fr.depth_from_body = left ? placed->left_depth_from_body : placed->right_depth_from_body;
+            fr.wrist_z = hand->p[hand::kWrist].z();
+            fr.pnp = pnp->object_to_camera;
+          }
+        }
+        st.recent.push_back(fr);
+        // the frames a key can average: at most those of the last hold (+ 1 s of slack)
+        while (st.recent.front().t < f.t - opt_.keys.hold - 1.0) st.recent.pop_front();
+      }
+    }
     if (i < detectors_.size()) {
       if (auto ev = detectors_[i].push(s)) {
         PoseSample key = ev->key;
+        if (hk) {
+          // The pause's frames: those of the last half of the hold among the ones the detector
+          // averaged (hand_keys.hpp: the move into the pause may still be fading out in the first).
+          HandKeyState& st = hand_keys_[i];
+          PauseShapeSum sum, world;
+          HandKeyState::Pause pause;
+          pause.camera = placed.has_value();
+          pause.image.fill(Eigen::Vector2d::Zero());
+          std::size_t fromBody = 0;
+          double wristZ = 0;
+          const std::size_t n = std::min(ev->averaged, st.recent.size());
+          const double from = key.t - 0.5 * opt_.keys.hold - 1e-6;
+          for (std::size_t j = st.recent.size() - n; j < st.recent.size(); ++j) {
+            const HandKeyState::Frame& e = st.recent[j];
+            if (e.t < from) continue;
+            sum.add(e.raw, e.aligned);
+            if (!e.camera) {
+              pause.camera = false;  // C needs every frame's world and image landmarks
+              continue;
+            }
+            world.add(e.world, e.world_aligned);
+            for (std::size_t q = 0; q < pause.image.size(); ++q) pause.image[q] += e.image[q];
+            fromBody += e.depth_from_body ? 1 : 0;
+            wristZ += e.wrist_z;
+            pause.seed = e.pnp;
+          }
+          pause.shape = sum.result();
+          pause.world = world.result();
+          if (pause.camera && world.count() > 0) {
+            const double m = static_cast<double>(world.count());
+            for (auto& q : pause.image) q /= m;
+            // the depth rule of the pause's frames (HandDepth): the mean wrist depth when they
+            // took it from the body (most of them), else the hand's own PnP
+            if (2 * fromBody > world.count()) pause.wrist_z = wristZ / m;
+          }
+          st.pauses.push_back(pause);
+          st.detected.push_back(key);
+          if (auto q = handKey(i, st.pauses.back(), key.pose)) key.pose = *q;  // live: the shape so far; again at the stop
+        }
         if (!tr.key_positions.empty()) key.pose = alignedTo(tr.key_positions.back().pose, key.pose);
         tr.key_positions.push_back(key);
         ++r.new_keys;
@@ -241,6 +358,14 @@ std::size_t Recorder::dropFrom(double t0) {
     dropped += n - tr.poses.size();
     std::erase_if(tr.recorded, late);
     std::erase_if(tr.key_positions, late);
+    const std::size_t idx = static_cast<std::size_t>(&tr - capture_.tracks.data());
+    if (idx < hand_keys_.size()) {
+      HandKeyState& st = hand_keys_[idx];
+      while (!st.detected.empty() && st.detected.back().t >= t0) {
+        st.detected.pop_back();
+        st.pauses.pop_back();
+      }
+    }
     std::erase_if(tr.marked, late);
   }
   std::erase_if(frame_times_, [t0](double t) { return t >= t0; });

@@ -37,12 +37,13 @@ TEST(KeyPositionsJitter, PlanarHandExactlyFourKeysWithinOneDegreeAndTwoPixels) {
       }
 }
 
-TEST(KeyPositionsJitter, SpatialHandExactlyFourKeysNoneDuringTheMoves) {
+TEST(KeyPositionsJitter, SpatialHandExactlyFourKeysWithinOneDegreeAndTwoPixels) {
   // The spatial frame is built from P5, P9, P10 (SPEC §3), 22-30 px apart: sigma px of landmark
-  // jitter gives ~5 sigma deg of rotation noise per frame (P10 - P9 has sigma sqrt(2) per axis
-  // over 30 px; P5 - P9 over 22 px), so the mean over the ~3.5 s averaged has an error of
-  // ~5 sigma / sqrt(3.5 fps) deg: below 1 deg for sigma <= 0.5 at every frame rate, and for
-  // sigma 1-2 only at high frame rates. Translation (P9) is within 2 px everywhere.
+  // jitter gives ~5.3 sigma deg of rotation noise per frame, so the mean of a pause's poses alone
+  // is off by ~5.3 sigma / sqrt(3.5 fps) deg (1.4 deg RMS at sigma 2, 15 fps). The key is instead
+  // the rule on the hand's shape over the whole recording, fitted to the pause's 21 mean landmarks
+  // (capture/hand_keys.hpp): ~5.3 sigma / sqrt(N) deg with N the frames recorded (~390 at 15 fps),
+  // 0.5 deg RMS at sigma 2, 15 fps; measured worst 0.82 deg over 10 seeds (bench/driver_key_positions).
   for (double sigma : kSigmas)
     for (double fps : kFps)
       for (std::uint64_t seed : kSeeds) {
@@ -54,15 +55,49 @@ TEST(KeyPositionsJitter, SpatialHandExactlyFourKeysNoneDuringTheMoves) {
         EXPECT_EQ(s.keys, 4u);
         EXPECT_EQ(s.detected, 4u);
         EXPECT_EQ(s.during_move, 0u);
+        EXPECT_EQ(s.matched, 4u) << "worst " << s.max_angle_deg << " deg, " << s.max_distance << " px";
+        EXPECT_LE(s.max_angle_deg, 1.0);
         EXPECT_LE(s.max_distance, 2.0);
-        if (sigma <= 0.5) {
-          EXPECT_EQ(s.matched, 4u);
-          EXPECT_LE(s.max_angle_deg, 1.0);
-        } else {
-          // ~3.5 x the expected error of the mean (see above).
-          EXPECT_LE(s.max_angle_deg, 2.5 * sigma * std::sqrt(15.0 / fps));
-        }
       }
+}
+
+#if defined(__SANITIZE_ADDRESS__)
+#define DQM_JITTER_ASAN 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define DQM_JITTER_ASAN 1
+#endif
+#endif
+
+TEST(KeyPositionsJitter, CameraFrameHandExactlyFourKeysWithinOneDegreeAndOnePercent) {
+  // The same sweep in C (hand_pauses.hpp handPausesInC: the 0.19 m hand ~0.6 m away, 1 mm of world
+  // noise per coordinate as in bench/driver_key_positions and driver_depth_noise). One seed per cell
+  // here (PnP on every frame); the bench runs 10. The key is the PnP of the recorded world shape against the pause's mean image
+  // (capture/hand_keys.hpp handKeyInC); within 1 deg and 6 mm (1% of the distance) of the truth.
+  // Under ASan only 15 and 30 fps (the hardest cells; 60 and 120 fps are 80% of the frames, ~7 s
+  // of PnP in release, several minutes instrumented).
+#ifdef DQM_JITTER_ASAN
+  constexpr double kFpsC[] = {15.0, 30.0};
+#else
+  constexpr double kFpsC[] = {15.0, 30.0, 60.0, 120.0};
+#endif
+  for (double sigma : kSigmas)
+    for (double fps : kFpsC) {
+      const auto seq = test::handPausesInC(fps, sigma, 0.001, 2000);
+      const auto s = test::scorePauses(test::captureHandKeysInC(seq), seq, Space::kSpatial, 1.0, 0.006);
+      SCOPED_TRACE("sigma " + std::to_string(sigma) + " fps " + std::to_string(fps));
+      EXPECT_EQ(s.keys, 4u);
+      EXPECT_EQ(s.detected, 4u);
+      EXPECT_EQ(s.during_move, 0u);
+      // Where the bench's 10 seeds all met 1 deg: sigma <= 0.5 px, 1 px from 30 fps, 2 px from 60
+      // fps. Below that the PnP's out-of-plane rotation from the pause's ~30 mean images is the
+      // limit (worst 1.37 deg at sigma 1, 2.25 deg at sigma 2, 15 fps; docs/camera_frame.md).
+      if (sigma <= 0.5 || (sigma <= 1.0 && fps >= 30) || fps >= 60)
+        EXPECT_EQ(s.matched, 4u) << "worst " << s.max_angle_deg << " deg, " << 1e3 * s.max_distance << " mm";
+      else
+        EXPECT_LE(s.max_angle_deg, 2.5);
+      EXPECT_LE(s.max_distance, 0.006);
+    }
 }
 
 TEST(KeyPositionsJitter, KeysAreTakenTheSameTimeIntoThePauseAtEveryFrameRate) {

@@ -8,9 +8,13 @@
 // PoseFrame::kCamera, in the metric camera frame C (metres, camera_frame.hpp), sign-aligned to the previous pose of that track
 // (Q_i . Q_{i-1} >= 0); key positions likewise among themselves. A frame that gives no pose for a
 // track is recorded in that track's `marked` list with the reason; nothing is invented.
+// A spatial hand's key positions are not the detector's mean pose but SPEC §3's rule on the hand's
+// recorded shape fitted to the pause's landmarks (hand_keys.hpp; made again from the whole
+// recording's shape at the stop); every other key position is the detector's (key_positions.hpp).
 #pragma once
 
 #include <cstdint>
+#include <deque>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -20,6 +24,7 @@
 #include "dqm/capture/camera_frame.hpp"
 #include "dqm/capture/camera_model.hpp"
 #include "dqm/capture/gesture.hpp"
+#include "dqm/capture/hand_keys.hpp"
 #include "dqm/capture/key_positions.hpp"
 #include "dqm/capture/landmarks.hpp"
 #include "dqm/capture/pose_filter.hpp"
@@ -144,6 +149,38 @@ class Recorder {
   std::vector<PoseFilter> filters_;  ///< one per track with opt_.smoothing
   std::optional<CameraFramer> framer_;  ///< PoseFrame::kCamera
   std::vector<double> frame_times_;  ///< t of every recorded frame (for dropping the stop gesture)
+  /// Spatial hand key positions from the pause's landmarks and the recorded shape (hand_keys.hpp):
+  /// per track, the shape so far, the points of the frames of the last hold, and per key its
+  /// pause and its pose as the detector gave it (kept when the shape test fails).
+  struct HandKeyState {
+    HandShapeMean shape;
+    HandShapeMean world_shape;  ///< kCamera: the world landmarks' shape (handKeyInC)
+    struct Frame {
+      double t = 0;
+      HandPoints21 raw = zeroHandPoints(), aligned = zeroHandPoints();  ///< the track's frame; the shape's gauge
+      bool camera = false;        ///< kCamera: the fields below are set
+      HandPoints21 world = zeroHandPoints(), world_aligned = zeroHandPoints();
+      std::array<Eigen::Vector2d, hand::kCount> image;  ///< px (set with `camera`)
+      bool depth_from_body = false;
+      double wrist_z = 0;  ///< the wrist's z in C as placed
+      RigidTransform pnp;  ///< the frame's own PnP (a seed)
+    };
+    std::deque<Frame> recent;  ///< oldest first
+    struct Pause {
+      PauseShape shape, world;
+      bool camera = false;
+      std::array<Eigen::Vector2d, hand::kCount> image;  ///< mean px (zeroed where it is summed)
+      std::optional<double> wrist_z;                      ///< mean, when the depth came from the body
+      RigidTransform seed;
+    };
+    std::vector<Pause> pauses;
+    std::vector<PoseSample> detected;
+  };
+  std::optional<DualQuaternion> handKey(std::size_t track, const HandKeyState::Pause& p,
+                                       const DualQuaternion& sign_of) const;
+  std::vector<HandKeyState> hand_keys_;  ///< one per track (unused by other than spatial hands)
+  bool handKeys(std::size_t track) const;
+  void refineHandKeys();  ///< every key of every spatial hand track from the final shape
   bool started_ = false;
   bool have_last_t_ = false;
   double last_t_ = 0;
