@@ -12,7 +12,7 @@ endif()
 set(DQM_FUZZ_SAN -fsanitize=address,undefined -fno-sanitize-recover=all)
 # Instrument the libraries for coverage feedback and the sanitizers. Warnings stay visible but do
 # not fail this build: the warnings gate is the GCC build (clang warns about different things).
-foreach(lib geometry motion capture io vision)
+foreach(lib dqm_geometry dqm_motion dqm_capture dqm_io dqm_vision)
   if(TARGET ${lib})
     target_compile_options(${lib} PRIVATE -fsanitize=fuzzer-no-link ${DQM_FUZZ_SAN}
       -fno-omit-frame-pointer -g -Wno-error -Wno-unknown-warning-option)
@@ -24,7 +24,7 @@ endforeach()
 # two sources (instrumented like the libraries) instead of linking the whole vision library, so
 # the fuzz build (CI) does not compile the tracker, frame sources and overlays, which no fuzz
 # target runs. A target that says "needs: vision" links this reader.
-if(TARGET vision)
+if(TARGET dqm_vision)
   find_package(Threads REQUIRED)
   add_library(fuzz_vision_reader STATIC ${PROJECT_SOURCE_DIR}/src/vision/tflite_model.cpp
     ${PROJECT_SOURCE_DIR}/src/vision/xnn_network.cpp)
@@ -43,6 +43,7 @@ foreach(src ${DQM_FUZZERS})
   file(STRINGS ${src} needs_line LIMIT_COUNT 1 REGEX "^// needs:")
   string(REGEX REPLACE "^// needs:" "" needs "${needs_line}")
   separate_arguments(needs)
+  list(TRANSFORM needs REPLACE "^(.+)$" "dqm_\\1")  # the line names layers; their targets are dqm_<layer>
   set(ok TRUE)
   foreach(lib ${needs})
     if(NOT TARGET ${lib})
@@ -56,7 +57,7 @@ foreach(src ${DQM_FUZZERS})
   add_executable(${stem} ${src})
   target_compile_options(${stem} PRIVATE -fsanitize=fuzzer ${DQM_FUZZ_SAN} -fno-omit-frame-pointer -g)
   target_link_options(${stem} PRIVATE -fsanitize=fuzzer ${DQM_FUZZ_SAN})
-  list(TRANSFORM needs REPLACE "^vision$" "fuzz_vision_reader")
+  list(TRANSFORM needs REPLACE "^dqm_vision$" "fuzz_vision_reader")
   target_link_libraries(${stem} PRIVATE ${needs})
   target_include_directories(${stem} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/tests)
   string(REGEX REPLACE "^fuzz_" "" name ${stem})
@@ -65,11 +66,11 @@ endforeach()
 
 # Seed generators for binary formats (run by scripts/fuzz into the build tree, never committed).
 add_executable(make_journal_seeds make_journal_seeds.cpp)
-target_link_libraries(make_journal_seeds PRIVATE io)
+target_link_libraries(make_journal_seeds PRIVATE dqm_io)
 target_link_options(make_journal_seeds PRIVATE ${DQM_FUZZ_SAN})
 
 add_executable(make_text_seeds make_text_seeds.cpp)
-target_link_libraries(make_text_seeds PRIVATE io)
+target_link_libraries(make_text_seeds PRIVATE dqm_io)
 target_include_directories(make_text_seeds PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_link_options(make_text_seeds PRIVATE ${DQM_FUZZ_SAN})
 

@@ -10,14 +10,14 @@ find_library(PTHREADPOOL_LIBRARY pthreadpool REQUIRED)
 find_path(FLATBUFFERS_INCLUDE_DIR flatbuffers/flatbuffers.h REQUIRED)  # header-only use
 
 file(GLOB DQM_VISION_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-add_library(vision ${DQM_VISION_SOURCES})
-add_library(dqm::vision ALIAS vision)
-target_include_directories(vision PUBLIC ${PROJECT_SOURCE_DIR}/include)
-target_include_directories(vision SYSTEM PRIVATE ${XNNPACK_INCLUDE_DIR} ${FLATBUFFERS_INCLUDE_DIR})
-target_link_libraries(vision PUBLIC ${OpenCV_LIBS} geometry Threads::Threads
+add_library(dqm_vision ${DQM_VISION_SOURCES})
+add_library(dqmotion::vision ALIAS dqm_vision)
+target_include_directories(dqm_vision PUBLIC ${PROJECT_SOURCE_DIR}/include)
+target_include_directories(dqm_vision SYSTEM PRIVATE ${XNNPACK_INCLUDE_DIR} ${FLATBUFFERS_INCLUDE_DIR})
+target_link_libraries(dqm_vision PUBLIC ${OpenCV_LIBS} dqm_geometry Threads::Threads
   PRIVATE ${XNNPACK_LIBRARY} ${PTHREADPOOL_LIBRARY})
-target_include_directories(vision SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})
-if(TARGET capture)
-  target_link_libraries(vision PUBLIC capture)
+target_include_directories(dqm_vision SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})
+if(TARGET dqm_capture)
+  target_link_libraries(dqm_vision PUBLIC dqm_capture)
 endif()
-dqm_warnings(vision)
+dqm_warnings(dqm_vision)

@@ -1,10 +1,10 @@
 # `dqmotion calibrate` end to end (calibrate_test.cpp) on synthetic chessboard pictures of a camera
 # with known intrinsics, and the shared --calibration / --fov options (apps/dqmotion/camera_options).
-if(TARGET vision AND TARGET io AND TARGET capture)
+if(TARGET dqm_vision AND TARGET dqm_io AND TARGET dqm_capture)
   find_package(CLI11 REQUIRED)
   add_executable(apps_calibrate_test ${CMAKE_CURRENT_LIST_DIR}/calibrate_test.cpp
     ${PROJECT_SOURCE_DIR}/apps/dqmotion/camera_options.cpp)
-  target_link_libraries(apps_calibrate_test PRIVATE vision io capture geometry CLI11::CLI11 GTest::gtest)
+  target_link_libraries(apps_calibrate_test PRIVATE dqm_vision dqm_io dqm_capture dqm_geometry CLI11::CLI11 GTest::gtest)
   target_include_directories(apps_calibrate_test PRIVATE ${PROJECT_SOURCE_DIR}/tests
     ${PROJECT_SOURCE_DIR}/tests/vision ${PROJECT_SOURCE_DIR}/apps/dqmotion)
   target_compile_definitions(apps_calibrate_test PRIVATE

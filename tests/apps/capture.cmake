@@ -1,7 +1,7 @@
 # `dqmotion capture` end to end: synthetic landmark files in, CSV out, checked against the truth.
-if(TARGET capture AND TARGET io)
+if(TARGET dqm_capture AND TARGET dqm_io)
   add_executable(apps_capture_test ${CMAKE_CURRENT_LIST_DIR}/capture_test.cpp)
-  target_link_libraries(apps_capture_test PRIVATE capture io geometry GTest::gtest)
+  target_link_libraries(apps_capture_test PRIVATE dqm_capture dqm_io dqm_geometry GTest::gtest)
   target_include_directories(apps_capture_test PRIVATE ${PROJECT_SOURCE_DIR}/tests)
   dqm_warnings(apps_capture_test)
   add_dependencies(apps_capture_test dqmotion)

@@ -14,7 +14,7 @@ if(NOT CMAKE_SCRIPT_MODE_FILE)
   if(NOT DQM_RUN_MODELS)
     set(DQM_RUN_MODELS $ENV{HOME}/.cache/dqmotion/models)
   endif()
-  if(TARGET vision AND EXISTS ${DQM_RUN_VIDEO} AND EXISTS ${DQM_RUN_MODELS}/pose_landmark_full.tflite)
+  if(TARGET dqm_vision AND EXISTS ${DQM_RUN_VIDEO} AND EXISTS ${DQM_RUN_MODELS}/pose_landmark_full.tflite)
     add_test(NAME apps_run_video
       COMMAND ${CMAKE_COMMAND} -DDQMOTION=$<TARGET_FILE:dqmotion> -DOSIM_CHECK=$<TARGET_FILE:dqm_opensim_check> -DWORK=${CMAKE_CURRENT_BINARY_DIR}/apps_run_video
               -DSRC=${PROJECT_SOURCE_DIR} -DPART=video -DVIDEO=${DQM_RUN_VIDEO} -P ${CMAKE_CURRENT_LIST_FILE})

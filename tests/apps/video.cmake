@@ -3,13 +3,13 @@
 # file's sample entry, OpenCV's read-back and Chromium's <video> (tests/clients/video) check it.
 # The children write video through OpenCV's videoio (and render through Mesa's GL): no leak check
 # under ASan, as dqm_test's THIRD_PARTY_LEAKS.
-if(TARGET video AND TARGET vision AND TARGET io)
+if(TARGET dqm_video AND TARGET dqm_vision AND TARGET dqm_io)
   find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs videoio)
   add_executable(apps_video_outputs_test ${CMAKE_CURRENT_LIST_DIR}/video_outputs_test.cpp)
-  target_link_libraries(apps_video_outputs_test PRIVATE video vision io ${OpenCV_LIBS} GTest::gtest)
+  target_link_libraries(apps_video_outputs_test PRIVATE dqm_video dqm_vision dqm_io ${OpenCV_LIBS} GTest::gtest)
   target_include_directories(apps_video_outputs_test PRIVATE ${PROJECT_SOURCE_DIR}/tests)
   target_compile_definitions(apps_video_outputs_test PRIVATE DQM_DATA_DIR="${DQM_DATA_DIR}"
-    DQM_SHARED_DIR="${DQM_SHARED_DIR}" DQM_HAVE_RENDER=$<BOOL:$<TARGET_EXISTS:render>>)
+    DQM_SHARED_DIR="${DQM_SHARED_DIR}" DQM_HAVE_RENDER=$<BOOL:$<TARGET_EXISTS:dqm_render>>)
   dqm_warnings(apps_video_outputs_test)
   add_dependencies(apps_video_outputs_test dqmotion)
   add_test(NAME apps_video_outputs COMMAND apps_video_outputs_test --dqmotion=$<TARGET_FILE:dqmotion>)

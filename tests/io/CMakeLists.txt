@@ -1,7 +1,7 @@
 # One test executable per *_test.cpp here (so one reader's tests never block another's build).
 file(GLOB DQM_IO_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
-set(DQM_IO_TEST_LIBS io geometry)
-foreach(lib motion capture)
+set(DQM_IO_TEST_LIBS dqm_io dqm_geometry)
+foreach(lib dqm_motion dqm_capture)
   if(TARGET ${lib})
     list(APPEND DQM_IO_TEST_LIBS ${lib})
   endif()

@@ -1,7 +1,7 @@
 # Reliability tests (SPEC §6): crash safety of the journal, numerical robustness of the engines,
 # hostile media for the tracker. Each *_test.cpp here is one test executable `reliability_<stem>`.
-set(DQM_REL_LIBS io geometry)
-foreach(lib motion capture vision)
+set(DQM_REL_LIBS dqm_io dqm_geometry)
+foreach(lib dqm_motion dqm_capture dqm_vision)
   if(TARGET ${lib})
     list(APPEND DQM_REL_LIBS ${lib})
   endif()
@@ -9,7 +9,7 @@ endforeach()
 
 # The crash test's child process (records to a journal until killed).
 add_executable(reliability_journal_child journal_child.cpp)
-target_link_libraries(reliability_journal_child PRIVATE io geometry)
+target_link_libraries(reliability_journal_child PRIVATE dqm_io dqm_geometry)
 target_include_directories(reliability_journal_child PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 dqm_warnings(reliability_journal_child)
 
@@ -29,6 +29,7 @@ foreach(src ${DQM_REL_TESTS})
   if(needs_line)
     string(REGEX REPLACE "^// needs:" "" needs "${needs_line}")
     separate_arguments(needs)
+    list(TRANSFORM needs REPLACE "^(.+)$" "dqm_\\1")  # the line names layers; their targets are dqm_<layer>
     set(libs ${needs})
     foreach(lib ${needs})
       if(NOT TARGET ${lib})

@@ -1,11 +1,11 @@
 # One test executable per *_test.cpp (render_<stem>); only with the renderer built.
-if(NOT TARGET render)
+if(NOT TARGET dqm_render)
   return()
 endif()
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs videoio)
 file(GLOB DQM_RENDER_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 foreach(src ${DQM_RENDER_TESTS})
   get_filename_component(stem ${src} NAME_WE)
-  dqm_test(render_${stem} SOURCES ${src} LIBS render geometry io ${OpenCV_LIBS} THIRD_PARTY_LEAKS)
+  dqm_test(render_${stem} SOURCES ${src} LIBS dqm_render dqm_geometry dqm_io ${OpenCV_LIBS} THIRD_PARTY_LEAKS)
   target_include_directories(render_${stem} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 endforeach()
