@@ -14,6 +14,10 @@ option(DQM_BUILD_VISION "Build the tracker (needs OpenCV, XNNPACK, flatbuffers)"
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(DqmWarnings)
+include(GNUInstallDirs)
+# Where the Python module (python/) is installed, relative to the prefix (Debian's layout).
+set(DQM_PYTHON_INSTALL_DIR "lib/python3/dist-packages" CACHE STRING
+  "Install folder of the Python module, relative to CMAKE_INSTALL_PREFIX")
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 
@@ -59,3 +63,6 @@ endif()
 if(DQM_BUILD_FUZZ AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/CMakeLists.txt)
   add_subdirectory(fuzz)
 endif()
+
+# cmake --install, the package config, pkg-config and CPack (docs/install.md)
+include(DqmInstall)

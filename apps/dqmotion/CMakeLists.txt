@@ -12,8 +12,7 @@ foreach(lib dqm_motion dqm_synthesis dqm_capture dqm_vision dqm_video dqm_render
     target_compile_definitions(dqmotion PRIVATE DQM_HAVE_${LIB}=1)
   endif()
 endforeach()
-target_compile_definitions(dqmotion PRIVATE DQM_SHARED_DIR="${DQM_SHARED_DIR}"
-  DQM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# No source or build path is compiled in: the binary finds its data at run time (data_dir.hpp).
 dqm_warnings(dqmotion)
 # `dqmotion view`: the page template and script (data/viewer/) embedded at build time
 set(DQM_VIEWER_ASSETS ${CMAKE_CURRENT_BINARY_DIR}/viewer_assets.cpp)

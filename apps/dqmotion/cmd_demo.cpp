@@ -22,6 +22,7 @@
 #endif
 
 #include "command.hpp"
+#include "data_dir.hpp"
 #include "dqm/io/atomic_file.hpp"
 #include "dqm/io/convert.hpp"
 #include "dqm/io/paper_tables.hpp"
@@ -69,13 +70,9 @@ fs::path writeCameraMove(const fs::path& folder) {
 }
 #endif
 
-/// First existing folder holding the paper tables: the shared folder, then the repo's copy.
-fs::path paperTableDir() {
-  for (const fs::path& p : {fs::path(DQM_SHARED_DIR) / "data" / "paper_tables",
-                           fs::path(DQM_SOURCE_DIR) / "data" / "paper_tables"})
-    if (fs::is_directory(p)) return p;
-  return {};
-}
+/// First data folder holding the paper tables (data_dir.hpp: installed, or the shared folder's
+/// copy, then the repo's, in a build tree).
+fs::path paperTableDir() { return findData("paper_tables"); }
 
 void listFiles(const std::string& title, const fs::path& root, const Written& w) {
   std::cout << title << "\n";
@@ -105,7 +102,7 @@ int runDemo(DemoArgs a) {
   // 1. The paper tables: every kind of motion from each table's key positions.
   const fs::path tables = paperTableDir();
   if (tables.empty()) {
-    skipped.push_back("paper tables: not found in " + std::string(DQM_SHARED_DIR) + " or the repo's data/");
+    skipped.push_back("paper tables: no paper_tables/ in " + dataDirsSearched());
   } else {
     for (const char* name : {"table_3_1_planar", "table_3_2_spatial", "table_4_1_femur", "table_4_2_spine"}) {
       const fs::path in = tables / (std::string(name) + ".csv");
@@ -153,9 +150,9 @@ int runDemo(DemoArgs a) {
   // 2. The built-in landmark recording: capture, key positions, motions, files, pictures.
   {
     progress.update(++step);
-    fs::path rec = fs::path(DQM_SOURCE_DIR) / "data" / "landmarks" / "arm_raise.jsonl";
-    if (!fs::exists(rec)) {
-      skipped.push_back("built-in recording " + rec.string() + ": missing");
+    const fs::path rec = findData(fs::path("landmarks") / "arm_raise.jsonl");
+    if (rec.empty()) {
+      skipped.push_back("built-in recording landmarks/arm_raise.jsonl: not in " + dataDirsSearched());
     } else {
       PipelineOptions po;
       po.pictures = a.pictures;

@@ -5,7 +5,8 @@ add_library(dqm_capture
   recorder.cpp editing.cpp pose_filter.cpp camera_model.cpp identity.cpp camera_frame.cpp quality.cpp
   joint_angles.cpp)
 add_library(dqmotion::capture ALIAS dqm_capture)
-target_include_directories(dqm_capture PUBLIC ${PROJECT_SOURCE_DIR}/include)
+target_include_directories(dqm_capture PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(dqm_capture PUBLIC dqm_geometry)
 if(TARGET dqm_motion)
   target_link_libraries(dqm_capture PUBLIC dqm_motion)

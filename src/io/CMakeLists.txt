@@ -1,7 +1,8 @@
 file(GLOB DQM_IO_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(dqm_io ${DQM_IO_SOURCES})
 add_library(dqmotion::io ALIAS dqm_io)
-target_include_directories(dqm_io PUBLIC ${PROJECT_SOURCE_DIR}/include)
+target_include_directories(dqm_io PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(dqm_io PUBLIC dqm_geometry)
 foreach(lib dqm_motion dqm_capture)
   if(TARGET ${lib})

@@ -12,7 +12,8 @@ find_path(FLATBUFFERS_INCLUDE_DIR flatbuffers/flatbuffers.h REQUIRED)  # header-
 file(GLOB DQM_VISION_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(dqm_vision ${DQM_VISION_SOURCES})
 add_library(dqmotion::vision ALIAS dqm_vision)
-target_include_directories(dqm_vision PUBLIC ${PROJECT_SOURCE_DIR}/include)
+target_include_directories(dqm_vision PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_include_directories(dqm_vision SYSTEM PRIVATE ${XNNPACK_INCLUDE_DIR} ${FLATBUFFERS_INCLUDE_DIR})
 target_link_libraries(dqm_vision PUBLIC ${OpenCV_LIBS} dqm_geometry Threads::Threads
   PRIVATE ${XNNPACK_LIBRARY} ${PTHREADPOOL_LIBRARY})
