@@ -34,6 +34,9 @@ endforeach()
 # What the binaries read at run time; the build-only files of data/ stay behind.
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/data/ DESTINATION ${CMAKE_INSTALL_DATADIR}/dqmotion/data
   COMPONENT bin PATTERN "*.cpp" EXCLUDE PATTERN "embed.cmake" EXCLUDE)
+# The models stay in the user's cache (`dqmotion models` says where); the script that fetches them:
+install(PROGRAMS ${PROJECT_SOURCE_DIR}/scripts/fetch-models DESTINATION ${CMAKE_INSTALL_DATADIR}/dqmotion
+  COMPONENT bin)
 install(FILES ${PROJECT_SOURCE_DIR}/README.md DESTINATION ${CMAKE_INSTALL_DOCDIR} COMPONENT bin)
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/docs/ DESTINATION ${CMAKE_INSTALL_DOCDIR} COMPONENT bin)
 
@@ -133,3 +136,11 @@ set(CPACK_DEBIAN_PACKAGE_SUGGESTS
   "libeigen3-dev, libopencv-dev, libtinygltf-dev, nlohmann-json3-dev, libxnnpack-dev, libpthreadpool-dev, libegl-dev, libgl-dev")
 set(CPACK_STRIP_FILES TRUE)
 include(CPack)
+
+# Everything the install rules above install (scripts/package builds this, not the tests).
+add_custom_target(dqm_installed)
+foreach(t ${_dqm_layer_targets} dqmotion dqmotion-studio)
+  if(TARGET ${t})
+    add_dependencies(dqm_installed ${t})
+  endif()
+endforeach()

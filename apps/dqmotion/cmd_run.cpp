@@ -6,7 +6,19 @@
 // `dqmotion track`, which finishes its frame and closes the landmark file and overlay video whole);
 // an input being designed is finished and written; no further input starts; what was kept is
 // said; exit 130 / 143.
+//
+// Past one machine (issue 16 item 5; docs/scale.md): --manifest FILE lists inputs (one a line);
+// --shard K/N (or --shards N with K from $JOB_COMPLETION_INDEX, a Kubernetes Indexed Job, or
+// $SLURM_ARRAY_TASK_ID - $SLURM_ARRAY_TASK_MIN, a Slurm job array, whose N may come from
+// $SLURM_ARRAY_TASK_COUNT) takes input i of the whole list when i mod N == K, so N processes
+// share the list with each input done by exactly one; the result folders are named from the whole
+// list, the same in every shard. A result folder is complete when it holds dqmotion-done.txt,
+// written last, just before the folder is moved into place whole (io::AtomicFolder): with
+// --resume (on with --manifest) such a folder is skipped, and an input whose folder lacks it (a
+// run killed half-way leaves only a hidden temporary, removed here) is done again.
 #include <algorithm>
+#include <charconv>
+#include <cstdlib>
 #include <atomic>
 #include <filesystem>
 #include <fstream>
@@ -50,7 +62,14 @@ struct RunArgs {
   CameraOptions camera;  ///< --frame, --calibration, --fov
   std::string segment = "longest";
   std::vector<std::string> formats = {"all"};  ///< --formats (ResultFormats::parse)
+  std::string manifest;                        ///< --manifest FILE: more inputs, one a line
+  std::string shard;                           ///< --shard K/N (0 <= K < N)
+  long shards = 0;                             ///< --shards N (K from the scheduler's index)
+  bool resume = false, noResume = false;       ///< --resume / --no-resume (default: on with --manifest)
 };
+
+/// The marker a complete result folder holds, written last (see the file comment).
+constexpr const char* kDoneMarker = "dqmotion-done.txt";
 
 bool isCamera(const std::string& s) {
   if (s.rfind("/dev/video", 0) == 0) return true;
@@ -70,6 +89,7 @@ struct Outcome {
   std::string report;
   bool started = false;
   std::string kept;  ///< interrupted while tracking: what was kept
+  bool skipped = false;  ///< --resume: done by an earlier run
 };
 
 /// Complete lines of a file (a landmark JSONL: one frame a line).
@@ -219,7 +239,37 @@ void replaceAll(std::string& s, const std::string& from, const std::string& to) 
 /// (io::AtomicFolder), so an earlier run's files and this run's never mix; what an earlier run
 /// left there and this one replaced or dropped is said on stderr. A failed input leaves the
 /// earlier results as they were (its track.log, if any, is kept as <dir>.track.log).
-Outcome runInto(const std::string& input, const fs::path& dir, const RunArgs& a) {
+/// The line of the done marker that names the input (absolute, unless a camera or stdin).
+std::string doneLine(const std::string& input) {
+  const bool named = !isCamera(input) && !io::isStdinName(input);
+  std::error_code ec;
+  const fs::path full = named ? fs::weakly_canonical(fs::absolute(input), ec) : fs::path(input);
+  return "input: " + (named && !ec ? full.string() : input);
+}
+
+/// True when `dir` is a complete result folder of `input` (its done marker names it).
+bool isDone(const fs::path& dir, const std::string& input) {
+  std::ifstream in(dir / kDoneMarker);
+  std::string line;
+  return in && std::getline(in, line) && line == doneLine(input);
+}
+
+/// Removes the hidden temporaries (<parent>/.<name>.tmp-*) that a killed run left beside `dir`,
+/// except `keep`; called while this process holds the folder's output lock.
+void removeStaleTemporaries(const fs::path& dir, const fs::path& keep) {
+  std::error_code ec;
+  const std::string prefix = "." + dir.filename().string() + ".tmp-";
+  std::vector<fs::path> stale;
+  for (const auto& e : fs::directory_iterator(dir.parent_path(), ec)) {
+    const std::string n = e.path().filename().string();
+    if (n.rfind(prefix, 0) == 0 && n.size() == prefix.size() + 6 && e.path() != keep &&
+        e.is_directory(ec))
+      stale.push_back(e.path());
+  }
+  for (const auto& p : stale) fs::remove_all(p, ec);
+}
+
+Outcome runInto(const std::string& input, const fs::path& dir, const RunArgs& a, bool resume) {
   Outcome out;
   std::optional<io::AtomicFolder> folder;
   try {
@@ -229,8 +279,26 @@ Outcome runInto(const std::string& input, const fs::path& dir, const RunArgs& a)
     out.report = std::string("  FAILED: ") + e.what() + "\n";
     return out;
   }
+  if (resume) {
+    // the lock is ours now: a folder another process finished meanwhile is seen here
+    if (isDone(dir, input)) {
+      out.started = true;
+      out.skipped = true;
+      out.report = "  skipped: done by an earlier run (" + (dir / kDoneMarker).string() + ")\n";
+      return out;
+    }
+    removeStaleTemporaries(dir, folder->path());
+  }
   const std::string temp = folder->path().string();
   out = runOne(input, folder->path(), a);
+  if (out.code == kOk && out.kept.empty()) {
+    try {  // the last file of a complete folder
+      io::writeFileAtomically(folder->path() / kDoneMarker, doneLine(input) + "\n");
+    } catch (const std::exception& e) {
+      out.code = kRuntime;
+      out.report += std::string("  FAILED: ") + e.what() + "\n";
+    }
+  }
   replaceAll(out.report, temp, dir.string());  // the report names the final place
   replaceAll(out.kept, temp, dir.string());
   const bool keep = out.code == kOk || !out.kept.empty() || !fs::exists(dir);
@@ -264,7 +332,107 @@ Outcome runInto(const std::string& input, const fs::path& dir, const RunArgs& a)
   return out;
 }
 
-int runAll(const RunArgs& a) {
+/// The inputs a manifest lists: one a line, blank lines and lines starting with # left out; a
+/// relative name is relative to the manifest's folder. Throws std::invalid_argument.
+std::vector<std::string> readManifest(const std::string& file) {
+  std::ifstream in(file);
+  if (!in) throw std::invalid_argument("cannot read the manifest " + file);
+  std::vector<std::string> out;
+  const fs::path base = fs::path(file).parent_path();
+  for (std::string line; std::getline(in, line);) {
+    while (!line.empty() && (line.back() == '\r' || line.back() == ' ' || line.back() == '\t')) line.pop_back();
+    const std::size_t first = line.find_first_not_of(" \t");
+    if (first == std::string::npos || line[first] == '#') continue;
+    line.erase(0, first);
+    const fs::path p(line);
+    out.push_back(p.is_absolute() || isCamera(line) || io::isStdinName(line) ? line : (base / p).string());
+  }
+  return out;
+}
+
+/// A non-negative integer (all of `s`), or nullopt.
+std::optional<long> parseIndex(std::string_view s) {
+  long v = 0;
+  const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
+  if (ec != std::errc() || end != s.data() + s.size() || v < 0) return std::nullopt;
+  return v;
+}
+
+struct Shard {
+  long k = 0, n = 1;
+  std::string from;  ///< where K came from ("--shard", "JOB_COMPLETION_INDEX", ...); empty: no sharding
+};
+
+/// This process's share (see the file comment); throws std::invalid_argument (a usage error).
+Shard shardOf(const RunArgs& a) {
+  Shard sh;
+  if (!a.shard.empty()) {
+    const std::size_t slash = a.shard.find('/');
+    const auto k = parseIndex(std::string_view(a.shard).substr(0, slash));
+    const auto n = slash == std::string::npos ? std::nullopt : parseIndex(std::string_view(a.shard).substr(slash + 1));
+    if (!k || !n || *n < 1 || *k >= *n)
+      throw std::invalid_argument("--shard " + a.shard + ": expected K/N with 0 <= K < N (e.g. 0/4)");
+    return {*k, *n, "--shard"};
+  }
+  if (a.manifest.empty() && a.shards == 0) return sh;
+  const auto env = [](const char* name) -> std::optional<std::string> {
+    const char* v = std::getenv(name);
+    return v && *v ? std::optional<std::string>(v) : std::nullopt;
+  };
+  std::optional<long> k, n;
+  if (a.shards > 0) n = a.shards;
+  if (auto v = env("JOB_COMPLETION_INDEX")) {
+    sh.from = "JOB_COMPLETION_INDEX";
+    k = parseIndex(*v);
+  } else if (auto w = env("SLURM_ARRAY_TASK_ID")) {
+    sh.from = "SLURM_ARRAY_TASK_ID";
+    k = parseIndex(*w);
+    if (auto lo = env("SLURM_ARRAY_TASK_MIN"); k && lo) {
+      const auto m = parseIndex(*lo);
+      k = m && *m <= *k ? std::optional<long>(*k - *m) : std::nullopt;
+    }
+    if (!n)
+      if (auto c = env("SLURM_ARRAY_TASK_COUNT")) n = parseIndex(*c);
+  } else if (a.shards > 0) {
+    throw std::invalid_argument("--shards " + std::to_string(a.shards) +
+                                " needs this process's index: --shard K/N, $JOB_COMPLETION_INDEX or "
+                                "$SLURM_ARRAY_TASK_ID");
+  } else {
+    return sh;  // a manifest, not sharded
+  }
+  if (!k) throw std::invalid_argument("$" + sh.from + " is not a non-negative index");
+  if (!n || *n < 1)
+    throw std::invalid_argument("$" + sh.from + " is set: give the number of shards with --shards N");
+  if (*k >= *n)
+    throw std::invalid_argument("$" + sh.from + " = " + std::to_string(*k) + " is not below --shards " +
+                                std::to_string(*n));
+  sh.k = *k;
+  sh.n = *n;
+  return sh;
+}
+
+int runAll(RunArgs a) {
+  if (!a.manifest.empty()) {
+    try {
+      const auto listed = readManifest(a.manifest);
+      a.inputs.insert(a.inputs.end(), listed.begin(), listed.end());
+    } catch (const std::invalid_argument& e) {
+      std::cerr << "dqmotion run: " << e.what() << "\n";
+      return kBadInput;
+    }
+  }
+  if (a.inputs.empty()) {
+    std::cerr << "dqmotion run: no inputs (give them on the command line or in --manifest FILE)\n";
+    return a.manifest.empty() ? kUsage : kBadInput;
+  }
+  Shard shard;
+  try {
+    shard = shardOf(a);
+  } catch (const std::invalid_argument& e) {
+    std::cerr << "dqmotion run: " << e.what() << "\n";
+    return kUsage;
+  }
+  const bool resume = !a.noResume && (a.resume || !a.manifest.empty());
   interrupt::install();
   const fs::path outdir(a.outdir);
   fs::create_directories(outdir);
@@ -293,21 +461,29 @@ int runAll(const RunArgs& a) {
         return kUsage;
       }
   }
+  // this shard's inputs (all without sharding); the folders above are named from the whole list
+  std::vector<std::size_t> mine;
+  for (std::size_t i = 0; i < a.inputs.size(); ++i)
+    if (static_cast<long>(i % static_cast<std::size_t>(shard.n)) == shard.k) mine.push_back(i);
+  if (!shard.from.empty())
+    std::cerr << "dqmotion run: shard " << shard.k << "/" << shard.n << " (from " << shard.from << "): "
+              << mine.size() << " of " << a.inputs.size() << " input(s)\n";
   std::vector<Outcome> results(a.inputs.size());
   std::atomic<std::size_t> next{0}, done{0};
-  Progress progress("run", static_cast<long>(a.inputs.size()));
+  Progress progress("run", static_cast<long>(mine.size()));
   std::mutex m;
   auto worker = [&] {
     for (;;) {
       if (interrupt::requested()) return;  // no further input starts
-      const std::size_t i = next++;
-      if (i >= a.inputs.size()) return;
-      results[i] = runInto(a.inputs[i], dirs[i], a);
+      const std::size_t j = next++;
+      if (j >= mine.size()) return;
+      const std::size_t i = mine[j];
+      results[i] = runInto(a.inputs[i], dirs[i], a, resume);
       std::lock_guard<std::mutex> lock(m);
       progress.update(static_cast<long>(++done));
     }
   };
-  const unsigned n = std::max(1u, std::min<unsigned>(a.jobs, static_cast<unsigned>(a.inputs.size())));
+  const unsigned n = std::max(1u, std::min<unsigned>(a.jobs, static_cast<unsigned>(std::max<std::size_t>(1, mine.size()))));
   std::vector<std::thread> pool;
   for (unsigned k = 0; k < n; ++k) pool.emplace_back(worker);
   for (auto& t : pool) t.join();
@@ -316,7 +492,7 @@ int runAll(const RunArgs& a) {
   if (interrupt::requested()) {  // SIGINT / SIGTERM: what was kept, exit 130 / 143
     std::size_t finished = 0, notStarted = 0;
     std::string kept;
-    for (std::size_t i = 0; i < a.inputs.size(); ++i) {
+    for (const std::size_t i : mine) {
       if (!results[i].started) {
         ++notStarted;
         results[i].report = "  not started: interrupted\n";
@@ -326,25 +502,28 @@ int runAll(const RunArgs& a) {
         ++finished;
       }
     }
-    for (std::size_t i = 0; i < a.inputs.size(); ++i)
+    for (const std::size_t i : mine)
       std::cout << a.inputs[i] << " -> " << dirs[i].string() << "\n" << results[i].report;
     std::cerr << "dqmotion run: interrupted (" << interrupt::signalName() << "): " << finished << " of "
-              << a.inputs.size() << " input(s) done";
+              << mine.size() << " input(s) done";
     if (!kept.empty()) std::cerr << ", kept " << kept;
     if (notStarted) std::cerr << ", " << notStarted << " not started";
     std::cerr << "\n";
     return interrupt::exitCode();
   }
-  for (std::size_t i = 0; i < a.inputs.size(); ++i) {
+  std::size_t skipped = 0;
+  for (const std::size_t i : mine) {
     std::cout << a.inputs[i] << " -> " << dirs[i].string() << (results[i].code ? "  [FAILED]" : "") << "\n"
               << results[i].report;
+    if (results[i].skipped) ++skipped;
     if (results[i].code) {
       ++failed;
       worst = std::max(worst, results[i].code);
     }
   }
-  std::cout << a.inputs.size() - static_cast<std::size_t>(failed) << " of " << a.inputs.size()
-            << " input(s) done" << (failed ? ", " + std::to_string(failed) + " failed" : "") << "\n";
+  std::cout << mine.size() - static_cast<std::size_t>(failed) << " of " << mine.size() << " input(s) done"
+            << (skipped ? " (" + std::to_string(skipped) + " by an earlier run)" : "")
+            << (failed ? ", " + std::to_string(failed) + " failed" : "") << "\n";
   return worst;
 }
 
@@ -367,8 +546,21 @@ Registrar reg(
           "  dqmotion run a.jsonl b.jsonl c.mp4 -o out/batch --jobs 2 --parts all-limbs --space planar");
       app.add_option("inputs", a->inputs,
                      "Videos, camera indices (0, /dev/video0), image folders or landmark .jsonl files "
-                     "(landmarks also from a pipe, a FIFO or - = standard input)")
-          ->required();
+                     "(landmarks also from a pipe, a FIFO or - = standard input)");
+      app.add_option("--manifest", a->manifest,
+                     "File listing more inputs, one a line (# comments; relative to its folder); "
+                     "implies --resume (docs/scale.md)");
+      app.add_option("--shard", a->shard,
+                     "K/N: take input i of the whole list when i mod N = K (0 <= K < N); default with "
+                     "--manifest: K from $JOB_COMPLETION_INDEX or $SLURM_ARRAY_TASK_ID");
+      app.add_option("--shards", a->shards,
+                     "N, the number of shards, when K comes from $JOB_COMPLETION_INDEX or "
+                     "$SLURM_ARRAY_TASK_ID (Slurm: default $SLURM_ARRAY_TASK_COUNT)")
+          ->check(CLI::Range(1L, 1000000L));
+      auto* resume = app.add_flag("--resume", a->resume,
+                                  "Skip an input whose folder is complete (holds dqmotion-done.txt); on "
+                                  "with --manifest");
+      app.add_flag("--no-resume", a->noResume, "Redo every input, complete or not")->excludes(resume);
       app.add_option("-o,--output", a->outdir, "Output folder")->required();
       app.add_option("--jobs", a->jobs, "Inputs processed at once")->check(CLI::Range(1u, 64u))->capture_default_str();
       app.add_option("--space", a->space, "Capture planar or spatial poses")

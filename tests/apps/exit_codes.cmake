@@ -1,6 +1,6 @@
 # Exit codes, one table for every subcommand (README.md "Exit codes", apps/dqmotion/command.hpp;
 # issue 13 item 6): in each of calibrate, track, capture, design, export, render, run, demo,
-# synthesize and view
+# synthesize, view and models
 #   a missing input                     -> 2 (bad input)
 #   an unreadable input (not a file of its format, or a folder where a file is read) -> 2
 #   an unknown option                   -> 1 (usage)
@@ -144,6 +144,15 @@ code(2 "garbage.dat" "view: unreadable input" view ${GARBAGE} -o ${OUT}.html)
 code(1 "--no-such-option" "view: unknown option" view ${T31} -o ${OUT}.html --no-such-option)
 code(1 "--fov" "view: bad value" view ${T31} -o ${OUT}.html --fov 500)
 list(APPEND checked view)
+
+# ---- models (issue 16): where the tracker's models go; --check fails on a missing one
+code(1 "--no-such-option" "models: unknown option" models --no-such-option)
+code(2 "missing" "models --check: a missing model" models --models ${WORK}/no-models --check)
+list(APPEND checked models)
+# ---- run --manifest / --shard (issue 16): a missing manifest, a bad shard
+code(2 "no-such-manifest" "run: missing manifest" run --manifest ${WORK}/no-such-manifest.txt -o ${OUT}-run)
+code(1 "--shard 3/3" "run: bad shard" run ${LM} -o ${OUT}-run --shard 3/3)
+code(1 "no inputs" "run: no inputs" run -o ${OUT}-run)
 
 # every subcommand of `dqmotion --help` was checked (a new one must be added here)
 dqm_expect(0 help --help)
