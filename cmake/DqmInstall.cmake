@@ -31,6 +31,19 @@ foreach(app dqmotion dqmotion-studio)
   endif()
 endforeach()
 
+# Man pages (help2man) and the bash completion, generated at build time (apps/*/CMakeLists.txt).
+if(TARGET dqmotion_docs)
+  install(FILES ${PROJECT_BINARY_DIR}/apps/dqmotion/dqmotion.bash-completion
+    DESTINATION ${CMAKE_INSTALL_DATADIR}/bash-completion/completions RENAME dqmotion COMPONENT bin)
+  if(DQM_HELP2MAN)
+    install(FILES ${PROJECT_BINARY_DIR}/apps/dqmotion/dqmotion.1 DESTINATION ${CMAKE_INSTALL_MANDIR}/man1 COMPONENT bin)
+  endif()
+endif()
+if(TARGET dqmotion_studio_docs)
+  install(FILES ${PROJECT_BINARY_DIR}/apps/dqmotion-studio/dqmotion-studio.1
+    DESTINATION ${CMAKE_INSTALL_MANDIR}/man1 COMPONENT bin)
+endif()
+
 # What the binaries read at run time; the build-only files of data/ stay behind.
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/data/ DESTINATION ${CMAKE_INSTALL_DATADIR}/dqmotion/data
   COMPONENT bin PATTERN "*.cpp" EXCLUDE PATTERN "embed.cmake" EXCLUDE)
@@ -139,7 +152,7 @@ include(CPack)
 
 # Everything the install rules above install (scripts/package builds this, not the tests).
 add_custom_target(dqm_installed)
-foreach(t ${_dqm_layer_targets} dqmotion dqmotion-studio)
+foreach(t ${_dqm_layer_targets} dqmotion dqmotion-studio dqmotion_docs dqmotion_studio_docs)
   if(TARGET ${t})
     add_dependencies(dqm_installed ${t})
   endif()

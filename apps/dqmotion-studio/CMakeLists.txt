@@ -33,11 +33,25 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
 find_package(glfw3 3.3 REQUIRED)
 find_package(OpenGL REQUIRED COMPONENTS OpenGL)
-add_executable(dqmotion-studio main.cpp)
+find_package(CLI11 REQUIRED)
+add_executable(dqmotion-studio main.cpp options.cpp)
 target_link_libraries(dqmotion-studio PRIVATE dqm_studio_core PkgConfig::IMGUI glfw OpenGL::OpenGL
-  ${CMAKE_DL_LIBS})
+  ${CMAKE_DL_LIBS} CLI11::CLI11)
+target_compile_definitions(dqmotion-studio PRIVATE DQM_VERSION="${PROJECT_VERSION}")
 if(TARGET dqm_studio_live)
   target_link_libraries(dqmotion-studio PRIVATE dqm_studio_live dqm_vision)
   target_compile_definitions(dqmotion-studio PRIVATE DQM_HAVE_VISION=1)
 endif()
 dqm_warnings(dqmotion-studio)
+
+# The man page, from the built binary's --help (help2man; installed by cmake/DqmInstall.cmake).
+find_program(DQM_HELP2MAN help2man)
+if(DQM_HELP2MAN)
+  add_custom_command(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/dqmotion-studio.1
+    COMMAND ${CMAKE_COMMAND} -E env ASAN_OPTIONS=detect_leaks=0 ${DQM_HELP2MAN} --no-info --no-discard-stderr
+      "--name=desktop studio of dqmotion: capture, design and export motions"
+      --output=dqmotion-studio.1 $<TARGET_FILE:dqmotion-studio>
+    DEPENDS dqmotion-studio WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
+    COMMENT "Generating the man page of dqmotion-studio (help2man)")
+  add_custom_target(dqmotion_studio_docs ALL DEPENDS ${CMAKE_CURRENT_BINARY_DIR}/dqmotion-studio.1)
+endif()

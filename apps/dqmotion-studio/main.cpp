@@ -29,6 +29,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "live.hpp"
+#include "options.hpp"
 #endif
 #include "dqm/io/error.hpp"
 #include "dqm/render/image.hpp"
@@ -40,43 +41,8 @@ using namespace dqm::studio;
 
 namespace {
 
-const char* kHelp = R"(dqmotion-studio: capture hand, limb and joint motion, design rational motions, see and export them.
-
-usage: dqmotion-studio [FILE] [--landmarks FILE.jsonl] [--size WxH]
-                       [--frame camera|pixels] [--fov DEG | --calibration FILE]
-                       [--script ACTIONS.txt] [--screenshot OUT.png]
-                       [--journal FILE.dqj | --no-journal] [--trace]
-
-  FILE                   import at start (pose CSV, paper table, seed .txt, TRC, session JSON,
-                         landmark JSONL)
-  --landmarks FILE       landmark JSON Lines file as the source (play it, record from it)
-  --size WxH             window size (default 1600x1000)
-  --frame camera|pixels  the frame of spatial capture: camera = C (metres, origin at the camera's
-                         optical centre, x right, y up, z toward the viewer, so the subject has
-                         z < 0; placed by PnP of the tracker's world landmarks) | pixels = SPEC's W
-                         (source-image pixels). Default: camera whenever the frames carry world
-                         landmarks (a camera or video the studio tracks always does; an old
-                         landmark file falls back to pixels, saying so). Planar capture is in px.
-  --fov DEG              horizontal field of view of the camera, degrees (default 60: a typical
-                         laptop webcam) when there is no calibration
-  --calibration FILE     camera intrinsics from 'dqmotion calibrate' (.yaml / .json), scaled to
-                         the source's size; a bad file, or one for another aspect ratio, is an
-                         error in the status line
-  --script FILE          run the actions in FILE, one per UI frame, then exit (with --screenshot:
-                         save the window first). Example script:
-                             load-landmarks hand.jsonl
-                             capture key-position spatial
-                             record-all
-                             motion bspline 3
-                             export-motion bspline out.csv
-                             frames 5
-  --screenshot OUT.png   save the window as a PNG after the script (or after the first frames)
-  --journal FILE         the crash journal of the recording in progress (default: the rule below)
-  --no-journal           do not journal recordings
-  --trace                print 'pid N' at start and 'recorded frame F t T' for every recorded
-                         frame, flushed (tests measure what a crash loses with it)
-
-Crash journal: while recording, every landmark frame, pose and key position is appended to
+// The end of --help: the option list itself is options.cpp's (CLI11).
+const char* kHelp = R"(Crash journal: while recording, every landmark frame, pose and key position is appended to
 $DQM_STUDIO_JOURNAL, else $XDG_STATE_HOME/dqmotion/recording.dqj (XDG_STATE_HOME absolute), else
 ~/.local/state/dqmotion/recording.dqj; it is flushed at least every 0.2 s and synced every second.
 A recording stopped normally removes it; one left behind (crash, kill, quit while recording) is
@@ -994,64 +960,16 @@ struct App {
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::string script, screenshotPath, landmarks, importFile, journal = Controller::defaultJournalPath().string();
-  std::string frameOpt, calibration;
-  std::optional<double> fov;
-  bool trace = false;
-  int width = 1600, height = 1000;
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    auto next = [&]() -> std::string {
-      if (i + 1 >= argc) {
-        std::cerr << "dqmotion-studio: " << a << " needs a value\n";
-        std::exit(1);
-      }
-      return argv[++i];
-    };
-    if (a == "-h" || a == "--help") {
-      std::cout << kHelp << Controller::scriptHelp() << "\n";
-      return 0;
-    } else if (a == "--script") script = next();
-    else if (a == "--screenshot") screenshotPath = next();
-    else if (a == "--landmarks") landmarks = next();
-    else if (a == "--journal") journal = next();
-    else if (a == "--no-journal") journal.clear();
-    else if (a == "--trace") trace = true;
-    else if (a == "--frame") {
-      frameOpt = next();
-      if (frameOpt != "camera" && frameOpt != "pixels") {
-        std::cerr << "dqmotion-studio: --frame camera|pixels, not '" << frameOpt << "'\n";
-        return 1;
-      }
-    } else if (a == "--fov") {
-      const std::string v = next();
-      std::size_t used = 0;
-      double x = 0;
-      try {
-        x = std::stod(v, &used);
-      } catch (const std::exception&) {
-      }
-      if (used != v.size() || !std::isfinite(x) || x <= 0 || x >= 180) {
-        std::cerr << "dqmotion-studio: --fov " << v << ": a field of view in degrees, between 0 and 180\n";
-        return 1;
-      }
-      fov = x;
-    } else if (a == "--calibration") calibration = next();
-    else if (a == "--size") {
-      const std::string s = next();
-      if (std::sscanf(s.c_str(), "%dx%d", &width, &height) != 2 || width < 320 || height < 240) {
-        std::cerr << "dqmotion-studio: --size WxH, at least 320x240\n";
-        return 1;
-      }
-    } else if (!a.empty() && a[0] == '-') {
-      std::cerr << "dqmotion-studio: unknown option " << a << " (see --help)\n";
-      return 1;
-    } else importFile = a;
-  }
-  if (fov && !calibration.empty()) {
-    std::cerr << "dqmotion-studio: --fov and --calibration exclude each other\n";
-    return 1;
-  }
+  int optionsExit = 0;
+  const auto parsed = dqm::studio::parseStudioOptions(argc, argv, Controller::defaultJournalPath().string(),
+                                                      std::string(kHelp) + Controller::scriptHelp(), optionsExit);
+  if (!parsed) return optionsExit;
+  std::string script = parsed->script, screenshotPath = parsed->screenshot, landmarks = parsed->landmarks,
+              importFile = parsed->importFile, journal = parsed->journal;
+  const std::string frameOpt = parsed->frame, calibration = parsed->calibration;
+  const std::optional<double> fov = parsed->fov;
+  const bool trace = parsed->trace;
+  const int width = parsed->width, height = parsed->height;
   std::vector<std::string> actions;
   if (!script.empty()) {
     std::ifstream in(script);

@@ -71,7 +71,7 @@ int runCalibrate(const CalibrateArgs& a) {
   auto source = vision::openSource(a.input, a.source);
   const bool live = source->kind() == vision::SourceKind::kCamera;
   const long total = source->count().value_or(0);
-  Progress progress("calibrate", total > 0 ? (total + a.every - 1) / a.every : 0);
+  Progress progress("calibrate", total > 0 ? (total + a.every - 1) / a.every : 0, "frames");
   if (live)
     std::cerr << "dqmotion calibrate: show the " << a.board
               << " board (inner corners) at many angles and distances; stops at " << a.maxViews

@@ -21,6 +21,8 @@
 #include <opencv2/imgproc.hpp>
 #endif
 
+#include <spdlog/spdlog.h>
+
 #include "command.hpp"
 #include "data_dir.hpp"
 #include "dqm/io/atomic_file.hpp"
@@ -97,6 +99,7 @@ int runDemo(DemoArgs a) {
   std::size_t files = 0;
   if (!haveMotion()) skipped.push_back("motion design: this build has no motion library");
   Progress progress("demo", 6);
+  spdlog::debug("dqmotion demo: data folders looked in: {}", dataDirsSearched());
   long step = 0;
 
   // 1. The paper tables: every kind of motion from each table's key positions.

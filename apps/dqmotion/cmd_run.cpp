@@ -31,6 +31,8 @@
 #include <thread>
 #include <vector>
 
+#include <spdlog/spdlog.h>
+
 #include "camera_options.hpp"
 #include "command.hpp"
 #include "dqm/io/atomic_file.hpp"
@@ -279,6 +281,7 @@ Outcome runInto(const std::string& input, const fs::path& dir, const RunArgs& a,
     out.report = std::string("  FAILED: ") + e.what() + "\n";
     return out;
   }
+  spdlog::debug("dqmotion run: {} -> {} (building in {})", input, dir.string(), folder->path().string());
   if (resume) {
     // the lock is ours now: a folder another process finished meanwhile is seen here
     if (isDone(dir, input)) {
@@ -466,11 +469,11 @@ int runAll(RunArgs a) {
   for (std::size_t i = 0; i < a.inputs.size(); ++i)
     if (static_cast<long>(i % static_cast<std::size_t>(shard.n)) == shard.k) mine.push_back(i);
   if (!shard.from.empty())
-    std::cerr << "dqmotion run: shard " << shard.k << "/" << shard.n << " (from " << shard.from << "): "
-              << mine.size() << " of " << a.inputs.size() << " input(s)\n";
+    spdlog::info("dqmotion run: shard {}/{} (from {}): {} of {} input(s)", shard.k, shard.n, shard.from, mine.size(),
+                 a.inputs.size());
   std::vector<Outcome> results(a.inputs.size());
   std::atomic<std::size_t> next{0}, done{0};
-  Progress progress("run", static_cast<long>(mine.size()));
+  Progress progress("run", static_cast<long>(mine.size()), "inputs");
   std::mutex m;
   auto worker = [&] {
     for (;;) {

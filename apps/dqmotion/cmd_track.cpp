@@ -82,7 +82,7 @@ int runTrack(const TrackArgs& a) {
   Writer writer(a.output);
   long total = source->count().value_or(0);
   if (a.maxFrames > 0 && (total == 0 || a.maxFrames < total)) total = a.maxFrames;
-  Progress progress("track", total);
+  Progress progress("track", total, "frames");
 
   long frames = 0, withPose = 0;
   auto emit = [&](const capture::LandmarkFrame& f, cv::Mat img) {

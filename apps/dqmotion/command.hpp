@@ -49,20 +49,32 @@ struct Registrar {
 /// True when stderr is a terminal (progress bars are drawn only then).
 bool stderrIsTerminal();
 
-/// A progress bar on stderr; silent when stderr is not a terminal.
+/// Progress on stderr (issue 16 item 4). On a terminal a bar redrawn in place; otherwise (a log
+/// file, a pipe, a batch scheduler) a line about every second, "track: 120/795 frames (15%),
+/// 14.2 fps, ETA 47 s", through spdlog at info level, and a last line when done if any was
+/// printed. --quiet turns both off. $DQM_PROGRESS_INTERVAL (seconds, default 1; 0 = a line at
+/// every update) sets the lines' spacing.
 class Progress {
  public:
-  Progress(std::string label, long total);
+  Progress(std::string label, long total, std::string unit = "steps");
   ~Progress();
   void update(long done);
   void finish();
 
  private:
-  std::string label_;
+  std::string line(long done, double seconds) const;
+  std::string label_, unit_;
   long total_;
-  bool active_;
+  bool active_;  ///< the terminal bar
+  bool lines_;   ///< the lines (not a terminal)
   bool finished_ = false;
-  long lastDrawn_ = -1;
+  long lastDrawn_ = -1, done_ = 0;
+  double interval_ = 1.0, start_ = 0, lastLine_ = 0;
+  bool printed_ = false;
 };
+
+/// The CLI's diagnostics (spdlog's default logger, stderr, "%v"): --quiet = warnings and errors
+/// only, --verbose = debug messages too. Set up by main() after parsing.
+void setupLogging(bool quiet, bool verbose);
 
 }  // namespace dqm::cli

@@ -11,6 +11,7 @@
 #include <fcntl.h>
 #include <spawn.h>
 #include <sys/wait.h>
+#include <spdlog/spdlog.h>
 #include <unistd.h>
 
 #include "dqm/io/bvh.hpp"
@@ -487,6 +488,9 @@ extern char** environ;
 namespace dqm::cli {
 
 int runSelf(const std::vector<std::string>& args, const fs::path& log) {
+  std::string line;
+  for (const auto& a : args) line += " " + a;
+  spdlog::debug("dqmotion: running dqmotion{} (output in {})", line, log.string());
   std::vector<std::string> argv = {"/proc/self/exe"};
   argv.insert(argv.end(), args.begin(), args.end());
   std::vector<char*> cargs;

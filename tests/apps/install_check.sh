@@ -28,7 +28,8 @@ for f in bin/dqmotion include/dqm/geometry/dual_quaternion.hpp include/dqm/io/co
          lib/cmake/dqmotion/dqmotionConfig.cmake lib/cmake/dqmotion/dqmotionConfigVersion.cmake \
          lib/cmake/dqmotion/dqmotionTargets.cmake lib/pkgconfig/dqmotion.pc \
          share/dqmotion/data/paper_tables/table_3_1_planar.csv share/dqmotion/data/landmarks/arm_raise.jsonl \
-         share/dqmotion/data/viewer/viewer.html share/doc/dqmotion/README.md; do
+         share/dqmotion/data/viewer/viewer.html share/dqmotion/fetch-models share/doc/dqmotion/README.md \
+         share/man/man1/dqmotion.1 share/bash-completion/completions/dqmotion; do
   [ -e "$prefix/$f" ] || fail "not installed: $f"
 done
 [ ! -e "$prefix/bin/dqmotion-data-dirs.txt" ] || fail "the build tree's data list was installed"

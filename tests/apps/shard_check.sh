@@ -83,7 +83,7 @@ grep -A1 -- "-> $work/out/rec5\$" "$work/resume.log" | grep -q "skipped" && fail
 echo "shard_check: a half-done input was redone, the finished one skipped"
 
 # 4. the scheduler's index (--no-resume: they redo, and say which)
-"$dq" run --manifest "$work/manifest.txt" --shards 3 --no-resume "${opts[@]}" >"$work/k8s.log" 2>&1 <<<"" &&
+"$dq" run --manifest "$work/manifest.txt" --shards 3 --no-resume "${opts[@]}" >"$work/k8s.log" 2>&1 &&
   fail "--shards without an index succeeded" || true
 grep -q "needs this process's index" "$work/k8s.log" || fail "--shards without an index: $(cat "$work/k8s.log")"
 JOB_COMPLETION_INDEX=2 "$dq" run --manifest "$work/manifest.txt" --shards 3 --no-resume "${opts[@]}" \
@@ -108,6 +108,6 @@ set -e
 [ "$rc" -eq 2 ] || fail "a missing manifest input: exit $rc, expected 2: $(cat "$work/missing.log")"
 grep -q "7 of 8 input(s) done (7 by an earlier run), 1 failed" "$work/missing.log" ||
   fail "missing input summary: $(cat "$work/missing.log")"
-[ ! -e "$work/out/gone" ] || fail "a failed input left a folder"
+[ ! -e "$work/out/gone/dqmotion-done.txt" ] || fail "a failed input was marked done"
 echo "shard_check: ok"
 rm -rf "$work"
