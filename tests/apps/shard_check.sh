@@ -46,7 +46,7 @@ for i in "${!names[@]}"; do
   [ "$hits" -eq 1 ] || fail "$n was reported by $hits shards"
   grep -q -- "-> $work/out/$n\$" "$work/shard$want.log" || fail "$n was not done by shard $want"
   [ -f "$work/out/$n/dqmotion-done.txt" ] || fail "$n has no done marker"
-  [ "$(head -1 "$work/out/$n/dqmotion-done.txt")" = "input: $work/inputs/$n.jsonl" ] ||
+  [ "$(head -1 "$work/out/$n/dqmotion-done.txt")" = "input: $(realpath "$work/inputs/$n.jsonl")" ] ||
     fail "$n's marker names $(head -1 "$work/out/$n/dqmotion-done.txt")"
   [ -f "$work/out/$n/session.json" ] || fail "$n has no session.json"
 done
@@ -83,12 +83,13 @@ grep -A1 -- "-> $work/out/rec5\$" "$work/resume.log" | grep -q "skipped" && fail
 echo "shard_check: a half-done input was redone, the finished one skipped"
 
 # 4. the scheduler's index (--no-resume: they redo, and say which)
-"$dq" run --manifest "$work/manifest.txt" --shards 3 --no-resume "${opts[@]}" >"$work/k8s.log" 2>&1 &&
+env -u JOB_COMPLETION_INDEX -u SLURM_ARRAY_TASK_ID "$dq" run --manifest "$work/manifest.txt" --shards 3 \
+  --no-resume "${opts[@]}" >"$work/k8s.log" 2>&1 &&
   fail "--shards without an index succeeded" || true
 grep -q "needs this process's index" "$work/k8s.log" || fail "--shards without an index: $(cat "$work/k8s.log")"
-JOB_COMPLETION_INDEX=2 "$dq" run --manifest "$work/manifest.txt" --shards 3 --no-resume "${opts[@]}" \
+env -u SLURM_ARRAY_TASK_ID JOB_COMPLETION_INDEX=2 "$dq" run --manifest "$work/manifest.txt" --shards 3 --no-resume "${opts[@]}" \
   >"$work/k8s.log" 2>&1 || fail "JOB_COMPLETION_INDEX: $(cat "$work/k8s.log")"
-SLURM_ARRAY_TASK_ID=12 SLURM_ARRAY_TASK_MIN=10 SLURM_ARRAY_TASK_COUNT=3 "$dq" run --manifest "$work/manifest.txt" \
+env -u JOB_COMPLETION_INDEX SLURM_ARRAY_TASK_ID=12 SLURM_ARRAY_TASK_MIN=10 SLURM_ARRAY_TASK_COUNT=3 "$dq" run --manifest "$work/manifest.txt" \
   --no-resume "${opts[@]}" >"$work/slurm.log" 2>&1 || fail "SLURM_ARRAY_TASK_ID: $(cat "$work/slurm.log")"
 for f in k8s slurm; do
   got=$(grep -o -- "-> $work/out/rec[0-9]*\$" "$work/$f.log" | sort | tr '\n' ' ')
