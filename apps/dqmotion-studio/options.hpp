@@ -19,7 +19,8 @@ struct StudioOptions {
 /// Parses the command line. Returns the options, or sets `exitCode` and returns nullopt when the
 /// studio must exit now: 0 after --help / --version, 1 for a bad or unknown option (the message
 /// is printed). `defaultJournal` is --journal's default; `footer` ends --help.
-std::optional<StudioOptions> parseStudioOptions(int argc, char** argv, const std::string& defaultJournal,
+std::optional<StudioOptions> parseStudioOptions(int argc, char** argv,
+                                                const std::string& defaultJournal,
                                                 const std::string& footer, int& exitCode);
 
 }  // namespace dqm::studio

@@ -34,14 +34,19 @@ std::string bashCompletion(const CLI::App& app) {
          "    case $w in -*) ;; *) cmd=$w; break ;; esac\n"
          "  done\n"
          "  if [[ -z $cmd ]]; then\n"
-         "    COMPREPLY=($(compgen -W \"" + commands + " " + optionNames(app) + "\" -- \"$cur\"))\n"
+         "    COMPREPLY=($(compgen -W \"" +
+         commands + " " + optionNames(app) +
+         "\" -- \"$cur\"))\n"
          "    return\n"
          "  fi\n"
-         "  case $cmd in\n" + cases +
+         "  case $cmd in\n" +
+         cases +
          "    *) opts=\"\" ;;\n"
          "  esac\n"
          "  if [[ $cur == -* ]]; then\n"
-         "    COMPREPLY=($(compgen -W \"$opts " + optionNames(app) + "\" -- \"$cur\"))\n"
+         "    COMPREPLY=($(compgen -W \"$opts " +
+         optionNames(app) +
+         "\" -- \"$cur\"))\n"
          "  else\n"
          "    COMPREPLY=($(compgen -f -- \"$cur\"))\n"
          "  fi\n"

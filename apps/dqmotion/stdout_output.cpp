@@ -33,7 +33,8 @@ const std::map<std::string, std::vector<std::string>>& streamFormats() {
 
 }  // namespace
 
-bool StdoutOutput::prepare(std::vector<std::string>& args, const std::vector<std::string>& commands) {
+bool StdoutOutput::prepare(std::vector<std::string>& args,
+                           const std::vector<std::string>& commands) {
   std::size_t cmd = args.size();
   for (std::size_t i = 0; i < args.size(); ++i)
     if (std::find(commands.begin(), commands.end(), args[i]) != commands.end()) {
@@ -47,7 +48,8 @@ bool StdoutOutput::prepare(std::vector<std::string>& args, const std::vector<std
   bool joined = false;
   std::string format = formats->second.front();
   for (std::size_t i = 0; i < args.size(); ++i) {
-    if ((args[i] == "-o" || args[i] == "--output") && i + 1 < args.size() && args[i + 1] == "-") at = i + 1;
+    if ((args[i] == "-o" || args[i] == "--output") && i + 1 < args.size() && args[i + 1] == "-")
+      at = i + 1;
     if (args[i] == "--output=-") {
       at = i;
       joined = true;
@@ -60,13 +62,14 @@ bool StdoutOutput::prepare(std::vector<std::string>& args, const std::vector<std
   if (std::find(ok.begin(), ok.end(), format) == ok.end()) {
     std::string list;
     for (const auto& f : ok) list += (list.empty() ? "" : ", ") + f;
-    throw std::invalid_argument("--output-format " + format + ": `" + args[cmd] + " -o -` writes " + list);
+    throw std::invalid_argument("--output-format " + format + ": `" + args[cmd] + " -o -` writes " +
+                                list);
   }
   const char* tmp = std::getenv("TMPDIR");
   std::string name = (fs::path(tmp && *tmp ? tmp : "/tmp") / "dqmotion-stdout.XXXXXX").string();
   if (::mkdtemp(name.data()) == nullptr)
-    throw std::runtime_error("cannot create a temporary folder for -o - in " + fs::path(name).parent_path().string() +
-                             ": " + std::strerror(errno));
+    throw std::runtime_error("cannot create a temporary folder for -o - in " +
+                             fs::path(name).parent_path().string() + ": " + std::strerror(errno));
   command_ = args[cmd];
   dir_ = name;
   file_ = dir_ / ("stdout." + format);
@@ -103,7 +106,8 @@ int StdoutOutput::run(const std::function<int()>& command) {
   for (const auto& e : fs::directory_iterator(dir_, ec))
     if (e.path().filename().string().rfind('.', 0) != 0) written.push_back(e.path());
   if (written.size() != 1) {
-    std::cerr << "dqmotion " << command_ << ": -o - needs one output file, this wrote " << written.size()
+    std::cerr << "dqmotion " << command_ << ": -o - needs one output file, this wrote "
+              << written.size()
               << " (one per track or part): choose one part with --parts, or give -o a file name\n";
     return kUsage;
   }
@@ -112,13 +116,16 @@ int StdoutOutput::run(const std::function<int()>& command) {
   while (in) {
     in.read(buf, sizeof buf);
     const std::streamsize n = in.gcount();
-    if (n > 0 && std::fwrite(buf, 1, static_cast<std::size_t>(n), stdout) != static_cast<std::size_t>(n)) {
-      std::cerr << "dqmotion " << command_ << ": cannot write standard output: " << std::strerror(errno) << "\n";
+    if (n > 0 &&
+        std::fwrite(buf, 1, static_cast<std::size_t>(n), stdout) != static_cast<std::size_t>(n)) {
+      std::cerr << "dqmotion " << command_
+                << ": cannot write standard output: " << std::strerror(errno) << "\n";
       return kRuntime;
     }
   }
   if (std::fflush(stdout) != 0) {
-    std::cerr << "dqmotion " << command_ << ": cannot write standard output: " << std::strerror(errno) << "\n";
+    std::cerr << "dqmotion " << command_
+              << ": cannot write standard output: " << std::strerror(errno) << "\n";
     return kRuntime;
   }
   return kOk;

@@ -20,7 +20,8 @@ int main(int argc, char** argv) {
     const auto poses = table.poses();
     const dqm::io::TrackSet set = dqm::io::tracksFromPaperTable(table);
     const dqm::io::GltfDocument doc = dqm::io::parseGltf(dqm::io::formatGltf(set), "consumer.glb");
-    const double d = poses.size() > 1 ? dqm::poseDistance(poses[0], poses[1], dqm::kSeedDistanceRadius) : 0.0;
+    const double d =
+        poses.size() > 1 ? dqm::poseDistance(poses[0], poses[1], dqm::kSeedDistanceRadius) : 0.0;
     std::printf("rows %zu gltf-nodes %zu distance %.6f\n", table.rows.size(), doc.nodes.size(), d);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "consumer: %s\n", e.what());
