@@ -4,6 +4,8 @@
 #include <filesystem>
 #include <iostream>
 #include <sstream>
+
+#include <spdlog/spdlog.h>
 #include <string>
 #include <vector>
 
@@ -103,8 +105,7 @@ int runExport(const ExportArgs& a) {
   const auto inFmt = in.format;
   if (outFmt == io::FileFormat::Bvh) in = bvhLandmarkInput(std::move(in));
   io::TrackSet set = io::tracksFromInput(std::move(in), o);
-  std::cerr << "dqmotion export: read " << inName << " (" << io::toString(inFmt) << "): "
-            << set.tracks.size() << " track(s)\n";
+  spdlog::info("dqmotion export: read {} ({}): {} track(s)", inName, io::toString(inFmt), set.tracks.size());
   for (const auto& n : set.notes) std::cerr << "  note: " << n << "\n";
   if ((a.resample.samples > 0 || a.resample.rate > 0) && outFmt == io::FileFormat::Gltf) {
     // glTF holds the capture, its key positions and the motions designed through them (the

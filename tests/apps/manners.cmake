@@ -58,6 +58,14 @@ endforeach()
 execute_process(COMMAND ${DQMOTION} ${RUN} -o ${WORK}/v --verbose
                 RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
 dqm_expect_match("${err}" "dqmotion run: [^\n]*a.jsonl -> [^\n]*v/a \\(building in " "--verbose says each input's step")
+execute_process(COMMAND ${DQMOTION} export ${SRC}/data/paper_tables/table_3_1_planar.csv -o ${WORK}/q.csv
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+dqm_expect_match("${err}" "dqmotion export: read [^\n]*table_3_1_planar.csv \\(paper table\\): 1 track" "export's summary")
+execute_process(COMMAND ${DQMOTION} export ${SRC}/data/paper_tables/table_3_1_planar.csv -o ${WORK}/q.csv --quiet
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT rc EQUAL 0 OR err MATCHES "dqmotion export: read")
+  message(FATAL_ERROR "export --quiet: exit ${rc}, stderr:\n${err}")
+endif()
 dqm_expect(1 out --quiet --verbose ${RUN} -o ${WORK}/qv)
 dqm_expect_match("${out}" "excludes" "--quiet with --verbose")
 
