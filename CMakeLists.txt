@@ -32,6 +32,10 @@ option(DQM_BUILD_PYTHON "Build the Python module dqmotion (needs pybind11, Pytho
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(DqmWarnings)
+include(GNUInstallDirs)
+# Where the Python module (python/) is installed, relative to the prefix (Debian's layout).
+set(DQM_PYTHON_INSTALL_DIR "lib/python3/dist-packages" CACHE STRING
+  "Install folder of the Python module, relative to CMAKE_INSTALL_PREFIX")
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 
@@ -89,3 +93,6 @@ endif()
 if(DQM_BUILD_FUZZ AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/CMakeLists.txt)
   add_subdirectory(fuzz)
 endif()
+
+# cmake --install, the package config, pkg-config and CPack (docs/install.md)
+include(DqmInstall)
