@@ -1522,7 +1522,10 @@ VideoOverlay Controller::videoOverlay() const {
     o.width = f->width > 0 ? f->width : 640;
     o.height = f->height > 0 ? f->height : 480;
     if (f->pose)
-      for (const auto& l : *f->pose) o.pose.push_back({l.x * o.width, l.y * o.height});
+      for (const auto& l : *f->pose) {
+        o.pose.push_back({l.x * o.width, l.y * o.height});
+        o.poseVisibility.push_back(l.visibility);
+      }
     if (f->left_hand)
       for (const auto& l : *f->left_hand) o.leftHand.push_back({l.x * o.width, l.y * o.height});
     if (f->right_hand)
@@ -1683,7 +1686,9 @@ std::vector<fs::path> Controller::exportScene(const fs::path& out) const {
 void Controller::exportViewVideo(const fs::path& out, int width, int height) const {
   const render::Scene full = motionScene();
   if (full.layers.empty()) throw std::invalid_argument("Download Video: nothing to show");
-  render::OffscreenRenderer r;
+  // The shell's renderer (its window's context, an FBO) or, without a window, a headless one.
+  std::unique_ptr<render::OffscreenRenderer> headless;
+  if (!renderView) headless = std::make_unique<render::OffscreenRenderer>();
   render::VideoFile video(out, width, height, 30);
   std::size_t longest = 0;
   for (const auto& l : full.layers) longest = std::max(longest, l.poses.size());
@@ -1695,7 +1700,7 @@ void Controller::exportViewVideo(const fs::path& out, int width, int height) con
     for (auto& l : s.layers)
       l.poses.resize(std::min(l.poses.size(), static_cast<std::size_t>(std::lround(frac * double(l.poses.size() - 1))) + 1));
     s.selected.reset();
-    video.write(r.render(s, cam, width, height));
+    video.write(renderView ? renderView(s, cam, width, height) : headless->render(s, cam, width, height));
   }
   video.close();  // H.264, renamed over `out` whole (an exception before leaves `out` as it was)
 }

@@ -25,6 +25,7 @@
 #include "dqm/capture/identity.hpp"
 #include "dqm/motion/motion.hpp"
 #include "dqm/render/camera.hpp"
+#include "dqm/render/image.hpp"
 #include "dqm/render/scene.hpp"
 
 namespace dqm::io {
@@ -127,6 +128,7 @@ struct VideoOverlay {
   std::string phase;           ///< gesture phase words
   double secondsLeft = 0;      ///< countdown
   bool recording = false;
+  std::vector<double> poseVisibility;  ///< per pose landmark (same order as pose), 0 ... 1
 };
 
 class Controller {
@@ -363,6 +365,10 @@ class Controller {
   double cameraFps = 0, trackerFps = 0;
   /// Called for actions the shell handles (screenshot, quit, ...): name, argument.
   std::function<bool(const std::string&, const std::string&)> shellAction;
+  /// Renders one picture of the 3D view for the video export (set by the shell: its window's own
+  /// GL context and an offscreen framebuffer, since a second, headless EGL context cannot be made
+  /// current beside a GLX window). Unset (tests without a window): a headless OffscreenRenderer.
+  std::function<render::Image(const render::Scene&, const render::OrbitCamera&, int, int)> renderView;
 
  private:
   /// `timed`: per track, whether its poses have times (empty: all have; see timed_).

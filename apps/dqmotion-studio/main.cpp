@@ -9,6 +9,7 @@
 #include <backends/imgui_impl_opengl3.h>
 
 #include <algorithm>
+#include <cfloat>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -25,6 +26,7 @@
 
 #include "cameras.hpp"
 #include "controller.hpp"
+#include "video_overlay.hpp"
 #if DQM_HAVE_VISION
 #include <opencv2/imgproc.hpp>
 
@@ -260,6 +262,7 @@ struct App {
   bool recoveryAsked = false;
   GLFWwindow* window = nullptr;
   std::unique_ptr<render::Renderer> renderer;
+  std::unique_ptr<render::Framebuffer> exportFbo;  ///< the video export's offscreen framebuffer
   GlPane motionPane, skeletonPane;
   bool byGesture = false;
   char importPath[1024] = "";
@@ -367,6 +370,22 @@ struct App {
     }
   }
 
+  /// One picture of the 3D view for the video export: the window's own GL context renders into
+  /// an offscreen framebuffer (multisampled, resolved for read-back), then the window's default
+  /// framebuffer is bound again for ImGui.
+  render::Image renderViewOffscreen(const render::Scene& scene, const render::OrbitCamera& cam, int w, int h) {
+    glfwMakeContextCurrent(window);
+    if (!exportFbo || exportFbo->width() != w || exportFbo->height() != h)
+      exportFbo = std::make_unique<render::Framebuffer>(w, h);
+    exportFbo->bind();
+    renderer->draw(scene, cam, 0, 0, w, h);
+    render::Image img = exportFbo->read();  // leaves framebuffer 0 bound
+    int fbw = 0, fbh = 0;
+    glfwGetFramebufferSize(window, &fbw, &fbh);
+    glViewport(0, 0, fbw, fbh);
+    return img;
+  }
+
   // ---- panes -------------------------------------------------------------------------------
   void videoPane(ImVec2 pos, ImVec2 size) {
     ImGui::SetNextWindowPos(pos);
@@ -386,6 +405,8 @@ struct App {
     auto P = [&](const std::array<double, 2>& q) {
       return ImVec2(p0.x + s * static_cast<float>(q[0]), p0.y + s * static_cast<float>(q[1]));
     };
+    for (const auto& seg : videoPoseSegments(o))  // the body skeleton's lines under its dots
+      dl->AddLine(P(seg[0]), P(seg[1]), IM_COL32(230, 230, 230, 200), 2);
     for (const auto& q : o.pose) dl->AddCircleFilled(P(q), 3, IM_COL32(255, 255, 255, 220));
     for (const auto* hand : {&o.leftHand, &o.rightHand}) {
       const int chains[5][5] = {{0, 1, 2, 3, 4}, {0, 5, 6, 7, 8}, {9, 10, 11, 12, -1}, {13, 14, 15, 16, -1}, {0, 17, 18, 19, 20}};
@@ -399,11 +420,13 @@ struct App {
     if (o.showCircle) {
       const ImU32 cc = o.circleArmed ? IM_COL32(255, 0, 0, 255) : IM_COL32(0, 255, 0, 255);
       dl->AddCircle(P({o.cx, o.cy}), s * static_cast<float>(o.r), cc, 48, 3);
-      if (o.phase == "countdown") {
-        char buf[32];
-        std::snprintf(buf, sizeof buf, "%.0f", std::ceil(o.secondsLeft));
-        dl->AddText(ImGui::GetFont(), 64, ImVec2((p0.x + p1.x) / 2 - 16, (p0.y + p1.y) / 2 - 32),
-                    IM_COL32(255, 255, 0, 255), buf);
+      if (const auto cd = countdownDigit(o)) {
+        // The digit large and centred in the circle (seed: drawn on the overlay canvas in it).
+        const float size = s * static_cast<float>(cd->height);
+        const ImVec2 ts = ImGui::GetFont()->CalcTextSizeA(size, FLT_MAX, 0, cd->text.c_str());
+        const ImVec2 c = P({cd->cx, cd->cy});
+        dl->AddText(ImGui::GetFont(), size, ImVec2(c.x - ts.x / 2, c.y - ts.y / 2), IM_COL32(255, 255, 0, 255),
+                    cd->text.c_str());
       }
     }
     if (o.recording) dl->AddCircleFilled(ImVec2(p1.x - 16, p0.y + 16), 8, IM_COL32(255, 0, 0, 255));
@@ -1094,6 +1117,9 @@ int main(int argc, char** argv) {
   int rc = 0;
   try {
     app.renderer = std::make_unique<render::Renderer>();
+    app.c.renderView = [&app](const render::Scene& scene, const render::OrbitCamera& cam, int w, int h) {
+      return app.renderViewOffscreen(scene, cam, w, h);
+    };
     app.c.setJournalPath(journal);
     if (!frameOpt.empty()) app.c.setFrameSetting(*parseFrameSetting(frameOpt));
     if (fov) app.c.setFov(*fov);
