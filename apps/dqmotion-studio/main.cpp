@@ -422,10 +422,10 @@ struct App {
       dl->AddCircle(P({o.cx, o.cy}), s * static_cast<float>(o.r), cc, 48, 3);
       if (const auto cd = countdownDigit(o)) {
         // The digit large and centred in the circle (seed: drawn on the overlay canvas in it).
-        const float size = s * static_cast<float>(cd->height);
-        const ImVec2 ts = ImGui::GetFont()->CalcTextSizeA(size, FLT_MAX, 0, cd->text.c_str());
-        const ImVec2 c = P({cd->cx, cd->cy});
-        dl->AddText(ImGui::GetFont(), size, ImVec2(c.x - ts.x / 2, c.y - ts.y / 2), IM_COL32(255, 255, 0, 255),
+        const float fontSize = s * static_cast<float>(cd->height);
+        const ImVec2 ts = ImGui::GetFont()->CalcTextSizeA(fontSize, FLT_MAX, 0, cd->text.c_str());
+        const ImVec2 at = P({cd->cx, cd->cy});
+        dl->AddText(ImGui::GetFont(), fontSize, ImVec2(at.x - ts.x / 2, at.y - ts.y / 2), IM_COL32(255, 255, 0, 255),
                     cd->text.c_str());
       }
     }

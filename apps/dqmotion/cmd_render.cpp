@@ -3,6 +3,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <iostream>
 #include <optional>
 #include <sstream>
@@ -17,6 +18,8 @@
 
 #if DQM_HAVE_RENDER
 #include "dqm/render/color.hpp"
+#include "dqm/render/drawing.hpp"
+#include "dqm/render/figure.hpp"
 #include "dqm/render/plot.hpp"
 #include "dqm/render/renderer.hpp"
 #include "dqm/render/scene.hpp"
@@ -137,7 +140,12 @@ struct Options {
   std::string output;
   std::string view = "front";
   std::string size = "640x480";
-  bool frames = false, object = false, trajectory = false, white = false, plot = false;
+  bool frames = false, object = false, trajectory = false, white = true, plot = false;
+  std::string background = "white";
+  std::string title;    ///< empty: from the inputs' names
+  bool svg = false;     ///< with -o OUT.png: OUT.svg beside it
+  bool noGrid = false;
+  bool bare = false;    ///< only the 3D view (no title, legend, grid, scale bar, axes)
   bool keys = false, angles = false;
   double density = 100, objectSize = 70;
   std::vector<std::string> motions;
@@ -278,44 +286,84 @@ Built build(const Options& o) {
     }
 #endif
   }
-  b.scene.whiteBackground = o.white;
+  b.scene.whiteBackground = o.white;  // --background (white by default: figures for papers)
   b.scene.density = std::clamp(o.density, 1.0, 100.0) / 100.0;
   b.scene.objectSize = std::clamp(o.objectSize, 1.0, 100.0) / 100.0;
   // Key positions are drawn at full density (they are few); density thins designed motions.
   return b;
 }
 
+/// The picture's title: --title, or the inputs' names.
+std::string figureTitle(const Options& o) {
+  if (!o.title.empty()) return o.title;
+  std::string t;
+  for (const auto& in : o.inputs)
+    t += (t.empty() ? "" : ", ") + (io::isStdinName(in) ? std::string("stdin") : fs::path(in).stem().string());
+  return t;
+}
+
+/// Writes the PNG and/or the SVG of a figure: `out` ends in .png (its .svg beside it when svg) or
+/// .svg; each to a temporary renamed over its name when whole.
+void writeFigure(const fs::path& out, bool svg, const std::function<render::Image()>& png,
+                 const std::function<render::Drawing()>& vector) {
+  const std::string ext = lower(out.extension().string());
+  if (out.has_parent_path()) fs::create_directories(out.parent_path());
+  if (ext == ".png") {
+    io::AtomicFile f(out);
+    render::writePng(png(), f.tempPath());
+    f.commit();
+  }
+  if (ext == ".svg" || svg) {
+    fs::path s = out;
+    s.replace_extension(".svg");
+    io::writeFileAtomically(s, render::toSvg(vector()));
+  }
+}
+
 int renderPlotFile(const Options& o, const Built& b, int w, int h) {
   // One panel per coordinate (x, y, z; or the rotation angle), one line per input / motion in its
-  // colour: captured data and key positions dashed, designed motions solid.
+  // colour: captured data and key positions dashed, designed motions solid; one legend panel at
+  // the right listing every series (in columns when many).
   const int panels = o.angles ? 1 : 3;
   const char* names[3] = {"x", "y", "z"};
   bool anyTime = false, anyU = false;
+  // Without times and without designed motions, x is the row; otherwise untimed inputs are spread
+  // over [0, 1] like the motion parameter u of designed motions (seed §5.3).
+  bool anyMotion = false, anyTimed = false;
+  for (const auto& part : b.parts) {
+    anyMotion = anyMotion || part.isMotion;
+    anyTimed = anyTimed || (!part.t.empty() && !part.untimed);
+  }
+  const bool byRow = !anyMotion && !anyTimed;
+  const bool white = o.background == "white";
   std::vector<render::Plot> plots(static_cast<std::size_t>(panels));
+  const std::string unit = b.parts.empty() ? "px" : b.parts.front().unit;
   for (int k = 0; k < panels; ++k) {
     auto& plot = plots[static_cast<std::size_t>(k)];
-    plot.width = std::max(w, 320);
     plot.height = std::max(h / panels, 200);
+    plot.whiteBackground = white;
+    plot.legend = false;
     plot.title = o.angles ? "rotation angle" : std::string("position ") + names[k];
-    const std::string unit = b.parts.empty() ? "px" : b.parts.front().unit;
     plot.ylabel = o.angles ? "angle (deg)" : std::string(names[k]) + " (" + unit + (unit == "m" ? ", camera frame C)" : ", frame W)");
   }
+  std::vector<render::LegendEntry> legend;
   std::size_t idx = 0;
   for (const auto& part : b.parts) {
     std::vector<double> t = part.t;
     if (t.empty()) {
-      // Without times, rows are spread over [0,1] like the motion parameter of designed motions.
       for (std::size_t k = 0; k < part.poses.size(); ++k)
-        t.push_back(part.poses.size() > 1 ? double(k) / double(part.poses.size() - 1) : 0.0);
-      anyU = true;
+        t.push_back(byRow ? double(k) : part.poses.size() > 1 ? double(k) / double(part.poses.size() - 1) : 0.0);
+      anyU = anyU || !byRow;
     } else {
       (part.untimed ? anyU : anyTime) = true;
     }
     const auto series = render::poseSeries(render::toRigid(part.poses), t, part.label, o.angles);
     Rgb color = part.color ? *part.color : paletteColor(idx);
-    if (color == render::colors::kKeyPositions || color == render::colors::kWhite)
+    if (color == render::colors::kKeyPositions || color == render::colors::kWhite ||
+        (white && color == render::colors::kKeyPositionsOnWhite))
       color = Rgb{90, 90, 90};
     ++idx;
+    legend.push_back({part.label, color, !part.isMotion});
     for (int k = 0; k < panels; ++k) {
       auto s = series[static_cast<std::size_t>(o.angles ? 3 : k)];
       s.label = part.label;
@@ -324,16 +372,25 @@ int renderPlotFile(const Options& o, const Built& b, int w, int h) {
       plots[static_cast<std::size_t>(k)].series.push_back(std::move(s));
     }
   }
-  std::vector<render::Image> images;
+  // The legend panel first: the panels take the width it leaves (the figure is --size wide).
+  const render::Rgb fg = white ? render::colors::kBlack : render::colors::kWhite;
+  const int panelHeight = std::max(h / panels, 200);
+  const render::Drawing legendDrawing = render::legendPanel(
+      legend, panelHeight * panels, fg, white ? render::colors::kWhite : render::colors::kBlack,
+      "dashed: data, solid: motions");
+  std::vector<render::Drawing> drawings;
   for (auto& plot : plots) {
-    plot.xlabel = anyTime && !anyU ? "t (s)" : anyTime ? "t (s); inputs without times over [0,1]" : "motion parameter u (no times)";
-    images.push_back(render::renderPlot(plot));
+    plot.width = std::max(320, w - legendDrawing.width);
+    plot.xlabel = byRow ? "row (no times)"
+                  : anyTime && !anyU ? "t (s)"
+                  : anyTime ? "t (s); inputs without times over [0,1]"
+                            : "motion parameter u (no times)";
+    drawings.push_back(render::plotDrawing(plot));
   }
-  io::AtomicFile out(o.output);  // the PNG goes to a temporary renamed over OUT when whole
-  render::writePng(render::stackImages(images), out.tempPath());
-  out.commit();
-  std::cout << "wrote " << o.output << " (" << panels << " panels, " << b.parts.size()
-            << " series each)\n";
+  const render::Drawing figure = render::besideDrawings(render::stackDrawings(drawings), legendDrawing);
+  writeFigure(o.output, o.svg, [&] { return render::rasterize(figure); }, [&] { return figure; });
+  std::cout << "wrote " << o.output << (o.svg ? " and its .svg" : "") << " (" << panels << " panels, "
+            << b.parts.size() << " series each, " << figure.width << "x" << figure.height << ")\n";
   return kOk;
 }
 
@@ -342,26 +399,48 @@ int run(const Options& o) {
   const auto view = render::parseView(o.view);
   if (!view) throw std::invalid_argument("--view '" + o.view + "': use front, side, top or iso");
   const std::string ext = lower(fs::path(o.output).extension().string());
-  if (ext != ".png" && ext != ".mp4")
-    throw std::invalid_argument("-o " + o.output + ": the output must end in .png or .mp4");
-  if (o.plot && ext != ".png") throw std::invalid_argument("--plot writes a .png");
+  if (ext != ".png" && ext != ".svg" && ext != ".mp4")
+    throw std::invalid_argument("-o " + o.output + ": the output must end in .png, .svg or .mp4");
+  if (o.plot && ext == ".mp4") throw std::invalid_argument("--plot writes a .png or .svg");
+  if (o.svg && ext != ".png") throw std::invalid_argument("--svg: writes OUT.svg beside -o OUT.png");
   std::vector<NamedPath> inputs;
   for (const auto& in : o.inputs) inputs.push_back({"input", in});
-  if (int rc = checkPaths("render", inputs, {{"-o", o.output}})) return rc;
+  std::vector<NamedPath> outputs = {{"-o", o.output}};
+  if (o.svg) outputs.push_back({"--svg", fs::path(o.output).replace_extension(".svg").string()});
+  if (int rc = checkPaths("render", inputs, outputs)) return rc;
   Built b = build(o);
   if (o.plot) return renderPlotFile(o, b, w, h);
 
-  render::OffscreenRenderer renderer;
+  // A figure: grid behind the scene, title, legend, scale bar and axes around the 3D view; the
+  // camera framed on everything drawn (glyphs included), so nothing is clipped at the edge.
+  render::FigureOptions fo;
+  fo.title = figureTitle(o);
+  fo.unit = b.parts.empty() ? "px" : b.parts.front().unit;
+  fo.grid = !o.noGrid && !o.bare;
+  if (o.bare) {
+    fo.title.clear();
+    fo.legend = fo.scaleBar = fo.axes = false;
+  }
+  if (fo.grid) render::addGrid(b.scene, *view);
+  const render::FigureLayout layout = render::figureLayout(b.scene, fo, w, h);
   render::OrbitCamera camera;
-  camera.frame(b.scene.bounds(), *view, double(w) / h);
+  camera.frame(render::drawnBounds(b.scene), *view, double(layout.viewW) / layout.viewH);
+  if (ext == ".svg") {  // vector only: no GL needed
+    writeFigure(o.output, false, {}, [&] { return render::figureDrawing(b.scene, camera, layout, fo); });
+    std::cout << "wrote " << o.output << " (" << w << "x" << h << ", " << b.scene.layers.size() << " layers)\n";
+    return kOk;
+  }
+  render::OffscreenRenderer renderer;
   if (fs::path(o.output).has_parent_path()) fs::create_directories(fs::path(o.output).parent_path());
   if (ext == ".png") {
-    io::AtomicFile out(o.output);  // the PNG is written to a temporary (same extension), then renamed
-    render::writePng(renderer.render(b.scene, camera, w, h), out.tempPath());
-    out.commit();
-    std::cout << "wrote " << o.output << " (" << w << "x" << h << ", "
-              << renderer.lastStats().instances << " glyphs, " << b.scene.layers.size()
-              << " layers)\n";
+    writeFigure(o.output, o.svg,
+                [&] {
+                  return render::figureImage(renderer.render(b.scene, camera, layout.viewW, layout.viewH),
+                                             b.scene, camera, layout, fo);
+                },
+                [&] { return render::figureDrawing(b.scene, camera, layout, fo); });
+    std::cout << "wrote " << o.output << (o.svg ? " and its .svg" : "") << " (" << w << "x" << h << ", "
+              << renderer.lastStats().instances << " glyphs, " << b.scene.layers.size() << " layers)\n";
     return kOk;
   }
   // Video: the motions grow pose by pose; the current pose is highlighted.
@@ -386,7 +465,8 @@ int run(const Options& o) {
       layer.poses.resize(std::min(layer.poses.size(), n));
     }
     frame.selected = render::Scene::Selection{longestLayer, frame.layers[longestLayer].poses.size() - 1};
-    video.write(renderer.render(frame, camera, w, h));
+    video.write(render::figureImage(renderer.render(frame, camera, layout.viewW, layout.viewH), frame, camera,
+                                    layout, fo));
     progress.update(static_cast<long>(s + 1));
   }
   progress.finish();
@@ -398,7 +478,7 @@ int run(const Options& o) {
 
 Registrar reg(
     "render",
-    "Render motions to PNG/MP4 headlessly (EGL), or plot them.\n"
+    "Render motions to PNG/SVG/MP4 figures headlessly (EGL), or plot them.\n"
     "  example: dqmotion render table_3_1_planar.csv --motion bspline:3 --motion bezier "
     "--trajectory -o fig.png",
     60, [](CLI::App& app) -> Handler {
@@ -410,13 +490,21 @@ Registrar reg(
       app.add_option("--format", o->format, "format of the inputs (default: recognised from each one's content)")
           ->check(CLI::IsMember({"auto", "csv", "paper-table", "jsonl", "json", "txt", "trc"}))
           ->capture_default_str();
-      app.add_option("-o,--output", o->output, "OUT.png or OUT.mp4")->required();
+      app.add_option("-o,--output", o->output, "OUT.png, OUT.svg (vector graphics) or OUT.mp4")->required();
       app.add_option("--view", o->view, "front | side | top | iso")->capture_default_str();
       app.add_option("--size", o->size, "picture size WxH")->capture_default_str();
       app.add_flag("--frames", o->frames, "draw coordinate frames (x blue, y green, z purple)");
       app.add_flag("--object", o->object, "draw the hand object at the hand poses");
       app.add_flag("--trajectory", o->trajectory, "draw trajectories through the translations");
-      app.add_flag("--white", o->white, "white background (default black)");
+      app.add_option("--background", o->background, "white | black")
+          ->check(CLI::IsMember({"white", "black"}))
+          ->capture_default_str();
+      app.add_flag("--white", o->white, "white background (the default; kept for old scripts)");
+      app.add_option("--title", o->title, "the figure's title (default: the inputs' names)");
+      app.add_flag("--svg", o->svg, "with -o OUT.png: also write OUT.svg, the same figure as vector graphics");
+      app.add_flag("--no-grid", o->noGrid, "3D views: no grid behind the scene");
+      app.add_flag("--bare", o->bare, "3D views: only the view, framed on the scene (no title, legend, grid, "
+                                      "scale bar or axes)");
       app.add_flag("--keys", o->keys, "draw the inputs as key positions (white / black)");
       app.add_option("--density", o->density, "percent of poses drawn as glyphs (1-100)")
           ->check(CLI::Range(1.0, 100.0))
@@ -434,7 +522,10 @@ Registrar reg(
       app.add_option("--fps", o->fps, "video frame rate")->check(CLI::Range(1.0, 240.0))->capture_default_str();
       app.add_flag("--plot", o->plot, "write a plot of coordinates over time instead of a 3D view");
       app.add_flag("--angles", o->angles, "with --plot: plot rotation angles (limb angles)");
-      return [o] { return run(*o); };
+      return [o] {
+        o->white = o->background == "white";
+        return run(*o);
+      };
     });
 
 }  // namespace

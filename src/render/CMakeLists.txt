@@ -17,7 +17,7 @@ if(NOT DQM_BUILD_GUI)
 endif()
 find_package(OpenGL REQUIRED COMPONENTS OpenGL EGL)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs videoio)
-add_library(render color.cpp image.cpp camera.cpp mesh.cpp scene.cpp plot.cpp renderer.cpp
+add_library(render color.cpp image.cpp camera.cpp mesh.cpp scene.cpp plot.cpp drawing.cpp figure.cpp renderer.cpp
   offscreen.cpp)
 add_library(dqm::render ALIAS render)
 target_include_directories(render PUBLIC ${PROJECT_SOURCE_DIR}/include)

@@ -6,8 +6,6 @@
 #include <limits>
 #include <stdexcept>
 
-#include <opencv2/imgproc.hpp>
-
 #include "dqm/geometry/quaternion.hpp"
 
 namespace dqm::render {
@@ -23,8 +21,6 @@ double niceNum(double x, bool round) {
     nf = f <= 1 ? 1 : f <= 2 ? 2 : f <= 5 ? 5 : 10;
   return nf * std::pow(10.0, e);
 }
-
-cv::Scalar bgr(Rgb c) { return cv::Scalar(c.b, c.g, c.r); }
 
 std::string tickLabel(double v, double step) {
   char buf[64];
@@ -51,16 +47,24 @@ std::vector<double> niceTicks(double lo, double hi, int target) {
   return ticks;
 }
 
+namespace {
+std::vector<LegendEntry> legendEntries(const Plot& plot) {
+  std::vector<LegendEntry> e;
+  for (const auto& s : plot.series) e.push_back({s.label, s.color, s.dashed});
+  return e;
+}
+Rgb foreground(const Plot& plot) { return plot.whiteBackground ? colors::kBlack : colors::kWhite; }
+Rgb background(const Plot& plot) { return plot.whiteBackground ? colors::kWhite : colors::kBlack; }
+}  // namespace
+
 std::array<int, 4> plotArea(const Plot& plot) {
   // Margins: left for tick labels + y label, bottom for ticks + x label, top for the title,
-  // right for the legend (as wide as its longest label, at most 45 % of the picture).
-  int legend = 0;
-  for (const auto& s : plot.series) {
-    int base = 0;
-    legend = std::max(legend, cv::getTextSize(s.label, cv::FONT_HERSHEY_SIMPLEX, 0.42, 1, &base).width);
-  }
-  const int right = plot.series.empty() ? 30 : std::min(legend + 50, plot.width * 45 / 100);
-  return {90, 50, plot.width - right, plot.height - 60};
+  // right for the legend panel (every series listed, in as many columns as the height needs).
+  const int top = 44, bottom = plot.height - 56;
+  int right = 24;
+  if (plot.legend && !plot.series.empty())
+    right = legendPanel(legendEntries(plot), bottom - top, foreground(plot), background(plot)).width + 8;
+  return {84, top, std::max(84 + 60, plot.width - right), bottom};
 }
 
 Image stackImages(const std::vector<Image>& images) {
@@ -78,7 +82,7 @@ Image stackImages(const std::vector<Image>& images) {
   return out;
 }
 
-Image renderPlot(const Plot& plot) {
+Drawing plotDrawing(const Plot& plot) {
   if (plot.width < 320 || plot.height < 200)
     throw std::invalid_argument("renderPlot: picture smaller than 320x200");
   double tmin = std::numeric_limits<double>::infinity(), tmax = -tmin, vmin = tmin, vmax = -tmin;
@@ -104,89 +108,39 @@ Image renderPlot(const Plot& plot) {
   const auto xt = niceTicks(tmin, tmax), yt = niceTicks(vmin, vmax);
   const double x0v = xt.front(), x1v = xt.back(), y0v = yt.front(), y1v = yt.back();
   const auto [ax0, ay0, ax1, ay1] = plotArea(plot);
-  const Rgb fg = plot.whiteBackground ? colors::kBlack : colors::kWhite;
+  const Rgb fg = foreground(plot);
   const Rgb grid = plot.whiteBackground ? Rgb{225, 225, 225} : Rgb{60, 60, 60};
-  cv::Mat img(plot.height, plot.width, CV_8UC3,
-              bgr(plot.whiteBackground ? colors::kWhite : colors::kBlack));
-  auto px = [&](double t) {
-    return static_cast<int>(std::lround(ax0 + (t - x0v) / (x1v - x0v) * (ax1 - ax0)));
-  };
-  auto py = [&](double v) {
-    return static_cast<int>(std::lround(ay1 - (v - y0v) / (y1v - y0v) * (ay1 - ay0)));
-  };
-  const int font = cv::FONT_HERSHEY_SIMPLEX;
+  Drawing d;
+  d.width = plot.width;
+  d.height = plot.height;
+  d.background = background(plot);
+  auto px = [&](double t) { return ax0 + (t - x0v) / (x1v - x0v) * (ax1 - ax0); };
+  auto py = [&](double v) { return ay1 - (v - y0v) / (y1v - y0v) * (ay1 - ay0); };
   const double step_x = xt.size() > 1 ? xt[1] - xt[0] : 1, step_y = yt.size() > 1 ? yt[1] - yt[0] : 1;
+  constexpr double kTick = 10, kLabel = 12, kTitle = 14;
   for (double t : xt) {
-    const int x = px(t);
-    cv::line(img, {x, ay0}, {x, ay1}, bgr(grid), 1);
-    cv::line(img, {x, ay1}, {x, ay1 + 6}, bgr(fg), 1);
-    const std::string s = tickLabel(t, step_x);
-    int base = 0;
-    const cv::Size sz = cv::getTextSize(s, font, 0.45, 1, &base);
-    cv::putText(img, s, {x - sz.width / 2, ay1 + 22}, font, 0.45, bgr(fg), 1, cv::LINE_AA);
+    const double x = px(t);
+    d.line({x, double(ay0)}, {x, double(ay1)}, grid);
+    d.line({x, double(ay1)}, {x, ay1 + 6.0}, fg);
+    d.text({x, ay1 + 21.0}, tickLabel(t, step_x), kTick, fg, Anchor::Middle);
   }
   for (double v : yt) {
-    const int y = py(v);
-    cv::line(img, {ax0, y}, {ax1, y}, bgr(grid), 1);
-    cv::line(img, {ax0 - 6, y}, {ax0, y}, bgr(fg), 1);
-    const std::string s = tickLabel(v, step_y);
-    int base = 0;
-    const cv::Size sz = cv::getTextSize(s, font, 0.45, 1, &base);
-    cv::putText(img, s, {ax0 - 10 - sz.width, y + sz.height / 2}, font, 0.45, bgr(fg), 1,
-                cv::LINE_AA);
+    const double y = py(v);
+    d.line({double(ax0), y}, {double(ax1), y}, grid);
+    d.line({ax0 - 6.0, y}, {double(ax0), y}, fg);
+    d.text({ax0 - 10.0, y + kTick / 2}, tickLabel(v, step_y), kTick, fg, Anchor::End);
   }
-  cv::rectangle(img, {ax0, ay0}, {ax1, ay1}, bgr(fg), 1);
-  {
-    int base = 0;
-    const cv::Size sz = cv::getTextSize(plot.xlabel, font, 0.55, 1, &base);
-    cv::putText(img, plot.xlabel, {(ax0 + ax1 - sz.width) / 2, plot.height - 12}, font, 0.55,
-                bgr(fg), 1, cv::LINE_AA);
-    const cv::Size st = cv::getTextSize(plot.title, font, 0.7, 2, &base);
-    cv::putText(img, plot.title, {(ax0 + ax1 - st.width) / 2, 32}, font, 0.7, bgr(fg), 2,
-                cv::LINE_AA);
-  }
-  if (!plot.ylabel.empty()) {
-    // Vertical y label: draw horizontally on a strip and rotate it.
-    int base = 0;
-    const cv::Size sz = cv::getTextSize(plot.ylabel, font, 0.55, 1, &base);
-    cv::Mat strip(sz.height + base + 6, sz.width + 6, CV_8UC3,
-                  bgr(plot.whiteBackground ? colors::kWhite : colors::kBlack));
-    cv::putText(strip, plot.ylabel, {3, sz.height + 3}, font, 0.55, bgr(fg), 1, cv::LINE_AA);
-    cv::Mat rotated;
-    cv::rotate(strip, rotated, cv::ROTATE_90_COUNTERCLOCKWISE);
-    const int top = std::max(0, (ay0 + ay1 - rotated.rows) / 2);
-    if (rotated.rows + top <= img.rows && rotated.cols + 8 <= ax0)
-      rotated.copyTo(img(cv::Rect(8, top, rotated.cols, rotated.rows)));
-  }
-  // Series, clipped to the data area.
-  cv::Mat area = img(cv::Rect(ax0, ay0, ax1 - ax0 + 1, ay1 - ay0 + 1));
+  d.rect({double(ax0), double(ay0)}, {double(ax1), double(ay1)}, fg, false);
+  d.text({(ax0 + ax1) / 2.0, plot.height - 14.0}, plot.xlabel, kLabel, fg, Anchor::Middle);
+  d.text({(ax0 + ax1) / 2.0, 30.0}, plot.title, kTitle, fg, Anchor::Middle, true);
+  if (!plot.ylabel.empty()) d.text({22.0, (ay0 + ay1) / 2.0}, plot.ylabel, kLabel, fg, Anchor::Middle, false, true);
+  // Series: captured data dashed, designed motions solid; sparse data (key positions) marked.
   for (const auto& s : plot.series) {
-    std::vector<cv::Point> run;
+    std::vector<Point2d> run;
     auto flush = [&] {
-      if (run.size() == 1) cv::circle(area, run[0], 3, bgr(s.color), cv::FILLED);
-      double phase = 0;  // dashes: 10 px drawn, 6 px skipped, measured along the line
-      for (std::size_t i = 0; i + 1 < run.size(); ++i) {
-        if (!s.dashed) {
-          cv::line(area, run[i], run[i + 1], bgr(s.color), 2, cv::LINE_AA);
-          continue;
-        }
-        const cv::Point2d a = run[i], b = run[i + 1];
-        const double len = cv::norm(b - a);
-        double at = 0;
-        while (at < len) {
-          const double inPeriod = std::fmod(phase + at, 16.0);
-          const double piece = std::min(len - at, inPeriod < 10 ? 10 - inPeriod : 16 - inPeriod);
-          if (inPeriod < 10) {
-            const cv::Point2d p0 = a + (b - a) * (at / len), p1 = a + (b - a) * ((at + piece) / len);
-            cv::line(area, cv::Point(p0), cv::Point(p1), bgr(s.color), 2, cv::LINE_AA);
-          }
-          at += piece;
-        }
-        phase += len;
-      }
-      // Sparse data (key positions): mark every sample.
+      if (run.size() >= 2) d.polyline(run, s.color, 2, s.dashed);
       if (run.size() < 60)
-        for (const auto& q : run) cv::circle(area, q, 3, bgr(s.color), cv::FILLED, cv::LINE_AA);
+        for (const auto& q : run) d.circle(q, 3, s.color);
       run.clear();
     };
     for (std::size_t i = 0; i < s.t.size(); ++i) {
@@ -194,31 +148,16 @@ Image renderPlot(const Plot& plot) {
         flush();
         continue;
       }
-      run.push_back({px(s.t[i]) - ax0, py(s.v[i]) - ay0});
+      run.push_back({px(s.t[i]), py(s.v[i])});
     }
     flush();
   }
-  // Legend to the right of the data area.
-  int ly = ay0 + 10;
-  for (const auto& s : plot.series) {
-    const int lx = ax1 + 14;
-    if (s.dashed) {
-      cv::line(img, {lx, ly}, {lx + 8, ly}, bgr(s.color), 2);
-      cv::line(img, {lx + 14, ly}, {lx + 22, ly}, bgr(s.color), 2);
-    } else {
-      cv::line(img, {lx, ly}, {lx + 22, ly}, bgr(s.color), 2);
-    }
-    cv::putText(img, s.label, {lx + 28, ly + 5}, font, 0.42, bgr(fg), 1, cv::LINE_AA);
-    ly += 20;
-  }
-  Image out;
-  out.width = img.cols;
-  out.height = img.rows;
-  cv::Mat rgba;
-  cv::cvtColor(img, rgba, cv::COLOR_BGR2RGBA);
-  out.rgba.assign(rgba.data, rgba.data + rgba.total() * 4);
-  return out;
+  if (plot.legend && !plot.series.empty())
+    d.place(legendPanel(legendEntries(plot), ay1 - ay0, fg, d.background), ax1 + 8.0, ay0);
+  return d;
 }
+
+Image renderPlot(const Plot& plot) { return rasterize(plotDrawing(plot)); }
 
 std::vector<Series> poseSeries(const std::vector<RigidTransform>& poses,
                                const std::vector<double>& t, const std::string& prefix,

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "dqm/geometry/dual_quaternion.hpp"
+#include "dqm/render/drawing.hpp"
 #include "dqm/render/image.hpp"
 
 namespace dqm::render {
@@ -23,6 +24,9 @@ struct Plot {
   std::vector<Series> series;
   int width = 900, height = 540;
   bool whiteBackground = true;
+  /// A legend panel right of the data area listing every series (columns as the height needs);
+  /// false: none (a figure of stacked panels shares one legend, see legendPanel()).
+  bool legend = true;
 };
 
 /// "Nice" axis ticks covering [lo, hi] with about `target` intervals (Heckbert, "Nice numbers for
@@ -33,6 +37,8 @@ std::vector<double> niceTicks(double lo, double hi, int target = 6);
 /// Where the plot data area is: see plotArea(). Throws std::invalid_argument when a series' t and
 /// v differ in length.
 Image renderPlot(const Plot& plot);
+/// The same plot as a vector drawing (renderPlot rasterises it; toSvg writes it as SVG).
+Drawing plotDrawing(const Plot& plot);
 
 /// The pixel rectangle (x0, y0, x1, y1) of the data area of a plot of this size.
 std::array<int, 4> plotArea(const Plot& plot);
