@@ -131,12 +131,13 @@ int runDemo(DemoArgs a) {
         std::vector<std::string> args = {"render", printed.string(),
                                          "--keys", "--trajectory", "--view", hand ? "iso" : "front",
                                          "--motion", "screw", "--motion", "bezier", "--motion", "bspline:3",
-                                         "--motion", "interpolate:3:chord", "-o", png.string()};
+                                         "--motion", "interpolate:3:chord", "-o", png.string(), "--svg"};
         if (hand) args.insert(args.begin() + 2, "--frames");
         const int rc = runSelf(args, log);
-        if (rc == 0 && fs::exists(png))
+        if (rc == 0 && fs::exists(png)) {
           w.files.push_back(png);
-        else
+          if (fs::exists(dir / "motions.svg")) w.files.push_back(dir / "motions.svg");
+        } else
           w.skipped.push_back("picture of " + std::string(name) + ": dqmotion render exited " +
                               std::to_string(rc) + " (see " + log.string() + ")");
       }

@@ -514,10 +514,14 @@ void renderPictures(const fs::path& dir, const io::TrackSet& captured, Written& 
     a.insert(a.end(), args.begin(), args.end());
     a.push_back("-o");
     a.push_back(out.string());
+    a.push_back("--svg");  // the same figure as vector graphics beside the PNG (issue 15)
     const int rc = runSelf(a, log);
-    if (rc == 0 && fs::exists(out))
+    fs::path svg = out;
+    svg.replace_extension(".svg");
+    if (rc == 0 && fs::exists(out)) {
       w.files.push_back(out);
-    else
+      if (fs::exists(svg)) w.files.push_back(svg);
+    } else
       w.skipped.push_back(what + " (" + out.filename().string() + "): dqmotion render exited " +
                           std::to_string(rc) + ", see " + log.string());
   };

@@ -56,7 +56,7 @@ if(n LESS 40)
 endif()
 foreach(f tables/table_3_1_planar/session.json tables/table_4_2_spine/table_4_2_spine-bspline-p3.csv
           arm_raise/session.json arm_raise/joints.trc arm_raise/right-upper-arm-key-positions.csv
-          arm_raise/limb-motions.png)
+          arm_raise/limb-motions.png arm_raise/limb-motions.svg tables/table_4_2_spine/motions.svg)
   if(NOT EXISTS ${WORK}/demo/${f})
     message(FATAL_ERROR "demo did not write ${f}")
   endif()

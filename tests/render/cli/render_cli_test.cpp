@@ -6,6 +6,8 @@
 
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
+#include <set>
 #include <string>
 
 #include <opencv2/videoio.hpp>
@@ -13,9 +15,11 @@
 #include "common/paper_tables.hpp"
 #include "dqm/io/convert.hpp"
 #include "dqm/render/camera.hpp"
+#include "dqm/render/figure.hpp"
 #include "dqm/render/image.hpp"
 #include "dqm/render/scene.hpp"
 #include "render/gl_support.hpp"
+#include "render/svg_check.hpp"
 #if DQM_TEST_HAVE_MOTION
 #include "dqm/motion/motion.hpp"
 #endif
@@ -61,18 +65,19 @@ std::vector<RigidTransform> tablePoses() { return toRigid(tableKeys()); }
 TEST(RenderCli, TrajectoryOfTable31WhereItProjects) {
   REQUIRE_GL();
   const auto out = tmp("traj.png");
-  ASSERT_EQ(run(kTable + " --trajectory --density 1 --size 400x300 -o " + out.string()), 0);
+  ASSERT_EQ(run(kTable + " --trajectory --density 1 --bare --background black --size 400x300 -o " + out.string()), 0);
   const Image img = readImage(out);
   ASSERT_EQ(img.width, 400);
   ASSERT_EQ(img.height, 300);
   EXPECT_EQ(img.at(0, 0), colors::kBlack);
   EXPECT_EQ(img.at(399, 299), colors::kBlack);
-  // The command frames the translations' bounding box in the front view: so does this test.
+  // The command frames everything drawn (the translations and the frames' extents) in the front
+  // view: so does this test.
   const auto poses = tablePoses();
   Scene s;
   s.layers.push_back({"", poses});
   OrbitCamera cam;
-  cam.frame(s.bounds(), View::Front, 400.0 / 300.0);
+  cam.frame(drawnBounds(s), View::Front, 400.0 / 300.0);
   int hits = 0;
   for (std::size_t i = 0; i + 1 < poses.size(); ++i) {
     const auto p = cam.project(0.5 * (poses[i].d + poses[i + 1].d), 400, 300);
@@ -109,7 +114,7 @@ TEST(RenderCli, WhiteBackgroundAndViews) {
 TEST(RenderCli, OverlaidMotionsInSeedColours) {
   REQUIRE_GL();
   const auto out = tmp("motions.png");
-  ASSERT_EQ(run(kTable + " --motion bezier --motion bspline:3 --density 5 --size 480x360 -o " +
+  ASSERT_EQ(run(kTable + " --motion bezier --motion bspline:3 --density 5 --bare --background black --size 480x360 -o " +
                 out.string()),
             0);
   const Image img = readImage(out);
@@ -126,7 +131,7 @@ TEST(RenderCli, OverlaidMotionsInSeedColours) {
     s.layers.push_back({"m", motions.back()});
   }
   OrbitCamera cam;
-  cam.frame(s.bounds(), View::Front, 480.0 / 360.0);
+  cam.frame(drawnBounds(s), View::Front, 480.0 / 360.0);
   const Rgb want[2] = {colors::kBezier, colors::kBSplineApprox};
   for (int m = 0; m < 2; ++m) {
     int hits = 0, total = 0;
@@ -162,6 +167,9 @@ TEST(RenderCli, BadInputsGiveDocumentedExitCodes) {
   EXPECT_EQ(run(kTable + " --size 12 -o " + out.string()), 2);
   EXPECT_EQ(run(kTable + " --view diagonal -o " + out.string()), 2);
   EXPECT_EQ(run(kTable + " -o " + tmp("x.gif").string()), 2);
+  EXPECT_EQ(run(kTable + " --svg -o " + tmp("x.mp4").string()), 2);  // --svg goes beside a .png
+  EXPECT_EQ(run(kTable + " --plot -o " + tmp("p.mp4").string()), 2);
+  EXPECT_EQ(run(kTable + " --background grey -o " + out.string()), 1);  // not white | black: usage
   EXPECT_EQ(run(kTable + " --density 0 -o " + out.string()), 1);  // out of range: usage
   EXPECT_EQ(run(kTable), 1);                                       // -o missing
   const auto junk = tmp("junk.csv");
@@ -172,4 +180,117 @@ TEST(RenderCli, BadInputsGiveDocumentedExitCodes) {
   }
   EXPECT_EQ(run(junk.string() + " -o " + out.string()), 2);
   EXPECT_FALSE(fs::exists(out));
+}
+
+// ---- figures for papers (issue 15) -------------------------------------------------------------
+
+namespace {
+using dqm::render::testing::elementsNamed;
+using dqm::render::testing::hexColour;
+using dqm::render::testing::parseXml;
+using dqm::render::testing::XmlElement;
+
+std::vector<XmlElement> readSvg(const fs::path& p) {
+  std::ifstream in(p);
+  const std::string text((std::istreambuf_iterator<char>(in)), {});
+  std::vector<XmlElement> all;
+  std::string why;
+  EXPECT_TRUE(parseXml(text, all, &why)) << p << ": " << why;
+  return all;
+}
+std::set<std::string> svgTexts(const std::vector<XmlElement>& all) {
+  std::set<std::string> out;
+  for (const auto& e : elementsNamed(all, "text")) out.insert(e.text);
+  return out;
+}
+int strokes(const std::vector<XmlElement>& all, Rgb c) {
+  int n = 0;
+  for (const auto& e : elementsNamed(all, "polyline")) n += e.attrs.count("stroke") && e.attrs.at("stroke") == hexColour(c) ? 1 : 0;
+  return n;
+}
+bool borderIs(const Image& img, Rgb bg, int band) {
+  for (int y = 0; y < img.height; ++y)
+    for (int x = 0; x < img.width; ++x)
+      if ((x < band || y < band || x >= img.width - band || y >= img.height - band) && img.at(x, y) != bg) return false;
+  return true;
+}
+}  // namespace
+
+TEST(RenderCliFigure, SvgWithoutGlListsEveryMotionInItsColour) {
+  // -o x.svg projects on the CPU: no GL context needed.
+  const auto svg = tmp("fig.svg");
+  ASSERT_EQ(run(kTable + " --keys --trajectory --motion screw --motion bezier --motion bspline:3 "
+                         "--motion interpolate:3:chord --size 800x500 -o " + svg.string()),
+            0);
+  const auto all = readSvg(svg);
+  ASSERT_FALSE(all.empty());
+  EXPECT_EQ(all.front().attrs.at("width"), "800");
+  EXPECT_TRUE(elementsNamed(all, "image").empty());
+  // White background (the default): the first shape is a white rectangle over the whole picture.
+  ASSERT_FALSE(elementsNamed(all, "rect").empty());
+  EXPECT_EQ(elementsNamed(all, "rect")[0].attrs.at("fill"), "#ffffff");
+  const auto t = svgTexts(all);
+  for (const char* want : {"table_3_1_planar", "table_3_1_planar screw", "table_3_1_planar bezier",
+                           "table_3_1_planar bspline p=3", "table_3_1_planar interpolate p=3"})
+    EXPECT_EQ(t.count(want), 1u) << want;
+  // Each motion drawn in its seed colour (its trajectory's segments), and its swatch too.
+  for (Rgb c : {colors::kScrew, colors::kBezier, colors::kBSplineApprox, colors::kBSplineInterp})
+    EXPECT_GT(strokes(all, c), 50) << hexColour(c);
+  // Black on request.
+  const auto black = tmp("black.svg");
+  ASSERT_EQ(run(kTable + " --background black -o " + black.string()), 0);
+  EXPECT_EQ(elementsNamed(readSvg(black), "rect")[0].attrs.at("fill"), "#000000");
+}
+
+TEST(RenderCliFigure, PngWithSvgBesideWhiteByDefault) {
+  REQUIRE_GL();
+  const auto png = tmp("both.png");
+  ASSERT_EQ(run(kTable + " --frames --motion bezier --svg --size 640x400 -o " + png.string()), 0);
+  const Image img = readImage(png);
+  EXPECT_EQ(img.width, 640);
+  EXPECT_EQ(img.height, 400);
+  EXPECT_EQ(img.at(0, 0), colors::kWhite);
+  EXPECT_EQ(img.at(639, 399), colors::kWhite);
+  EXPECT_GT(dqm::render::testing::countShade(img, colors::kBezier, 0.8), 100);
+  const auto all = readSvg(tmp("both.svg"));
+  EXPECT_EQ(svgTexts(all).count("table_3_1_planar bezier"), 1u);
+  EXPECT_GT(strokes(all, colors::kBezier), 50);
+  const auto black = tmp("black.png");
+  ASSERT_EQ(run(kTable + " --background black -o " + black.string()), 0);
+  EXPECT_EQ(readImage(black).at(0, 0), colors::kBlack);
+}
+
+TEST(RenderCliFigure, LimbTableFramedWithNothingAtTheBorder) {
+  // Demo table_4_2_spine was clipped: its cylinders reach beyond the translations' box.
+  REQUIRE_GL();
+  const std::string spine = dqm::testing::paperTable("table_4_2_spine.csv");
+  for (const char* view : {"front", "iso"}) {
+    const auto png = tmp(std::string("spine_") + view + ".png");
+    ASSERT_EQ(run(spine + " --keys --trajectory --bare --view " + view + " --motion bspline:3 --size 400x300 -o " +
+                  png.string()),
+              0);
+    const Image img = readImage(png);
+    EXPECT_TRUE(borderIs(img, colors::kWhite, 3)) << view;
+    int drawn = 0;
+    for (int y = 0; y < img.height; ++y)
+      for (int x = 0; x < img.width; ++x) drawn += img.at(x, y) != colors::kWhite ? 1 : 0;
+    EXPECT_GT(drawn, 2000) << view;
+  }
+}
+
+TEST(RenderCliFigure, PlotSvgAxesUnitsAndLegend) {
+  const auto svg = tmp("plot.svg");
+  ASSERT_EQ(run(kTable + " --plot --motion bezier --motion bspline:3 --size 900x600 -o " + svg.string()), 0);
+  const auto all = readSvg(svg);
+  const auto t = svgTexts(all);
+  for (const char* want : {"position x", "position y", "position z", "x (px, frame W)", "table_3_1_planar",
+                           "table_3_1_planar bezier", "table_3_1_planar bspline p=3"})
+    EXPECT_EQ(t.count(want), 1u) << want;
+  // A paper table has no times: the motions' parameter u is the x axis.
+  EXPECT_EQ(t.count("motion parameter u (no times)"), 3u);
+  EXPECT_GT(strokes(all, colors::kBezier), 3);  // three panels and the swatch
+  // A timed capture: seconds.
+  const auto timed = tmp("timed.svg");
+  ASSERT_EQ(run(std::string(DQM_DATA_DIR) + "/captures/vtest_head_px.csv" + " --plot -o " + timed.string()), 0);
+  EXPECT_EQ(svgTexts(readSvg(timed)).count("t (s)"), 3u);
 }
