@@ -3,6 +3,7 @@
 #include "common/paper_tables.hpp"
 #include "common/scratch_dir.hpp"
 #include "controller.hpp"
+#include "video_overlay.hpp"
 
 #include <gtest/gtest.h>
 
@@ -1182,4 +1183,62 @@ TEST(ControllerCameraFrame, LiveSmoothingInCSteadiesTheDepthOfAStillHand) {
   EXPECT_GT(maxShift, 1e-4);
   EXPECT_LT(maxShift, 0.05);
   EXPECT_LT(smoothErr, 0.8 * rawErr);  // jittery depth is steadier smoothed
+}
+
+// ---- the video pane's overlay: skeleton lines and the countdown digit (issue 15) ----------------
+
+TEST(VideoOverlay, SkeletonSegmentsBetweenSeenLandmarks) {
+  VideoOverlay o;
+  EXPECT_TRUE(videoPoseSegments(o).empty());  // no body
+  for (int i = 0; i < 33; ++i) o.pose.push_back({10.0 * i, 5.0 * i});
+  const auto all = videoPoseSegments(o);  // no visibilities: every connection
+  EXPECT_EQ(all.size(), 35u);              // MediaPipe's POSE_CONNECTIONS
+  // Shoulder to shoulder (11-12) is one of them, between those landmarks' points.
+  bool shoulders = false;
+  for (const auto& s : all) shoulders = shoulders || (s[0] == o.pose[11] && s[1] == o.pose[12]);
+  EXPECT_TRUE(shoulders);
+  // Landmarks not seen (visibility < 0.5: the legs out of the picture) drop their segments.
+  o.poseVisibility.assign(33, 1.0);
+  for (int i = 25; i < 33; ++i) o.poseVisibility[static_cast<std::size_t>(i)] = 0.1;
+  const auto seen = videoPoseSegments(o);
+  EXPECT_EQ(seen.size(), 35u - 10u);  // 25..32 touch 10 connections (23-25, 24-26 and the 8 below)
+  for (const auto& s : seen)
+    for (const auto& p : s) EXPECT_LT(p[0], 250.0);  // no landmark from 25 on
+  o.pose.pop_back();
+  EXPECT_TRUE(videoPoseSegments(o).empty());  // not a whole body
+}
+
+TEST(VideoOverlay, CountdownDigitLargeAndCentredInTheCircle) {
+  VideoOverlay o;
+  o.showCircle = true;
+  o.cx = 500;
+  o.cy = 120;
+  o.r = 60;
+  o.phase = "waiting";
+  EXPECT_FALSE(countdownDigit(o));
+  o.phase = "countdown";
+  o.secondsLeft = 4.2;
+  const auto d = countdownDigit(o);
+  ASSERT_TRUE(d);
+  EXPECT_EQ(d->text, "5");  // whole seconds left, rounded up
+  EXPECT_EQ(d->cx, 500);    // the circle's centre, not the picture's
+  EXPECT_EQ(d->cy, 120);
+  EXPECT_NEAR(d->height, 1.4 * 60, 1e-12);  // large: the digit's glyph about one radius tall
+  o.secondsLeft = 0.01;
+  EXPECT_EQ(countdownDigit(o)->text, "1");
+  o.secondsLeft = std::nan("");
+  EXPECT_EQ(countdownDigit(o)->text, "1");
+  o.r = 0;
+  EXPECT_FALSE(countdownDigit(o));
+  o.r = 60;
+  o.showCircle = false;
+  EXPECT_FALSE(countdownDigit(o));
+}
+
+TEST(VideoOverlay, ControllerCarriesTheLandmarksVisibility) {
+  Controller c;
+  c.setLandmarks(studio::testdata::makeSequence().frames, "synthetic");
+  const VideoOverlay o = c.videoOverlay();
+  if (o.pose.empty()) GTEST_SKIP() << "the synthetic sequence has no body";
+  EXPECT_EQ(o.poseVisibility.size(), o.pose.size());
 }

@@ -22,6 +22,7 @@
 #endif
 
 #include "common/paper_tables.hpp"
+#include "common/video_read_back.hpp"
 #include "common/scratch_dir.hpp"
 #include "dqm/io/convert.hpp"
 #include "dqm/io/journal.hpp"
@@ -543,3 +544,40 @@ TEST(StudioApp, ATruncatedVideoIsReportedAndTheAppStaysUsable) {
   EXPECT_EQ(io::readTracks(csv).tracks.at(0).present(), studio::testdata::makeSequence().frames.size());
 }
 #endif
+
+// ---- the 3D view's video from inside the running studio (issue 15) -----------------------------
+
+TEST(StudioApp, ExportVideoUsesTheWindowsContext) {
+  // Before, export-video made a second, headless EGL context, which cannot be made current beside
+  // the window's (EGL_BAD_ACCESS), and the script aborted. Now the window's own context renders
+  // into an offscreen framebuffer feeding render::VideoWriter (H.264).
+  if (!haveXvfb()) GTEST_SKIP() << "Xvfb is not installed";
+  const fs::path mp4 = tmpDir() / "view.mp4", log = tmpDir() / "video_log.txt";
+  fs::remove(mp4);
+  const std::string script =
+      "import " + kTable + "\n"
+      "motion bezier\n"
+      "show trajectory on\n"
+      "export-video " + mp4.string() + "\n"
+      "print-status\n";
+  const int rc = runStudio(script, {}, "1280x800", "", log);
+  if (rc == 3) GTEST_SKIP() << "no OpenGL window could be made: " << readText(log);
+  ASSERT_EQ(rc, 0) << readText(log);
+  EXPECT_EQ(readText(log).find("EGL"), std::string::npos) << readText(log);
+  const auto v = dqm::test::readBack(mp4, true);
+  EXPECT_EQ(v.fourcc, "avc1");
+  EXPECT_EQ(v.width, 640);
+  EXPECT_EQ(v.height, 480);
+  // The bezier motion's 101 samples grow pose by pose: one frame each (at most 300 frames).
+  EXPECT_EQ(v.frames, 101) << readText(log);
+  ASSERT_FALSE(v.images.empty());
+  // The last frame shows the whole motion in the seed's bezier red on the 3D view's background.
+  const cv::Mat& last = v.images.back();
+  int red = 0;
+  for (int y = 0; y < last.rows; ++y)
+    for (int x = 0; x < last.cols; ++x) {
+      const auto p = last.at<cv::Vec3b>(y, x);  // BGR
+      red += p[2] > 150 && p[1] < 80 && p[0] < 80 ? 1 : 0;
+    }
+  EXPECT_GT(red, 200);
+}
