@@ -5,6 +5,7 @@
 #include <fstream>
 #include <functional>
 #include <iostream>
+#include <map>
 #include <optional>
 #include <sstream>
 #include <string>
@@ -25,6 +26,9 @@
 #include "dqm/render/scene.hpp"
 #if DQM_HAVE_MOTION
 #include "dqm/motion/motion.hpp"
+#endif
+#if DQM_HAVE_CAPTURE
+#include "dqm/capture/body_parts.hpp"
 #endif
 #endif
 
@@ -168,6 +172,89 @@ std::pair<int, int> parseSize(const std::string& s) {
   return {w, h};
 }
 
+/// The limbs' lengths (W units) from the inputs themselves, by name: a limb's child joint is the
+/// parent point of the limb that follows it (upper arm -> lower arm; spine -> the hips' midpoint;
+/// body_parts.cpp's landmark pairs), the median over the rows both have (same time, or same row
+/// when untimed). A limb whose child starts no limb (lower arm, lower leg) gets its upper limb's
+/// length times the segment ratio of Winter, "Biomechanics and Motor Control of Human Movement"
+/// (4th ed., 2009), fig. 4.1: forearm 0.146 H / upper arm 0.186 H, leg 0.246 H / thigh 0.245 H.
+/// Limbs not found: absent (the renderer's default length).
+std::map<std::string, double> limbLengths(const std::vector<InputPart>& inputs) {
+  std::map<std::string, double> out;
+#if DQM_HAVE_CAPTURE
+  std::map<std::string, const InputPart*> byName;
+  for (const auto& p : inputs)
+    if (p.kind == PartKind::Limb && !p.isMotion) byName.emplace(lower(p.label), &p);
+  // The limb whose parent point is landmark k on its own (both of its parent pair are k).
+  auto startingAt = [&](int k) -> const InputPart* {
+    for (const auto& l : capture::allLimbs())
+      if (l.parent[0] == k && l.parent[1] == k) {
+        const auto it = byName.find(std::string(l.name));
+        return it == byName.end() ? nullptr : it->second;
+      }
+    return nullptr;
+  };
+  auto rowOf = [](const InputPart& a, std::size_t i, const InputPart& b) -> std::optional<std::size_t> {
+    if (!a.t.empty() && !b.t.empty()) {
+      const auto it = std::lower_bound(b.t.begin(), b.t.end(), a.t[i]);
+      if (it != b.t.end() && *it == a.t[i]) return static_cast<std::size_t>(it - b.t.begin());
+      return std::nullopt;
+    }
+    if (a.poses.size() == b.poses.size()) return i;
+    return std::nullopt;
+  };
+  for (const auto& l : capture::allLimbs()) {
+    const auto it = byName.find(std::string(l.name));
+    if (it == byName.end()) continue;
+    const InputPart& limb = *it->second;
+    const InputPart* c0 = startingAt(l.child[0]);
+    const InputPart* c1 = startingAt(l.child[1]);
+    if (!c0 || !c1) continue;
+    std::vector<double> len;
+    for (std::size_t i = 0; i < limb.poses.size(); ++i) {
+      const auto i0 = rowOf(limb, i, *c0), i1 = rowOf(limb, i, *c1);
+      if (!i0 || !i1) continue;
+      const Vec3 child = 0.5 * (rigidFromDualQuat(c0->poses[*i0]).d + rigidFromDualQuat(c1->poses[*i1]).d);
+      len.push_back((child - rigidFromDualQuat(limb.poses[i]).d).norm());
+    }
+    if (len.empty()) continue;
+    std::nth_element(len.begin(), len.begin() + static_cast<std::ptrdiff_t>(len.size() / 2), len.end());
+    if (len[len.size() / 2] > 0) out[lower(std::string(l.name))] = len[len.size() / 2];
+  }
+  const std::pair<const char*, const char*> lowerOf[] = {{"right lower arm", "right upper arm"},
+                                                         {"left lower arm", "left upper arm"},
+                                                         {"right lower leg", "right upper leg"},
+                                                         {"left lower leg", "left upper leg"}};
+  for (const auto& [lo, up] : lowerOf) {
+    const auto u = out.find(up);
+    if (out.count(lo) || u == out.end()) continue;
+    out[lo] = u->second * (std::string(lo).find("arm") != std::string::npos ? 0.146 / 0.186 : 0.246 / 0.245);
+  }
+#else
+  (void)inputs;
+#endif
+  return out;
+}
+
+/// Body context for limb pictures: every input limb at its middle row as a faint line from its
+/// parent point along R (0, -1, 0) for its length (SPEC §3 limb pose), drawn behind the limbs.
+std::optional<render::LineLayer> bodyContext(const std::vector<InputPart>& inputs,
+                                             const std::map<std::string, double>& lengths, bool white) {
+  render::LineLayer skeleton;
+  skeleton.strip = false;
+  skeleton.color = white ? Rgb{185, 185, 185} : Rgb{95, 95, 95};
+  for (const auto& p : inputs) {
+    if (p.kind != PartKind::Limb || p.isMotion || p.poses.empty()) continue;
+    const auto len = lengths.find(lower(p.label));
+    if (len == lengths.end()) continue;
+    const RigidTransform T = rigidFromDualQuat(p.poses[p.poses.size() / 2]);
+    skeleton.points.push_back(T.d);
+    skeleton.points.push_back(T.d + T.R * Vec3(0, -len->second, 0));
+  }
+  if (skeleton.points.size() < 4) return std::nullopt;  // one limb is no body
+  return skeleton;
+}
+
 /// A layer per input part, plus the designed motions of each part.
 struct Built {
   render::Scene scene;
@@ -186,6 +273,8 @@ Built build(const Options& o) {
   if (!requests.empty()) throw std::runtime_error("--motion: this build has no motion library");
 #endif
   std::size_t colorIndex = 0;
+  const auto lengths = limbLengths(inputs);
+  if (auto skeleton = bodyContext(inputs, lengths, o.white)) b.scene.lines.push_back(std::move(*skeleton));
   for (const auto& part : inputs) {
     render::PoseLayer layer;
     layer.name = part.label;
@@ -199,7 +288,12 @@ Built build(const Options& o) {
       case PartKind::Hand:
         layer.glyph = o.object ? (o.frames ? Glyph::FrameAndObject : Glyph::Object) : Glyph::Frame;
         break;
-      case PartKind::Limb: layer.glyph = Glyph::Cylinder; break;
+      case PartKind::Limb: {
+        layer.glyph = Glyph::Cylinder;
+        const auto len = lengths.find(lower(part.label));
+        if (len != lengths.end()) layer.limbLength = len->second;
+        break;
+      }
       case PartKind::Joint: layer.glyph = Glyph::Point; break;
     }
     if (o.frames && part.kind != PartKind::Hand) layer.glyph = Glyph::Frame;
