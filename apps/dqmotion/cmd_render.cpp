@@ -380,6 +380,17 @@ Built build(const Options& o) {
     }
 #endif
   }
+  if (inputs.size() == 1) {
+    // One input: its name is the title; the legend says what each layer is ("key positions",
+    // "bezier", "bspline p=3") instead of repeating the name.
+    const std::string prefix = inputs.front().label + " ";
+    for (std::size_t i = 0; i < b.parts.size(); ++i) {
+      std::string& label = b.parts[i].label;
+      if (b.parts[i].isMotion && label.rfind(prefix, 0) == 0) label = label.substr(prefix.size());
+      else if (i == 0 && (o.keys || !requests.empty())) label = "key positions";
+      b.scene.layers[i].name = label;
+    }
+  }
   b.scene.whiteBackground = o.white;  // --background (white by default: figures for papers)
   b.scene.density = std::clamp(o.density, 1.0, 100.0) / 100.0;
   b.scene.objectSize = std::clamp(o.objectSize, 1.0, 100.0) / 100.0;
@@ -518,7 +529,7 @@ int run(const Options& o) {
   if (fo.grid) render::addGrid(b.scene, *view);
   const render::FigureLayout layout = render::figureLayout(b.scene, fo, w, h);
   render::OrbitCamera camera;
-  camera.frame(render::drawnBounds(b.scene), *view, double(layout.viewW) / layout.viewH);
+  render::frameTightly(camera, render::drawnBounds(b.scene), *view, layout.viewW, layout.viewH);
   if (ext == ".svg") {  // vector only: no GL needed
     writeFigure(o.output, false, {}, [&] { return render::figureDrawing(b.scene, camera, layout, fo); });
     std::cout << "wrote " << o.output << " (" << w << "x" << h << ", " << b.scene.layers.size() << " layers)\n";

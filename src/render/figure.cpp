@@ -146,6 +146,38 @@ Box3 drawnBounds(const Scene& scene) {
   return box;
 }
 
+void frameTightly(OrbitCamera& camera, const Box3& box, View view, int width, int height, double fill) {
+  camera.frame(box, view, double(width) / std::max(height, 1));
+  if (box.isEmpty() || !(box.diagonal().norm() > 0)) return;
+  for (int iter = 0; iter < 6; ++iter) {
+    double x0 = 1e300, x1 = -1e300, y0 = 1e300, y1 = -1e300;
+    bool behind = false;
+    for (int k = 0; k < 8; ++k) {
+      const auto p = camera.project(box.corner(static_cast<Box3::CornerType>(k)), width, height);
+      if (!p) {
+        behind = true;
+        break;
+      }
+      x0 = std::min(x0, p->x());
+      x1 = std::max(x1, p->x());
+      y0 = std::min(y0, p->y());
+      y1 = std::max(y1, p->y());
+    }
+    if (behind) {
+      camera.distance *= 2;
+      continue;
+    }
+    // Centre: move the target onto the projected centre (pan(dx, dy) moves the picture by the drag,
+    // so the opposite of the centre's offset from the middle of the picture).
+    camera.pan(width / 2.0 - (x0 + x1) / 2, height / 2.0 - (y0 + y1) / 2, height);
+    // Scale: the projected size is about inversely proportional to the distance.
+    const double span = std::max((x1 - x0) / width, (y1 - y0) / height);
+    if (!(span > 0)) break;
+    camera.distance *= span / fill;
+  }
+  camera.setHome();
+}
+
 Drawing sceneDrawing(const Scene& scene, const OrbitCamera& camera, int width, int height) {
   Drawing d;
   d.width = width;

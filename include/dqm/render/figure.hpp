@@ -38,6 +38,12 @@ double addGrid(Scene& scene, View view);
 /// ends, object size), so a camera framed on it clips nothing.
 Box3 drawnBounds(const Scene& scene);
 
+/// Point the camera along `view` and frame `box` tightly: OrbitCamera::frame (the bounding sphere),
+/// then a few steps that centre the box's projected corners in the picture and scale the distance
+/// until they span `fill` of its width or height (whichever is reached first), so every corner
+/// stays inside with a margin of (1 - fill) / 2 on the tighter side.
+void frameTightly(OrbitCamera& camera, const Box3& box, View view, int width, int height, double fill = 0.88);
+
 /// The scene projected by the camera into a width x height picture as vector items, far to near
 /// (painter's algorithm), on the scene's background.
 Drawing sceneDrawing(const Scene& scene, const OrbitCamera& camera, int width, int height);

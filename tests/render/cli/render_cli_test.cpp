@@ -77,7 +77,7 @@ TEST(RenderCli, TrajectoryOfTable31WhereItProjects) {
   Scene s;
   s.layers.push_back({"", poses});
   OrbitCamera cam;
-  cam.frame(drawnBounds(s), View::Front, 400.0 / 300.0);
+  frameTightly(cam, drawnBounds(s), View::Front, 400, 300);
   int hits = 0;
   for (std::size_t i = 0; i + 1 < poses.size(); ++i) {
     const auto p = cam.project(0.5 * (poses[i].d + poses[i + 1].d), 400, 300);
@@ -131,7 +131,7 @@ TEST(RenderCli, OverlaidMotionsInSeedColours) {
     s.layers.push_back({"m", motions.back()});
   }
   OrbitCamera cam;
-  cam.frame(drawnBounds(s), View::Front, 480.0 / 360.0);
+  frameTightly(cam, drawnBounds(s), View::Front, 480, 360);
   const Rgb want[2] = {colors::kBezier, colors::kBSplineApprox};
   for (int m = 0; m < 2; ++m) {
     int hits = 0, total = 0;
@@ -230,8 +230,8 @@ TEST(RenderCliFigure, SvgWithoutGlListsEveryMotionInItsColour) {
   ASSERT_FALSE(elementsNamed(all, "rect").empty());
   EXPECT_EQ(elementsNamed(all, "rect")[0].attrs.at("fill"), "#ffffff");
   const auto t = svgTexts(all);
-  for (const char* want : {"table_3_1_planar", "table_3_1_planar screw", "table_3_1_planar bezier",
-                           "table_3_1_planar bspline p=3", "table_3_1_planar interpolate p=3"})
+  // One input: its name is the title, the legend says what each layer is.
+  for (const char* want : {"table_3_1_planar", "key positions", "screw", "bezier", "bspline p=3", "interpolate p=3"})
     EXPECT_EQ(t.count(want), 1u) << want;
   // Each motion drawn in its seed colour (its trajectory's segments), and its swatch too.
   for (Rgb c : {colors::kScrew, colors::kBezier, colors::kBSplineApprox, colors::kBSplineInterp})
@@ -253,7 +253,7 @@ TEST(RenderCliFigure, PngWithSvgBesideWhiteByDefault) {
   EXPECT_EQ(img.at(639, 399), colors::kWhite);
   EXPECT_GT(dqm::render::testing::countShade(img, colors::kBezier, 0.8), 100);
   const auto all = readSvg(tmp("both.svg"));
-  EXPECT_EQ(svgTexts(all).count("table_3_1_planar bezier"), 1u);
+  EXPECT_EQ(svgTexts(all).count("bezier"), 1u);
   EXPECT_GT(strokes(all, colors::kBezier), 50);
   const auto black = tmp("black.png");
   ASSERT_EQ(run(kTable + " --background black -o " + black.string()), 0);
@@ -283,8 +283,8 @@ TEST(RenderCliFigure, PlotSvgAxesUnitsAndLegend) {
   ASSERT_EQ(run(kTable + " --plot --motion bezier --motion bspline:3 --size 900x600 -o " + svg.string()), 0);
   const auto all = readSvg(svg);
   const auto t = svgTexts(all);
-  for (const char* want : {"position x", "position y", "position z", "x (px, frame W)", "table_3_1_planar",
-                           "table_3_1_planar bezier", "table_3_1_planar bspline p=3"})
+  for (const char* want : {"position x", "position y", "position z", "x (px, frame W)", "key positions", "bezier",
+                           "bspline p=3"})
     EXPECT_EQ(t.count(want), 1u) << want;
   // A paper table has no times: the motions' parameter u is the x axis.
   EXPECT_EQ(t.count("motion parameter u (no times)"), 3u);

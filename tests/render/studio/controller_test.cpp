@@ -1238,7 +1238,9 @@ TEST(VideoOverlay, CountdownDigitLargeAndCentredInTheCircle) {
 TEST(VideoOverlay, ControllerCarriesTheLandmarksVisibility) {
   Controller c;
   c.setLandmarks(studio::testdata::makeSequence().frames, "synthetic");
+  c.runAction("frames 3");  // the overlay shows the frame played
   const VideoOverlay o = c.videoOverlay();
-  if (o.pose.empty()) GTEST_SKIP() << "the synthetic sequence has no body";
+  ASSERT_EQ(o.pose.size(), 33u);
   EXPECT_EQ(o.poseVisibility.size(), o.pose.size());
+  EXPECT_FALSE(videoPoseSegments(o).empty());
 }
