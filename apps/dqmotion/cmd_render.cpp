@@ -61,6 +61,15 @@ std::string lower(std::string s) {
 
 Rgb colorOfMethod(const std::string& m);
 
+/// The body part a track's name names, lower case: "Right Knee key positions" -> "right knee".
+std::string partName(const std::string& label) {
+  std::string name = lower(label);
+  const std::string keys = " key positions";
+  if (name.size() > keys.size() && name.compare(name.size() - keys.size(), keys.size(), keys) == 0)
+    name.resize(name.size() - keys.size());
+  return name;
+}
+
 std::vector<InputPart> readParts(const fs::path& path, io::FileFormat format) {
   if (!io::isStdinName(path) && !fs::exists(path)) throw std::invalid_argument("no such file: " + path.string());
   // Every format io reads (pose CSV, paper table, seed .txt, TRC, session, landmark JSONL),
@@ -90,7 +99,8 @@ std::vector<InputPart> readParts(const fs::path& path, io::FileFormat format) {
       method = method.substr(0, method.find(' '));
       part.color = colorOfMethod(lower(method));
     } else if (part.kind != PartKind::Hand) {
-      part.color = render::bodyPartColor(track.name);
+      // "right knee" or "right knee key positions": the body part's colour
+      part.color = render::bodyPartColor(partName(track.name));
     }
     if (!part.poses.empty()) parts.push_back(std::move(part));
   }
@@ -184,7 +194,7 @@ std::map<std::string, double> limbLengths(const std::vector<InputPart>& inputs) 
 #if DQM_HAVE_CAPTURE
   std::map<std::string, const InputPart*> byName;
   for (const auto& p : inputs)
-    if (p.kind == PartKind::Limb && !p.isMotion) byName.emplace(lower(p.label), &p);
+    if (p.kind == PartKind::Limb && !p.isMotion) byName.emplace(partName(p.label), &p);
   // The limb whose parent point is landmark k on its own (both of its parent pair are k).
   auto startingAt = [&](int k) -> const InputPart* {
     for (const auto& l : capture::allLimbs())
@@ -245,7 +255,7 @@ std::optional<render::LineLayer> bodyContext(const std::vector<InputPart>& input
   skeleton.color = white ? Rgb{185, 185, 185} : Rgb{95, 95, 95};
   for (const auto& p : inputs) {
     if (p.kind != PartKind::Limb || p.isMotion || p.poses.empty()) continue;
-    const auto len = lengths.find(lower(p.label));
+    const auto len = lengths.find(partName(p.label));
     if (len == lengths.end()) continue;
     const RigidTransform T = rigidFromDualQuat(p.poses[p.poses.size() / 2]);
     skeleton.points.push_back(T.d);
@@ -290,7 +300,7 @@ Built build(const Options& o) {
         break;
       case PartKind::Limb: {
         layer.glyph = Glyph::Cylinder;
-        const auto len = lengths.find(lower(part.label));
+        const auto len = lengths.find(partName(part.label));
         if (len != lengths.end()) layer.limbLength = len->second;
         break;
       }
@@ -404,6 +414,10 @@ std::string figureTitle(const Options& o) {
   std::string t;
   for (const auto& in : o.inputs)
     t += (t.empty() ? "" : ", ") + (io::isStdinName(in) ? std::string("stdin") : fs::path(in).stem().string());
+  if (o.inputs.size() > 2) {  // many parts of one capture: its folder's name and how many
+    const fs::path dir = fs::absolute(o.inputs.front()).parent_path();
+    t = dir.filename().string() + " (" + std::to_string(o.inputs.size()) + " inputs)";
+  }
   return t;
 }
 

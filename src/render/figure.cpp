@@ -15,11 +15,57 @@ constexpr int kTitleBand = 34;
 
 Rgb fg(const Scene& s) { return s.whiteBackground ? colors::kBlack : colors::kWhite; }
 
+std::vector<std::string> words(const std::string& s) {
+  std::vector<std::string> w;
+  std::string cur;
+  for (char c : s) {
+    if (c == ' ') {
+      if (!cur.empty()) w.push_back(cur);
+      cur.clear();
+    } else {
+      cur += c;
+    }
+  }
+  if (!cur.empty()) w.push_back(cur);
+  return w;
+}
+
+/// One legend entry per colour drawn (layers of one colour are one thing to the reader: the same
+/// motion method of several parts), in the order the colours first appear. The entry's label is
+/// the layers' common last words ("bezier" for "spine bezier", "left knee bezier"), or the first
+/// layer's name and how many more share the colour.
 std::vector<LegendEntry> layerEntries(const Scene& s) {
-  std::vector<LegendEntry> e;
+  struct Group {
+    Rgb color;
+    std::vector<std::string> names;
+  };
+  std::vector<Group> groups;
   for (const auto& l : s.layers) {
     if (l.poses.empty()) continue;
-    e.push_back({l.name, l.color, false});
+    auto it = std::find_if(groups.begin(), groups.end(), [&](const Group& g) { return g.color == l.color; });
+    if (it == groups.end()) groups.push_back({l.color, {l.name}});
+    else if (std::find(it->names.begin(), it->names.end(), l.name) == it->names.end()) it->names.push_back(l.name);
+  }
+  std::vector<LegendEntry> e;
+  for (const auto& g : groups) {
+    if (g.names.size() == 1) {
+      e.push_back({g.names.front(), g.color, false});
+      continue;
+    }
+    std::vector<std::string> common = words(g.names.front());
+    for (const auto& n : g.names) {
+      const auto w = words(n);
+      std::size_t k = 0;
+      while (k < common.size() && k < w.size() && common[common.size() - 1 - k] == w[w.size() - 1 - k]) ++k;
+      common.erase(common.begin(), common.end() - static_cast<std::ptrdiff_t>(k));
+    }
+    std::string label;
+    for (const auto& w : common) label += (label.empty() ? "" : " ") + w;
+    if (label.empty() || label == "positions")
+      label = g.names.front() + " and " + std::to_string(g.names.size() - 1) + " more";
+    else
+      label += " (" + std::to_string(g.names.size()) + " parts)";
+    e.push_back({label, g.color, false});
   }
   return e;
 }

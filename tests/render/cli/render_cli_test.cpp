@@ -203,6 +203,12 @@ std::set<std::string> svgTexts(const std::vector<XmlElement>& all) {
   for (const auto& e : elementsNamed(all, "text")) out.insert(e.text);
   return out;
 }
+/// How many <text> elements say exactly `what`.
+int textCount(const std::vector<XmlElement>& all, const std::string& what) {
+  int n = 0;
+  for (const auto& e : elementsNamed(all, "text")) n += e.text == what ? 1 : 0;
+  return n;
+}
 int strokes(const std::vector<XmlElement>& all, Rgb c) {
   int n = 0;
   for (const auto& e : elementsNamed(all, "polyline")) n += e.attrs.count("stroke") && e.attrs.at("stroke") == hexColour(c) ? 1 : 0;
@@ -287,10 +293,10 @@ TEST(RenderCliFigure, PlotSvgAxesUnitsAndLegend) {
                            "bspline p=3"})
     EXPECT_EQ(t.count(want), 1u) << want;
   // A paper table has no times: the motions' parameter u is the x axis.
-  EXPECT_EQ(t.count("motion parameter u (no times)"), 3u);
+  EXPECT_EQ(textCount(all, "motion parameter u (no times)"), 3);  // one x axis per panel
   EXPECT_GT(strokes(all, colors::kBezier), 3);  // three panels and the swatch
   // A timed capture: seconds.
   const auto timed = tmp("timed.svg");
   ASSERT_EQ(run(std::string(DQM_DATA_DIR) + "/captures/vtest_head_px.csv" + " --plot -o " + timed.string()), 0);
-  EXPECT_EQ(svgTexts(readSvg(timed)).count("t (s)"), 3u);
+  EXPECT_EQ(textCount(readSvg(timed), "t (s)"), 3);
 }
