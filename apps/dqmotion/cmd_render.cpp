@@ -463,7 +463,7 @@ int renderPlotFile(const Options& o, const Built& b, int w, int h) {
     plot.whiteBackground = white;
     plot.legend = false;
     plot.title = o.angles ? "rotation angle" : std::string("position ") + names[k];
-    plot.ylabel = o.angles ? "angle (deg)" : std::string(names[k]) + " (" + unit + (unit == "m" ? ", camera frame C)" : ", frame W)");
+    plot.ylabel = o.angles ? "angle (deg)" : std::string(names[k]) + " (" + unit + (unit == "m" ? ", frame C)" : ", frame W)");
   }
   std::vector<render::LegendEntry> legend;
   std::size_t idx = 0;

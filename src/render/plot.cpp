@@ -133,7 +133,12 @@ Drawing plotDrawing(const Plot& plot) {
   d.rect({double(ax0), double(ay0)}, {double(ax1), double(ay1)}, fg, false);
   d.text({(ax0 + ax1) / 2.0, plot.height - 14.0}, plot.xlabel, kLabel, fg, Anchor::Middle);
   d.text({(ax0 + ax1) / 2.0, 30.0}, plot.title, kTitle, fg, Anchor::Middle, true);
-  if (!plot.ylabel.empty()) d.text({22.0, (ay0 + ay1) / 2.0}, plot.ylabel, kLabel, fg, Anchor::Middle, false, true);
+  if (!plot.ylabel.empty()) {
+    // Rotated along the data area; smaller (down to 8 px) where the area is shorter than the label.
+    const double room = (ay1 - ay0) + 30.0, wide = textWidth(plot.ylabel, kLabel);
+    const double size = wide > room ? std::max(8.0, kLabel * room / wide) : kLabel;
+    d.text({22.0, (ay0 + ay1) / 2.0}, plot.ylabel, size, fg, Anchor::Middle, false, true);
+  }
   // Series: captured data dashed, designed motions solid; sparse data (key positions) marked.
   for (const auto& s : plot.series) {
     std::vector<Point2d> run;
