@@ -351,7 +351,12 @@ Built build(const Options& o) {
       for (const auto& note : td.info.notes)
         std::cerr << "dqmotion render: " << part.label << " " << r.method << ": " << note << "\n";
       InputPart designed;
-      designed.label = part.label + " " + r.method +
+      // "right knee bezier" (not "right knee key positions bezier")
+      const std::string keysSuffix = " key positions";
+      std::string base = part.label;
+      if (base.size() > keysSuffix.size() && lower(base).compare(base.size() - keysSuffix.size(), keysSuffix.size(), keysSuffix) == 0)
+        base.resize(base.size() - keysSuffix.size());
+      designed.label = base + " " + r.method +
                        (spec.method == motion::Method::Screw || spec.method == motion::Method::Bezier
                             ? ""
                             : " p=" + std::to_string(m.info().degree));

@@ -543,6 +543,7 @@ void renderPictures(const fs::path& dir, const io::TrackSet& captured, Written& 
       for (const char* x : {"--keys", "--trajectory", "--view", "iso"}) a.push_back(x);
       if (std::string(kind) == "hand") a.push_back("--frames");
       a.insert(a.end(), motions.begin(), motions.end());
+      a.insert(a.end(), {"--title", std::string(kind) + " key positions and motions"});
       render(a, dir / (std::string(kind) + "-motions.png"), std::string(kind) + " motions picture");
     }
     if (!cont.empty()) {
@@ -551,7 +552,9 @@ void renderPictures(const fs::path& dir, const io::TrackSet& captured, Written& 
         for (const char* x : extra) a.push_back(x);
         return a;
       };
-      render(with({"--trajectory", "--view", "front"}), dir / (std::string(kind) + "-capture.png"),
+      const std::string captureTitle = std::string(kind) + " capture";
+      render(with({"--trajectory", "--view", "front", "--title", captureTitle.c_str()}),
+             dir / (std::string(kind) + "-capture.png"),
              std::string(kind) + " capture picture");
       render(with({"--plot"}), dir / (std::string(kind) + "-coordinates-plot.png"), std::string(kind) + " coordinate plot");
       if (std::string(kind) == "limb")

@@ -339,7 +339,7 @@ Drawing legendPanel(const std::vector<LegendEntry>& entries, int height, Rgb for
     }
     x += colWidth + 2 * kPad;
   }
-  if (!title.empty()) x = std::max(x, kPad * 2 + textWidth(title, kText + 1));
+  if (!title.empty()) x = std::max(x, kPad * 2 + 1.1 * textWidth(title, kText + 1));  // 1.1: drawn bold
   d.width = static_cast<int>(std::ceil(x));
   return d;
 }

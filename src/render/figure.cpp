@@ -52,9 +52,14 @@ std::vector<LegendEntry> layerEntries(const Scene& s) {
       e.push_back({g.names.front(), g.color, false});
       continue;
     }
-    std::vector<std::string> common = words(g.names.front());
+    // Degrees differ between parts ("p=2", "p=3"): left out of the common words.
+    auto noDegree = [](std::vector<std::string> w) {
+      std::erase_if(w, [](const std::string& x) { return x.rfind("p=", 0) == 0; });
+      return w;
+    };
+    std::vector<std::string> common = noDegree(words(g.names.front()));
     for (const auto& n : g.names) {
-      const auto w = words(n);
+      const auto w = noDegree(words(n));
       std::size_t k = 0;
       while (k < common.size() && k < w.size() && common[common.size() - 1 - k] == w[w.size() - 1 - k]) ++k;
       common.erase(common.begin(), common.end() - static_cast<std::ptrdiff_t>(k));
