@@ -15,7 +15,8 @@ namespace dqm::studio {
 using Point2 = std::array<double, 2>;
 
 /// The pose skeleton's segments (MediaPipe's POSE_CONNECTIONS) between landmarks both seen
-/// (visibility >= 0.5 where the overlay carries visibilities); none unless all 33 landmarks are there.
+/// (visibility >= 0.5 where the overlay carries visibilities); none unless all 33 landmarks are
+/// there.
 std::vector<std::array<Point2, 2>> videoPoseSegments(const VideoOverlay& o);
 
 /// The countdown digit: its text (whole seconds left, rounded up, at least 1), centre (the gesture

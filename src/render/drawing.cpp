@@ -16,11 +16,15 @@ constexpr double kHersheyCap = 22.0;
 /// SVG font-size for a cap height: sans-serif capitals are about 0.72 em tall.
 constexpr double kCapPerEm = 0.72;
 
-cv::Scalar bgr(Rgb c) { return cv::Scalar(c.b, c.g, c.r); }
+cv::Scalar bgr(Rgb c) {
+  return cv::Scalar(c.b, c.g, c.r);
+}
 cv::Point pt(const Point2d& p) {
   return {static_cast<int>(std::lround(p[0])), static_cast<int>(std::lround(p[1]))};
 }
-int thick(double w) { return std::max(1, static_cast<int>(std::lround(w))); }
+int thick(double w) {
+  return std::max(1, static_cast<int>(std::lround(w)));
+}
 
 void dashedSegments(cv::Mat& img, const std::vector<Point2d>& pts, Rgb c, int t) {
   double phase = 0;  // 10 px drawn, 6 px skipped, measured along the polyline
@@ -46,10 +50,12 @@ void drawText(cv::Mat& img, const DrawItem& it) {
   const int t = it.bold ? std::max(2, thick(scale * 2)) : thick(scale * 1.4);
   int base = 0;
   const cv::Size sz = cv::getTextSize(it.text, kFont, scale, t, &base);
-  const double shift = it.anchor == Anchor::Middle ? sz.width / 2.0 : it.anchor == Anchor::End ? sz.width : 0.0;
+  const double shift = it.anchor == Anchor::Middle ? sz.width / 2.0
+                       : it.anchor == Anchor::End  ? sz.width
+                                                   : 0.0;
   if (!it.vertical) {
-    cv::putText(img, it.text, pt({it.points[0][0] - shift, it.points[0][1]}), kFont, scale, bgr(it.color), t,
-                cv::LINE_AA);
+    cv::putText(img, it.text, pt({it.points[0][0] - shift, it.points[0][1]}), kFont, scale,
+                bgr(it.color), t, cv::LINE_AA);
     return;
   }
   // Rotated text: drawn on a mask strip, turned 90 degrees counter-clockwise and blended in, so
@@ -69,7 +75,8 @@ void drawText(cv::Mat& img, const DrawItem& it) {
       if (a <= 0) continue;
       auto& p = img.at<cv::Vec3b>(Y, X);
       const double c[3] = {double(it.color.b), double(it.color.g), double(it.color.r)};
-      for (int k = 0; k < 3; ++k) p[k] = static_cast<std::uint8_t>(std::lround(p[k] * (1 - a) + c[k] * a));
+      for (int k = 0; k < 3; ++k)
+        p[k] = static_cast<std::uint8_t>(std::lround(p[k] * (1 - a) + c[k] * a));
     }
 }
 
@@ -87,11 +94,21 @@ std::string escape(const std::string& s) {
   std::string out;
   for (char ch : s) {
     switch (ch) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      case '\'': out += "&apos;"; break;
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      case '\'':
+        out += "&apos;";
+        break;
       default:
         // XML 1.0 forbids most control characters.
         if (static_cast<unsigned char>(ch) >= 0x20 || ch == '\t') out += ch;
@@ -107,7 +124,9 @@ std::string pointsAttr(const std::vector<Point2d>& pts) {
 
 }  // namespace
 
-void Drawing::line(Point2d a, Point2d b, Rgb c, double w, bool dashed) { polyline({a, b}, c, w, dashed); }
+void Drawing::line(Point2d a, Point2d b, Rgb c, double w, bool dashed) {
+  polyline({a, b}, c, w, dashed);
+}
 
 void Drawing::polyline(std::vector<Point2d> pts, Rgb c, double w, bool dashed) {
   DrawItem it;
@@ -148,7 +167,8 @@ void Drawing::polygon(std::vector<Point2d> pts, Rgb c) {
   items.push_back(std::move(it));
 }
 
-void Drawing::text(Point2d at, std::string s, double size, Rgb c, Anchor a, bool bold, bool vertical) {
+void Drawing::text(Point2d at, std::string s, double size, Rgb c, Anchor a, bool bold,
+                   bool vertical) {
   DrawItem it;
   it.kind = DrawItem::Kind::Text;
   it.points = {at};
@@ -183,18 +203,20 @@ Image rasterize(const Drawing& d, const Image& base) {
   if (!base.empty()) {
     if (base.width != d.width || base.height != d.height)
       throw std::invalid_argument("rasterize: base image " + std::to_string(base.width) + "x" +
-                                  std::to_string(base.height) + ", drawing " + std::to_string(d.width) + "x" +
-                                  std::to_string(d.height));
+                                  std::to_string(base.height) + ", drawing " +
+                                  std::to_string(d.width) + "x" + std::to_string(d.height));
     cv::Mat rgba(base.height, base.width, CV_8UC4, const_cast<std::uint8_t*>(base.rgba.data()));
     cv::cvtColor(rgba, img, cv::COLOR_RGBA2BGR);
   } else {
-    img = cv::Mat(d.height, d.width, CV_8UC3, bgr(d.fillBackground ? d.background : colors::kWhite));
+    img =
+        cv::Mat(d.height, d.width, CV_8UC3, bgr(d.fillBackground ? d.background : colors::kWhite));
   }
   for (const auto& it : d.items) {
     switch (it.kind) {
       case DrawItem::Kind::Polyline: {
         if (it.points.size() == 1) {
-          cv::circle(img, pt(it.points[0]), thick(it.width / 2), bgr(it.color), cv::FILLED, cv::LINE_AA);
+          cv::circle(img, pt(it.points[0]), thick(it.width / 2), bgr(it.color), cv::FILLED,
+                     cv::LINE_AA);
           break;
         }
         if (it.dashed) {
@@ -212,17 +234,21 @@ Image rasterize(const Drawing& d, const Image& base) {
       case DrawItem::Kind::Polygon: {
         std::vector<cv::Point> p;
         for (const auto& q : it.points) p.push_back(pt(q));
-        if (p.size() >= 3) cv::fillPoly(img, std::vector<std::vector<cv::Point>>{p}, bgr(it.color), cv::LINE_AA);
+        if (p.size() >= 3)
+          cv::fillPoly(img, std::vector<std::vector<cv::Point>>{p}, bgr(it.color), cv::LINE_AA);
         break;
       }
       case DrawItem::Kind::Rect:
-        cv::rectangle(img, pt(it.points[0]), pt(it.points[1]), bgr(it.color), it.filled ? cv::FILLED : thick(it.width));
+        cv::rectangle(img, pt(it.points[0]), pt(it.points[1]), bgr(it.color),
+                      it.filled ? cv::FILLED : thick(it.width));
         break;
       case DrawItem::Kind::Circle:
-        cv::circle(img, pt(it.points[0]), std::max(1, static_cast<int>(std::lround(it.width))), bgr(it.color),
-                   it.filled ? cv::FILLED : 1, cv::LINE_AA);
+        cv::circle(img, pt(it.points[0]), std::max(1, static_cast<int>(std::lround(it.width))),
+                   bgr(it.color), it.filled ? cv::FILLED : 1, cv::LINE_AA);
         break;
-      case DrawItem::Kind::Text: drawText(img, it); break;
+      case DrawItem::Kind::Text:
+        drawText(img, it);
+        break;
     }
   }
   Image out;
@@ -236,49 +262,59 @@ Image rasterize(const Drawing& d, const Image& base) {
 
 std::string toSvg(const Drawing& d) {
   std::string s = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
-  s += "<svg xmlns=\"http://www.w3.org/2000/svg\" version=\"1.1\" width=\"" + std::to_string(d.width) +
-       "\" height=\"" + std::to_string(d.height) + "\" viewBox=\"0 0 " + std::to_string(d.width) + " " +
-       std::to_string(d.height) + "\">\n";
+  s += "<svg xmlns=\"http://www.w3.org/2000/svg\" version=\"1.1\" width=\"" +
+       std::to_string(d.width) + "\" height=\"" + std::to_string(d.height) + "\" viewBox=\"0 0 " +
+       std::to_string(d.width) + " " + std::to_string(d.height) + "\">\n";
   if (d.fillBackground)
-    s += "<rect x=\"0\" y=\"0\" width=\"" + std::to_string(d.width) + "\" height=\"" + std::to_string(d.height) +
-         "\" fill=\"" + hex(d.background) + "\"/>\n";
+    s += "<rect x=\"0\" y=\"0\" width=\"" + std::to_string(d.width) + "\" height=\"" +
+         std::to_string(d.height) + "\" fill=\"" + hex(d.background) + "\"/>\n";
   s += "<g font-family=\"DejaVu Sans, Helvetica, Arial, sans-serif\">\n";
   for (const auto& it : d.items) {
     switch (it.kind) {
       case DrawItem::Kind::Polyline:
         if (it.points.size() == 1) {
-          s += "<circle cx=\"" + num(it.points[0][0]) + "\" cy=\"" + num(it.points[0][1]) + "\" r=\"" +
-               num(it.width / 2) + "\" fill=\"" + hex(it.color) + "\"/>\n";
+          s += "<circle cx=\"" + num(it.points[0][0]) + "\" cy=\"" + num(it.points[0][1]) +
+               "\" r=\"" + num(it.width / 2) + "\" fill=\"" + hex(it.color) + "\"/>\n";
           break;
         }
-        s += "<polyline points=\"" + pointsAttr(it.points) + "\" fill=\"none\" stroke=\"" + hex(it.color) +
-             "\" stroke-width=\"" + num(it.width) + "\" stroke-linejoin=\"round\"" +
-             (it.roundCaps ? " stroke-linecap=\"round\"" : "") + (it.dashed ? " stroke-dasharray=\"10 6\"" : "") +
-             "/>\n";
+        s += "<polyline points=\"" + pointsAttr(it.points) + "\" fill=\"none\" stroke=\"" +
+             hex(it.color) + "\" stroke-width=\"" + num(it.width) + "\" stroke-linejoin=\"round\"" +
+             (it.roundCaps ? " stroke-linecap=\"round\"" : "") +
+             (it.dashed ? " stroke-dasharray=\"10 6\"" : "") + "/>\n";
         break;
       case DrawItem::Kind::Polygon:
         s += "<polygon points=\"" + pointsAttr(it.points) + "\" fill=\"" + hex(it.color) + "\"/>\n";
         break;
       case DrawItem::Kind::Rect: {
-        const double x0 = std::min(it.points[0][0], it.points[1][0]), y0 = std::min(it.points[0][1], it.points[1][1]);
-        const double w = std::abs(it.points[1][0] - it.points[0][0]), h = std::abs(it.points[1][1] - it.points[0][1]);
-        s += "<rect x=\"" + num(x0) + "\" y=\"" + num(y0) + "\" width=\"" + num(w) + "\" height=\"" + num(h) + "\" " +
-             (it.filled ? "fill=\"" + hex(it.color) + "\"" :
-                          "fill=\"none\" stroke=\"" + hex(it.color) + "\" stroke-width=\"" + num(it.width) + "\"") +
+        const double x0 = std::min(it.points[0][0], it.points[1][0]),
+                     y0 = std::min(it.points[0][1], it.points[1][1]);
+        const double w = std::abs(it.points[1][0] - it.points[0][0]),
+                     h = std::abs(it.points[1][1] - it.points[0][1]);
+        s += "<rect x=\"" + num(x0) + "\" y=\"" + num(y0) + "\" width=\"" + num(w) +
+             "\" height=\"" + num(h) + "\" " +
+             (it.filled ? "fill=\"" + hex(it.color) + "\""
+                        : "fill=\"none\" stroke=\"" + hex(it.color) + "\" stroke-width=\"" +
+                              num(it.width) + "\"") +
              "/>\n";
         break;
       }
       case DrawItem::Kind::Circle:
-        s += "<circle cx=\"" + num(it.points[0][0]) + "\" cy=\"" + num(it.points[0][1]) + "\" r=\"" + num(it.width) +
-             "\" " + (it.filled ? "fill=\"" + hex(it.color) + "\"" : "fill=\"none\" stroke=\"" + hex(it.color) + "\"") +
+        s += "<circle cx=\"" + num(it.points[0][0]) + "\" cy=\"" + num(it.points[0][1]) +
+             "\" r=\"" + num(it.width) + "\" " +
+             (it.filled ? "fill=\"" + hex(it.color) + "\""
+                        : "fill=\"none\" stroke=\"" + hex(it.color) + "\"") +
              "/>\n";
         break;
       case DrawItem::Kind::Text: {
-        const char* anchor = it.anchor == Anchor::Middle ? "middle" : it.anchor == Anchor::End ? "end" : "start";
-        s += "<text x=\"" + num(it.points[0][0]) + "\" y=\"" + num(it.points[0][1]) + "\" font-size=\"" +
-             num(it.size / kCapPerEm) + "\" fill=\"" + hex(it.color) + "\" text-anchor=\"" + anchor + "\"" +
-             (it.bold ? " font-weight=\"bold\"" : "") +
-             (it.vertical ? " transform=\"rotate(-90 " + num(it.points[0][0]) + " " + num(it.points[0][1]) + ")\"" : "") +
+        const char* anchor = it.anchor == Anchor::Middle ? "middle"
+                             : it.anchor == Anchor::End  ? "end"
+                                                         : "start";
+        s += "<text x=\"" + num(it.points[0][0]) + "\" y=\"" + num(it.points[0][1]) +
+             "\" font-size=\"" + num(it.size / kCapPerEm) + "\" fill=\"" + hex(it.color) +
+             "\" text-anchor=\"" + anchor + "\"" + (it.bold ? " font-weight=\"bold\"" : "") +
+             (it.vertical ? " transform=\"rotate(-90 " + num(it.points[0][0]) + " " +
+                                num(it.points[0][1]) + ")\""
+                          : "") +
              ">" + escape(it.text) + "</text>\n";
         break;
       }
@@ -312,8 +348,8 @@ Drawing besideDrawings(const Drawing& left, const Drawing& right) {
   return out;
 }
 
-Drawing legendPanel(const std::vector<LegendEntry>& entries, int height, Rgb foreground, Rgb background,
-                    const std::string& title) {
+Drawing legendPanel(const std::vector<LegendEntry>& entries, int height, Rgb foreground,
+                    Rgb background, const std::string& title) {
   constexpr double kRow = 18, kText = 10, kSwatch = 24, kGap = 6, kPad = 10;
   Drawing d;
   d.background = background;
@@ -321,7 +357,8 @@ Drawing legendPanel(const std::vector<LegendEntry>& entries, int height, Rgb for
   const double top = kPad + (title.empty() ? 0 : kRow + 4);
   const int rows = std::max(1, static_cast<int>((d.height - top - kPad) / kRow));
   double x = kPad;
-  if (!title.empty()) d.text({kPad, kPad + kText}, title, kText + 1, foreground, Anchor::Start, true);
+  if (!title.empty())
+    d.text({kPad, kPad + kText}, title, kText + 1, foreground, Anchor::Start, true);
   for (std::size_t c0 = 0; c0 < entries.size(); c0 += static_cast<std::size_t>(rows)) {
     const std::size_t c1 = std::min(entries.size(), c0 + static_cast<std::size_t>(rows));
     double colWidth = 0;
@@ -339,7 +376,8 @@ Drawing legendPanel(const std::vector<LegendEntry>& entries, int height, Rgb for
     }
     x += colWidth + 2 * kPad;
   }
-  if (!title.empty()) x = std::max(x, kPad * 2 + 1.1 * textWidth(title, kText + 1));  // 1.1: drawn bold
+  if (!title.empty())
+    x = std::max(x, kPad * 2 + 1.1 * textWidth(title, kText + 1));  // 1.1: drawn bold
   d.width = static_cast<int>(std::ceil(x));
   return d;
 }

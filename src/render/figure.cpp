@@ -13,7 +13,9 @@ namespace {
 
 constexpr int kTitleBand = 34;
 
-Rgb fg(const Scene& s) { return s.whiteBackground ? colors::kBlack : colors::kWhite; }
+Rgb fg(const Scene& s) {
+  return s.whiteBackground ? colors::kBlack : colors::kWhite;
+}
 
 std::vector<std::string> words(const std::string& s) {
   std::vector<std::string> w;
@@ -42,9 +44,12 @@ std::vector<LegendEntry> layerEntries(const Scene& s) {
   std::vector<Group> groups;
   for (const auto& l : s.layers) {
     if (l.poses.empty()) continue;
-    auto it = std::find_if(groups.begin(), groups.end(), [&](const Group& g) { return g.color == l.color; });
-    if (it == groups.end()) groups.push_back({l.color, {l.name}});
-    else if (std::find(it->names.begin(), it->names.end(), l.name) == it->names.end()) it->names.push_back(l.name);
+    auto it = std::find_if(groups.begin(), groups.end(),
+                           [&](const Group& g) { return g.color == l.color; });
+    if (it == groups.end())
+      groups.push_back({l.color, {l.name}});
+    else if (std::find(it->names.begin(), it->names.end(), l.name) == it->names.end())
+      it->names.push_back(l.name);
   }
   std::vector<LegendEntry> e;
   for (const auto& g : groups) {
@@ -61,7 +66,9 @@ std::vector<LegendEntry> layerEntries(const Scene& s) {
     for (const auto& n : g.names) {
       const auto w = noDegree(words(n));
       std::size_t k = 0;
-      while (k < common.size() && k < w.size() && common[common.size() - 1 - k] == w[w.size() - 1 - k]) ++k;
+      while (k < common.size() && k < w.size() &&
+             common[common.size() - 1 - k] == w[w.size() - 1 - k])
+        ++k;
       common.erase(common.begin(), common.end() - static_cast<std::ptrdiff_t>(k));
     }
     std::string label;
@@ -85,7 +92,9 @@ std::string lengthLabel(double v, const std::string& unit) {
 /// l the headlight (0.3, 0.5, 1) in eye space.
 Rgb shade(Rgb c, const Vec3& nEye) {
   const double k = 0.55 + 0.45 * std::abs(nEye.normalized().dot(Vec3(0.3, 0.5, 1.0).normalized()));
-  auto ch = [&](std::uint8_t v) { return static_cast<std::uint8_t>(std::clamp(std::lround(v * k), 0L, 255L)); };
+  auto ch = [&](std::uint8_t v) {
+    return static_cast<std::uint8_t>(std::clamp(std::lround(v * k), 0L, 255L));
+  };
   return {ch(c.r), ch(c.g), ch(c.b)};
 }
 
@@ -94,9 +103,14 @@ struct Projector {
   int w, h;
   double focal;  ///< pixels per unit length at unit depth: (h / 2) / tan(fovy / 2)
   Projector(const OrbitCamera& c, int width, int height)
-      : view(c.viewMatrix()), proj(c.projectionMatrix(double(width) / std::max(height, 1))), w(width), h(height),
+      : view(c.viewMatrix()),
+        proj(c.projectionMatrix(double(width) / std::max(height, 1))),
+        w(width),
+        h(height),
         focal(0.5 * height / std::tan(c.fovy / 2)) {}
-  Vec3 eye(const Vec3& p) const { return (view * Eigen::Vector4d(p.x(), p.y(), p.z(), 1)).head<3>(); }
+  Vec3 eye(const Vec3& p) const {
+    return (view * Eigen::Vector4d(p.x(), p.y(), p.z(), 1)).head<3>();
+  }
   /// Pixel position and depth (distance along the view direction; <= 0 behind the eye).
   bool px(const Vec3& p, Point2d& out, double& depth) const {
     const Eigen::Vector4d c = proj * view * Eigen::Vector4d(p.x(), p.y(), p.z(), 1);
@@ -141,16 +155,29 @@ FigureLayout figureLayout(const Scene& scene, const FigureOptions& o, int width,
 }
 
 double addGrid(Scene& scene, View view) {
-  if (scene.glyphLength <= 0) scene.glyphLength = scene.effectiveGlyphLength() / std::clamp(scene.objectSize, 0.01, 1.0);
+  if (scene.glyphLength <= 0)
+    scene.glyphLength = scene.effectiveGlyphLength() / std::clamp(scene.objectSize, 0.01, 1.0);
   const Box3 b = drawnBounds(scene);
   if (b.isEmpty()) return 0;
   // The grid's two in-plane axes and the plane's normal axis (at the box's far / lower side).
   int a0 = 0, a1 = 1, n = 2;
   switch (view) {
-    case View::Front: a0 = 0; a1 = 1; n = 2; break;
-    case View::Side: a0 = 2; a1 = 1; n = 0; break;
+    case View::Front:
+      a0 = 0;
+      a1 = 1;
+      n = 2;
+      break;
+    case View::Side:
+      a0 = 2;
+      a1 = 1;
+      n = 0;
+      break;
     case View::Top:
-    case View::Iso: a0 = 0; a1 = 2; n = 1; break;
+    case View::Iso:
+      a0 = 0;
+      a1 = 2;
+      n = 1;
+      break;
   }
   const double ext = std::max(b.max()[a0] - b.min()[a0], b.max()[a1] - b.min()[a1]);
   const auto ticks = niceTicks(0, ext > 0 ? ext : 1, 8);
@@ -197,7 +224,8 @@ Box3 drawnBounds(const Scene& scene) {
   return box;
 }
 
-void frameTightly(OrbitCamera& camera, const Box3& box, View view, int width, int height, double fill) {
+void frameTightly(OrbitCamera& camera, const Box3& box, View view, int width, int height,
+                  double fill) {
   camera.frame(box, view, double(width) / std::max(height, 1));
   if (box.isEmpty() || !(box.diagonal().norm() > 0)) return;
   for (int iter = 0; iter < 6; ++iter) {
@@ -255,7 +283,8 @@ Drawing sceneDrawing(const Scene& scene, const OrbitCamera& camera, int width, i
     const bool tint = selected || layer.tintFrames;
     auto frame = [&](double len) {
       const Rgb axis[3] = {colors::kAxisX, colors::kAxisY, colors::kAxisZ};
-      for (int a = 0; a < 3; ++a) segment(T.d, T.d + len * T.R.col(a), tint ? color : axis[a], lineW, false);
+      for (int a = 0; a < 3; ++a)
+        segment(T.d, T.d + len * T.R.col(a), tint ? color : axis[a], lineW, false);
     };
     auto object = [&] {
       static const Mesh mesh = makeHandObject();
@@ -284,9 +313,14 @@ Drawing sceneDrawing(const Scene& scene, const OrbitCamera& camera, int width, i
       }
     };
     switch (layer.glyph) {
-      case Glyph::None: break;
-      case Glyph::Frame: frame(s); break;
-      case Glyph::Object: object(); break;
+      case Glyph::None:
+        break;
+      case Glyph::Frame:
+        frame(s);
+        break;
+      case Glyph::Object:
+        object();
+        break;
       case Glyph::FrameAndObject:
         frame(s * 1.2);
         object();
@@ -296,7 +330,8 @@ Drawing sceneDrawing(const Scene& scene, const OrbitCamera& camera, int width, i
         const double len = layer.limbLength > 0 ? layer.limbLength : 4 * L;
         const Vec3 a = T.d, b = T.d + T.R * Vec3(0, -len, 0);
         const double depth = std::max(1e-9, -P.eye(0.5 * (a + b)).z());
-        segment(a, b, shade(color, Vec3(0.3, 0.5, 1.0)), std::max(1.5, 2 * 0.08 * s * P.focal / depth), true);
+        segment(a, b, shade(color, Vec3(0.3, 0.5, 1.0)),
+                std::max(1.5, 2 * 0.08 * s * P.focal / depth), true);
         break;
       }
       case Glyph::Point: {
@@ -316,7 +351,8 @@ Drawing sceneDrawing(const Scene& scene, const OrbitCamera& camera, int width, i
   };
   for (const auto& layer : scene.layers) {
     if (layer.glyphs)
-      for (std::size_t i : densityIndices(layer.poses.size(), layer.fullDensity ? 1.0 : scene.density))
+      for (std::size_t i :
+           densityIndices(layer.poses.size(), layer.fullDensity ? 1.0 : scene.density))
         glyph(layer, layer.poses[i], layer.color, false);
     if (layer.trajectory)
       for (std::size_t i = 0; i + 1 < layer.poses.size(); ++i)
@@ -336,11 +372,13 @@ Drawing sceneDrawing(const Scene& scene, const OrbitCamera& camera, int width, i
     const std::size_t stride = line.strip ? 1 : 2;
     const std::size_t before = items.size();
     for (std::size_t i = 0; i + 1 < line.points.size(); i += stride)
-      segment(line.points[i], line.points[i + 1], line.color, li == 0 && !line.strip ? 1.0 : lineW, false);
+      segment(line.points[i], line.points[i + 1], line.color, li == 0 && !line.strip ? 1.0 : lineW,
+              false);
     if (li == 0 && !line.strip)
       for (std::size_t k = before; k < items.size(); ++k) items[k].depth = 1e300;
   }
-  std::stable_sort(items.begin(), items.end(), [](const Sorted& a, const Sorted& b) { return a.depth > b.depth; });
+  std::stable_sort(items.begin(), items.end(),
+                   [](const Sorted& a, const Sorted& b) { return a.depth > b.depth; });
   for (auto& s : items) d.items.push_back(std::move(s.item));
   return d;
 }
@@ -353,7 +391,8 @@ Drawing figureOverlay(const Scene& scene, const OrbitCamera& camera, const Figur
   d.background = scene.background();
   d.fillBackground = false;
   const Rgb f = fg(scene);
-  if (!o.title.empty()) d.text({layout.viewX + layout.viewW / 2.0, 23.0}, o.title, 14, f, Anchor::Middle, true);
+  if (!o.title.empty())
+    d.text({layout.viewX + layout.viewW / 2.0, 23.0}, o.title, 14, f, Anchor::Middle, true);
   if (o.legend) {
     const auto e = layerEntries(scene);
     if (!e.empty()) {
@@ -364,7 +403,8 @@ Drawing figureOverlay(const Scene& scene, const OrbitCamera& camera, const Figur
   const double x0 = layout.viewX + 14.0, y0 = layout.viewY + layout.viewH - 16.0;
   if (o.scaleBar) {
     // Length of one pixel at the depth of the camera's target (perspective: nearer is larger).
-    const double perPixel = 2 * camera.distance * std::tan(camera.fovy / 2) / std::max(layout.viewH, 1);
+    const double perPixel =
+        2 * camera.distance * std::tan(camera.fovy / 2) / std::max(layout.viewH, 1);
     const double len = niceBelow(0.2 * layout.viewW * perPixel);
     if (len > 0) {
       const double px = len / perPixel;
@@ -377,7 +417,8 @@ Drawing figureOverlay(const Scene& scene, const OrbitCamera& camera, const Figur
   if (o.axes) {
     // The W axes' directions as seen (x blue, y green, z purple: seed_app.md "3D view").
     const Mat3 Rv = camera.viewMatrix().block<3, 3>(0, 0);
-    const double cx = layout.viewX + layout.viewW - 40.0, cy = layout.viewY + layout.viewH - 40.0, r = 24;
+    const double cx = layout.viewX + layout.viewW - 40.0, cy = layout.viewY + layout.viewH - 40.0,
+                 r = 24;
     const Rgb axis[3] = {colors::kAxisX, colors::kAxisY, colors::kAxisZ};
     const char* name[3] = {"x", "y", "z"};
     for (int a = 0; a < 3; ++a) {
@@ -401,16 +442,18 @@ Drawing figureDrawing(const Scene& scene, const OrbitCamera& camera, const Figur
   return d;
 }
 
-Image figureImage(const Image& view, const Scene& scene, const OrbitCamera& camera, const FigureLayout& layout,
-                  const FigureOptions& o) {
+Image figureImage(const Image& view, const Scene& scene, const OrbitCamera& camera,
+                  const FigureLayout& layout, const FigureOptions& o) {
   if (view.width != layout.viewW || view.height != layout.viewH)
-    throw std::invalid_argument("figureImage: the view picture is " + std::to_string(view.width) + "x" +
-                                std::to_string(view.height) + ", the layout's view " +
+    throw std::invalid_argument("figureImage: the view picture is " + std::to_string(view.width) +
+                                "x" + std::to_string(view.height) + ", the layout's view " +
                                 std::to_string(layout.viewW) + "x" + std::to_string(layout.viewH));
   Image base(layout.width, layout.height, scene.background());
   for (int y = 0; y < view.height; ++y)
-    std::copy_n(view.rgba.begin() + static_cast<std::ptrdiff_t>(y) * view.width * 4, view.width * 4,
-                base.rgba.begin() + (static_cast<std::ptrdiff_t>(layout.viewY + y) * layout.width + layout.viewX) * 4);
+    std::copy_n(
+        view.rgba.begin() + static_cast<std::ptrdiff_t>(y) * view.width * 4, view.width * 4,
+        base.rgba.begin() +
+            (static_cast<std::ptrdiff_t>(layout.viewY + y) * layout.width + layout.viewX) * 4);
   Drawing overlay = figureOverlay(scene, camera, layout, o);
   return rasterize(overlay, base);
 }

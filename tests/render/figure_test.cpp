@@ -113,13 +113,15 @@ TEST(Legend, ListsEveryEntryInsideThePanel) {
     for (const auto& it : panel.items) {
       if (it.kind != DrawItem::Kind::Text) continue;
       seen.insert(it.text);
-      EXPECT_LE(it.points[0][0] + textWidth(it.text, it.size), panel.width + 1e-9) << it.text << " h " << height;
+      EXPECT_LE(it.points[0][0] + textWidth(it.text, it.size), panel.width + 1e-9)
+          << it.text << " h " << height;
       EXPECT_LE(it.points[0][1], panel.height) << it.text << " h " << height;
       EXPECT_GE(it.points[0][1] - it.size, 0) << it.text;
     }
     for (const auto& n : jointNames()) EXPECT_EQ(seen.count(n), 1u) << n << " h " << height;
     if (height == 90) {  // 4 rows a column: 4 columns, each about as wide as the widest label
-      EXPECT_GE(panel.width, 3 * legendPanel({e[0]}, height, colors::kBlack, colors::kWhite).width - 60);
+      EXPECT_GE(panel.width,
+                3 * legendPanel({e[0]}, height, colors::kBlack, colors::kWhite).width - 60);
     }
   }
 }
@@ -148,13 +150,16 @@ TEST(PlotFigure, ThirteenJointsAllInTheLegendPngAndSvg) {
   // Each series' polyline in its colour, and its legend swatch in the same colour.
   for (const auto& j : kJointColors) {
     int lines = 0;
-    for (const auto& e : elementsNamed(all, "polyline")) lines += e.attrs.at("stroke") == hexColour(j.color) ? 1 : 0;
+    for (const auto& e : elementsNamed(all, "polyline"))
+      lines += e.attrs.at("stroke") == hexColour(j.color) ? 1 : 0;
     EXPECT_GE(lines, 2) << j.name;  // the data and the swatch
   }
   // Nothing of the legend leaves the picture; the PNG is the same size with a white background.
   for (const auto& it : plotDrawing(p).items)
     if (it.kind == DrawItem::Kind::Text) {
-      EXPECT_LE(it.points[0][0] + (it.anchor == Anchor::Start ? textWidth(it.text, it.size) : 0), p.width) << it.text;
+      EXPECT_LE(it.points[0][0] + (it.anchor == Anchor::Start ? textWidth(it.text, it.size) : 0),
+                p.width)
+          << it.text;
     }
   const Image img = renderPlot(p);
   EXPECT_EQ(img.width, 700);
@@ -262,7 +267,8 @@ TEST(Figure, LegendColoursAreTheLayersDrawnAndSvgMatchesPng) {
   EXPECT_TRUE(scale) << "a scale bar label in px";
   for (Rgb c : {colors::kBezier, colors::kBSplineInterp}) {
     int n = 0;
-    for (const auto& e : elementsNamed(all, "polyline")) n += e.attrs.at("stroke") == hexColour(c) ? 1 : 0;
+    for (const auto& e : elementsNamed(all, "polyline"))
+      n += e.attrs.at("stroke") == hexColour(c) ? 1 : 0;
     EXPECT_GE(n, 29 + 1) << hexColour(c);  // 29 trajectory segments and the legend swatch
   }
   DQM_REQUIRE_GL(r);
@@ -275,7 +281,8 @@ TEST(Figure, LegendColoursAreTheLayersDrawnAndSvgMatchesPng) {
     int view = 0, legend = 0;
     for (int y = 0; y < img.height; ++y)
       for (int x = 0; x < img.width; ++x)
-        if (dqm::render::testing::isShadeOf(img.at(x, y), c, 0.8, 30)) ++(x < layout.viewW ? view : legend);
+        if (dqm::render::testing::isShadeOf(img.at(x, y), c, 0.8, 30))
+          ++(x < layout.viewW ? view : legend);
     EXPECT_GT(view, 100) << hexColour(c);
     EXPECT_GT(legend, 20) << hexColour(c);
   }

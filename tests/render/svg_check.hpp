@@ -21,13 +21,15 @@ struct XmlElement {
 
 /// Parses `doc`; false (with the reason) unless it is well formed with one root element.
 /// Every element is appended to `out` in document order.
-inline bool parseXml(const std::string& doc, std::vector<XmlElement>& out, std::string* why = nullptr) {
+inline bool parseXml(const std::string& doc, std::vector<XmlElement>& out,
+                     std::string* why = nullptr) {
   auto fail = [&](const std::string& w, std::size_t at) {
     if (why) *why = w + " at byte " + std::to_string(at);
     return false;
   };
   auto isName = [](char c) {
-    return std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_' || c == ':' || c == '.';
+    return std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_' || c == ':' ||
+           c == '.';
   };
   auto decode = [&](const std::string& s, std::string& to, std::size_t at) {
     for (std::size_t i = 0; i < s.size(); ++i) {
@@ -39,7 +41,8 @@ inline bool parseXml(const std::string& doc, std::vector<XmlElement>& out, std::
       const auto semi = s.find(';', i);
       if (semi == std::string::npos) return fail("unterminated entity", at);
       const std::string e = s.substr(i + 1, semi - i - 1);
-      static const std::map<std::string, char> ents = {{"amp", '&'}, {"lt", '<'}, {"gt", '>'}, {"quot", '"'}, {"apos", '\''}};
+      static const std::map<std::string, char> ents = {
+          {"amp", '&'}, {"lt", '<'}, {"gt", '>'}, {"quot", '"'}, {"apos", '\''}};
       const auto it = ents.find(e);
       if (it == ents.end()) return fail("unknown entity &" + e + ";", at);
       to += it->second;
@@ -60,7 +63,8 @@ inline bool parseXml(const std::string& doc, std::vector<XmlElement>& out, std::
     const std::string chars = doc.substr(i, lt == std::string::npos ? std::string::npos : lt - i);
     if (open.empty()) {
       for (char c : chars)
-        if (!std::isspace(static_cast<unsigned char>(c))) return fail("text outside the root element", i);
+        if (!std::isspace(static_cast<unsigned char>(c)))
+          return fail("text outside the root element", i);
     } else if (!decode(chars, out[open.back()].text, i)) {
       return false;
     }
@@ -71,7 +75,8 @@ inline bool parseXml(const std::string& doc, std::vector<XmlElement>& out, std::
       while (j < doc.size() && isName(doc[j])) ++j;
       const std::string name = doc.substr(i + 1, j - i - 1);
       if (j >= doc.size() || doc[j] != '>') return fail("bad end tag", i);
-      if (open.empty() || out[open.back()].name != name) return fail("mismatched </" + name + ">", i);
+      if (open.empty() || out[open.back()].name != name)
+        return fail("mismatched </" + name + ">", i);
       open.pop_back();
       i = j + 1;
       continue;
@@ -96,7 +101,8 @@ inline bool parseXml(const std::string& doc, std::vector<XmlElement>& out, std::
       }
       std::size_t k = j;
       while (k < doc.size() && isName(doc[k])) ++k;
-      if (k == j || k + 1 >= doc.size() || doc[k] != '=' || doc[k + 1] != '"') return fail("bad attribute", j);
+      if (k == j || k + 1 >= doc.size() || doc[k] != '=' || doc[k + 1] != '"')
+        return fail("bad attribute", j);
       const std::string an = doc.substr(j, k - j);
       const auto q = doc.find('"', k + 2);
       if (q == std::string::npos) return fail("unterminated attribute", j);
@@ -118,7 +124,8 @@ inline bool parseXml(const std::string& doc, std::vector<XmlElement>& out, std::
 }
 
 /// The elements of `name` among `all`.
-inline std::vector<XmlElement> elementsNamed(const std::vector<XmlElement>& all, const std::string& name) {
+inline std::vector<XmlElement> elementsNamed(const std::vector<XmlElement>& all,
+                                             const std::string& name) {
   std::vector<XmlElement> out;
   for (const auto& e : all)
     if (e.name == name) out.push_back(e);

@@ -21,15 +21,16 @@ enum class Anchor { Start, Middle, End };  ///< text alignment about its x (SVG 
 struct DrawItem {
   enum class Kind { Polyline, Polygon, Rect, Circle, Text };
   Kind kind = Kind::Polyline;
-  std::vector<Point2d> points;  ///< Polyline / Polygon vertices; Rect: two corners; Circle/Text: one
+  std::vector<Point2d>
+      points;  ///< Polyline / Polygon vertices; Rect: two corners; Circle/Text: one
   Rgb color = colors::kBlack;
-  double width = 1;      ///< stroke width (px); Circle: radius
-  bool filled = false;   ///< Rect / Circle / Polygon filled (else outlined)
-  bool dashed = false;   ///< Polyline: 10 px drawn, 6 px skipped
+  double width = 1;     ///< stroke width (px); Circle: radius
+  bool filled = false;  ///< Rect / Circle / Polygon filled (else outlined)
+  bool dashed = false;  ///< Polyline: 10 px drawn, 6 px skipped
   bool roundCaps = false;
   // Text
   std::string text;
-  double size = 12;      ///< text height (px, of a capital letter)
+  double size = 12;  ///< text height (px, of a capital letter)
   Anchor anchor = Anchor::Start;
   bool vertical = false;  ///< rotated 90 degrees counter-clockwise (reads bottom to top)
   bool bold = false;
@@ -46,8 +47,8 @@ struct Drawing {
   void rect(Point2d a, Point2d b, Rgb c, bool filled, double w = 1);
   void circle(Point2d c, double r, Rgb col, bool filled = true);
   void polygon(std::vector<Point2d> pts, Rgb c);
-  void text(Point2d at, std::string s, double size, Rgb c, Anchor a = Anchor::Start, bool bold = false,
-            bool vertical = false);
+  void text(Point2d at, std::string s, double size, Rgb c, Anchor a = Anchor::Start,
+            bool bold = false, bool vertical = false);
   /// Append `other` translated by (dx, dy).
   void place(const Drawing& other, double dx, double dy);
 };
@@ -76,7 +77,7 @@ struct LegendEntry {
 
 /// A legend panel `height` px high listing EVERY entry: rows of 18 px in as many columns as the
 /// height needs, each column as wide as its longest label; its width follows. `title` above.
-Drawing legendPanel(const std::vector<LegendEntry>& entries, int height, Rgb foreground, Rgb background,
-                    const std::string& title = "");
+Drawing legendPanel(const std::vector<LegendEntry>& entries, int height, Rgb foreground,
+                    Rgb background, const std::string& title = "");
 
 }  // namespace dqm::render

@@ -42,7 +42,8 @@ Box3 drawnBounds(const Scene& scene);
 /// then a few steps that centre the box's projected corners in the picture and scale the distance
 /// until they span `fill` of its width or height (whichever is reached first), so every corner
 /// stays inside with a margin of (1 - fill) / 2 on the tighter side.
-void frameTightly(OrbitCamera& camera, const Box3& box, View view, int width, int height, double fill = 0.88);
+void frameTightly(OrbitCamera& camera, const Box3& box, View view, int width, int height,
+                  double fill = 0.88);
 
 /// The scene projected by the camera into a width x height picture as vector items, far to near
 /// (painter's algorithm), on the scene's background.
@@ -59,8 +60,8 @@ Drawing figureDrawing(const Scene& scene, const OrbitCamera& camera, const Figur
 
 /// The figure as one picture: `view` (the GL picture, layout.viewW x viewH) placed in the view
 /// rectangle on the background, then the overlay.
-Image figureImage(const Image& view, const Scene& scene, const OrbitCamera& camera, const FigureLayout& layout,
-                  const FigureOptions& o);
+Image figureImage(const Image& view, const Scene& scene, const OrbitCamera& camera,
+                  const FigureLayout& layout, const FigureOptions& o);
 
 /// A nice number (1, 2 or 5 x 10^k) at most x (x > 0): the scale bar's length.
 double niceBelow(double x);
