@@ -518,10 +518,14 @@ void renderPictures(const fs::path& dir, const io::TrackSet& captured, Written& 
     a.insert(a.end(), args.begin(), args.end());
     a.push_back("-o");
     a.push_back(out.string());
+    a.push_back("--svg");  // the same figure as vector graphics beside the PNG (issue 15)
     const int rc = runSelf(a, log);
-    if (rc == 0 && fs::exists(out))
+    fs::path svg = out;
+    svg.replace_extension(".svg");
+    if (rc == 0 && fs::exists(out)) {
       w.files.push_back(out);
-    else
+      if (fs::exists(svg)) w.files.push_back(svg);
+    } else
       w.skipped.push_back(what + " (" + out.filename().string() + "): dqmotion render exited " +
                           std::to_string(rc) + ", see " + log.string());
   };
@@ -543,6 +547,7 @@ void renderPictures(const fs::path& dir, const io::TrackSet& captured, Written& 
       for (const char* x : {"--keys", "--trajectory", "--view", "iso"}) a.push_back(x);
       if (std::string(kind) == "hand") a.push_back("--frames");
       a.insert(a.end(), motions.begin(), motions.end());
+      a.insert(a.end(), {"--title", std::string(kind) + " key positions and motions"});
       render(a, dir / (std::string(kind) + "-motions.png"), std::string(kind) + " motions picture");
     }
     if (!cont.empty()) {
@@ -551,7 +556,9 @@ void renderPictures(const fs::path& dir, const io::TrackSet& captured, Written& 
         for (const char* x : extra) a.push_back(x);
         return a;
       };
-      render(with({"--trajectory", "--view", "front"}), dir / (std::string(kind) + "-capture.png"),
+      const std::string captureTitle = std::string(kind) + " capture";
+      render(with({"--trajectory", "--view", "front", "--title", captureTitle.c_str()}),
+             dir / (std::string(kind) + "-capture.png"),
              std::string(kind) + " capture picture");
       render(with({"--plot"}), dir / (std::string(kind) + "-coordinates-plot.png"), std::string(kind) + " coordinate plot");
       if (std::string(kind) == "limb")
