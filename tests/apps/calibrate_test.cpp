@@ -20,6 +20,7 @@
 #include <string>
 
 #include "camera_options.hpp"
+#include "common/progress_lines.hpp"
 #include "common/scratch_dir.hpp"
 #include "dqm/io/calibration_file.hpp"
 #include "dqm/io/error.hpp"
@@ -227,7 +228,8 @@ TEST(CalibrateCli, NoChessboardSaysInHowManyFramesAndKeepsTheOldFile) {
   EXPECT_NE(a.err.find("no 9x6 chessboard (inner corners) found in any of the 4 frames looked at"),
             std::string::npos)
       << a.err;
-  EXPECT_EQ(std::count(a.err.begin(), a.err.end(), '\n'), 1) << "one error line:\n" << a.err;
+  // one error line (progress lines come and go with the machine's speed: not counted)
+  EXPECT_EQ(dqm::test::nonProgressLines(a.err), 1u) << "one error line:\n" << a.err;
   EXPECT_EQ(slurp(out), before);
   // the wrong board size: not found either, and said so with the size asked for
   const auto b =

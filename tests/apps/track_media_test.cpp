@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "common/cli_files.hpp"
+#include "common/progress_lines.hpp"
 #include "common/scratch_dir.hpp"
 #include "dqm/io/landmarks_jsonl.hpp"
 #include "dqm/vision/models.hpp"
@@ -58,9 +59,8 @@ std::vector<capture::LandmarkFrame> frames(const fs::path& p) {
   return v;
 }
 
-std::size_t lines(const std::string& s) {
-  return static_cast<std::size_t>(std::count(s.begin(), s.end(), '\n'));
-}
+// stderr's lines other than progress lines (those come and go with the machine's speed)
+std::size_t lines(const std::string& s) { return dqm::test::nonProgressLines(s); }
 
 TEST(TrackMedia, CutVideoSaysHowManyFramesItRead) {
   if (!fs::exists(kMedia / "vtest.avi")) GTEST_SKIP() << "opencv-doc sample video missing";

@@ -18,6 +18,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include "common/progress_lines.hpp"
 #include "common/scratch_dir.hpp"
 #include "dqm/io/landmarks_jsonl.hpp"
 #include "dqm/vision/holistic.hpp"
@@ -313,9 +314,8 @@ TEST(HostileMedia, TrackCommandOnALostCameraWritesTheFramesSoFarAndFails) {
   ASSERT_TRUE(WIFEXITED(status)) << cmd;
   EXPECT_EQ(WEXITSTATUS(status), 3) << cmd;
   const std::string stderrText = slurp(err);
-  std::size_t lines = 0;
-  for (char c : stderrText) lines += c == '\n' ? 1 : 0;
-  EXPECT_EQ(lines, 1u) << stderrText;
+  // one line besides the progress lines (those come and go with the machine's speed)
+  EXPECT_EQ(dqm::test::nonProgressLines(stderrText), 1u) << stderrText;
   EXPECT_NE(stderrText.find("camera lost after 8 frames"), std::string::npos) << stderrText;
   EXPECT_NE(stderrText.find(fifo.string()), std::string::npos) << stderrText;
   EXPECT_NE(stderrText.find("8 frames tracked and written to"), std::string::npos) << stderrText;
