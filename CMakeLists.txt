@@ -55,7 +55,7 @@ endif()
 set(DQM_SHARED_DIR "${_dqm_shared}" CACHE PATH "Folder whose data/paper_tables/ holds the paper tables")
 set(DQM_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/data" CACHE PATH "Path to the repo's own data")
 
-# Layers, in the direction data flows (SPEC §2). Each folder registers its own target.
+# Layers, in the direction data flows (design §2). Each folder registers its own target.
 foreach(layer geometry motion synthesis capture io vision render)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src/${layer}/CMakeLists.txt)
     add_subdirectory(src/${layer})

@@ -1,4 +1,4 @@
-// Motion engine throughput (SPEC §6): evaluated poses per second for cubic B-spline, Bézier (n = 8)
+// Motion engine throughput (design §6): evaluated poses per second for cubic B-spline, Bézier (n = 8)
 // and screw motions, sequential and random parameters, homogeneous 8-vector and with conversion to
 // (R, d); global interpolation of 1 000 / 10 000 / 100 000 poses; least-squares fit of 100 000.
 // items_per_second is poses/s (one core).
@@ -77,7 +77,7 @@ void sequentialRigid(benchmark::State& state, const std::string& kind) {
     SequentialEvaluator<DualQuaternion> ev(c);
     const double inv = 1.0 / double(kSamples - 1);
     for (std::size_t k = 0; k < kSamples; ++k)
-      out[k] = rigidFromDualQuat(ev.eval(std::min(1.0, double(k) * inv)));  // seed eqns 2.13, 2.8
+      out[k] = rigidFromDualQuat(ev.eval(std::min(1.0, double(k) * inv)));  // math (2.13), (2.8)
     benchmark::DoNotOptimize(out.data());
     benchmark::ClobberMemory();
   }

@@ -4,8 +4,8 @@
 // A synthetic right hand (tests/capture/camera_frame_scenes.hpp, 0.19 m long, palm toward the
 // camera) held still at 0.5, 1 and 2 m on the optical axis of a 640x480 camera with a 60 deg
 // horizontal field of view (f = 554 px), 180 frames, Gaussian jitter of 0.3 px on every image
-// coordinate. The depth is the hand frame's origin (P9, SPEC §3).
-//  (a) W, SPEC §3's rule: hand z + pose wrist z (world.cpp toWorld, hand_pose.cpp handPose). The
+// coordinate. The depth is the hand frame's origin (P9, design §3).
+//  (a) W, design §3's rule: hand z + pose wrist z (world.cpp toWorld, hand_pose.cpp handPose). The
 //      tracker's relative z cannot be computed here, so it is simulated: the true relative depth
 //      (metres * f / Z, on x's scale) plus Gaussian noise. Two noise levels: the issue's
 //      measurement (a still photo, 0.1-0.3 px image jitter, hand depth in W with sd 20 px: noise 20
@@ -50,7 +50,7 @@ Stats stats(const std::vector<double>& v) {
   return s;
 }
 
-// W depth (px) of P9 over the frames, SPEC §3's rule on simulated tracker output.
+// W depth (px) of P9 over the frames, design §3's rule on simulated tracker output.
 std::vector<double> depthW(const CameraIntrinsics& k, const RigidTransform& T,
                            const std::array<Vec3, hand::kCount>& h, double jitter,
                            double wrist_z_noise_px, int frames, std::mt19937_64& rng) {

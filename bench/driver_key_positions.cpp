@@ -1,4 +1,4 @@
-// Key-position recall and precision over the jitter sweep (issue 12 item 4/9; SPEC §4.7, §6).
+// Key-position recall and precision over the jitter sweep (issue 12 item 4/9; design §4.7, §6).
 //
 // Synthetic right hands (tests/capture/hand_pauses.hpp): 4 pauses of 5 s, 2 s moves between
 // them, Gaussian jitter sigma px on every landmark coordinate, at 15/30/60/120 fps, `--seeds`

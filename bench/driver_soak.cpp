@@ -1,4 +1,4 @@
-// Soak (SPEC §6 "memory flat over an hour of capture"): one hour of 60 fps synthetic landmark frames
+// Soak (design §6 "memory flat over an hour of capture"): one hour of 60 fps synthetic landmark frames
 // (216 000) pushed through capture (hand pose, key-position detection) and motion updates, printing
 // resident memory and heap in use at intervals.
 //

@@ -1,4 +1,4 @@
-// End-to-end tracking speed (SPEC §6): decoded 640×480 frames → smoothed pose + both hands, model
+// End-to-end tracking speed (design §6): decoded 640×480 frames → smoothed pose + both hands, model
 // complexity 1, the pipelined tracker (pose and hands on two threads, one XNNPACK thread each).
 // Frames: Debian's opencv-doc sample video vtest.avi (people walking, too small for the detector)
 // and the moving messi5.jpg sequence, 640×480, decoded before timing. Prints wall fps, the rate the

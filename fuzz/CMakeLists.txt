@@ -1,4 +1,4 @@
-# libFuzzer targets, one per reader (SPEC §6 "every parser fuzzed"). Built with the `fuzz` preset
+# libFuzzer targets, one per reader (design §6 "every parser fuzzed"). Built with the `fuzz` preset
 # (clang++, DQM_BUILD_FUZZ=ON); scripts/fuzz builds and runs them.
 #
 # Each fuzz_<name>.cpp here is the target fuzz_<name>. Its first line may say which libraries it

@@ -1,5 +1,5 @@
 // libFuzzer harness helpers. Every reader takes a path, so each input is written to a per-process
-// scratch file first. A reader may reject an input only with dqm::io::ParseError (SPEC §6: "bad
+// scratch file first. A reader may reject an input only with dqm::io::ParseError (design §6: "bad
 // input -> one clear error naming file/line/field"); any other exception escapes the harness and
 // libFuzzer reports it as a crash, as it does for sanitizer reports and leaks.
 #pragma once
@@ -49,7 +49,7 @@ inline std::filesystem::path writeInput(const std::uint8_t* data, std::size_t si
   return p;
 }
 
-/// A reader's output must never hold NaN or inf (SPEC §4.9, §7): trap if it does.
+/// A reader's output must never hold NaN or inf (design §4.9, §7): trap if it does.
 inline void requireFinite(double v) {
   if (!std::isfinite(v)) {
     std::fputs("reader produced a non-finite number\n", stderr);

@@ -1,9 +1,9 @@
-// dqmotion-studio: the application state and every user action, without a window (SPEC §1.5,
+// dqmotion-studio: the application state and every user action, without a window (design §1.5,
 // §2: "the GUI holds its state in a plain controller object that tests drive without a window").
 //
 // The ImGui shell (main.cpp) only draws what the controller says and calls its actions; scripts
 // (--script) and tests call the same actions through runAction(). Poses are dual quaternions in W
-// (SPEC §3, storage Q1..Q4, Q0_1..Q0_4); the capture engine records them, the motion engine
+// (design §3, storage Q1..Q4, Q0_1..Q0_4); the capture engine records them, the motion engine
 // designs motions from the key positions (fit: from the continuous poses), io reads and writes
 // every file, render draws them. While recording, every landmark frame, pose and key position is
 // also appended to a crash journal (io/journal.hpp) that a later Controller offers to recover.
@@ -44,7 +44,7 @@ const char* toString(CaptureType t);
 
 /// The frame of spatial capture (issue 12 item 2; docs/camera_frame.md): the metric camera frame C
 /// (metres, origin at the camera, x right, y up, z toward the viewer: the subject has z < 0) or
-/// SPEC §3's W (source-image pixels with MediaPipe's relative depth). Auto: C when the source's
+/// design §3's W (source-image pixels with MediaPipe's relative depth). Auto: C when the source's
 /// frames carry world landmarks (a live camera or video the studio tracks itself always does; a
 /// landmark file written before they existed does not, and falls back to W with a note). Planar
 /// capture is always in W.
@@ -71,7 +71,7 @@ struct DepthReadout {
   std::string problem;          ///< why there is no depth now ("" = there is)
 };
 
-/// "Type of Motion" rows (seed_app.md) plus the least-squares filter (SPEC §4.5).
+/// "Type of Motion" rows (seed_app.md) plus the least-squares filter (design §4.5).
 enum class MotionType { Screw = 0, Bezier, BSplineApprox, BSplineInterp, Fit };
 inline constexpr int kMotionTypes = 5;
 const char* toString(MotionType t);  ///< "screw", "bezier", "bspline", "interpolate", "fit"
@@ -292,7 +292,7 @@ class Controller {
   bool plotInSeconds() const;
 
   // ---- files ---------------------------------------------------------------------------------
-  /// Export in the format of the extension (SPEC §7: .csv .json .txt .trc); returns files written.
+  /// Export in the format of the extension (design §7: .csv .json .txt .trc); returns files written.
   std::vector<std::filesystem::path> exportKeyPositions(const std::filesystem::path& out) const;
   /// Writes the captured poses; a recovered recording's kept journal is then removed (it is safe).
   std::vector<std::filesystem::path> exportCaptured(const std::filesystem::path& out);
@@ -312,7 +312,7 @@ class Controller {
   void saveSession(const std::filesystem::path& path);
   void openSession(const std::filesystem::path& path);
 
-  // ---- the crash-safe recording journal (SPEC §6, io/journal.hpp) ---------------------------
+  // ---- the crash-safe recording journal (design §6, io/journal.hpp) ---------------------------
   /// Where the studio keeps the journal of the recording in progress, by this rule:
   ///   1. $DQM_STUDIO_JOURNAL (a file path), when set and not empty;
   ///   2. else $XDG_STATE_HOME/dqmotion/recording.dqj, when XDG_STATE_HOME is an absolute path;

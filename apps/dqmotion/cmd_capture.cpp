@@ -1,4 +1,4 @@
-// dqmotion capture: run the capture engine over a landmark file (SPEC §1.2-1.3, §4.7-4.9, §7).
+// dqmotion capture: run the capture engine over a landmark file (design §1.2-1.3, §4.7-4.9, §7).
 //
 //   dqmotion capture LANDMARKS.jsonl --mode hand-planar|hand-spatial|joints|limbs
 //       [--hand right|left] [--space planar|spatial] [--key-positions]
@@ -8,7 +8,7 @@
 //       [--smooth-mincutoff HZ] [--smooth-beta B] [--gesture] [--columns dq|quat|euler|matrix]
 //       [--points] [--poses ALL.csv] -o OUT.csv
 //
-// Output: a pose CSV per body part (SPEC §7; the layout io/pose_csv.hpp reads: '# key: value'
+// Output: a pose CSV per body part (design §7; the layout io/pose_csv.hpp reads: '# key: value'
 // header lines, then t, frame and the chosen column set, plus a status column that readers
 // ignore; frames without a pose are rows with empty pose cells). One part: OUT itself; several:
 // OUT-<slug>.csv each. Joints default to the quat columns (identity rotation, then x,y,z); with

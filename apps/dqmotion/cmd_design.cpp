@@ -1,4 +1,4 @@
-// dqmotion design: rational motions through / near key positions (SPEC §4.1-4.6).
+// dqmotion design: rational motions through / near key positions (design §4.1-4.6).
 #include <algorithm>
 #include <cctype>
 #include <cmath>
@@ -72,7 +72,7 @@ DesignResult runDesignJob(const DesignJob& job) {
   const std::string inName = text.name;
   motion::MotionSpec spec = job.spec;
   // A paper table is read into W pixels (io/pose_csv.hpp, issue 13 item 3), so the body-sized
-  // default R = 100 px (SPEC §3) holds for it as for a capture.
+  // default R = 100 px (design §3) holds for it as for a capture.
   std::vector<double> times;
   const auto keys = keysOf(in, inName, res.notes, times);
   // With times: one motion per piece (a fit is split at gaps longer than job.maxGap), each with

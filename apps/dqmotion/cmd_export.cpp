@@ -1,4 +1,4 @@
-// dqmotion export: convert between every file format (SPEC §7), pick parts, resample as a
+// dqmotion export: convert between every file format (design §7), pick parts, resample as a
 // designed motion. Input format from --format or the file's content (then its extension), output
 // format from OUT's extension. The input is read once (a pipe, a FIFO, /dev/stdin or - work).
 #include <filesystem>

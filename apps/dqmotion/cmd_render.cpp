@@ -1,4 +1,4 @@
-// dqmotion render: headless pictures (PNG), videos (MP4) and plots of motions (SPEC §1.7, issue 6).
+// dqmotion render: headless pictures (PNG), videos (MP4) and plots of motions (design §1.7, issue 6).
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
@@ -73,7 +73,7 @@ std::string partName(const std::string& label) {
 std::vector<InputPart> readParts(const fs::path& path, io::FileFormat format) {
   if (!io::isStdinName(path) && !fs::exists(path)) throw std::invalid_argument("no such file: " + path.string());
   // Every format io reads (pose CSV, paper table, seed .txt, TRC, session, landmark JSONL),
-  // converted into W (SPEC §3, §7); read once, so a pipe, a FIFO or - (stdin) works too.
+  // converted into W (design §3, §7); read once, so a pipe, a FIFO or - (stdin) works too.
   io::ConvertOptions co;
   co.format = format;
   const io::TrackSet set = io::readTracks(path, co);
@@ -247,7 +247,7 @@ std::map<std::string, double> limbLengths(const std::vector<InputPart>& inputs) 
 }
 
 /// Body context for limb pictures: every input limb at its middle row as a faint line from its
-/// parent point along R (0, -1, 0) for its length (SPEC §3 limb pose), drawn behind the limbs.
+/// parent point along R (0, -1, 0) for its length (design §3 limb pose), drawn behind the limbs.
 std::optional<render::LineLayer> bodyContext(const std::vector<InputPart>& inputs,
                                              const std::map<std::string, double>& lengths, bool white) {
   render::LineLayer skeleton;
@@ -452,7 +452,7 @@ int renderPlotFile(const Options& o, const Built& b, int w, int h) {
   const char* names[3] = {"x", "y", "z"};
   bool anyTime = false, anyU = false;
   // Without times and without designed motions, x is the row; otherwise untimed inputs are spread
-  // over [0, 1] like the motion parameter u of designed motions (seed §5.3).
+  // over [0, 1] like the motion parameter u of designed motions (design §4).
   bool anyMotion = false, anyTimed = false;
   for (const auto& part : b.parts) {
     anyMotion = anyMotion || part.isMotion;

@@ -1,6 +1,6 @@
 // dqmotion run: video or camera -> tracked landmarks -> capture -> key positions -> every designed
 // motion -> files (CSV, TRC, seed .txt, .mot, BVH, glTF, viewer, session JSON) and pictures, in one step, for several
-// inputs (SPEC §1.7, issue 6). Each input's results go to OUTDIR/<input-stem>/; a failed input is
+// inputs (design §1.7, issue 6). Each input's results go to OUTDIR/<input-stem>/; a failed input is
 // reported and the others continue; the exit code is the worst failure (2 bad input, 3 runtime).
 // SIGINT / SIGTERM (interrupt.hpp): the tracking in progress is told (the signal is forwarded to
 // `dqmotion track`, which finishes its frame and closes the landmark file and overlay video whole);

@@ -1,5 +1,5 @@
 // dqmotion track: the native Holistic tracker over a camera, video, image or folder of images
-// (SPEC §1.1, §5; issue 5). Writes one landmark line per input frame, in order (SPEC §7).
+// (design §1.1, §5; issue 5). Writes one landmark line per input frame, in order (design §7).
 // A camera lost mid-stream (vision/source.hpp) ends the run with one error line and exit 3; the
 // frames read before it are tracked and written. SIGINT / SIGTERM (interrupt.hpp) end it after the
 // current frame: the landmark file and the overlay video are closed as on a normal end, what was
@@ -42,7 +42,7 @@ struct TrackArgs {
   vision::SourceOptions source;  ///< --fps, --width, --height (source_options.hpp)
 };
 
-using Writer = io::LandmarkJsonlWriter;  // SPEC §7 landmark lines
+using Writer = io::LandmarkJsonlWriter;  // design §7 landmark lines
 
 int runTrack(const TrackArgs& a) {
   // The overlay is an H.264 MP4 (render::VideoWriter): another name would lie about its content.
@@ -75,7 +75,7 @@ int runTrack(const TrackArgs& a) {
   to.complexity = a.complexity;
   to.hands = !a.noHands;
   to.models = vision::modelDirectory(a.models);
-  to.smooth = !still;        // SPEC §5: smoothing for video, off for single images
+  to.smooth = !still;        // design §5: smoothing for video, off for single images
   to.static_image = still;
   vision::HolisticTracker tracker(to);
 

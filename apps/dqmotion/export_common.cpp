@@ -137,7 +137,7 @@ void sampleDesign(const motion::TimedDesign<P>& td, bool timed, std::size_t N, d
   out.fps = rate > 0 ? rate : (N > 1 && span > 0 ? static_cast<double>(N - 1) / span : 0.0);
 }
 
-/// Design through a track's poses (joints: on their points, SPEC §3) and sample N times (or at
+/// Design through a track's poses (joints: on their points, design §3) and sample N times (or at
 /// `rate` Hz) over the poses' time span; the motion's t is seconds, u its parameter.
 io::PoseTrack designTrack(const io::PoseTrack& in, const motion::MotionSpec& spec, std::size_t N,
                           std::vector<std::string>& notes, const std::string& label, double rate = 0) {
@@ -279,7 +279,7 @@ std::vector<DesignedMotion> designEveryMotion(const io::PoseTrack& keys, const i
   if (!fitOnly)
     for (const auto& j : jobs) run(j, keys, 0);
   if (fitData && fitData->present() >= 4) {
-    // h+1 control poses: one per ~10 captured poses, at least p+1 = 4 (SPEC §4.5: h+1 << N)
+    // h+1 control poses: one per ~10 captured poses, at least p+1 = 4 (design §4.5: h+1 << N)
     const std::size_t controls = std::max<std::size_t>(4, fitData->present() / 10);
     run({"fit", 3, "chord"}, *fitData, controls);
   } else if (fitData) {

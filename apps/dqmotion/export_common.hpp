@@ -1,7 +1,7 @@
 // dqmotion CLI: helpers shared by `export`, `run` and `demo` — resampling tracks as designed
 // motions, designing every kind of motion from a track, and writing a folder of result files.
 //
-// Poses are dual quaternions (Q1..Q4, Q0_1..Q0_4; scalar last) in W (SPEC §3), as in io/convert.hpp.
+// Poses are dual quaternions (Q1..Q4, Q0_1..Q0_4; scalar last) in W (design §3), as in io/convert.hpp.
 #pragma once
 
 #include <filesystem>

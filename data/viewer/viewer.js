@@ -1,6 +1,6 @@
 // dqmotion view: the page's script (docs/viewer.md). Reads the JSON block written by
 // dqm::io::viewerJson (include/dqm/io/viewer.hpp: times in s, positions in the data's units,
-// "p" = translation d, "r" = rotation quaternion x, y, z, w, scalar last as SPEC §3) and draws it
+// "p" = translation d, "r" = rotation quaternion x, y, z, w, scalar last as design §3) and draws it
 // with three.js as the seed's 3D canvas (reference/seed_app.md): coordinate frames (x blue,
 // y green, z purple), the hand object, limb cylinders from the parent joint along the limb, joint
 // points, trajectories through the translations; plus the body skeleton, a time slider, a legend
@@ -122,7 +122,7 @@ function makeFrame() {
 }
 function makeHand(colour) {
   // a flat hand in M: palm centred on the origin (d = P9, the middle-finger MCP), fingers along +y,
-  // palm normal +z (SPEC §3 hand frame)
+  // palm normal +z (design §3 hand frame)
   const g = new THREE.Group();
   const mat = new THREE.MeshLambertMaterial({ color: colour, transparent: true, opacity: 0.75 });
   const palm = new THREE.Mesh(new THREE.BoxGeometry(0.9, 0.9, 0.2), mat);
@@ -140,7 +140,7 @@ function makeHand(colour) {
   return g;
 }
 function makeCylinder(colour, length) {
-  // seed: a cylinder from the parent joint along the limb, the limb's (0, -1, 0) in M (SPEC §3)
+  // seed: a cylinder from the parent joint along the limb, the limb's (0, -1, 0) in M (design §3)
   const g = new THREE.Group();
   const m = new THREE.Mesh(new THREE.CylinderGeometry(0.06 * length, 0.06 * length, length, 16),
     new THREE.MeshLambertMaterial({ color: colour }));
@@ -336,7 +336,7 @@ function seriesOf(item) {
       if (prev !== null) d += 360 * Math.round((prev - d) / 360);
       ang[a].push([times[k], d]);
     });
-    // the rotation angle of R, 2 acos |w| (for a limb: its angle from hanging down, SPEC §3 limb pose)
+    // the rotation angle of R, 2 acos |w| (for a limb: its angle from hanging down, design §3 limb pose)
     ang[3].push([times[k], 2 * Math.acos(Math.min(1, Math.abs(tr.r[k][3]))) * 180 / Math.PI]);
   }
   return { pos, ang };

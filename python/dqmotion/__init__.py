@@ -56,9 +56,9 @@ FileError.__doc__ = "A file that cannot be opened, read or written, or a missing
 
 #: True when the module was built with the vision library (:func:`track` exists).
 HAVE_TRACKER = bool(_core.HAVE_TRACKER)
-#: The seed's pose-distance radius R = 10000 (px): a rotation measure in practice (seed §3.2).
+#: The seed's pose-distance radius R = 10000 (px): a rotation measure in practice (math §3.2).
 SEED_DISTANCE_RADIUS = float(_core.SEED_DISTANCE_RADIUS)
-#: The body-sized radius R = 100 (px in W; SPEC §4.7), the default of :func:`pose_distance`.
+#: The body-sized radius R = 100 (px in W; design §4.7), the default of :func:`pose_distance`.
 BODY_DISTANCE_RADIUS = float(_core.BODY_DISTANCE_RADIUS)
 
 

@@ -1,5 +1,5 @@
 // dqmotion Python bindings: landmark frames as arrays, and the capture engine over them
-// (SPEC §1.2-1.3, §4.7-4.9): hand / limb / joint poses and key positions, in frame W (pixels) or
+// (design §1.2-1.3, §4.7-4.9): hand / limb / joint poses and key positions, in frame W (pixels) or
 // C (metres), as `dqmotion capture` computes them (apps/dqmotion/cmd_capture.cpp).
 //
 // Landmarks as arrays (a dict, N frames): t (N,), frame (N,) int64, width (N,) and height (N,)

@@ -1,6 +1,6 @@
 // dqmotion Python bindings: shared helpers (NumPy <-> the C++ types).
 //
-// STORAGE ORDER (as the C++, SPEC §3): a quaternion is 4 numbers (x, y, z, w), scalar LAST; a pose
+// STORAGE ORDER (as the C++, design §3): a quaternion is 4 numbers (x, y, z, w), scalar LAST; a pose
 // (dual quaternion) is 8 numbers (Q1, Q2, Q3, Q4, Q0_1, Q0_2, Q0_3, Q0_4): the real part then the
 // dual part, each scalar last. Arrays of poses are N x 8, C order, float64. A pose row of NaN is
 // "no pose" (a gap) where a function says it accepts gaps.

@@ -70,7 +70,7 @@ void bindGeometry(py::module_& m) {
     for (std::size_t k = 0; k < n; ++k) {
       const double* a = axis.data() + 3 * (na == 1 ? 0 : k);
       putQuat(out.mutable_data() + 4 * k,
-              quatFromAxisAngle(Vec3(a[0], a[1], a[2]), angle.data()[nt == 1 ? 0 : k]));  // seed eqn 4.6
+              quatFromAxisAngle(Vec3(a[0], a[1], a[2]), angle.data()[nt == 1 ? 0 : k]));  // math (4.6)
     }
     return out;
   });
@@ -126,7 +126,7 @@ void bindGeometry(py::module_& m) {
       const RigidTransform rt = RigidTransform::fromMatrix(T);
       if (!isRotation(rt.R, 1e-6))
         throw std::invalid_argument("4x4 matrices: row " + std::to_string(k) + "'s 3x3 block is not a rotation");
-      putDq(out.mutable_data() + 8 * k, dualQuatFromRigid(rt));  // seed eqn 2.7
+      putDq(out.mutable_data() + 8 * k, dualQuatFromRigid(rt));  // math (2.7)
     }
     return out;
   });
@@ -134,7 +134,7 @@ void bindGeometry(py::module_& m) {
     const auto poses = posesOf(q, "poses");
     auto out = newArray({ss(poses.size()), 4, 4});
     for (std::size_t k = 0; k < poses.size(); ++k)
-      putMat(out.mutable_data() + 16 * k, rigidFromDualQuat(poses[k]).matrix());  // seed eqns 2.13, 2.8
+      putMat(out.mutable_data() + 16 * k, rigidFromDualQuat(poses[k]).matrix());  // math (2.13), (2.8)
     return out;
   });
   m.def("dq_from_quat_translation", [](const DArray& q, const DArray& d) {
@@ -148,7 +148,7 @@ void bindGeometry(py::module_& m) {
       const Quaternion r = quatAt(q.data() + 4 * (nq == 1 ? 0 : k));
       if (r.norm2() <= kDegenerateNorm2)
         throw DegeneratePose("quaternions: row " + std::to_string(k) + " has |q| ~ 0 (degenerate pose)");
-      putDq(out.mutable_data() + 8 * k, dualQuatFromRotationTranslation(r, Vec3(t[0], t[1], t[2])));  // seed eqn 2.7
+      putDq(out.mutable_data() + 8 * k, dualQuatFromRotationTranslation(r, Vec3(t[0], t[1], t[2])));  // math (2.7)
     }
     return out;
   });
@@ -158,7 +158,7 @@ void bindGeometry(py::module_& m) {
     for (std::size_t k = 0; k < poses.size(); ++k) {
       if (poses[k].real.norm2() <= kDegenerateNorm2)
         throw DegeneratePose("poses: row " + std::to_string(k) + " has |Q| ~ 0 (degenerate pose)");
-      const Vec3 d = translation(poses[k]);  // seed eqn 2.8
+      const Vec3 d = translation(poses[k]);  // math (2.8)
       for (int j = 0; j < 3; ++j) out.mutable_data()[3 * k + static_cast<std::size_t>(j)] = d[j];
     }
     return out;
@@ -191,7 +191,7 @@ void bindGeometry(py::module_& m) {
   });
   m.def("align_signs", [](const DArray& q) {
     auto poses = posesOf(q, "poses");
-    alignSigns(poses);  // SPEC §3
+    alignSigns(poses);  // design §3
     return posesArray(poses);
   });
   m.def("pose_distance", [](const DArray& a, const DArray& b, double radius) {
@@ -200,7 +200,7 @@ void bindGeometry(py::module_& m) {
     if (!(radius > 0) || !std::isfinite(radius)) throw std::invalid_argument("radius must be > 0");
     auto out = newArray({ss(n)});
     for (std::size_t k = 0; k < n; ++k)
-      out.mutable_data()[k] = poseDistance(pa[pa.size() == 1 ? 0 : k], pb[pb.size() == 1 ? 0 : k], radius);  // seed eqns 3.4-3.7
+      out.mutable_data()[k] = poseDistance(pa[pa.size() == 1 ? 0 : k], pb[pb.size() == 1 ? 0 : k], radius);  // math (3.4)-(3.7)
     return out;
   });
   m.attr("SEED_DISTANCE_RADIUS") = kSeedDistanceRadius;

@@ -1,4 +1,4 @@
-// dqmotion Python bindings: motion design (SPEC §4.1-4.6): screw, Bézier, B-spline approximation,
+// dqmotion Python bindings: motion design (design §4.1-4.6): screw, Bézier, B-spline approximation,
 // global interpolation and least-squares fit through / near key poses, sampled to N x 8 arrays.
 #include "common.hpp"
 #include "dqm/motion/motion.hpp"
@@ -54,7 +54,7 @@ void bindMotion(py::module_& m) {
              mo.curve().evaluateMany(us, q);
              auto out = newArray({static_cast<py::ssize_t>(us.size()), 4, 4});
              for (std::size_t k = 0; k < q.size(); ++k) {
-               const Mat4 M = rigidFromDualQuat(q[k]).matrix();  // seed eqns 2.13, 2.8
+               const Mat4 M = rigidFromDualQuat(q[k]).matrix();  // math (2.13), (2.8)
                for (int r = 0; r < 4; ++r)
                  for (int c = 0; c < 4; ++c) out.mutable_data()[16 * k + static_cast<std::size_t>(4 * r + c)] = M(r, c);
              }

@@ -1,4 +1,4 @@
-// dqmotion Python bindings: the Holistic tracker (SPEC §1.1, §5) over a video file, an image or a
+// dqmotion Python bindings: the Holistic tracker (design §1.1, §5) over a video file, an image or a
 // folder of images, to landmark arrays (capture.cpp's dict), as `dqmotion track` runs it
 // (apps/dqmotion/cmd_track.cpp): pipelined, smoothing for video, off for a single image; models from
 // the user's cache (vision/models.hpp: models=, else $DQM_MODEL_DIR, else ~/.cache/dqmotion/models).
@@ -46,7 +46,7 @@ py::dict track(const std::string& input, int complexity, bool hands, const std::
     to.complexity = complexity;
     to.hands = hands;
     to.models = vision::modelDirectory(models);
-    to.smooth = !still;  // SPEC §5: smoothing for video, off for single images
+    to.smooth = !still;  // design §5: smoothing for video, off for single images
     to.static_image = still;
     vision::HolisticTracker tracker(to);
     total = source->count().value_or(0);

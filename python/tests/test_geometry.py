@@ -8,7 +8,7 @@ RNG = np.random.default_rng(16)
 
 
 def hamilton(a, b):
-    # (v1, s1)(v2, s2) = (s1 v2 + s2 v1 + v1 x v2, s1 s2 - v1.v2) (seed eqn 2.3), scalar last
+    # (v1, s1)(v2, s2) = (s1 v2 + s2 v1 + v1 x v2, s1 s2 - v1.v2) (math (2.3)), scalar last
     v1, s1, v2, s2 = a[..., :3], a[..., 3:], b[..., :3], b[..., 3:]
     return np.concatenate([s1 * v2 + s2 * v1 + np.cross(v1, v2), s1 * s2 - np.sum(v1 * v2, -1, keepdims=True)], -1)
 
@@ -70,7 +70,7 @@ def test_dual_quaternion_conversions():
     q = random_rotations(30)
     d = RNG.normal(scale=100, size=(30, 3))
     poses = dq.dq_from_quat_translation(q, d)
-    # Q0 = 1/2 d Q (seed eqn 2.7), computed independently
+    # Q0 = 1/2 d Q (math (2.7)), computed independently
     np.testing.assert_allclose(poses[:, 4:], 0.5 * hamilton(np.concatenate([d, np.zeros((30, 1))], 1), q), atol=1e-12)
     np.testing.assert_allclose(dq.dq_translation(poses), d, atol=1e-12)
     M = dq.dq_to_matrix(poses)
@@ -102,7 +102,7 @@ def test_pose_distance_against_seed_formula():
     a = dq.dq_from_quat_translation(random_rotations(8), RNG.normal(scale=50, size=(8, 3)))
     b = dq.dq_from_quat_translation(random_rotations(8), RNG.normal(scale=50, size=(8, 3)))
 
-    def gh(p):  # seed eqns 3.4-3.6: D = (d, 2R) / sqrt(4R^2 + |d|^2), G = D Q, H = D* Q
+    def gh(p):  # math (3.4)-(3.6): D = (d, 2R) / sqrt(4R^2 + |d|^2), G = D Q, H = D* Q
         d = dq.dq_translation(p)
         q = dq.dq_rotation(p)
         D = np.concatenate([d, np.full((len(d), 1), 2 * R)], 1) / np.sqrt(4 * R * R + np.sum(d * d, 1))[:, None]

@@ -26,7 +26,7 @@ def test_screw_passes_keys_and_blends_linearly(spatial):
     np.testing.assert_allclose(m.key_parameters, u, atol=1e-15)
     k = dq.align_signs(spatial)
     np.testing.assert_allclose(m.evaluate(u), k, atol=1e-12)
-    # seed eqn 2.14: halfway between keys 0 and 1 is their mean
+    # math (2.14): halfway between keys 0 and 1 is their mean
     np.testing.assert_allclose(m.evaluate(0.5 / (n - 1)), 0.5 * (k[0] + k[1]), atol=1e-12)
     assert m.degree == 1
 

@@ -1,4 +1,4 @@
-# capture: landmarks -> W -> hand/limb/joint poses, key positions, gesture, recorder (SPEC §2).
+# capture: landmarks -> W -> hand/limb/joint poses, key positions, gesture, recorder (design §2).
 # Pure code: no I/O, no OpenCV, no GL.
 add_library(dqm_capture
   world.cpp body_parts.cpp status.cpp hand_pose.cpp body_pose.cpp key_positions.cpp gesture.cpp

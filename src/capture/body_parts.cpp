@@ -1,4 +1,4 @@
-// Joint and limb tables: names and colours from reference/seed_app.md, landmarks from SPEC §3.
+// Joint and limb tables: names and colours from reference/seed_app.md, landmarks from design §3.
 #include "dqm/capture/body_parts.hpp"
 
 #include <algorithm>
@@ -28,7 +28,7 @@ constexpr std::array<JointInfo, kJointCount> kJoints{{
     {Joint::kLeftAnkle, "left ankle", "left-ankle", kLeftAnkle, {112, 128, 144}},
 }};
 
-// SPEC §3: spine mid-shoulder -> mid-hip; arms 12->14->16, 11->13->15; legs 24->26->28, 23->25->27.
+// design §3: spine mid-shoulder -> mid-hip; arms 12->14->16, 11->13->15; legs 24->26->28, 23->25->27.
 constexpr std::array<LimbInfo, kLimbCount> kLimbs{{
     {Limb::kSpine, "spine", "spine", {kLeftShoulder, kRightShoulder}, {kLeftHip, kRightHip},
      {128, 0, 0}},
@@ -66,7 +66,7 @@ std::string normalise(std::string_view s) {
   return out.substr(b, e - b + 1);
 }
 
-// The seed's words for the limbs (seed §5.4.2: arm, forearm, femur, tibia).
+// The seed's words for the limbs (math §5.4.2: arm, forearm, femur, tibia).
 std::string applyAliases(std::string s) {
   struct Alias {
     std::string_view from, to;

@@ -1,4 +1,4 @@
-// Limb poses (seed §4.2, eqns 4.2-4.6 with SPEC §3's V_init) and joint poses (seed §4.1, eqn 4.1).
+// Limb poses (math §4.2, (4.2)-(4.6) with design §3's V_init) and joint poses (math §4.1, (4.1)).
 #include "dqm/capture/body_pose.hpp"
 
 #include "dqm/capture/hand_pose.hpp"
@@ -26,7 +26,7 @@ FrameStatus check(const WorldPose& p, std::initializer_list<int> ix, const PoseO
 }
 
 Vec3 flatten(Vec3 v, Space s) {
-  if (s == Space::kPlanar) v.z() = 0;  // SPEC §3: planar mode zeroes z
+  if (s == Space::kPlanar) v.z() = 0;  // design §3: planar mode zeroes z
   return v;
 }
 }  // namespace
@@ -34,26 +34,26 @@ Vec3 flatten(Vec3 v, Space s) {
 Quaternion limbRotation(const Vec3& v) {
   const double len = v.norm();
   if (!std::isfinite(len) || len <= 0) throw DegeneratePose("limbRotation: zero or non-finite limb");
-  const Vec3 a(0, -1, 0);  // V_init, hanging down in W (SPEC §3)
+  const Vec3 a(0, -1, 0);  // V_init, hanging down in W (design §3)
   const Vec3 b = v / len;  // V_final
   const Vec3 c = a.cross(b);
   const double s = c.norm();
   const double cosine = a.dot(b);
   if (s <= 1e-12) {
-    // Parallel -> identity; antiparallel -> pi about z (SPEC §3).
+    // Parallel -> identity; antiparallel -> pi about z (design §3).
     return cosine > 0 ? Quaternion::identity() : Quaternion{0, 0, 1, 0};
   }
-  const double theta = std::atan2(s, cosine);  // SPEC §3 (robust form of seed eqn 4.5)
-  const Vec3 axis = c / s;                    // seed eqn 4.4, normalised
+  const double theta = std::atan2(s, cosine);  // design §3 (robust form of math (4.5))
+  const Vec3 axis = c / s;                    // math (4.4), normalised
   const double sh = std::sin(0.5 * theta);
-  return {axis.x() * sh, axis.y() * sh, axis.z() * sh, std::cos(0.5 * theta)};  // seed eqn 4.6
+  return {axis.x() * sh, axis.y() * sh, axis.z() * sh, std::cos(0.5 * theta)};  // math (4.6)
 }
 
 PoseResult limbPose(const Vec3& parent, const Vec3& child, const PoseOptions& opt) {
   if (!parent.allFinite() || !child.allFinite()) return PoseResult::fail(FrameStatus::kNonFinite);
   const Vec3 v = child - parent;
   if (!(v.norm() > opt.min_length)) return PoseResult::fail(FrameStatus::kDegenerate);
-  // d = P_parent; Q0 = 1/2 d Q (seed eqn 2.7).
+  // d = P_parent; Q0 = 1/2 d Q (math (2.7)).
   return PoseResult::of(dualQuatFromRotationTranslation(limbRotation(v), parent));
 }
 
@@ -77,7 +77,7 @@ PoseResult jointPose(const WorldFrame& f, Joint j, Space space, const PoseOption
   if (!f.pose) return PoseResult::fail(FrameStatus::kMissingPose);
   const FrameStatus st = check(*f.pose, {info(j).landmark}, opt);
   if (st != FrameStatus::kOk) return PoseResult::fail(st);
-  // seed eqn 4.1: no rotation, d = the joint.
+  // math (4.1): no rotation, d = the joint.
   return PoseResult::of(
       dualQuatFromRotationTranslation(Quaternion::identity(), flatten(jointPoint(*f.pose, j), space)));
 }

@@ -566,7 +566,7 @@ HandPoseC handPoseInC(std::span<const Vec3> world, std::span<const Vec2> image,
   }
   for (std::size_t i = 0; i < out.points.size(); ++i)
     out.points[i] = out.pnp.object_to_camera.apply(world[i]);
-  // SPEC §3 spatial hand frame on the metric points in C: the rule is equivariant under rotations,
+  // design §3 spatial hand frame on the metric points in C: the rule is equivariant under rotations,
   // so R = R_pnp * rule(world) and d = T(P9). Tolerances in metres (0.1 mm).
   PoseOptions po;
   po.min_length = 1e-4;

@@ -1,4 +1,4 @@
-// Editing a capture with undo (seed §5.4 / reference/seed_app.md: Select, Delete, Select Positions,
+// Editing a capture with undo (math §5.4 / reference/seed_app.md: Select, Delete, Select Positions,
 // Reset Key Positions, Reset Continuous Motion - the seed's reset was a no-op after deletions).
 #include "dqm/capture/editing.hpp"
 
@@ -14,7 +14,7 @@ bool earlier(const PoseSample& a, const PoseSample& b) {
 }
 void alignKeys(std::vector<PoseSample>& keys) {
   for (std::size_t i = 1; i < keys.size(); ++i)
-    keys[i].pose = alignedTo(keys[i - 1].pose, keys[i].pose);  // SPEC §3
+    keys[i].pose = alignedTo(keys[i - 1].pose, keys[i].pose);  // design §3
 }
 }  // namespace
 
@@ -57,7 +57,7 @@ bool CaptureEditor::selectKeyPosition(std::size_t ti, std::size_t pose) {
                             std::to_string(t.poses.size()));
   const PoseSample& s = t.poses[pose];
   for (const auto& k : t.key_positions)
-    if (k.frame == s.frame) return false;  // no duplicate key positions (SPEC §4.9)
+    if (k.frame == s.frame) return false;  // no duplicate key positions (design §4.9)
   record(KeysWere{ti, t.key_positions});
   const auto at = std::upper_bound(t.key_positions.begin(), t.key_positions.end(), s, earlier);
   t.key_positions.insert(at, s);

@@ -1,4 +1,4 @@
-// Gesture start/stop (SPEC §4.8; seed §3.4: 10 frames to start, 5 s countdown, 5 frames to stop,
+// Gesture start/stop (design §4.8; math §3.4: 10 frames to start, 5 s countdown, 5 frames to stop,
 // consecutive counts - the seed's cumulative counters are not reproduced).
 #include "dqm/capture/gesture.hpp"
 
@@ -60,7 +60,7 @@ bool GestureMachine::inside(const LandmarkFrame& f) const {
 GestureEvent GestureMachine::update(const LandmarkFrame& f) { return update(f.t, inside(f)); }
 
 GestureEvent GestureMachine::update(double t, bool in) {
-  if (!std::isfinite(t)) return GestureEvent::kNone;  // SPEC §4.9: a frame without a time is ignored
+  if (!std::isfinite(t)) return GestureEvent::kNone;  // design §4.9: a frame without a time is ignored
   switch (s_.phase) {
     case GesturePhase::kIdle:
     case GesturePhase::kArmed:

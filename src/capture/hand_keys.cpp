@@ -114,7 +114,7 @@ std::optional<DualQuaternion> handKeyFromShape(const HandPoints21& shape, std::s
   if (!shapeFits(shape, shape_frames, pause)) return std::nullopt;
   RigidTransform F;
   try {
-    F = handFrameSpatial(shape, side);  // SPEC §3's rule on the recorded shape
+    F = handFrameSpatial(shape, side);  // design §3's rule on the recorded shape
   } catch (const DegeneratePose&) {
     return std::nullopt;
   }
@@ -140,7 +140,7 @@ std::optional<DualQuaternion> handKeyInC(const HandPoints21& shape_world, std::s
     for (Vec3& v : p) v += shift;
   }
   try {
-    return alignedTo(sign_of, dualQuatFromRigid(handFrameSpatial(p, side)));  // SPEC §3's rule in C
+    return alignedTo(sign_of, dualQuatFromRigid(handFrameSpatial(p, side)));  // design §3's rule in C
   } catch (const DegeneratePose&) {
     return std::nullopt;
   }

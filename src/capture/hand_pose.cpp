@@ -1,4 +1,4 @@
-// The hand's moving frame M (SPEC §3, seed §3.1, eqns 3.2-3.3).
+// The hand's moving frame M (design §3, math §3.1, (3.2)-(3.3)).
 #include "dqm/capture/hand_pose.hpp"
 
 #include <Eigen/Geometry>
@@ -14,7 +14,7 @@ struct Frame {
   Mat3 R = Mat3::Identity();
 };
 
-// SPEC §3 spatial hand frame: j = unit(P10 - P9); i = unit((P5 - P9) orthogonalised to j)
+// design §3 spatial hand frame: j = unit(P10 - P9); i = unit((P5 - P9) orthogonalised to j)
 // (mirrored for the left hand); k = i x j; R = [i j k].
 Frame spatialFrame(const std::array<Vec3, hand::kCount>& p, Hand side, const PoseOptions& opt) {
   const Vec3& p5 = p[hand::kIndexMcp];
@@ -45,7 +45,7 @@ PoseResult handPoseSpatial(const std::array<Vec3, hand::kCount>& p, Hand side,
                            const PoseOptions& opt) {
   const Frame f = spatialFrame(p, side, opt);
   if (f.status != FrameStatus::kOk) return PoseResult::fail(f.status);
-  // d = P9 (SPEC §3); Q0 = 1/2 d Q (seed eqn 2.7).
+  // d = P9 (design §3); Q0 = 1/2 d Q (math (2.7)).
   return PoseResult::of(dualQuatFromRigid(f.R, p[hand::kMiddleMcp]));
 }
 
@@ -63,12 +63,12 @@ PoseResult handPosePlanar(const std::array<Vec3, hand::kCount>& p, const PoseOpt
   if (!std::isfinite(p0.x()) || !std::isfinite(p0.y()) || !std::isfinite(p9.x()) ||
       !std::isfinite(p9.y()))
     return PoseResult::fail(FrameStatus::kNonFinite);
-  // SPEC §3 planar: j = unit of the image-plane projection of P9 - P0.
+  // design §3 planar: j = unit of the image-plane projection of P9 - P0.
   const double ux = p9.x() - p0.x(), uy = p9.y() - p0.y();
   const double len = std::hypot(ux, uy);
   if (!(len > opt.min_length)) return PoseResult::fail(FrameStatus::kDegenerate);
   const double jx = ux / len, jy = uy / len;
-  // Rotation about z by theta takes (0,1) to (-sin theta, cos theta) = j (seed eqn 3.2).
+  // Rotation about z by theta takes (0,1) to (-sin theta, cos theta) = j (math (3.2)).
   const double theta = std::atan2(-jx, jy);
   const Quaternion q{0, 0, std::sin(0.5 * theta), std::cos(0.5 * theta)};
   return PoseResult::of(dualQuatFromRotationTranslation(q, Vec3(p0.x(), p0.y(), 0.0)));

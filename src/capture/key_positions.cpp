@@ -1,4 +1,4 @@
-// Key-position recognition (SPEC §4.7; seed §3.2 Algorithm 1's intent, hold time in seconds;
+// Key-position recognition (design §4.7; math §3.2 Algorithm 1's intent, hold time in seconds;
 // issue 12: a pause judged against its running estimate, with hysteresis).
 #include "dqm/capture/key_positions.hpp"
 
@@ -40,7 +40,7 @@ void KeyPositionOptions::validate() const {
 }
 
 void KeyPositionDetector::Mean::add(const Quaternion& q, const Vec3& d) {
-  // SPEC §3: Q and -Q are the same rotation; sum them on the side of the running sum.
+  // design §3: Q and -Q are the same rotation; sum them on the side of the running sum.
   q_sum = q_sum + (dot(q_sum, q) < 0 ? -q : q);
   d_sum += d;
   ++n;
@@ -48,13 +48,13 @@ void KeyPositionDetector::Mean::add(const Quaternion& q, const Vec3& d) {
 
 DualQuaternion KeyPositionDetector::Mean::pose() const {
   if (n == 0) return DualQuaternion::identity();
-  // SPEC §4.7: the mean of the pause's poses, sign-aligned: the normalised quaternion sum (the
+  // design §4.7: the mean of the pause's poses, sign-aligned: the normalised quaternion sum (the
   // chordal mean to first order) and the arithmetic mean of the translations.
   return dualQuatFromRotationTranslation(q_sum.normalized(), d_sum / static_cast<double>(n));
 }
 
 double rotationAngle(const DualQuaternion& a, const DualQuaternion& b) {
-  // Relative rotation a* b; its angle 2 atan2(|v|, |w|) (|w|: Q and -Q alike, SPEC §3).
+  // Relative rotation a* b; its angle 2 atan2(|v|, |w|) (|w|: Q and -Q alike, design §3).
   const Quaternion r = a.real.conjugate() * b.real;
   return 2.0 * std::atan2(r.vec().norm(), std::abs(r.w));
 }
@@ -66,7 +66,7 @@ KeyPositionDetector::KeyPositionDetector(KeyPositionOptions opt, KeyMetric metri
 
 double KeyPositionDetector::distance(const DualQuaternion& a, const DualQuaternion& b) const {
   if (metric_ == KeyMetric::kPoint) return (translation(a) - translation(b)).norm();
-  return poseDistance(a, b, opt_.radius);  // seed eqns 3.4-3.7, sign-invariant
+  return poseDistance(a, b, opt_.radius);  // math (3.4)-(3.7), sign-invariant
 }
 
 bool KeyPositionDetector::within(const DualQuaternion& a, const DualQuaternion& b,
@@ -118,7 +118,7 @@ DualQuaternion KeyPositionDetector::recentMean() const {
 }
 
 std::optional<KeyPositionEvent> KeyPositionDetector::push(const PoseSample& s) {
-  // SPEC §4.9: a non-finite time or pose, or |Q| ~ 0, is ignored (it cannot be compared).
+  // design §4.9: a non-finite time or pose, or |Q| ~ 0, is ignored (it cannot be compared).
   if (!std::isfinite(s.t) || !s.pose.finite() || s.pose.real.norm2() <= kDegenerateNorm2)
     return std::nullopt;
   const DualQuaternion unit = s.pose.normalized();
@@ -141,7 +141,7 @@ std::optional<KeyPositionEvent> KeyPositionDetector::push(const PoseSample& s) {
 
   if (!armed_) {
     // After a key position the recent estimate must leave it by the LEAVE thresholds
-    // (hysteresis x enter) before the next can be taken (SPEC §4.7). After a gap it is judged
+    // (hysteresis x enter) before the next can be taken (design §4.7). After a gap it is judged
     // only once it spans the settling time again (not on one noisy pose).
     if (s.t - recent_since_ + kTimeSlack < settle()) return std::nullopt;
     if (within(last_key_, r, opt_.hysteresis)) return std::nullopt;
@@ -155,7 +155,7 @@ std::optional<KeyPositionEvent> KeyPositionDetector::push(const PoseSample& s) {
     all_.add(q, d);
     if (age >= settle()) {
       settled_.add(q, d);
-      // Judged against the pause's running mean, not one frame (SPEC §4.7).
+      // Judged against the pause's running mean, not one frame (design §4.7).
       if (!within(all_.pose(), r)) startPause(s, q, d);
     }
   }
@@ -164,7 +164,7 @@ std::optional<KeyPositionEvent> KeyPositionDetector::push(const PoseSample& s) {
   KeyPositionEvent ev;
   ev.key.t = s.t;
   ev.key.frame = s.frame;
-  // The mean of the pause's poses after its settling time (SPEC §4.7), in the sign of the pose
+  // The mean of the pause's poses after its settling time (design §4.7), in the sign of the pose
   // that began the pause.
   const Mean& m = settled_.n > 0 ? settled_ : all_;
   ev.key.pose = alignedTo(anchor_, m.pose());

@@ -97,14 +97,14 @@ DualQuaternion PoseFilter::filter(double t, const DualQuaternion& pose) {
   const double te = t - t_;
   if (te > 0) {
     t_ = t;
-    if (q.dot(q_) < 0) q = -q;  // sign continuity (SPEC §3)
+    if (q.dot(q_) < 0) q = -q;  // sign continuity (design §3)
     const double ad = oneEuroAlpha(te, opt_.dcutoff);
     // Translation: one 3-vector signal, its speed |dd_hat| (Casiez et al. 2012).
     dd_ = ad * (d - d_) / te + (1 - ad) * dd_;
     const double at = oneEuroAlpha(te, opt_.mincutoff + opt_.beta * dd_.norm());
     d_ = at * d + (1 - at) * d_;
     // Rotation: the quaternion's components; |dq/dt| ~ omega / 2, so its speed in px/s at the
-    // radius R is 2 R |dq_hat| (SPEC §3 pose-distance radius).
+    // radius R is 2 R |dq_hat| (design §3 pose-distance radius).
     dq_ = ad * (q - q_) / te + (1 - ad) * dq_;
     const double ar = oneEuroAlpha(te, opt_.mincutoff + opt_.beta * 2.0 * opt_.radius * dq_.norm());
     q_ = ar * q + (1 - ar) * q_;
@@ -136,7 +136,7 @@ std::vector<PoseSample> filterPosesOffline(const std::vector<PoseSample>& poses,
     PoseFilter bwd(opt);
     for (std::size_t i = e; i-- > b;) out[i].pose = bwd.filter(-poses[i].t, out[i].pose);
   });
-  // Keep the sequence's signs continuous (SPEC §3).
+  // Keep the sequence's signs continuous (design §3).
   for (std::size_t i = 1; i < out.size(); ++i)
     out[i].pose = alignedTo(out[i - 1].pose, out[i].pose);
   return out;

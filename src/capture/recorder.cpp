@@ -1,5 +1,5 @@
 // The recorder: landmark frames -> tracks of poses, marked frames and key positions
-// (SPEC §1.2-1.3, §4.7-4.9; seed §3.4, §4).
+// (design §1.2-1.3, §4.7-4.9; math §3.4, §4).
 #include "dqm/capture/recorder.hpp"
 
 #include <algorithm>
@@ -177,7 +177,7 @@ void Recorder::refineHandKeys() {
     for (std::size_t k = 0; k < tr.key_positions.size(); ++k) {
       PoseSample key = st.detected[k];
       if (auto q = handKey(i, st.pauses[k], key.pose)) key.pose = *q;
-      if (k > 0) key.pose = alignedTo(tr.key_positions[k - 1].pose, key.pose);  // SPEC §3 signs
+      if (k > 0) key.pose = alignedTo(tr.key_positions[k - 1].pose, key.pose);  // design §3 signs
       tr.key_positions[k] = key;
     }
   }
@@ -195,7 +195,7 @@ PushResult Recorder::push(const LandmarkFrame& f) {
     r.event = gesture_.update(f);
     if (r.event == GestureEvent::kRecordingStarted) beginCapture(f.t);
     if (r.event == GestureEvent::kRecordingStopped) {
-      // SPEC §4.8: drop the poses recorded while the stop gesture was held.
+      // design §4.8: drop the poses recorded while the stop gesture was held.
       r.dropped = dropFrom(gesture_.state().drop_from);
       refineHandKeys();
       return r;
@@ -238,7 +238,7 @@ void Recorder::recordFrame(const LandmarkFrame& f, PushResult& r) {
   capture_.frames = frame_times_.size();
   capture_.t_stop = f.t;
 
-  // The frame of the poses: W (SPEC §3), or C by PnP of the world landmarks (camera_frame.hpp).
+  // The frame of the poses: W (design §3), or C by PnP of the world landmarks (camera_frame.hpp).
   std::optional<CameraFrameResult> placed;
   if (framer_) {
     placed = framer_->place(f);  // intrinsics of another aspect ratio: std::invalid_argument
@@ -258,12 +258,12 @@ void Recorder::recordFrame(const LandmarkFrame& f, PushResult& r) {
     }
     const PoseResult pr = partPose(w, tr.part, opt_.mode.space, po);
     if (!pr.ok()) {
-      tr.marked.push_back({f.t, f.frame, pr.status});  // SPEC §4.9: mark, invent nothing
+      tr.marked.push_back({f.t, f.frame, pr.status});  // design §4.9: mark, invent nothing
       continue;
     }
     PoseSample s{f.t, f.frame, *pr.pose};
     if (i < filters_.size()) s.pose = filters_[i].filter(s.t, s.pose);  // live One Euro smoothing
-    if (!tr.poses.empty()) s.pose = alignedTo(tr.poses.back().pose, s.pose);  // SPEC §3 signs
+    if (!tr.poses.empty()) s.pose = alignedTo(tr.poses.back().pose, s.pose);  // design §3 signs
     tr.poses.push_back(s);
     tr.recorded.push_back(s);
     std::optional<HandPoints21> aligned;
@@ -395,7 +395,7 @@ void smoothCaptureOffline(Capture& c, const PoseFilterOptions& filter, const Key
     for (const auto& ev : detectKeyPositions(tr.poses, keys, metric)) {
       PoseSample key = ev.key;
       if (!tr.key_positions.empty()) key.pose = alignedTo(tr.key_positions.back().pose, key.pose);
-      tr.key_positions.push_back(key);  // sign-aligned among themselves (SPEC §3)
+      tr.key_positions.push_back(key);  // sign-aligned among themselves (design §3)
     }
   }
 }

@@ -1,4 +1,4 @@
-// SPEC §3: MediaPipe normalised landmarks -> W.
+// design §3: MediaPipe normalised landmarks -> W.
 #include "dqm/capture/world.hpp"
 
 namespace dqm::capture {
@@ -7,7 +7,7 @@ namespace {
 WorldHand handToWorld(const HandLandmarks& h, const std::optional<PoseLandmarks>& pose,
                       int wrist_index, int w, int hgt) {
   WorldHand out;
-  // SPEC §3: hand z is relative to the hand's wrist; add the pose wrist's z (relative to the hips).
+  // design §3: hand z is relative to the hand's wrist; add the pose wrist's z (relative to the hips).
   const double z0 = pose ? (*pose)[static_cast<std::size_t>(wrist_index)].z : 0.0;
   out.depth_from_pose = pose.has_value();
   for (std::size_t i = 0; i < h.size(); ++i) out.p[i] = toWorld(h[i].x, h[i].y, h[i].z + z0, w, hgt);

@@ -53,7 +53,7 @@ DualQuaternion DualQuaternion::normalized() const {
 }
 
 DualQuaternion dualQuatFromRotationTranslation(const Quaternion& q, const Vec3& d) {
-  return {q, 0.5 * (Quaternion::pure(d) * q)};  // seed eqn 2.7
+  return {q, 0.5 * (Quaternion::pure(d) * q)};  // math (2.7)
 }
 
 DualQuaternion dualQuatFromRigid(const Mat3& R, const Vec3& d) {
@@ -66,7 +66,7 @@ Vec3 translation(const DualQuaternion& q) {
   const double n2 = q.real.norm2();
   if (!q.finite()) throw DegeneratePose("translation: pose not finite");
   if (n2 <= kDegenerateNorm2) throw DegeneratePose("translation: degenerate pose (|Q| ~ 0)");
-  // seed eqn 2.8: d = (Q0 Q* - Q Q0*) / (Q Q*)
+  // math (2.8): d = (Q0 Q* - Q Q0*) / (Q Q*)
   const Quaternion t = q.dual * q.real.conjugate() - q.real * q.dual.conjugate();
   return t.vec() / n2;
 }
@@ -75,7 +75,7 @@ Vec3 translationSeedEqn26AsPrinted(const DualQuaternion& q) {
   const double S2 = q.real.norm2();
   const double Q1 = q.real.x, Q2 = q.real.y, Q3 = q.real.z, Q4 = q.real.w;
   const double P1 = q.dual.x, P2 = q.dual.y, P3 = q.dual.z, P4 = q.dual.w;
-  // seed eqn 2.6 exactly as printed (returns -d; SPEC §3)
+  // math (2.6) exactly as printed (returns -d; design §3)
   return (2.0 / S2) * Vec3(P4 * Q1 - P1 * Q4 + P2 * Q3 - P3 * Q2,  //
                            P4 * Q2 - P2 * Q4 + P3 * Q1 - P1 * Q3,  //
                            P4 * Q3 - P3 * Q4 + P1 * Q2 - P2 * Q1);

@@ -31,7 +31,7 @@ Quaternion quatFromAxisAngle(const Vec3& axis, double angle) {
     if (angle == 0.0) return Quaternion::identity();
     throw DegeneratePose("quatFromAxisAngle: zero axis with non-zero angle");
   }
-  const double s = std::sin(0.5 * angle) / n;  // seed eqn 4.6
+  const double s = std::sin(0.5 * angle) / n;  // math (4.6)
   return {s * axis.x(), s * axis.y(), s * axis.z(), std::cos(0.5 * angle)};
 }
 
@@ -50,7 +50,7 @@ Mat3 rotationMatrix(const Quaternion& q) {
   const double x = q.x, y = q.y, z = q.z, w = q.w;
   const double s = 1.0 / q.norm2();
   Mat3 R;
-  // seed eqn 2.13 (homogeneous form) divided by QQ*; entry (2,3) = 2(q2q3 - q4q1) (SPEC §3 fix).
+  // math (2.13) (homogeneous form) divided by QQ*; entry (2,3) = 2(q2q3 - q4q1) (design §3 fix).
   R << (w * w + x * x - y * y - z * z), 2 * (x * y - w * z), 2 * (x * z + w * y),  //
       2 * (x * y + w * z), (w * w - x * x + y * y - z * z), 2 * (y * z - w * x),    //
       2 * (x * z - w * y), 2 * (y * z + w * x), (w * w - x * x - y * y + z * z);

@@ -164,7 +164,7 @@ TrackSet tracksFromPaperTable(const PaperTable& table, int width, int height) {
   if (kind == SeedKind::LimbMotion) text += partName + "\n";
   for (const auto& row : table.rows) {
     // the app held spatial real parts scalar-first and computed its dual part from them as if
-    // scalar-last: take the printed numbers literally, as the app did (SPEC §8)
+    // scalar-last: take the printed numbers literally, as the app did (design §8)
     const DualQuaternion literal = table.layout == PaperLayout::SpatialHand
                                        ? DualQuaternion::fromArray(row.printed)
                                        : toPose(table.layout, row.printed);
@@ -373,7 +373,7 @@ TrackSet tracksFromSession(const Session& s) {
 namespace {
 
 /// The 33 body landmarks of every frame in the capture's frame: C by capture::CameraFramer (the
-/// recorder's placement, issue 12), W by SPEC §3's conversion; nullopt where a frame has no pose
+/// recorder's placement, issue 12), W by design §3's conversion; nullopt where a frame has no pose
 /// or its body could not be placed in C.
 LandmarkTable bodyLandmarks(const std::vector<capture::LandmarkFrame>& frames, const FrameChoice& fc) {
   LandmarkTable tab;

@@ -324,7 +324,7 @@ std::optional<Samples> sample(const std::vector<double>& t, const std::vector<st
     const bool present = x[k].has_value();
     if (present) {
       Xf v = *x[k];
-      // one hemisphere along the sequence (SPEC §3), so component-wise and slerp agree
+      // one hemisphere along the sequence (design §3), so component-wise and slerp agree
       if (rotates && v.q.x * last.q.x + v.q.y * last.q.y + v.q.z * last.q.z + v.q.w * last.q.w < 0)
         v.q = -v.q;
       last = v;

@@ -1,4 +1,4 @@
-// Landmark JSON Lines (SPEC §7): strict reader, exact writer.
+// Landmark JSON Lines (design §7): strict reader, exact writer.
 #include "dqm/io/landmarks_jsonl.hpp"
 
 #include <unistd.h>

@@ -13,11 +13,11 @@ constexpr const char* kHeader = "label,q0,q1,q2,q3,q00,q10,q20,q30";
 
 DualQuaternion toPose(PaperLayout layout, const std::array<double, 8>& c) {
   switch (layout) {
-    case PaperLayout::PlanarHand:  // SPEC §8: scalar-last as printed
+    case PaperLayout::PlanarHand:  // design §8: scalar-last as printed
       return {{c[0], c[1], c[2], c[3]}, {c[4], c[5], c[6], c[7]}};
-    case PaperLayout::SpatialHand:  // SPEC §8: printed scalar-first (w,x,y,z), both halves
+    case PaperLayout::SpatialHand:  // design §8: printed scalar-first (w,x,y,z), both halves
       return {{c[1], c[2], c[3], c[0]}, {c[5], c[6], c[7], c[4]}};
-    case PaperLayout::Limb:  // SPEC §8: rotation in columns 5-8, (Q0_1, Q0_2) in columns 3-4
+    case PaperLayout::Limb:  // design §8: rotation in columns 5-8, (Q0_1, Q0_2) in columns 3-4
       return {{c[4], c[5], c[6], c[7]}, {c[2], c[3], 0.0, 0.0}};
   }
   throw std::invalid_argument("toPose: unknown layout");

@@ -1,4 +1,4 @@
-// dqmotion io: pose CSV reading and writing (SPEC §7); see pose_csv.hpp.
+// dqmotion io: pose CSV reading and writing (design §7); see pose_csv.hpp.
 #include "dqm/io/pose_csv.hpp"
 
 #include <charconv>
@@ -41,7 +41,7 @@ std::vector<double> poseCells(const DualQuaternion& pose, PoseColumns c) {
     const auto a = q.array();
     return {a.begin(), a.end()};
   }
-  const RigidTransform T = rigidFromDualQuat(q);  // seed eqns 2.13 / 2.8; DegeneratePose if |Q|~0
+  const RigidTransform T = rigidFromDualQuat(q);  // math (2.13) / (2.8); DegeneratePose if |Q|~0
   switch (c) {
     case PoseColumns::Quat: {
       Quaternion r = q.real.normalized();
@@ -135,7 +135,7 @@ DualQuaternion poseFromCells(const std::vector<double>& v, PoseColumns c, const 
       if (!poseProblem(rot).empty())
         throw ParseError(file, lineNo, "qx", "the rotation quaternion is zero");
       const DualQuaternion q =
-          dualQuatFromRotationTranslation(safePose(rot).real, Vec3(v[4], v[5], v[6]));  // seed eqn 2.7
+          dualQuatFromRotationTranslation(safePose(rot).real, Vec3(v[4], v[5], v[6]));  // math (2.7)
       if (const std::string why = poseProblem(q); !why.empty())
         throw ParseError(file, lineNo, "x", why);
       return q;
@@ -239,7 +239,7 @@ std::string formatPoseCsv(const PoseTable& table, PoseColumns columns) {
   }
   std::vector<std::string> head;
   // A motion's rows may also carry t and frame (a motion sampled at a capture's frames, or a
-  // file read with them beside u): written after u so that nothing read is dropped (SPEC §7).
+  // file read with them beside u): written after u so that nothing read is dropped (design §7).
   bool motionT = false, motionFrame = false;
   if (table.lead == LeadColumns::Motion)
     for (const auto& r : table.rows) motionT = motionT || r.t.has_value(), motionFrame = motionFrame || r.frame.has_value();
@@ -399,7 +399,7 @@ PoseTable readPoseCsv(const std::filesystem::path& path) {
 PoseTable readPoseCsv(const InputText& in) {
   if (in.format == FileFormat::PaperTable || isPaperTableText(in.text)) {
     // One rule for the paper tables (issue 13 item 3): converted on reading into frame W (pixels
-    // of a 640 x 480 image, SPEC §3) by tracksFromPaperTable, as export, render and the studio
+    // of a 640 x 480 image, design §3) by tracksFromPaperTable, as export, render and the studio
     // read them (convert.hpp), and labelled so.
     const PaperTable pt = parsePaperTable(in.text, in.path);
     const TrackSet set = tracksFromPaperTable(pt);

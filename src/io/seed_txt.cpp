@@ -23,7 +23,7 @@ namespace {
 
 const char* const kKeySuffix = "-key positions";
 
-// Half turns about x and y (SPEC §3 image frame -> W; seed frame -> SPEC hand frame).
+// Half turns about x and y (design §3 image frame -> W; seed frame -> design §3 hand frame).
 const Quaternion kRx{1, 0, 0, 0};
 const Quaternion kRy{0, 1, 0, 0};
 
@@ -34,18 +34,18 @@ std::string lower(std::string_view s) {
 }
 
 /// Shortest rotation taking unit vector a to unit vector b (axis unit(a x b), angle
-/// atan2(|a x b|, a.b): seed eqn 4.6 as SPEC §3 states it); antiparallel -> half turn about z.
+/// atan2(|a x b|, a.b): math (4.6) as design §3 states it); antiparallel -> half turn about z.
 Quaternion minimalRotation(const Vec3& a, const Vec3& b) {
   const Vec3 c = a.cross(b);
   const double s = c.norm(), cth = a.dot(b);
   if (s < 1e-15) {
     if (cth > 0) return Quaternion::identity();
-    return {0, 0, 1, 0};  // SPEC §3: antiparallel -> theta = pi about z
+    return {0, 0, 1, 0};  // design §3: antiparallel -> theta = pi about z
   }
   return quatFromAxisAngle(c / s, std::atan2(s, cth));
 }
 
-/// Normalised image coordinates -> W (SPEC §3).
+/// Normalised image coordinates -> W (design §3).
 Vec3 toW(const Vec3& n, int w, int h) { return {(n.x() - 0.5) * w, (0.5 - n.y()) * h, -n.z() * w}; }
 /// W -> normalised image coordinates (inverse of toW).
 Vec3 fromW(const Vec3& p, int w, int h) { return {p.x() / w + 0.5, 0.5 - p.y() / h, -p.z() / w}; }

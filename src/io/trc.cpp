@@ -1,4 +1,4 @@
-// dqmotion io: OpenSim .trc reader and writer (SPEC §7). Layout and conventions: trc.hpp.
+// dqmotion io: OpenSim .trc reader and writer (design §7). Layout and conventions: trc.hpp.
 #include "dqm/io/trc.hpp"
 
 #include <cmath>

@@ -101,7 +101,7 @@ void track(std::string& o, const TrackSet& set, const PoseTrack& t) {
     o += ",\"u\":";
     list(o, t.u, [&](double v) { num(o, v); });
   }
-  // Each pose once through rigidFromDualQuat (seed eqn 2.8 for d; eqn 2.13 / QQ* for R): a pose
+  // Each pose once through rigidFromDualQuat (math (2.8) for d; eqn 2.13 / QQ* for R): a pose
   // that is degenerate (|Q| ~ 0) is shown as a gap.
   std::vector<std::optional<RigidTransform>> rigid(t.poses.size());
   for (std::size_t i = 0; i < t.poses.size(); ++i) {
@@ -117,7 +117,7 @@ void track(std::string& o, const TrackSet& set, const PoseTrack& t) {
       o += "null";
       return;
     }
-    const auto& d = *q;  // Q1..Q4, Q0_1..Q0_4 (scalar last, SPEC §3)
+    const auto& d = *q;  // Q1..Q4, Q0_1..Q0_4 (scalar last, design §3)
     nums(o, {d[0], d[1], d[2], d[3], d[4], d[5], d[6], d[7]});
   });
   o += ",\"p\":";
@@ -133,7 +133,7 @@ void track(std::string& o, const TrackSet& set, const PoseTrack& t) {
       o += "null";
       return;
     }
-    const Quaternion q = quatFromMatrix(r->R).normalized();  // x, y, z, w (SPEC §3)
+    const Quaternion q = quatFromMatrix(r->R).normalized();  // x, y, z, w (design §3)
     nums(o, {q.x, q.y, q.z, q.w});
   });
   o += '}';
@@ -205,7 +205,7 @@ double limbLength(const TrackSet& set, const PoseTrack& t) {
     const auto& b0 = frame[static_cast<std::size_t>(li.child[0])];
     const auto& b1 = frame[static_cast<std::size_t>(li.child[1])];
     if (!a0 || !a1 || !b0 || !b1) continue;
-    // SPEC §3: a limb end is the midpoint of its landmark pair (the spine's), else the landmark
+    // design §3: a limb end is the midpoint of its landmark pair (the spine's), else the landmark
     const Vec3 a = 0.5 * (*a0 + *a1), b = 0.5 * (*b0 + *b1);
     const double l = (b - a).norm();
     if (std::isfinite(l)) lengths.push_back(l);

@@ -29,7 +29,7 @@ std::vector<double> clampedUniformKnots(std::size_t count, std::size_t p) {
                                 std::to_string(p + 1) + " control points, got " +
                                 std::to_string(count));
   std::vector<double> U(count + p + 1, 0.0);
-  const std::size_t spans = count - p;  // seed eqn 2.20: n - p + 1 with n = count - 1
+  const std::size_t spans = count - p;  // math (2.20): n - p + 1 with n = count - 1
   for (std::size_t j = 1; j < spans; ++j)
     U[p + j] = static_cast<double>(j) / static_cast<double>(spans);
   for (std::size_t k = count; k < U.size(); ++k) U[k] = 1.0;
@@ -113,7 +113,7 @@ std::vector<double> uniformParameters(std::size_t count) {
   std::vector<double> u(count, 0.0);
   if (count < 2) return u;
   const double n = static_cast<double>(count - 1);
-  for (std::size_t k = 0; k < count; ++k) u[k] = static_cast<double>(k) / n;  // seed eqn 2.19
+  for (std::size_t k = 0; k < count; ++k) u[k] = static_cast<double>(k) / n;  // math (2.19)
   u.back() = 1.0;
   return u;
 }

@@ -39,7 +39,7 @@ double PointTraits<DualQuaternion>::distance(const DualQuaternion& a, const Dual
   if (!a.finite() || !b.finite() || a.real.norm2() <= kDegenerateNorm2 ||
       b.real.norm2() <= kDegenerateNorm2)
     return std::numeric_limits<double>::infinity();
-  return poseDistance(a, b, R);  // seed eqns 3.4-3.7
+  return poseDistance(a, b, R);  // math (3.4)-(3.7)
 }
 
 std::vector<double> PointTraits<DualQuaternion>::successiveDistances(

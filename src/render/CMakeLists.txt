@@ -1,4 +1,4 @@
-# render: OpenGL 3.3 scene, meshes, orbit camera, headless EGL rendering, PNG/MP4, plots (SPEC §2).
+# render: OpenGL 3.3 scene, meshes, orbit camera, headless EGL rendering, PNG/MP4, plots (design §2).
 
 # video: the one MP4 (H.264) writer of every video dqmotion writes (dqm/render/video_writer.hpp);
 # OpenCV's videoio and io's AtomicFile, no GL, so the tracker's overlay has it without the GUI.

@@ -1,4 +1,4 @@
-# vision: TFLite reader, XNNPACK execution, the Holistic tracker, frame sources (SPEC §2, §5).
+# vision: TFLite reader, XNNPACK execution, the Holistic tracker, frame sources (design §2, §5).
 if(NOT DQM_BUILD_VISION)
   return()
 endif()

@@ -1,4 +1,4 @@
-// The Holistic pipeline (SPEC §5). Parameters from MediaPipe's public graph configs:
+// The Holistic pipeline (design §5). Parameters from MediaPipe's public graph configs:
 //   pose_detection_cpu.pbtxt        224×224 letterbox, [-1,1], SSD anchors (5 layers, strides
 //                                   8,16,32,32,32), 12 coords, 4 keypoints, sigmoid, clip 100,
 //                                   min score 0.5, weighted NMS IoU 0.3

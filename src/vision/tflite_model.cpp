@@ -498,7 +498,7 @@ Model parseChecked(std::span<const std::uint8_t> bytes, const std::string& file)
         if (t == idx) r.fail("sparse tensor '" + model.tensors[static_cast<std::size_t>(idx)].name + "' used without DENSIFY");
   }
   // Weights that are NaN or inf (float32 as stored, or after fp16 / sparse folding) would turn
-  // every output into NaN: refuse them here, naming the tensor (SPEC §6: bad input, clear error).
+  // every output into NaN: refuse them here, naming the tensor (design §6: bad input, clear error).
   for (const auto& t : model.tensors) {
     const auto bad = std::find_if(t.values.begin(), t.values.end(), [](float v) { return !std::isfinite(v); });
     if (bad != t.values.end())

@@ -4,8 +4,8 @@
 #     importer makes one per node and glTF animation, and dqmotion writes one animation);
 #   - the key positions' extras became custom properties (t);
 #   - the motion's object, at the frame of a sample's time (the importer puts glTF time t at frame
-#     t * scene fps), sits where dqmotion's pose puts it: d = (Q0 Q* - Q Q0*) / (Q Q*) (seed eqn
-#     2.8) in Blender's axes (x, -z, y) (the importer's +Y up -> +Z up), and halfway between two
+#     t * scene fps), sits where dqmotion's pose puts it: d = (Q0 Q* - Q Q0*) / (Q Q*) (math
+#     (2.8)) in Blender's axes (x, -z, y) (the importer's +Y up -> +Z up), and halfway between two
 #     samples at their lerp (glTF LINEAR translation).
 # Run: blender -b --factory-startup --python-exit-code 1 --python gltf_blender.py -- \
 #        --glb X.glb --session X.json --motion NAME [--tolerance 1e-5]
@@ -55,7 +55,7 @@ def conj(q):
     return [-q[0], -q[1], -q[2], q[3]]
 
 
-def translation(p):  # seed eqn 2.8
+def translation(p):  # math (2.8)
     Q, Q0 = p[:4], p[4:]
     a, b = mul(Q0, conj(Q)), mul(Q, conj(Q0))
     n = sum(x * x for x in Q)

@@ -39,7 +39,7 @@ TEST(LimbRotation, ParallelAntiparallelAndNearlySo) {
   const Quaternion id = limbRotation({0, -5, 0});
   EXPECT_EQ(id.w, 1.0);
   EXPECT_EQ(id.vec().norm(), 0.0);
-  const Quaternion flip = limbRotation({0, 3, 0});  // SPEC §3: theta = pi about z
+  const Quaternion flip = limbRotation({0, 3, 0});  // design §3: theta = pi about z
   EXPECT_NEAR(flip.z, 1.0, 0);
   EXPECT_NEAR(flip.w, 0.0, 0);
   for (double e : {1e-6, 1e-9, 1e-13, 1e-17}) {

@@ -13,7 +13,7 @@
 
 namespace dqm::test {
 
-/// A right hand, palm toward +z, fingers up (+y), index on +x (so SPEC §3's frame is I), wrist at
+/// A right hand, palm toward +z, fingers up (+y), index on +x (so design §3's frame is I), wrist at
 /// the origin, metres, 0.19 m from the wrist to the middle fingertip; fingers slightly curled.
 /// `curl` (0..1) bends the fingers toward the palm (out of the palm plane, -z).
 inline std::array<Vec3, capture::hand::kCount> syntheticHand(double curl = 0.2) {

@@ -391,7 +391,7 @@ TEST(CameraFrame, NeverReturnsPointsBehindTheCamera) {
 }
 
 // hand_pose.cpp's rule on W as an ideal tracker would give it (x, y the pixels, z the true
-// relative depth on x's scale, SPEC §3) agrees with the rotation in C up to perspective: W is the
+// relative depth on x's scale, design §3) agrees with the rotation in C up to perspective: W is the
 // image, so a hand of depth extent dZ at distance Z is sheared by about dZ / Z (plus the angle of
 // its line of sight off the optical axis, zero here: the hand is on the axis).
 TEST(CameraFrame, HandFrameRotationAgreesWithTheRuleInPixelsOnTheAxis) {

@@ -166,7 +166,7 @@ TEST(CameraModel, DistortionFollowsOpenCvsFormula) {
 TEST(CameraModel, FrameCIsHalfATurnAboutX) {
   const Vec3 cv{0.1, 0.2, 1.5};  // in front of the camera, below the axis (y down)
   const Vec3 c = toFrameC(cv);
-  EXPECT_LT(c.z(), 0);  // SPEC §3: the subject has z < 0 in C
+  EXPECT_LT(c.z(), 0);  // design §3: the subject has z < 0 in C
   EXPECT_LT(c.y(), 0);  // and is below the axis (y up)
   EXPECT_EQ(fromFrameC(c), cv);
 }

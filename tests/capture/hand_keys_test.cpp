@@ -1,5 +1,5 @@
 // A spatial hand's key from the pause's 21 landmarks and the recorded shape (hand_keys.hpp,
-// issue 12 item 4): the rigid fit, the noise-free identity with SPEC §3's rule, the shape test and
+// issue 12 item 4): the rigid fit, the noise-free identity with design §3's rule, the shape test and
 // bad inputs. The sweep over jitter and frame rates is key_positions_jitter_test.cpp.
 #include <gtest/gtest.h>
 

@@ -1,7 +1,7 @@
 // Test/bench helper: a right hand that pauses and moves, as landmark frames with Gaussian jitter
 // (issue 12: 4 pauses of 5 s, 2 s moves between them, sigma px on every coordinate, any fps).
 //
-// The hand's spatial frame M (SPEC §3) follows pose i during pause i and a smoothstep blend of
+// The hand's spatial frame M (design §3) follows pose i during pause i and a smoothstep blend of
 // (rotation angles, translation) during the move from pose i to pose i+1. The truth of pause i is
 // what the capture computes from the NOISE-FREE frame of that pause (planar or spatial), so
 // planar and spatial modes are checked against their own exact pose.
@@ -95,7 +95,7 @@ inline PauseSequence handPausesAndMoves(double fps, double sigma, std::uint64_t 
 /// The same scene in the metric camera frame C (bench/driver_depth_noise part 2): the metric
 /// synthetic right hand (camera_frame_scenes.hpp, 0.19 m) ~0.6 m from a 60 deg camera at
 /// 640x480, 4 pauses of pause_s with move_s moves, sigma px of jitter on every image landmark and
-/// world_noise_m on every world-landmark coordinate. The truth (spatial) is SPEC §3's rule on the
+/// world_noise_m on every world-landmark coordinate. The truth (spatial) is design §3's rule on the
 /// noise-free hand in C; `planar` is left empty. Fixed seed: reproducible.
 inline PauseSequence handPausesInC(double fps, double sigma, double world_noise_m, std::uint64_t seed,
                                    double pause_s = 5.0, double move_s = 2.0) {

@@ -34,7 +34,7 @@ void expectUnitRigid(const DualQuaternion& q) {
 }  // namespace
 
 TEST(HandPose, PalmFacingCameraFingersUpIsIdentity) {
-  // SPEC §3 / seed §3.1: "y-axis pointing up at no rotation", both hands, both modes.
+  // design §3 / math §3.1: "y-axis pointing up at no rotation", both hands, both modes.
   const RigidTransform T{Mat3::Identity(), Vec3(-100, 50, 20)};
   for (Hand side : {Hand::kRight, Hand::kLeft}) {
     const WorldFrame w = frameWith(T, side);

@@ -1,4 +1,4 @@
-// Key positions that survive jitter, independent of the frame rate (issue 12 item 4, SPEC §4.7):
+// Key positions that survive jitter, independent of the frame rate (issue 12 item 4, design §4.7):
 // synthetic right hands (hand_pauses.hpp), 4 pauses of 5 s and 2 s moves, Gaussian jitter of
 // sigma px on every landmark coordinate, 15/30/60/120 fps, fixed RNG seeds, through the whole
 // capture path (landmarks -> W -> hand pose -> recorder -> detector).
@@ -38,7 +38,7 @@ TEST(KeyPositionsJitter, PlanarHandExactlyFourKeysWithinOneDegreeAndTwoPixels) {
 }
 
 TEST(KeyPositionsJitter, SpatialHandExactlyFourKeysWithinOneDegreeAndTwoPixels) {
-  // The spatial frame is built from P5, P9, P10 (SPEC §3), 22-30 px apart: sigma px of landmark
+  // The spatial frame is built from P5, P9, P10 (design §3), 22-30 px apart: sigma px of landmark
   // jitter gives ~5.3 sigma deg of rotation noise per frame, so the mean of a pause's poses alone
   // is off by ~5.3 sigma / sqrt(3.5 fps) deg (1.4 deg RMS at sigma 2, 15 fps). The key is instead
   // the rule on the hand's shape over the whole recording, fitted to the pause's 21 mean landmarks

@@ -66,7 +66,7 @@ TEST(OneEuro, ConstantStaysConstant) {
         EXPECT_NEAR(p.pose.real.norm(), 1.0, 1e-12);
       }
   }
-  // Signs flipping frame to frame (Q and -Q, SPEC §3): still the same pose, continuous signs.
+  // Signs flipping frame to frame (Q and -Q, design §3): still the same pose, continuous signs.
   auto in = sequence(30, 3, [&](double) { return q; });
   for (std::size_t i = 1; i < in.size(); i += 2) in[i].pose = -in[i].pose;
   const auto out = filterPoses(in);

@@ -75,7 +75,7 @@ TEST(Recorder, ContinuousSpatialHandMatchesTruthAndMarksMissingFrames) {
     EXPECT_LT((T.d - truth.d).norm(), 1e-8);
     EXPECT_NEAR(tr.poses[i].t, static_cast<double>(tr.poses[i].frame) / fps, 1e-12);
     if (i) {
-      EXPECT_GE(dot(tr.poses[i].pose.real, tr.poses[i - 1].pose.real), 0.0);  // SPEC §3
+      EXPECT_GE(dot(tr.poses[i].pose.real, tr.poses[i - 1].pose.real), 0.0);  // design §3
     }
   }
   // The motion turns 1.5 times: the continuous branch ends near (-axis, 0), the opposite of the

@@ -9,7 +9,7 @@ using namespace dqm;
 using namespace dqm::capture;
 
 TEST(World, CornersAndCentre) {
-  // SPEC §3: X = (x - 0.5) w, Y = (0.5 - y) h, Z = -z w.
+  // design §3: X = (x - 0.5) w, Y = (0.5 - y) h, Z = -z w.
   EXPECT_TRUE(toWorld(0.5, 0.5, 0, 640, 480).isApprox(Vec3(0, 0, 0)));
   EXPECT_TRUE(toWorld(0, 0, 0, 640, 480).isApprox(Vec3(-320, 240, 0)));
   EXPECT_TRUE(toWorld(1, 1, 0, 640, 480).isApprox(Vec3(320, -240, 0)));

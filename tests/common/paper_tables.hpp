@@ -1,4 +1,4 @@
-// The paper's four tables of captured key positions (SPEC §8): ../shared/data/paper_tables/ when
+// The paper's four tables of captured key positions (design §8): ../shared/data/paper_tables/ when
 // it is beside the repository, else the copy in data/paper_tables/ (DQM_SHARED_DIR says which).
 #pragma once
 

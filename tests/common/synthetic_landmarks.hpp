@@ -1,6 +1,6 @@
 // Test helpers: synthetic MediaPipe landmark frames from known hand poses and body postures.
 //
-// Positions are built in the fixed frame W (SPEC §3: px, origin at the image centre, x right, y up,
+// Positions are built in the fixed frame W (design §3: px, origin at the image centre, x right, y up,
 // z toward the camera) and converted to MediaPipe's normalised values with the exact inverse of
 // capture::toWorld(), hand z made relative to the hand's wrist (whose total z goes into the pose
 // wrist landmark), so capture's conversion recovers them to rounding.
@@ -20,7 +20,7 @@ namespace dqm::test {
 using HandPoints = std::array<Vec3, capture::hand::kCount>;
 using BodyPoints = std::array<Vec3, capture::pose::kCount>;
 
-/// The right hand in its own spatial frame M (SPEC §3), palm in the x-y plane facing +z, fingers
+/// The right hand in its own spatial frame M (design §3), palm in the x-y plane facing +z, fingers
 /// along +y, the index side at +x, origin at P9 (middle MCP), P10 exactly on +y, P5 exactly in
 /// the x-y plane, the wrist P0 exactly on -y (so the planar frame has R = I too). Units px at
 /// scale 1 (a hand ~160 px long); thumb and fingertips curl slightly toward +z.
@@ -149,7 +149,7 @@ struct FrameSpec {
 
 /// One LandmarkFrame. When a body and a hand are both given, the body's wrist landmark is moved
 /// onto the hand's wrist P0 (x, y and z), as the tracker reports them, so the hand's depth comes
-/// out right through the pose wrist (SPEC §3).
+/// out right through the pose wrist (design §3).
 inline capture::LandmarkFrame makeFrame(const FrameSpec& s) {
   capture::LandmarkFrame f;
   f.t = s.t;

@@ -52,7 +52,7 @@ TEST(DualQuaternion, HomogeneousInputIsAValidPose) {
 }
 
 TEST(DualQuaternion, TranslationWithoutPluckerCondition) {
-  // eqn 2.8 recovers d even when Q . Q0 != 0 (seed §2.2): adding a multiple of Q to Q0 leaves d.
+  // eqn 2.8 recovers d even when Q . Q0 != 0 (math §2.2): adding a multiple of Q to Q0 leaves d.
   std::mt19937_64 rng(12);
   for (int n = 0; n < 1000; ++n) {
     const DualQuaternion q = test::randomPose(rng, 100);
@@ -68,7 +68,7 @@ TEST(DualQuaternion, TranslationWithoutPluckerCondition) {
 }
 
 TEST(DualQuaternion, SeedEqn26AsPrintedReturnsMinusD) {
-  // SPEC §3 sign fix: eqn 2.6 as printed is -d; eqn 2.8 is d.
+  // design §3 sign fix: eqn 2.6 as printed is -d; eqn 2.8 is d.
   std::mt19937_64 rng(13);
   for (int n = 0; n < 1000; ++n) {
     const RigidTransform T = test::randomRigid(rng, 50);

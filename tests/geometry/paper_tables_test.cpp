@@ -1,4 +1,4 @@
-// The seed's four tables of captured key positions (SPEC §8), read with their layouts made explicit.
+// The seed's four tables of captured key positions (design §8), read with their layouts made explicit.
 #include <gtest/gtest.h>
 
 #include <fstream>

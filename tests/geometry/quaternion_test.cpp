@@ -69,7 +69,7 @@ TEST(Quaternion, MatrixNearHalfTurnsIsRobust) {
 }
 
 TEST(Quaternion, RotationMatrixEntry23SignFix) {
-  // SPEC §3: entry (2,3) of eqn 2.4 must be 2(q2 q3 - q4 q1). A rotation of +90° about x takes
+  // design §3: entry (2,3) of eqn 2.4 must be 2(q2 q3 - q4 q1). A rotation of +90° about x takes
   // y to z, so R(1,2) (row 2, column 3 in 1-based terms) must be -1.
   const Mat3 R = rotationMatrix(quatFromAxisAngle(Vec3::UnitX(), M_PI / 2));
   EXPECT_NEAR(R(1, 2), -1.0, 1e-15);

@@ -1,4 +1,4 @@
-// Tests for the crash-safe recording journal (dqm/io/journal.hpp, SPEC §6).
+// Tests for the crash-safe recording journal (dqm/io/journal.hpp, design §6).
 #include "dqm/io/journal.hpp"
 
 #include <gtest/gtest.h>

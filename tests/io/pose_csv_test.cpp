@@ -1,4 +1,4 @@
-// Pose CSV (SPEC §7): round trips for every column set, metadata, gaps, paper tables, bad files.
+// Pose CSV (design §7): round trips for every column set, metadata, gaps, paper tables, bad files.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -138,7 +138,7 @@ TEST(PoseCsv, GapsExtraColumnsAndColumnOrder) {
 }
 
 TEST(PoseCsv, FrameColumnOfCapturesRoundTripsWithGapsAndLargeNumbers) {
-  // SPEC §7: captures lead with t and frame. Frame numbers are integers (64-bit), kept exactly,
+  // design §7: captures lead with t and frame. Frame numbers are integers (64-bit), kept exactly,
   // also where the pose is a gap or the time is missing.
   std::mt19937_64 rng(11);
   PoseTable t = sampleTable(rng, LeadColumns::Capture, 5);

@@ -400,7 +400,7 @@ TEST(RoundTrip, PaperTablesReadIntoOneLabelledFrameByEveryReader) {
   const TrackSet w = readTracks(dqm::testing::paperTable("table_3_1_planar.csv"));
   const Vec3 dn = translation(raw.poses().front());  // normalised image units, as printed
   const Vec3 dw = translation(*w.tracks[0].poses.front());
-  // the table's d is the hand's position in normalised image units (SPEC §8); into W by SPEC §3:
+  // the table's d is the hand's position in normalised image units (design §8); into W by design §3:
   // X = (x - 0.5) w, Y = (0.5 - y) h for w x h = 640 x 480 (the issue's -187.7, -99.8 px);
   // 1e-9 px: a few roundings of products of magnitude 640
   EXPECT_NEAR(dw.x(), (dn.x() - 0.5) * 640, 1e-9);

@@ -55,7 +55,7 @@ Vec3 randomDirection(std::mt19937_64& rng, bool planar) {
   return v.normalized();
 }
 
-/// Shortest rotation (0,-1,0) -> v: SPEC §3's limb rotation, computed independently here.
+/// Shortest rotation (0,-1,0) -> v: design §3's limb rotation, computed independently here.
 Quaternion limbQuat(const Vec3& v) {
   const Vec3 a(0, -1, 0);
   const Vec3 c = a.cross(v);

@@ -96,7 +96,7 @@ TEST(Viewer, JsonParsesBackWithEveryTrackTimeUnitAndPose) {
         continue;
       }
       for (int c = 0; c < 8; ++c) EXPECT_EQ(jt["poses"][k][c].get<double>(), (*t.poses[k])[c]);  // scalar last, exact
-      // p = d (seed eqn 2.8), r: a unit quaternion of R; both against geometry's own conversion
+      // p = d (math (2.8)), r: a unit quaternion of R; both against geometry's own conversion
       const RigidTransform T = rigidFromDualQuat(*t.poses[k]);
       for (int c = 0; c < 3; ++c) EXPECT_EQ(jt["p"][k][c].get<double>(), T.d[c]);
       const Quaternion q{jt["r"][k][0].get<double>(), jt["r"][k][1].get<double>(), jt["r"][k][2].get<double>(),

@@ -10,7 +10,7 @@ using namespace dqm::motion;
 
 namespace {
 
-// Cox-de Boor recursion (seed eqn 2.17) straight from the definition, 0/0 = 0: an independent
+// Cox-de Boor recursion (math (2.17)) straight from the definition, 0/0 = 0: an independent
 // reference for A2.2.
 double coxDeBoor(std::size_t i, std::size_t p, double u, const std::vector<double>& U) {
   if (p == 0) {
@@ -29,7 +29,7 @@ double coxDeBoor(std::size_t i, std::size_t p, double u, const std::vector<doubl
 }  // namespace
 
 TEST(Knots, ClampedUniformMatchesSeedExample) {
-  // seed §2.3.3: U = {0,0,0,0.5,1,1,1} for p = 2 and four control points
+  // math §2.3.3: U = {0,0,0,0.5,1,1,1} for p = 2 and four control points
   const auto U = clampedUniformKnots(4, 2);
   ASSERT_EQ(U.size(), 7u);
   const std::vector<double> want{0, 0, 0, 0.5, 1, 1, 1};
@@ -67,7 +67,7 @@ TEST(Basis, MatchesCoxDeBoorNonNegativePartitionOfUnity) {
           for (std::size_t j = 0; j <= p; ++j) {
             EXPECT_GE(N[j], 0.0);
             sum += N[j];
-            // A2.2 agrees with the recursion of seed eqn 2.17
+            // A2.2 agrees with the recursion of math (2.17)
             EXPECT_NEAR(N[j], coxDeBoor(i - p + j, p, u, U), 1e-13) << p << " " << u;
           }
           EXPECT_NEAR(sum, 1.0, 8.0 * double(p) * 2.2e-16);
@@ -102,7 +102,7 @@ TEST(Basis, SpanPowerFormAgreesWithA22) {
 
 TEST(Parameters, UniformChordCentripetal) {
   const auto u = uniformParameters(5);
-  EXPECT_EQ(u, (std::vector<double>{0, 0.25, 0.5, 0.75, 1}));  // seed eqn 2.19
+  EXPECT_EQ(u, (std::vector<double>{0, 0.25, 0.5, 0.75, 1}));  // math (2.19)
   const std::vector<double> d{1, 4, 4};
   const auto c = parametersFromDistances(d, Parametrization::Chord);
   EXPECT_DOUBLE_EQ(c[1], 1.0 / 9);

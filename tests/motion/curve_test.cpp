@@ -1,4 +1,4 @@
-// Curves over generic control points: screw (seed eqn 2.14), Bézier (eqn 2.15, de Casteljau),
+// Curves over generic control points: screw (math (2.14)), Bézier (eqn 2.15, de Casteljau),
 // B-spline (eqns 2.16-2.17); the sequential evaluator; generic point types.
 #include <gtest/gtest.h>
 
@@ -48,7 +48,7 @@ TEST(Screw, PiecewiseLinearThroughEveryKeyIncludingTheLast) {
   const auto c = Curve<DualQuaternion>::screw(keys);
   for (std::size_t i = 0; i < keys.size(); ++i)
     EXPECT_LE(maxAbsDiff(c.evaluate(double(i) / 4.0), keys[i]), 1e-13 * maxAbs(keys[i]));
-  // midpoint of segment 1 is the average (seed eqn 2.14 with t = 1/2)
+  // midpoint of segment 1 is the average (math (2.14) with t = 1/2)
   const DualQuaternion mid = 0.5 * keys[1] + 0.5 * keys[2];
   EXPECT_LE(maxAbsDiff(c.evaluate(0.375), mid), 1e-12 * maxAbs(mid));
   const auto s = c.sample(9);  // last sample is the last key (the seed's loop missed it)
@@ -64,7 +64,7 @@ TEST(Bezier, DeCasteljauEqualsBernsteinSumAndHitsEnds) {
     EXPECT_LE(maxAbsDiff(c.evaluate(0.0), keys.front()), 1e-13 * maxAbs(keys.front()));
     EXPECT_LE(maxAbsDiff(c.evaluate(1.0), keys.back()), 1e-13 * maxAbs(keys.back()));
     for (double u : {0.1, 0.37, 0.5, 0.93}) {
-      DualQuaternion ref = 0.0 * keys[0];  // seed eqn 2.15: sum B_i^n(t) Q_i
+      DualQuaternion ref = 0.0 * keys[0];  // math (2.15): sum B_i^n(t) Q_i
       const int deg = int(n) - 1;
       for (int i = 0; i <= deg; ++i)
         ref = ref + (binom(deg, i) * std::pow(u, i) * std::pow(1 - u, deg - i)) * keys[i];

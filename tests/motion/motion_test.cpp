@@ -69,7 +69,7 @@ TEST(Design, InvariantUnderChangeOfFixedAndMovingFrame) {
   const auto keys = randomKeys(rng, 9);
   for (const auto& c : allCases()) {
     // Chord/centripetal parameters come from the pose distance, which is invariant under
-    // rotations of either frame but not under translations (seed eqn 3.5 depends on |d|); for
+    // rotations of either frame but not under translations (math (3.5) depends on |d|); for
     // uniform parameters every rigid G works.
     const bool usesDistance = c.param != Parametrization::Uniform &&
                               (c.method == Method::Interpolate || c.method == Method::Fit);

@@ -1,4 +1,4 @@
-// The seed's four key-position tables (SPEC §8) through every method at several degrees.
+// The seed's four key-position tables (design §8) through every method at several degrees.
 #include <gtest/gtest.h>
 
 #include <filesystem>

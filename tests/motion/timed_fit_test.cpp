@@ -73,7 +73,7 @@ TEST(TimedFit, RealTrackedCapturesWithGapsStayInsideTheirBoundingBox) {
         spec.degree = 3;
         spec.param = Parametrization::Chord;
         spec.fit_tolerance = tol;
-        spec.distance_radius = metres ? 0.1 : 100.0;  // the frame's R (SPEC §3): 0.1 m in C, 100 px in W
+        spec.distance_radius = metres ? 0.1 : 100.0;  // the frame's R (design §3): 0.1 m in C, 100 px in W
         spec.fit_smoothing = lambda;
         spec.clamp_degree = true;
         const auto td = designTimed<Vec3>(d.p, d.t, spec);

@@ -1,4 +1,4 @@
-# Reliability tests (SPEC §6): crash safety of the journal, numerical robustness of the engines,
+# Reliability tests (design §6): crash safety of the journal, numerical robustness of the engines,
 # hostile media for the tracker. Each *_test.cpp here is one test executable `reliability_<stem>`.
 set(DQM_REL_LIBS dqm_io dqm_geometry)
 foreach(lib dqm_motion dqm_capture dqm_vision)

@@ -1,5 +1,5 @@
 // needs: io geometry
-// Crash safety (SPEC §6): a recording process is killed with SIGKILL mid-recording; replaying its
+// Crash safety (design §6): a recording process is killed with SIGKILL mid-recording; replaying its
 // journal must recover everything but at most the last second, every recovered record must be
 // exactly what was recorded, and a torn final record must be detected and dropped.
 #include <gtest/gtest.h>

@@ -1,5 +1,5 @@
 // needs: vision capture io geometry
-// Hostile and broken media (SPEC §6): truncated and corrupt video files, a camera that
+// Hostile and broken media (design §6): truncated and corrupt video files, a camera that
 // disappears mid-stream (a FIFO whose feeder is SIGKILLed: live_feed.hpp), a zero-size or absurd
 // image, a model file cut short or replaced by another file. Each must give one clear error (a
 // vision::MediaError / vision::ModelError naming the input) or a valid result, never a crash or a

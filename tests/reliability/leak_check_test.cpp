@@ -1,5 +1,5 @@
 // needs:
-// The asan preset's leak check (SPEC §6): proves that LeakSanitizer really runs in the sanitizer
+// The asan preset's leak check (design §6): proves that LeakSanitizer really runs in the sanitizer
 // test run. A child built with the same flags loses a heap block; run with the environment ctest
 // gives this test (the asan test preset sets ASAN_OPTIONS=detect_leaks=1...), it must fail with
 // LeakSanitizer's report, and a child that frees everything must pass. In a build without

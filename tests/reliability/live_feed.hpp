@@ -1,4 +1,4 @@
-// A camera that can disappear, for tests without a camera (SPEC §6 "a camera that disappears
+// A camera that can disappear, for tests without a camera (design §6 "a camera that disappears
 // mid-stream"): a named pipe (FIFO) fed by a child process with a live YUV4MPEG2 (y4m) stream of
 // real video frames. dqm::vision::openSource takes a FIFO as a camera (SourceKind::kCamera,
 // opened by name through OpenCV's VideoCapture, the FFmpeg backend), so reading it goes through

@@ -1,5 +1,5 @@
 // needs: motion capture geometry
-// Numerical robustness (SPEC §6, §4.9): randomized extreme but valid inputs — poses 1e-8 apart,
+// Numerical robustness (design §6, §4.9): randomized extreme but valid inputs — poses 1e-8 apart,
 // huge translations (1e6 px), near-antipodal quaternions, near-singular interpolation systems,
 // near-degenerate landmarks. Whatever the engines return must be finite; where they cannot give a
 // result they must throw one of the documented errors (std::invalid_argument, or
@@ -154,7 +154,7 @@ TEST(NumericalRobustness, NearAntipodalQuaternions) {
   std::mt19937_64 rng(13);
   Outcome o;
   for (int trial = 0; trial < 60; ++trial) {
-    // Successive keys: the same rotation with the opposite sign (the same pose, SPEC §3), or a
+    // Successive keys: the same rotation with the opposite sign (the same pose, design §3), or a
     // rotation by nearly pi (Q_i . Q_{i-1} ~ 0), each slightly perturbed.
     std::vector<DualQuaternion> keys;
     Quaternion q = test::randomUnitQuaternion(rng);

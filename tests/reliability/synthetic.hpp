@@ -2,7 +2,7 @@
 // pauses at a key pose for 6 s, then moves for 3 s to the next, cyclically), used by the crash
 // test's child, the soak driver and the robustness tests.
 //
-// Frames are MediaPipe-normalised (SPEC §3 / landmarks.hpp): x, y in [0, 1] from the top-left,
+// Frames are MediaPipe-normalised (design §3 / landmarks.hpp): x, y in [0, 1] from the top-left,
 // y down, z relative depth in units of the image width; hand z relative to the wrist.
 #pragma once
 
@@ -18,7 +18,7 @@ namespace dqm::test {
 struct SyntheticOptions {
   double fps = 60;
   int width = 640, height = 480;
-  double hold_s = 6.0;   ///< pause at each key pose (the detector needs 4 s of it, SPEC §4.7)
+  double hold_s = 6.0;   ///< pause at each key pose (the detector needs 4 s of it, design §4.7)
   double move_s = 3.0;   ///< then move to the next
   double noise_px = 0.5; ///< deterministic jitter amplitude (pixels)
 };
@@ -75,7 +75,7 @@ inline capture::LandmarkFrame syntheticFrame(std::int64_t k, const SyntheticOpti
     X += o.noise_px * jitter(uk, 3 * idx);
     Y += o.noise_px * jitter(uk, 3 * idx + 1);
     Z += o.noise_px * jitter(uk, 3 * idx + 2);
-    return std::array<double, 3>{X / w + 0.5, 0.5 - Y / h, -Z / w};  // inverse of toWorld (SPEC §3)
+    return std::array<double, 3>{X / w + 0.5, 0.5 - Y / h, -Z / w};  // inverse of toWorld (design §3)
   };
 
   // The right hand: a planar template (px, hand frame: y along the fingers, x across the palm),

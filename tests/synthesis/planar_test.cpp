@@ -48,7 +48,7 @@ TEST(PlanarSynthesis, ImageSpaceRoundTripsAndMatchesTheDualQuaternion) {
     const PlanarPose q = fromImageSpace({3 * z[0], 3 * z[1], 3 * z[2], 3 * z[3]});  // homogeneous
     EXPECT_NEAR(std::remainder(q.theta - p.theta, 2 * M_PI), 0, 1e-12);
     EXPECT_LT((q.d - p.d).norm(), 1e-12 * 500);
-    // through the dual quaternion (seed eqn 2.5) and back
+    // through the dual quaternion (math (2.5)) and back
     std::string why;
     const auto r = planarPose(toDualQuaternion(p), 1e-9, &why);
     ASSERT_TRUE(r) << why;

@@ -3,7 +3,7 @@
 // image width over landmarks both call visible (visibility ≥ 0.5), hand error in % of the palm
 // size (reference wrist → middle-finger MCP) over hands both found. Shared by
 // bench/driver_compare.cpp and the committed-reference test. Also reads the reference harness's
-// JSONL (tools/reference/run_reference.mjs: SPEC §7's format plus "latency_ms").
+// JSONL (tools/reference/run_reference.mjs: design §7's format plus "latency_ms").
 #pragma once
 
 #include <nlohmann/json.hpp>
@@ -92,7 +92,7 @@ inline Agreement compareLandmarks(const std::vector<capture::LandmarkFrame>& our
   return a;
 }
 
-/// Reads landmark JSONL (SPEC §7 keys; "latency_ms" collected when present).
+/// Reads landmark JSONL (design §7 keys; "latency_ms" collected when present).
 inline std::vector<capture::LandmarkFrame> readReferenceJsonl(const std::string& path,
                                                               std::vector<double>* latency = nullptr) {
   std::ifstream in(path);

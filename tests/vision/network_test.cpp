@@ -40,7 +40,7 @@ struct Case {
 
 class VisionModelAgreement : public ::testing::TestWithParam<Case> {};
 
-// Agreement to 1e-4 of each output's range (SPEC §5: "agree with two other runtimes to 1e-4 of
+// Agreement to 1e-4 of each output's range (design §5: "agree with two other runtimes to 1e-4 of
 // range"): XNNPACK reorders float sums; the reference accumulates in double.
 TEST_P(VisionModelAgreement, XnnpackMatchesReferenceInterpreter) {
   const Case c = GetParam();

@@ -1,13 +1,13 @@
 // Runs Google's own JavaScript MediaPipe Holistic (npm @mediapipe/holistic@0.5.1675471629, the same
 // package dqmotion's models come from) in Debian's headless Chromium via playwright-core, on a
-// folder of frames, and writes its landmarks in dqmotion's landmark JSONL format (SPEC §7) with an
-// extra "latency_ms" key per line (readers ignore unknown keys). SPEC §5, §6; issue 5.
+// folder of frames, and writes its landmarks in dqmotion's landmark JSONL format (design §7) with an
+// extra "latency_ms" key per line (readers ignore unknown keys). design §5, §6; issue 5.
 //
 //   node run_reference.mjs --frames DIR --out REF.jsonl [--fps 30] [--complexity 1]
 //                          [--static] [--chromium /usr/bin/chromium]
 //
 // Frames: DIR/*.png|jpg sorted by name, one sequence; frame k is sent at round(k·1000/fps) ms after
-// reset() (bit-for-bit reproducible, SPEC §5). CPU inference (useCpuInference: true), smoothing as
+// reset() (bit-for-bit reproducible, design §5). CPU inference (useCpuInference: true), smoothing as
 // for video unless --static. Files are served on 127.0.0.1 only.
 import { chromium } from 'playwright-core';
 import http from 'node:http';

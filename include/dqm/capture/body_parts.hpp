@@ -1,6 +1,6 @@
-// dqmotion capture: the body parts that can be captured - 2 hands, 13 joints (seed §4.1, §5.4.2),
-// 9 limbs (seed §4.2) - with their display names and colours (reference/seed_app.md), CLI slugs
-// and MediaPipe pose landmark indices (SPEC §3).
+// dqmotion capture: the body parts that can be captured - 2 hands, 13 joints (math §4.1, §5.4.2),
+// 9 limbs (math §4.2) - with their display names and colours (reference/seed_app.md), CLI slugs
+// and MediaPipe pose landmark indices (design §3).
 //
 // Names are the seed app's ("right upper arm", "left knee"); slugs are the same in lower case with
 // '-' for spaces ("right-upper-arm", "left-knee"). Colours are RGB 0..255.
@@ -50,7 +50,7 @@ struct LimbInfo {
   std::string_view name;  ///< "right upper arm"
   std::string_view slug;  ///< "right-upper-arm"
   /// Parent (upper) and child joint as pose landmark pairs: the point is the midpoint of the two
-  /// (equal for everything but the spine: mid-shoulder (11,12) -> mid-hip (23,24), SPEC §3).
+  /// (equal for everything but the spine: mid-shoulder (11,12) -> mid-hip (23,24), design §3).
   std::array<int, 2> parent, child;
   Rgb colour;
 };

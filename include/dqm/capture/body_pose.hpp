@@ -1,12 +1,12 @@
-// dqmotion capture: limb poses (seed §4.2) and joint poses (seed §4.1) from the body landmarks
-// (SPEC §3). Neither needs a visible hand.
+// dqmotion capture: limb poses (math §4.2) and joint poses (math §4.1) from the body landmarks
+// (design §3). Neither needs a visible hand.
 //
 // Limb: parent P_p, child P_c; V_init = (0, -1, 0) (hanging down in W); V_final = unit(P_c - P_p);
 // s = unit(V_init x V_final); theta = atan2(|V_init x V_final|, V_init . V_final); Q from (s, theta)
-// (seed eqn 4.6); d = P_p. Parallel -> identity; antiparallel -> theta = pi about z.
+// (math (4.6)); d = P_p. Parallel -> identity; antiparallel -> theta = pi about z.
 // Planar mode zeroes z of both points first.
 // Joint: identity rotation, d = the joint (planar: z = 0).
-// Results are unit dual quaternions (Q0 = 1/2 d Q, seed eqn 2.7).
+// Results are unit dual quaternions (Q0 = 1/2 d Q, math (2.7)).
 #pragma once
 
 #include "dqm/capture/body_parts.hpp"
@@ -15,7 +15,7 @@
 
 namespace dqm::capture {
 
-/// The limb rotation alone: the quaternion turning V_init = (0,-1,0) into unit(v) (SPEC §3).
+/// The limb rotation alone: the quaternion turning V_init = (0,-1,0) into unit(v) (design §3).
 /// v must be non-zero and finite (throws DegeneratePose otherwise).
 Quaternion limbRotation(const Vec3& v);
 /// Limb pose from the parent and child points (already in W and, for planar, already flattened).

@@ -1,10 +1,10 @@
 // dqmotion capture: poses in the metric camera frame C by PnP (issue 12 items 2 and 3;
-// docs/camera_frame.md, SPEC §3 "Camera frame C"). Pure code: no I/O, no OpenCV.
+// docs/camera_frame.md, design §3 "Camera frame C"). Pure code: no I/O, no OpenCV.
 //
 // STORAGE ORDERS (once for this header): Vec3 (x, y, z); image points Vec2 (u, v) in pixels, as
 // camera_model.hpp (OpenCV's convention: u right, v down, the centre of the top-left pixel at
 // (0, 0); MediaPipe's normalised (x, y) is (x * width, y * height)); RigidTransform maps p to
-// R p + d; dual quaternions are (Q1..Q4, Q0_1..Q0_4), each part scalar LAST (SPEC §3).
+// R p + d; dual quaternions are (Q1..Q4, Q0_1..Q0_4), each part scalar LAST (design §3).
 //
 // Frame C: metres, origin at the camera's optical centre, x right, y up, z toward the viewer, so
 // everything the camera sees has z < 0. OpenCV's camera frame (x right, y down, z forward) is
@@ -79,7 +79,7 @@ struct PnpResult {
   int points_used = 0;
   bool used_seed = false;  ///< the kept result is the one refined from the seed
   bool ok() const { return status == PnpStatus::kOk; }
-  /// object_to_camera as a unit dual quaternion (Q0 = 1/2 d Q, seed eqn 2.7).
+  /// object_to_camera as a unit dual quaternion (Q0 = 1/2 d Q, math (2.7)).
   DualQuaternion pose() const { return dualQuatFromRigid(object_to_camera); }
 };
 
@@ -98,7 +98,7 @@ PnpResult solvePnP(std::span<const Vec3> world, std::span<const Vec2> image,
 /// A hand in C (issue 12 item 3).
 struct HandPoseC {
   PnpResult pnp;  ///< world-landmark frame -> C; seed the next frame with pnp.object_to_camera
-  /// The hand frame M in C: SPEC §3's spatial rule (handFrameSpatial) applied to `points`, so its
+  /// The hand frame M in C: design §3's spatial rule (handFrameSpatial) applied to `points`, so its
   /// rotation is R_pnp times the rule on the world landmarks and its origin is P9 in C.
   PoseResult pose;
   std::array<Vec3, hand::kCount> points{};  ///< the 21 landmarks in C (metres), when pnp.ok()

@@ -4,7 +4,7 @@
 //
 // Coordinates. Pixels (u, v): OpenCV's convention, u right, v down, the centre of the top-left
 // pixel at (0, 0). Camera points (x, y, z): OpenCV's camera frame, x right, y down, z forward
-// (the viewing direction), so a visible point has z > 0. SPEC §3's camera frame C (x right, y up,
+// (the viewing direction), so a visible point has z > 0. design §3's camera frame C (x right, y up,
 // z toward the viewer) is the same frame turned half a turn about x: toFrameC / fromFrameC.
 //
 // Model (OpenCV calib3d docs, "Camera Calibration and 3D Reconstruction": the pinhole model with
@@ -95,7 +95,7 @@ Vec3 unproject(const CameraIntrinsics& k, const Eigen::Vector2d& uv, double z);
 /// The inverse of projectPinhole: the point at depth z through `uv`, distortion ignored.
 Vec3 unprojectPinhole(const CameraIntrinsics& k, const Eigen::Vector2d& uv, double z);
 
-/// OpenCV camera frame (x right, y down, z forward) -> SPEC §3's camera frame C (x right, y up,
+/// OpenCV camera frame (x right, y down, z forward) -> design §3's camera frame C (x right, y up,
 /// z toward the viewer): (x, -y, -z). Its own inverse.
 inline Vec3 toFrameC(const Vec3& p) {
   return {p.x(), -p.y(), -p.z()};

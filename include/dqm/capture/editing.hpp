@@ -1,10 +1,10 @@
-// dqmotion capture: editing a capture afterwards (seed §5.4, reference/seed_app.md: position
+// dqmotion capture: editing a capture afterwards (math §5.4, reference/seed_app.md: position
 // slider, Select, Delete, "Select Positions" by density, Reset Key Positions, Reset Continuous
 // Motion) with undo of the last edit (and the ones before it).
 //
 // Poses are addressed by track index and pose index (into Track::poses), or by frame number for
 // all tracks at once. Every operation is one undo step; beginGroup()/endGroup() make several one
-// step. Key positions stay in time order and sign-aligned (Q_i . Q_{i-1} >= 0, SPEC §3).
+// step. Key positions stay in time order and sign-aligned (Q_i . Q_{i-1} >= 0, design §3).
 // Indices out of range throw std::out_of_range; k = 0 throws std::invalid_argument.
 #pragma once
 

@@ -1,4 +1,4 @@
-// dqmotion capture: the hands-free start/stop gesture (SPEC §4.8, seed §3.4, §5.4.1).
+// dqmotion capture: the hands-free start/stop gesture (design §4.8, math §3.4, §5.4.1).
 //
 // A circle, centre (60, 50) radius 30 in the pixels of a 640x480 image (top-left origin, y down,
 // as drawn over the video), scaled to the actual image: centre (cx w/640, cy h/480), radius
@@ -39,7 +39,7 @@ enum class GestureHand : std::uint8_t { kRight, kLeft, kEither };
 
 struct GestureOptions {
   GestureCircle circle;
-  int start_frames = 10;   ///< consecutive frames inside to start (SPEC §4.8)
+  int start_frames = 10;   ///< consecutive frames inside to start (design §4.8)
   int stop_frames = 5;     ///< consecutive frames inside to stop
   double countdown = 5.0;  ///< seconds between the start gesture and recording
   GestureHand hand = GestureHand::kEither;

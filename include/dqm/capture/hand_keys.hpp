@@ -2,10 +2,10 @@
 // hand's shape over the whole recording (issue 12 item 4: within 1 deg at sigma >= 0.5 px). Pure.
 //
 // STORAGE ORDERS (once for this header): points Vec3 (x, y, z) in the track's frame (W px or C
-// metres, SPEC §3 / docs/camera_frame.md); a RigidTransform maps p to R p + d; dual quaternions
+// metres, design §3 / docs/camera_frame.md); a RigidTransform maps p to R p + d; dual quaternions
 // (Q1..Q4, Q0_1..Q0_4), each part scalar LAST.
 //
-// Why: SPEC §3's spatial hand frame is built from P5, P9 and P10 alone, 22-30 px (2-3 cm) apart, so
+// Why: design §3's spatial hand frame is built from P5, P9 and P10 alone, 22-30 px (2-3 cm) apart, so
 // sigma px of landmark jitter gives ~5.3 sigma deg of rotation per frame, and the mean of a pause's
 // n poses is still off by ~5.3 sigma / sqrt(n) deg (docs/key_positions.md) — whatever the
 // averaging, as long as only that pause's three points define it. The other 18 landmarks say
@@ -15,7 +15,7 @@
 //     (least squares, Arun/Huang/Blostein PAMI 1987, Umeyama PAMI 1991 without scale) to the first
 //     frame (the gauge); it averages the noise of all N frames recorded, not one pause's n;
 //  2. the rule's frame on the shape, F = handFrameSpatial(S) (so on a noise-free hand the key is
-//     exactly SPEC §3's frame);
+//     exactly design §3's frame);
 //  3. the pause's mean landmarks L are fitted rigidly by T: S -> L (21 points: its rotation noise is
 //     ~sigma / (sqrt(n) * 45 px RMS spread), a fifth of the rule's). L is the mean over the frames of
 //     the LAST HALF of the hold (the recorder's choice, 2 s by default) among those the detector

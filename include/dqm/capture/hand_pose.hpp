@@ -1,13 +1,13 @@
-// dqmotion capture: the hand's moving frame M as a task position (SPEC §3, seed §3.1).
+// dqmotion capture: the hand's moving frame M as a task position (design §3, math §3.1).
 //
 // Right hand, spatial: origin d = P9 (middle MCP); j = unit(P10 - P9); i = unit of the part of
 // (P5 - P9) orthogonal to j; k = i x j; R = [i j k]. Left hand: the mirror of the rule,
 // i = unit of the part of (P9 - P5) orthogonal to j, so a mirrored left hand gives the mirrored
 // frame M R M (M = diag(-1, 1, 1)).
 // Planar (both hands): d = (P0x, P0y, 0); j = unit of the image-plane projection of P9 - P0;
-// R = rotation about z taking y to j (seed eqns 3.2-3.3).
+// R = rotation about z taking y to j (math (3.2)-(3.3)).
 // With the palm facing the camera and fingers up, R = I in every case.
-// Results are unit dual quaternions (Q0 = 1/2 d Q, seed eqn 2.7).
+// Results are unit dual quaternions (Q0 = 1/2 d Q, math (2.7)).
 #pragma once
 
 #include "dqm/capture/body_parts.hpp"

@@ -5,7 +5,7 @@
 // that, so such a change splits the recording into segments, and nothing downstream (key
 // positions, fitting, plots) may join two segments into one trajectory.
 //
-// Quantities (pixels of the source image, SPEC §3's W without depth):
+// Quantities (pixels of the source image, design §3's W without depth):
 //   body scale  s = |mid-shoulder - mid-hip| (the torso length; MediaPipe Pose landmarks 11, 12,
 //               23, 24), or, for a hand seen without a body, the palm length |wrist - middle MCP|
 //               (MediaPipe Hands landmarks 0 and 9);

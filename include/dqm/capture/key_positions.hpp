@@ -1,8 +1,8 @@
-// dqmotion capture: key-position recognition while recording (SPEC §4.7; the intent of seed §3.2
+// dqmotion capture: key-position recognition while recording (design §4.7; the intent of math §3.2
 // Algorithm 1: "the user pauses, the pose is stored").
 //
 // A pause is judged against its own RUNNING ESTIMATE, never against one noisy frame (issue 12,
-// SPEC §4.7):
+// design §4.7):
 // - the recent estimate r(t) is the mean of the poses of the last `window` seconds (so a single
 //   jittery frame moves it by 1/n of its error, n = frames in the window);
 // - a candidate pause begins at a pose and accumulates the mean m of its poses. After its
@@ -20,8 +20,8 @@
 //
 // Thresholds (enter; all that are > 0 must hold; 0 = not used):
 // - angle: the rotation between r and m, degrees;
-// - distance: |d_r - d_m|, in the units of the poses' translation (px in W, SPEC §3);
-// - threshold: the biquaternion pose distance with radius R (seed eqns 3.4-3.7), the seed's
+// - distance: |d_r - d_m|, in the units of the poses' translation (px in W, design §3);
+// - threshold: the biquaternion pose distance with radius R (math (3.4)-(3.7)), the seed's
 //   measure. A pure translation by t px changes it by at most t / (sqrt(2) R), a rotation by phi
 //   by sqrt(2) * 2 sin(phi/4) ~ phi / sqrt(2) (at R = 100: 0.1 ~ 14 px or ~8 deg).
 // Joints (KeyMetric::kPoint, poses that are points) use point_threshold (px) alone.
@@ -33,7 +33,7 @@
 // A slow drift at v reads as a pause only while v (hold - window) / 2 stays below the threshold
 // (its distance from the running mean): v below ~5.7 px/s or ~5.7 deg/s at the defaults.
 // The window mean of jitter of sigma per frame is ~sigma / sqrt(window * fps). The spatial hand
-// frame, built from P5, P9 and P10 22-30 px apart (SPEC §3), turns 2 px of landmark jitter at
+// frame, built from P5, P9 and P10 22-30 px apart (design §3), turns 2 px of landmark jitter at
 // 15 fps into ~10 deg of rotation per frame, ~3.7 deg in the window mean; 10 deg keeps every
 // pause of the issue-12 sweep (bench/driver_key_positions.cpp, docs/key_positions.md).
 // The seed's values (R = 10000, threshold 0.3 ~ 24 deg of rotation, translation almost ignored,
@@ -53,16 +53,16 @@ namespace dqm::capture {
 enum class KeyMetric : std::uint8_t { kPose, kPoint };
 
 struct KeyPositionOptions {
-  double radius = kBodyDistanceRadius;  ///< R of the pose distance, px (SPEC §4.7)
+  double radius = kBodyDistanceRadius;  ///< R of the pose distance, px (design §4.7)
   double threshold = 0.15;              ///< enter threshold, pose distance (kPose); 0 = not used
   double angle = 10.0;            ///< enter threshold, rotation in degrees (kPose); 0 = not used
   double distance = 10.0;         ///< enter threshold, translation (px in W) (kPose); 0 = not used
   double point_threshold = 10.0;  ///< enter threshold, px (kPoint)
   double hysteresis = 1.5;        ///< leave thresholds = hysteresis x enter (>= 1)
   double window = 0.5;            ///< s of poses in the recent estimate
-  double hold = 4.0;              ///< s the pause must last (SPEC §4.7 default)
+  double hold = 4.0;              ///< s the pause must last (design §4.7 default)
   double max_gap = 1.0;           ///< s without a pose that break a pause
-  /// The seed's values (seed §3.2): R = 10000, pose-distance threshold 0.3, hold 4 s; no angle or
+  /// The seed's values (math §3.2): R = 10000, pose-distance threshold 0.3, hold 4 s; no angle or
   /// distance threshold.
   static KeyPositionOptions seedPreset() {
     KeyPositionOptions o;
@@ -114,7 +114,7 @@ class KeyPositionDetector {
   /// Forget the current pause and re-arm (e.g. after a tracking loss).
   void reset();
 
-  /// Pose distance (kPose, seed eqns 3.4-3.7) or Euclidean distance of the translations (kPoint).
+  /// Pose distance (kPose, math (3.4)-(3.7)) or Euclidean distance of the translations (kPoint).
   double distance(const DualQuaternion& a, const DualQuaternion& b) const;
   /// True when b lies within scale x the enter thresholds of a (every threshold in use).
   bool within(const DualQuaternion& a, const DualQuaternion& b, double scale = 1.0) const;
@@ -127,7 +127,7 @@ class KeyPositionDetector {
   KeyMetric metric() const { return metric_; }
 
   /// Sign-aligned running sums of a set of poses: their mean rotation (the normalised sum of
-  /// the quaternions aligned to the first, SPEC §3/§4.7) and mean translation.
+  /// the quaternions aligned to the first, design §3/§4.7) and mean translation.
   struct Mean {
     Quaternion q_sum = Quaternion::zero();
     Vec3 d_sum = Vec3::Zero();

@@ -1,10 +1,10 @@
-// dqmotion capture: the landmark model (MediaPipe Holistic's output, SPEC §1.1, §3).
+// dqmotion capture: the landmark model (MediaPipe Holistic's output, design §1.1, §3).
 //
 // Coordinates are MediaPipe's NORMALISED IMAGE values: x, y in [0, 1] from the top-left corner,
 // y down; z is relative depth (smaller = closer to the camera) on the same scale as x. For pose
 // landmarks z is relative to the hips' midpoint; for hand landmarks z is relative to the hand's
 // wrist. Conversion into the fixed frame W (pixels, origin at the image centre, x right, y up,
-// z toward the camera) is toWorld() below (SPEC §3).
+// z toward the camera) is toWorld() below (design §3).
 //
 // Optionally a frame also holds the models' METRIC WORLD landmarks (WorldLandmark below), exactly
 // as MediaPipe gives them: metres, axes those of MediaPipe's image frame (x right, y DOWN, z AWAY
@@ -148,7 +148,7 @@ struct LandmarkFrame {
   std::optional<WorldLandmarks21> right_hand_world{};
 };
 
-/// Normalised image coordinates -> W (SPEC §3): X = (x - 0.5) w, Y = (0.5 - y) h, Z = -z w.
+/// Normalised image coordinates -> W (design §3): X = (x - 0.5) w, Y = (0.5 - y) h, Z = -z w.
 inline Vec3 toWorld(double x, double y, double z, int width, int height) {
   return {(x - 0.5) * width, (0.5 - y) * height, -z * width};
 }

@@ -14,10 +14,10 @@
 // A pose is filtered as two parts that share mincutoff, beta and dcutoff:
 // - translation d: the 3-vector filtered as one signal, |dx_hat| its speed (units/s);
 // - rotation: the QUATERNION COMPONENTS, each incoming quaternion first sign-aligned to the last
-//   filtered one (SPEC §3: Q and -Q are one rotation, so the signal stays continuous), the
+//   filtered one (design §3: Q and -Q are one rotation, so the signal stays continuous), the
 //   4-vector filtered and then renormalised. Its speed |dq/dt| is ~ omega / 2 (omega in rad/s);
 //   the cutoff uses radius * omega, a rotation's speed in px/s at the pose-distance radius R
-//   (SPEC §3), so that one beta serves both parts.
+//   (design §3), so that one beta serves both parts.
 // Time stamps: a gap longer than max_gap, or a step back in time, restarts the filter at that
 // sample (nothing is blended across it); a repeated time stamp returns the current estimate.
 //

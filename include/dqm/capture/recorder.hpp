@@ -1,14 +1,14 @@
 // dqmotion capture: capture modes, the recorded capture, and the recorder that fills it from
-// landmark frames (SPEC §1.2-1.3, seed §3.4, §4).
+// landmark frames (design §1.2-1.3, math §3.4, §4).
 //
-// Modes: the hand (right or left) continuous or key-position x planar or spatial (seed §3.4);
+// Modes: the hand (right or left) continuous or key-position x planar or spatial (math §3.4);
 // joints and limbs (any subset) continuous, key positions optional. Recording starts and stops by
 // command or by the gesture circle (gesture.hpp). Every pose of a track is a unit dual quaternion
-// in W (pixels of the capture's image, SPEC §3) or, for a spatial capture with
+// in W (pixels of the capture's image, design §3) or, for a spatial capture with
 // PoseFrame::kCamera, in the metric camera frame C (metres, camera_frame.hpp), sign-aligned to the previous pose of that track
 // (Q_i . Q_{i-1} >= 0); key positions likewise among themselves. A frame that gives no pose for a
 // track is recorded in that track's `marked` list with the reason; nothing is invented.
-// A spatial hand's key positions are not the detector's mean pose but SPEC §3's rule on the hand's
+// A spatial hand's key positions are not the detector's mean pose but design §3's rule on the hand's
 // recorded shape fitted to the pause's landmarks (hand_keys.hpp; made again from the whole
 // recording's shape at the stop); every other key position is the detector's (key_positions.hpp).
 #pragma once
@@ -74,7 +74,7 @@ struct Capture {
   PoseFrame frame = PoseFrame::kPixels;  ///< the frame of every pose (status.hpp)
   /// The intrinsics the poses were placed in C with (scaled to width x height); kCamera only.
   std::optional<CameraIntrinsics> camera;
-  int width = 0, height = 0;  ///< the source image size (frame W: its pixels, SPEC §3)
+  int width = 0, height = 0;  ///< the source image size (frame W: its pixels, design §3)
   double t_start = 0;         ///< time of the first recorded frame
   double t_stop = 0;          ///< time of the last recorded frame
   std::size_t frames = 0;     ///< frames recorded (after dropping the stop gesture's)

@@ -1,4 +1,4 @@
-// dqmotion capture: why a frame gave no pose (SPEC §4.9: the frame is marked, no pose is invented,
+// dqmotion capture: why a frame gave no pose (design §4.9: the frame is marked, no pose is invented,
 // capture continues), and the result type of every pose function.
 #pragma once
 
@@ -42,7 +42,7 @@ enum class Space : std::uint8_t { kPlanar, kSpatial };
 std::string_view toString(Space s);  ///< "planar" / "spatial"
 
 /// The frame a spatial capture's poses are in (issue 12 item 2, docs/camera_frame.md):
-/// - kPixels: SPEC §3's W (pixels of the source image, origin at the image centre, x right, y up,
+/// - kPixels: design §3's W (pixels of the source image, origin at the image centre, x right, y up,
 ///   z toward the camera; depth is MediaPipe's relative z scaled by the image width);
 /// - kCamera: the metric camera frame C (metres, origin at the camera's optical centre, the axes
 ///   of W, so the subject has z < 0), by PnP of the models' world landmarks (camera_frame.hpp).

@@ -1,4 +1,4 @@
-// dqmotion capture: one landmark frame converted into the fixed frame W (SPEC §3).
+// dqmotion capture: one landmark frame converted into the fixed frame W (design §3).
 //
 // W: right-handed, units = pixels of the source image, origin at the image centre, x right, y up,
 // z toward the camera. X = (x - 0.5) w, Y = (0.5 - y) h, Z = -z w (landmarks.hpp toWorld()).
@@ -23,7 +23,7 @@ struct WorldPose {
 
 struct WorldHand {
   std::array<Vec3, hand::kCount> p;  ///< positions in W (px)
-  /// True when the pose wrist's z was added (SPEC §3). False when the frame had no pose: z is then
+  /// True when the pose wrist's z was added (design §3). False when the frame had no pose: z is then
   /// relative to the hand's own wrist, so the hand's depth (not its orientation) is unknown.
   bool depth_from_pose = false;
 };
@@ -36,7 +36,7 @@ struct WorldFrame {
   std::optional<WorldHand> left_hand, right_hand;
 };
 
-/// SPEC §3 conversion of a whole frame. Non-finite input is converted as is (NaN stays NaN);
+/// design §3 conversion of a whole frame. Non-finite input is converted as is (NaN stays NaN);
 /// the pose functions check finiteness of the landmarks they use.
 WorldFrame toWorld(const LandmarkFrame& f);
 

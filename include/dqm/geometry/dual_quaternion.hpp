@@ -1,7 +1,7 @@
 // dqmotion geometry: dual quaternions Q^ = Q + eps Q0 and rigid transforms (R, d).
 //
 // STORAGE ORDER: 8 numbers (Q1, Q2, Q3, Q4, Q0_1, Q0_2, Q0_3, Q0_4): the real part Q then the dual
-// part Q0, each scalar LAST (x, y, z, w) (seed eqns 2.2, 2.5; SPEC §3).
+// part Q0, each scalar LAST (x, y, z, w) (math (2.2), (2.5); design §3).
 // Dual quaternions are HOMOGENEOUS: Q need not be unit, and s*Q^ (s != 0, s = -1 included) is the
 // same pose. A rigid pose satisfies the Plücker condition Q . Q0 = 0.
 // A rigid transform maps p to R p + d (the moving frame M seen from the fixed frame W).
@@ -74,20 +74,20 @@ inline DualQuaternion operator*(const DualQuaternion& a, const DualQuaternion& b
   return {a.real * b.real, a.real * b.dual + a.dual * b.real};
 }
 
-/// (R, d) -> Q^: Q from R (robust), Q0 = 1/2 d Q (seed eqn 2.7; d a pure quaternion).
+/// (R, d) -> Q^: Q from R (robust), Q0 = 1/2 d Q (math (2.7); d a pure quaternion).
 DualQuaternion dualQuatFromRigid(const RigidTransform& T);
 DualQuaternion dualQuatFromRigid(const Mat3& R, const Vec3& d);
 DualQuaternion dualQuatFromRotationTranslation(const Quaternion& q, const Vec3& d);
-/// Q^ -> (R, d): R from eqn 2.13 / QQ*, d = (Q0 Q* - Q Q0*) / (QQ*) (seed eqn 2.8, SPEC §3).
+/// Q^ -> (R, d): R from eqn 2.13 / QQ*, d = (Q0 Q* - Q Q0*) / (QQ*) (math (2.8), design §3).
 /// Works for homogeneous, non-Plücker input. Throws DegeneratePose if |Q| ~ 0.
 RigidTransform rigidFromDualQuat(const DualQuaternion& q);
-/// d alone, seed eqn 2.8.
+/// d alone, math (2.8).
 Vec3 translation(const DualQuaternion& q);
-/// The translation exactly as seed eqn 2.6 is PRINTED. It returns -d (SPEC §3); kept only so a
+/// The translation exactly as math (2.6) is PRINTED. It returns -d (design §3); kept only so a
 /// test can pin the sign fix and the seed .txt importer can undo it. Do not use for poses.
 Vec3 translationSeedEqn26AsPrinted(const DualQuaternion& q);
 
-/// Flip signs (real and dual together) so that Q_i . Q_{i-1} >= 0 along the sequence (SPEC §3).
+/// Flip signs (real and dual together) so that Q_i . Q_{i-1} >= 0 along the sequence (design §3).
 void alignSigns(std::span<DualQuaternion> poses);
 /// Flip b if needed so that a.real . b.real >= 0.
 DualQuaternion alignedTo(const DualQuaternion& reference, const DualQuaternion& b);

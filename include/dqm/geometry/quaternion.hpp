@@ -1,6 +1,6 @@
 // dqmotion geometry: quaternions.
 //
-// STORAGE ORDER: q = (q1, q2, q3, q4) = (x, y, z, w), scalar LAST (seed eqn 2.2, SPEC §3).
+// STORAGE ORDER: q = (q1, q2, q3, q4) = (x, y, z, w), scalar LAST (math (2.2), design §3).
 // Eigen's Quaterniond constructor takes (w, x, y, z); it is deliberately not used in this API.
 // Products are Hamilton products. Quaternions are homogeneous where they encode rotations:
 // q and s*q (s != 0, including s = -1) are the same rotation.
@@ -33,7 +33,7 @@ struct Quaternion {
   bool finite() const {
     return std::isfinite(x) && std::isfinite(y) && std::isfinite(z) && std::isfinite(w);
   }
-  /// Conjugate Q* = (-x, -y, -z, w) (seed §2.2).
+  /// Conjugate Q* = (-x, -y, -z, w) (math §2.2).
   Quaternion conjugate() const { return {-x, -y, -z, w}; }
   /// Unit quaternion along this one; throws DegeneratePose if |q| ~ 0 or not finite.
   Quaternion normalized() const;
@@ -54,7 +54,7 @@ inline Quaternion operator*(double s, const Quaternion& a) {
 inline Quaternion operator*(const Quaternion& a, double s) { return s * a; }
 inline Quaternion operator/(const Quaternion& a, double s) { return (1.0 / s) * a; }
 
-/// Hamilton product: (v1,s1)(v2,s2) = (s1 v2 + s2 v1 + v1 x v2, s1 s2 - v1.v2) (seed eqn 2.3).
+/// Hamilton product: (v1,s1)(v2,s2) = (s1 v2 + s2 v1 + v1 x v2, s1 s2 - v1.v2) (math (2.3)).
 inline Quaternion operator*(const Quaternion& a, const Quaternion& b) {
   return {a.w * b.x + a.x * b.w + a.y * b.z - a.z * b.y,
           a.w * b.y - a.x * b.z + a.y * b.w + a.z * b.x,
@@ -67,7 +67,7 @@ inline double dot(const Quaternion& a, const Quaternion& b) {
   return a.x * b.x + a.y * b.y + a.z * b.z + a.w * b.w;
 }
 
-/// Rotation by angle (radians) about a unit axis: (sin(θ/2) s, cos(θ/2)) (seed eqn 4.6).
+/// Rotation by angle (radians) about a unit axis: (sin(θ/2) s, cos(θ/2)) (math (4.6)).
 /// The axis is normalised here; a zero axis gives the identity only when angle == 0, else throws.
 Quaternion quatFromAxisAngle(const Vec3& axis, double angle);
 
@@ -78,8 +78,8 @@ struct AxisAngle {
 /// Axis and angle of a (homogeneous) rotation quaternion; robust near 0 and π.
 AxisAngle axisAngle(const Quaternion& q);
 
-/// Rotation matrix of a homogeneous quaternion: seed eqn 2.13's matrix divided by QQ*
-/// (SPEC §3; eqn 2.4's entry (2,3) as printed has a sign typo). Throws DegeneratePose if |q| ~ 0.
+/// Rotation matrix of a homogeneous quaternion: math (2.13)'s matrix divided by QQ*
+/// (design §3; eqn 2.4's entry (2,3) as printed has a sign typo). Throws DegeneratePose if |q| ~ 0.
 Mat3 rotationMatrix(const Quaternion& q);
 
 /// Unit quaternion (w >= 0) of a rotation matrix; robust branch on the largest of

@@ -18,7 +18,7 @@ class DegeneratePose : public std::domain_error {
   explicit DegeneratePose(const std::string& what) : std::domain_error(what) {}
 };
 
-/// |Q|^2 at or below this is a degenerate pose (SPEC §3: never a NaN, a clear error instead).
+/// |Q|^2 at or below this is a degenerate pose (design §3: never a NaN, a clear error instead).
 inline constexpr double kDegenerateNorm2 = 1e-24;
 
 }  // namespace dqm

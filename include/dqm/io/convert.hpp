@@ -114,7 +114,7 @@ struct TrackSet {
   std::string_view unit() const { return capture::unitOf(frame); }
   /// A set with the same image size, source, frame and camera, and no tracks or notes.
   TrackSet emptyLike() const;
-  /// The pose-distance radius R for this frame: 100 px in W, 0.1 m in C (SPEC §3, issue 12).
+  /// The pose-distance radius R for this frame: 100 px in W, 0.1 m in C (design §3, issue 12).
   double distanceRadius() const;
 };
 

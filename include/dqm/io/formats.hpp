@@ -1,5 +1,5 @@
 // dqmotion io: which file format is this? Inputs are recognised from their CONTENT (a file's first
-// bytes), outputs from the EXTENSION of the name asked for (SPEC §7). Commands read an input once
+// bytes), outputs from the EXTENSION of the name asked for (design §7). Commands read an input once
 // and detect from its first 64 KiB, with `--format` and the extension as the other sources
 // (io/input.hpp).
 //

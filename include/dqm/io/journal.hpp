@@ -1,4 +1,4 @@
-// dqmotion io: the crash-safe recording journal (SPEC §6 "a recording survives a crash").
+// dqmotion io: the crash-safe recording journal (design §6 "a recording survives a crash").
 //
 // While a recording is in progress everything it produces (landmark frames, poses, key positions,
 // events) is appended to a journal file. After a crash (SIGKILL, power loss) replayJournal() gives
@@ -23,12 +23,12 @@
 //   KeyPosition (4)   the same layout as Pose
 //   Event (5)         f64 t | UTF-8 text (the rest of the payload), e.g. "drop 12" or "stop"
 //   End (6)           empty: the writer closed the journal cleanly
-// Dual quaternions are in dqmotion's storage order: scalar LAST (SPEC §3).
+// Dual quaternions are in dqmotion's storage order: scalar LAST (design §3).
 //
 // Durability: every record is serialised into a user-space buffer that is written to the file
 // (one write(2) per batch, so a killed process loses at most the unwritten batch) whenever it is
 // older than flush_interval, and the file is fdatasync'ed whenever it is dirty and sync_interval
-// has passed (SPEC §6: "flushed at least every second"). A background thread enforces both
+// has passed (design §6: "flushed at least every second"). A background thread enforces both
 // intervals even when no new records arrive.
 #pragma once
 
@@ -67,7 +67,7 @@ struct JournalMeta {
   std::map<std::string, std::string> extra;  ///< anything else the capture needs (parameters)
 };
 
-/// One pose of a captured stream (or a key position), in W (SPEC §3).
+/// One pose of a captured stream (or a key position), in W (design §3).
 struct JournalPose {
   std::uint32_t stream = 0;  ///< index into JournalMeta::streams
   double t = 0;              ///< seconds, the frame's timestamp

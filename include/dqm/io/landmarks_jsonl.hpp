@@ -1,4 +1,4 @@
-// dqmotion io: landmark files, JSON Lines, one frame per line (SPEC §7), exactly:
+// dqmotion io: landmark files, JSON Lines, one frame per line (design §7), exactly:
 //
 //   {"t": seconds, "frame": n, "width": w, "height": h,
 //    "pose": [[x,y,z,visibility] x33] or null,

@@ -1,4 +1,4 @@
-// dqmotion io: the seed report's tables of captured key positions (SPEC §8).
+// dqmotion io: the seed report's tables of captured key positions (design §8).
 //
 // The CSV files in shared/data/paper_tables/ are transcribed as printed: a comment line, a header
 // `label,q0,q1,q2,q3,q00,q10,q20,q30`, then one row per key position. What the eight numbers mean

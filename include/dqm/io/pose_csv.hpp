@@ -1,4 +1,4 @@
-// dqmotion io: pose CSV files (SPEC §7) — captures, key positions, designed motions.
+// dqmotion io: pose CSV files (design §7) — captures, key positions, designed motions.
 //
 // Layout: `#` comment lines first, each `# key: value` (metadata: kind, method and parameters,
 // mode, body part, frame, units, source, fps, ...; a comment without ':' is kept as a comment),
@@ -20,7 +20,7 @@
 // unknown extra columns, and throw dqm::io::ParseError naming file, line and field for: a wrong
 // number of fields, non-numbers, NaN/inf, an unknown header, a partly empty pose, a zero
 // quaternion, a non-rotation matrix, a comment after the header, a file without header or rows.
-// The seed's paper tables (SPEC §8) are read too (readPoseCsv delegates to readPaperTable), and
+// The seed's paper tables (design §8) are read too (readPoseCsv delegates to readPaperTable), and
 // converted on reading into frame W (px, a 640 x 480 image) by convert.hpp's tracksFromPaperTable:
 // the one rule every command and the studio use (issue 13 item 3).
 #pragma once
@@ -86,7 +86,7 @@ struct PoseTable {
 };
 
 /// The CSV text of a table in the given column set (ignores table.columns). quat/euler/matrix
-/// convert each pose to (R, d) (seed eqns 2.13, 2.8): DegeneratePose for |Q| ~ 0. Text cells
+/// convert each pose to (R, d) (math (2.13), (2.8)): DegeneratePose for |Q| ~ 0. Text cells
 /// with ',', '"' or a line break, and non-finite numbers, are std::invalid_argument.
 std::string formatPoseCsv(const PoseTable& table, PoseColumns columns);
 /// Write formatPoseCsv(table, columns) to a file (std::runtime_error if it cannot be written).

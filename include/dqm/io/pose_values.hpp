@@ -1,7 +1,7 @@
 // dqmotion io: the one check every pose passes on its way into or out of a file (issue 19).
 //
 // A dual quaternion Q + eps Q0 is homogeneous: (lambda Q, lambda Q0), lambda != 0, is the same
-// pose (seed eqn 2.13 divides by Q.Q; SPEC §3). So a pose whose numbers are finite but too
+// pose (math (2.13) divides by Q.Q; design §3). So a pose whose numbers are finite but too
 // large or too small to square — Q = (1e200, 0, 0, 1e200), whose Q.Q overflows to inf and
 // normalises to 0 — is scaled first, by a power of two (exact), so that max|Q_i| lies in
 // [0.5, 1). Only an exactly zero Q or a non-finite number is refused.

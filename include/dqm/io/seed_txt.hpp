@@ -1,8 +1,8 @@
-// dqmotion io: the seed web app's `.txt` export, imported and exported (SPEC §7).
+// dqmotion io: the seed web app's `.txt` export, imported and exported (design §7).
 //
 // IN MEMORY every pose is a dual quaternion in dqmotion's storage order (Q1..Q4, Q0_1..Q0_4,
 // scalar last) in the fixed frame W (pixels, origin at the image centre, x right, y up, z toward
-// the camera; SPEC §3).
+// the camera; design §3).
 //
 // ON DISK (what the seed app's saveContinuous/saveKey write, ahalwah/Research program/src/file3.js):
 //   line 1: `continuous motion` | `key position capture` | `joint motion` | `limb motion`,
@@ -10,10 +10,10 @@
 //   hand files: one pose per line `r0,r1,r2,r3 dx,dy,dz`.
 //   joint/limb files: per body part a name line (`right upper arm`, `left knee`) then one pose line
 //           per frame, every part with the same number of frames.
-// What the numbers mean (seed code; SPEC §7):
+// What the numbers mean (seed code; design §7):
 //   - positions are in NORMALISED image units (x, y in [0, 1] from the top-left corner, y down,
 //     z MediaPipe's relative depth on x's scale) and, for hands and limbs, NEGATED: the app printed
-//     them with eqn 2.6 as printed, which returns -d (SPEC §3).
+//     them with eqn 2.6 as printed, which returns -d (design §3).
 //   - joint lines carry `0,0,0,1` and the joint position NOT negated, with z already flipped
 //     (the app wrote its joint array [x, y, -z] directly, without eqn 2.6).
 //   - planar hand: r = (0, 0, sin θ/2, cos θ/2), θ measured in normalised units; d = -(wrist x, y, 0).
@@ -26,13 +26,13 @@
 //   - planar/spatial is not recorded: it is recognised from the numbers (planar quaternions are
 //     (0, 0, s, c) and planar z is 0) unless the caller says which.
 // Conversions into W (this file's functions; each import lists what it assumed):
-//   position P (normalised) -> W = ((x - 0.5) w, (0.5 - y) h, -z w) (SPEC §3), image size w x h
+//   position P (normalised) -> W = ((x - 0.5) w, (0.5 - y) h, -z w) (design §3), image size w x h
 //   (default 640 x 480, the seed's video element);
 //   planar hand angle θ -> atan2(w sin θ, h cos θ) (the direction of the hand's y axis rescaled from
 //   normalised units to pixels);
-//   spatial hand Q_W = Rx(π) Q_seed Ry(π) (image axes -> W, then the app's frame -> SPEC's frame);
+//   spatial hand Q_W = Rx(π) Q_seed Ry(π) (image axes -> W, then the app's frame -> design §3's frame);
 //   limbs: the limb direction is rescaled to pixels and mapped to W, and the limb rotation is
-//   recomputed from it as SPEC §3 defines it (V_init = (0,-1,0)).
+//   recomputed from it as design §3 defines it (V_init = (0,-1,0)).
 // Export applies the exact inverses, so W -> .txt -> W round trips. Two of the app's defects are
 // not reproduced on export: spatial hand positions are written as the (negated) normalised image
 // position instead of a unit vector, and every frame is written (the app dropped the last one).

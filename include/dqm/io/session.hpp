@@ -1,4 +1,4 @@
-// dqmotion io: JSON session files — everything needed to restore a session (SPEC §1.6, §7).
+// dqmotion io: JSON session files — everything needed to restore a session (design §1.6, §7).
 //
 // STORAGE: poses are 8 numbers in dqmotion's order (Q1, Q2, Q3, Q4, Q0_1, Q0_2, Q0_3, Q0_4; scalar
 // last), in the fixed frame W (pixels, origin at the image centre, x right, y up, z toward the
@@ -91,7 +91,7 @@ struct MotionDefinition {
   std::string parametrisation = "uniform";  ///< uniform | chord | centripetal (interpolate, fit)
   int control_points = 0;  ///< fit: number of control poses (0 = chosen by tolerance)
   double tolerance = 0;    ///< fit: pose-distance tolerance (0 = use control_points)
-  double distance_radius = 100;  ///< R of the pose distance (SPEC §3)
+  double distance_radius = 100;  ///< R of the pose distance (design §3)
   int samples = 101;             ///< poses drawn/exported along the motion
   friend bool operator==(const MotionDefinition&, const MotionDefinition&) = default;
 };

@@ -1,6 +1,6 @@
-// dqmotion io: OpenSim .trc marker files for joint trajectories (SPEC §7).
+// dqmotion io: OpenSim .trc marker files for joint trajectories (design §7).
 //
-// In memory, trajectories are in the fixed frame W (SPEC §3): pixels of the source image, origin at
+// In memory, trajectories are in the fixed frame W (design §3): pixels of the source image, origin at
 // the image centre, x right, y up, z toward the camera. positions[frame][marker] is a point in W, or
 // std::nullopt where the marker is missing in that frame.
 //
@@ -22,7 +22,7 @@
 // in W or C (the frame= note) before the unit scale.
 // Units are mm, m or px. Pixels are not a physical length, so mm/m need a scale: px_per_m
 // (default 1000 px per metre, i.e. 1 px = 1 mm), written in the dqmotion note of line 1 so the
-// reader can undo it. Y is up in both W and OpenSim. Axes: `W` writes W's axes as they are (SPEC §7);
+// reader can undo it. Y is up in both W and OpenSim. Axes: `W` writes W's axes as they are (design §7);
 // `OpenSim` writes OpenSim's ground convention for a subject facing the camera: X forward
 // (= W's z), Y up (= W's y), Z to the subject's right (= −W's x) — a proper rotation about y.
 #pragma once

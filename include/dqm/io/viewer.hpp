@@ -6,8 +6,8 @@
 //   times "t" in seconds (null for a track whose data has no times, timesKnown: a paper table's key
 //   positions and the motions designed from them; the page then plays their parameter u = k/(N-1));
 //   positions in the data's units (frame W: px, frame C: m: TrackSet::unit());
-//   "poses": dual quaternions as 8 numbers (Q1..Q4, Q0_1..Q0_4), scalar LAST (SPEC §3), null in a gap;
-//   "p": each pose's translation d (seed eqn 2.8) and "r": its rotation as a unit quaternion
+//   "poses": dual quaternions as 8 numbers (Q1..Q4, Q0_1..Q0_4), scalar LAST (design §3), null in a gap;
+//   "p": each pose's translation d (math (2.8)) and "r": its rotation as a unit quaternion
 //   (x, y, z, w; scalar last), computed here so the page does no dual-quaternion algebra;
 //   "skeleton": the 33 MediaPipe body landmarks per frame ([x, y, z] or null), when known.
 //   Strings have '<', '>' and '&' escaped (\u003c ...), so the block can sit in a <script> element.

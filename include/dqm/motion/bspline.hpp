@@ -3,7 +3,7 @@
 // NOTATION (NURBS Book, Piegl & Tiller, used throughout dqm::motion): a degree-p B-spline with
 // `count` = n+1 control points has the knot vector U = {u_0, ..., u_m}, m = n + p + 1, stored as a
 // std::vector<double> of count + p + 1 knots in non-decreasing order. Every curve in dqm::motion is
-// CLAMPED on the domain [0, 1]: u_0 = ... = u_p = 0 and u_{m-p} = ... = u_m = 1 (seed §2.3.3).
+// CLAMPED on the domain [0, 1]: u_0 = ... = u_p = 0 and u_{m-p} = ... = u_m = 1 (math §2.3.3).
 // Basis values are returned in an array N[0..p] with N[j] = N_{span-p+j, p}(u) (NURBS Book A2.2).
 #pragma once
 
@@ -14,9 +14,9 @@
 
 namespace dqm::motion {
 
-/// How the parameter values ū_k of the key positions are chosen (SPEC §4.4).
+/// How the parameter values ū_k of the key positions are chosen (design §4.4).
 enum class Parametrization {
-  Uniform,      ///< ū_k = k/n (seed eqn 2.19)
+  Uniform,      ///< ū_k = k/n (math (2.19))
   Chord,        ///< ū_k from cumulative pose distances (NURBS Book eqn 9.5)
   Centripetal,  ///< ū_k from cumulative square roots of pose distances (NURBS Book eqn 9.6)
 };
@@ -26,8 +26,8 @@ const char* toString(Parametrization p);
 Parametrization parseParametrization(const std::string& s);
 
 /// Clamped uniform knots on [0,1] for `count` control points and degree p (p <= count-1; p ==
-/// count-1 is a single Bézier span): internal knots j/(count-p), j = 1..count-p-1 (seed §2.3.3, and
-/// seed eqn 2.20, which is the same rule with n = count-1). Throws std::invalid_argument if
+/// count-1 is a single Bézier span): internal knots j/(count-p), j = 1..count-p-1 (math §2.3.3, and
+/// math (2.20), which is the same rule with n = count-1). Throws std::invalid_argument if
 /// count < p+1.
 std::vector<double> clampedUniformKnots(std::size_t count, std::size_t p);
 
@@ -46,7 +46,7 @@ void basisFuns(std::size_t i, double u, std::size_t p, std::span<const double> U
 /// Used by the span-cached evaluator. M must hold (p+1)^2 doubles. U[i] < U[i+1] required.
 void spanPowerBasis(std::size_t i, std::size_t p, std::span<const double> U, double* M);
 
-/// ū_k = k/(count-1), k = 0..count-1 (seed eqn 2.19); count == 1 gives {0}.
+/// ū_k = k/(count-1), k = 0..count-1 (math (2.19)); count == 1 gives {0}.
 std::vector<double> uniformParameters(std::size_t count);
 
 /// Parameters from the distances between successive points (dist.size() == count-1):
@@ -69,7 +69,7 @@ std::vector<double> fittingKnots(std::span<const double> params, std::size_t con
 /// non-decreasing, clamped, interior multiplicity <= p. Throws std::invalid_argument (naming what).
 void validateClampedKnots(std::span<const double> U, std::size_t count, std::size_t p);
 
-/// "Density" selection (SPEC §1.5, seed §5.4.3 density slider): which of `count` poses are drawn
+/// "Density" selection (design §1.5, math §5.4.3 density slider): which of `count` poses are drawn
 /// when a fraction in (0, 1] of them is shown: max(min(count,2), round(fraction*count)) indices,
 /// evenly spaced, always including the first and the last. Throws std::invalid_argument for a
 /// fraction outside (0,1] or NaN.

@@ -4,12 +4,12 @@
 // Works for dqm::DualQuaternion (8 homogeneous coordinates, storage order Q1..Q4, Q0_1..Q0_4),
 // Eigen fixed-size vectors (Vec3 for joints, Eigen::Matrix<double, D, 1> generally), etc.
 // Every curve is parametrised on [0, 1] and evaluates to a P (for dual quaternions: a homogeneous
-// dual quaternion, a rational motion in E^3; seed §2.2-2.3):
-//   Screw   : piecewise Q(t) = (1-t) Q_i + t Q_{i+1} (seed eqn 2.14), key i at u = i/(n-1);
-//   Bezier  : degree n-1 over n control points (seed eqn 2.15): de Casteljau up to
+// dual quaternion, a rational motion in E^3; math §2.2-2.3):
+//   Screw   : piecewise Q(t) = (1-t) Q_i + t Q_{i+1} (math (2.14)), key i at u = i/(n-1);
+//   Bezier  : degree n-1 over n control points (math (2.15)): de Casteljau up to
 //             kDeCasteljauMaxPoints points, above that the normalised Horner scheme (O(n) per
 //             parameter, any degree; see detail::bezierHorner);
-//   BSpline : degree p, clamped knots on [0,1] (seed eqns 2.16-2.17), NURBS Book A2.1/A2.2.
+//   BSpline : degree p, clamped knots on [0,1] (math (2.16)-(2.17)), NURBS Book A2.1/A2.2.
 // A single control point is a constant curve (any kind).
 #pragma once
 
@@ -49,7 +49,7 @@ inline void checkParameter(double u) {
   if (!(u >= 0.0 && u <= 1.0))
     throw std::invalid_argument("motion parameter u = " + std::to_string(u) + " is outside [0, 1]");
 }
-/// de Casteljau in place over w[0..n) (seed eqn 2.15 evaluated as NURBS Book A1.5).
+/// de Casteljau in place over w[0..n) (math (2.15) evaluated as NURBS Book A1.5).
 template <ControlPoint P>
 P deCasteljau(P* w, std::size_t n, double t) {
   const double s = 1.0 - t;
@@ -58,7 +58,7 @@ P deCasteljau(P* w, std::size_t n, double t) {
   return w[0];
 }
 
-/// The Bézier of degree m = n-1 over cp[0..n) at t in [0,1] in O(m) (seed eqn 2.15, the Bernstein
+/// The Bézier of degree m = n-1 over cp[0..n) at t in [0,1] in O(m) (math (2.15), the Bernstein
 /// sum B(t) = sum_i C(m,i) t^i s^(m-i) P_i, s = 1-t), without overflow for any degree.
 /// Horner's rule in r = t/s (the nested Bernstein form, Schumaker & Volk, CAGD 3 (1986) 149-154):
 ///   B(t) = s^m X_0,  X_m = P_m,  X_{i-1} = P_{i-1} + c_i X_i,  c_i = r (m-i+1)/i
@@ -100,9 +100,9 @@ class Curve {
  public:
   Curve() : kind_(CurveKind::Bezier), cps_(1) {}
 
-  /// Piecewise screw motion through the keys (seed eqn 2.14). At least one key.
+  /// Piecewise screw motion through the keys (math (2.14)). At least one key.
   static Curve screw(std::vector<P> keys) { return Curve(CurveKind::Screw, std::move(keys), 1, {}); }
-  /// Bézier of degree n-1 (seed eqn 2.15). At least one control point.
+  /// Bézier of degree n-1 (math (2.15)). At least one control point.
   static Curve bezier(std::vector<P> cps) {
     const std::size_t p = cps.empty() ? 0 : cps.size() - 1;
     return Curve(CurveKind::Bezier, std::move(cps), p, {});
@@ -112,7 +112,7 @@ class Curve {
   static Curve bspline(std::vector<P> cps, std::size_t p, std::vector<double> knots) {
     return Curve(CurveKind::BSpline, std::move(cps), p, std::move(knots));
   }
-  /// B-spline of degree p with clamped uniform knots (seed §2.3.3); needs cps.size() >= p+1.
+  /// B-spline of degree p with clamped uniform knots (math §2.3.3); needs cps.size() >= p+1.
   static Curve clampedBSpline(std::vector<P> cps, std::size_t p) {
     auto U = clampedUniformKnots(cps.size(), p);
     return Curve(CurveKind::BSpline, std::move(cps), p, std::move(U));
@@ -137,7 +137,7 @@ class Curve {
         const double x = u * static_cast<double>(n - 1);
         const std::size_t i = std::min(static_cast<std::size_t>(x), n - 2);
         const double t = x - static_cast<double>(i);
-        return (1.0 - t) * cps_[i] + t * cps_[i + 1];  // seed eqn 2.14
+        return (1.0 - t) * cps_[i] + t * cps_[i + 1];  // math (2.14)
       }
       case CurveKind::Bezier: {
         if (n <= kDeCasteljauMaxPoints) {
@@ -160,7 +160,7 @@ class Curve {
         }
         basisFuns(span, u, p, knots_, N);  // NURBS Book A2.2
         const P* c = cps_.data() + (span - p);
-        P acc = N[0] * c[0];  // seed eqn 2.16 / NURBS Book A3.1
+        P acc = N[0] * c[0];  // math (2.16) / NURBS Book A3.1
         for (std::size_t j = 1; j <= p; ++j) acc = acc + N[j] * c[j];
         return acc;
       }
@@ -232,7 +232,7 @@ class SequentialEvaluator {
         const double x = u * static_cast<double>(n - 1);
         const std::size_t i = std::min(static_cast<std::size_t>(x), n - 2);
         const double t = x - static_cast<double>(i);
-        return (1.0 - t) * c_.cps_[i] + t * c_.cps_[i + 1];  // seed eqn 2.14
+        return (1.0 - t) * c_.cps_[i] + t * c_.cps_[i + 1];  // math (2.14)
       }
       case CurveKind::Bezier:
         if (n > kDeCasteljauMaxPoints) return detail::bezierHorner(c_.cps_.data(), n, u);

@@ -1,9 +1,9 @@
-// dqmotion motion: global B-spline interpolation (NURBS Book A9.1, seed §2.3.4) and least-squares
+// dqmotion motion: global B-spline interpolation (NURBS Book A9.1, math §2.3.4) and least-squares
 // fitting (NURBS Book §9.4.1), generic over the control-point type (see curve.hpp).
 //
 // Both solve banded systems in O(n·p²) with BandedLU (no dense solver). Points are solved for as
 // whole P values (all coordinates at once, one parametrisation and one knot vector for the real and
-// dual parts together: SPEC §4.4).
+// dual parts together: design §4.4).
 #pragma once
 
 #include <algorithm>
@@ -21,7 +21,7 @@ namespace dqm::motion {
 
 /// Knot placement for global interpolation.
 enum class KnotRule {
-  SeedUniform,  ///< clamped uniform knots, seed eqn 2.20 (ill-conditioned for many points)
+  SeedUniform,  ///< clamped uniform knots, math (2.20) (ill-conditioned for many points)
   Averaged,     ///< averaging of the parameters, NURBS Book eqn 9.8
 };
 
@@ -32,8 +32,8 @@ enum class KnotRule {
 /// 6e3 (20), 1.3e22 (100); averaged 21.
 inline constexpr double kUniformKnotsMaxGrowth = 1e3;
 
-/// The (count x count) collocation matrix A[k][i] = N_{i,p}(ū_k) (NURBS Book eqn 9.3 / seed eqn
-/// 2.18) in band storage, factorised. Throws std::invalid_argument if it is singular (e.g. two
+/// The (count x count) collocation matrix A[k][i] = N_{i,p}(ū_k) (NURBS Book eqn 9.3 / math
+/// (2.18)) in band storage, factorised. Throws std::invalid_argument if it is singular (e.g. two
 /// equal parameters, or a knot span without a parameter: Schoenberg-Whitney violated).
 BandedLU collocationLU(std::span<const double> params, std::span<const double> U, std::size_t p);
 

@@ -4,7 +4,7 @@
 //   spec.method = Method::Interpolate; spec.param = Parametrization::Centripetal;
 //   Motion m = designMotion(keys, spec);      // keys: dual quaternions (storage Q1..Q4, Q0_1..Q0_4)
 //   DualQuaternion q = m.evaluate(0.5);       // homogeneous dual quaternion at u in [0,1]
-//   RigidTransform T = m.rigid(0.5);          // (R, d) (seed eqn 2.13 / 2.8); m.matrix(u): 4x4
+//   RigidTransform T = m.rigid(0.5);          // (R, d) (math (2.13) / (2.8)); m.matrix(u): 4x4
 //   auto poses = m.sample(100);               // u = k/99, both ends included
 //   m.controlPoints();                        // the control positions (interpolation: seed's C_new)
 //
@@ -13,9 +13,9 @@
 //
 // Conventions: every motion is parametrised on [0,1]. Key positions are homogeneous: their scale
 // is their weight in the rational motion (it is NOT normalised away). With align_signs (default)
-// each key is first flipped (real and dual parts together) so that Q_i . Q_{i-1} >= 0 (SPEC §3).
+// each key is first flipped (real and dual parts together) so that Q_i . Q_{i-1} >= 0 (design §3).
 //
-// Degenerate inputs (SPEC §4.9), all std::invalid_argument unless said:
+// Degenerate inputs (design §4.9), all std::invalid_argument unless said:
 //  - no keys; NaN/inf coordinates; an unknown method;
 //  - |Q| ~ 0 in a key: dqm::DegeneratePose;
 //  - one key: every method gives the constant motion at that pose (degree 0);
@@ -66,8 +66,8 @@ struct MotionSpec {
   /// fit: λ >= 0 of the second-difference penalty on the control poses (fitLeastSquares;
   /// P-splines, Eilers & Marx 1996). 0 = plain least squares (NURBS Book §9.4.1).
   double fit_smoothing = 0.0;
-  double distance_radius = kBodyDistanceRadius;  ///< R of the pose distance (seed eqn 3.5)
-  bool align_signs = true;          ///< SPEC §3 sign consistency before blending
+  double distance_radius = kBodyDistanceRadius;  ///< R of the pose distance (math (3.5))
+  bool align_signs = true;          ///< design §3 sign consistency before blending
   bool clamp_degree = false;        ///< lower a too-high degree instead of throwing
 };
 
@@ -82,7 +82,7 @@ struct DesignInfo {
   double growth = 1.0;  ///< interpolation: BandedLU::inverseNormEstimate (amplification of data)
   /// fit: the dense error, max over the data AND kFitErrorSamplesPerSpan − 1 parameters inside
   /// every data span [ū_k, ū_{k+1}] of distance(C(u), L(u)), L the piecewise-linear (screw,
-  /// seed eqn 2.14) interpolant of the data at their parameters: a curve that swings away
+  /// math (2.14)) interpolant of the data at their parameters: a curve that swings away
   /// between the data cannot report a small error.
   double fit_max_error = 0.0;
   std::vector<std::string> notes;       ///< human-readable remarks (fallbacks, clamps)
@@ -97,7 +97,7 @@ template <>
 struct PointTraits<DualQuaternion> {
   /// Throws std::invalid_argument (non-finite) or DegeneratePose (|Q| ~ 0) naming the index.
   static void validate(const DualQuaternion& q, std::size_t index);
-  /// The pose distance (seed eqns 3.4-3.7) with radius R; +inf where a pose is degenerate.
+  /// The pose distance (math (3.4)-(3.7)) with radius R; +inf where a pose is degenerate.
   static double distance(const DualQuaternion& a, const DualQuaternion& b, double R);
   /// distance(pts[k], pts[k+1], R) for every k, each pose's biquaternion computed once.
   static std::vector<double> successiveDistances(std::span<const DualQuaternion> pts, double R);
@@ -180,7 +180,7 @@ class MotionT {
     time_ = TimeMap::through(keyParams_, times);
   }
 
-  /// (R, d) at u (seed eqns 2.13 and 2.8); DegeneratePose where |Q(u)| ~ 0.
+  /// (R, d) at u (math (2.13) and (2.8)); DegeneratePose where |Q(u)| ~ 0.
   RigidTransform rigid(double u) const
     requires std::same_as<P, DualQuaternion>
   {
@@ -217,7 +217,7 @@ std::vector<double> grevilleAbscissae(std::span<const double> U, std::size_t cou
 }  // namespace detail
 
 /// Parameters ū_k of the points for a parametrisation, from ONE distance between successive
-/// points (SPEC §4.4). `forInterpolation`: zero distance between two successive (not all) points
+/// points (design §4.4). `forInterpolation`: zero distance between two successive (not all) points
 /// is an error.
 template <ControlPoint P>
 std::vector<double> parametersFor(std::span<const P> pts, Parametrization kind, double radius,
@@ -250,7 +250,7 @@ MotionT<P> design(std::span<const P> keysIn, const MotionSpec& spec) {
   for (std::size_t k = 0; k < keysIn.size(); ++k) PointTraits<P>::validate(keysIn[k], k);
   if (!(spec.distance_radius > 0.0) || !std::isfinite(spec.distance_radius))
     throw std::invalid_argument("distance radius must be > 0");
-  // Sign alignment (SPEC §3) on a copy, made only when something flips.
+  // Sign alignment (design §3) on a copy, made only when something flips.
   std::vector<P> alignedCopy;
   std::span<const P> keys = keysIn;
   if (spec.align_signs && PointTraits<P>::needsAlign(keysIn)) {
@@ -264,7 +264,7 @@ MotionT<P> design(std::span<const P> keysIn, const MotionSpec& spec) {
   info.method = spec.method;
   info.param = spec.param;
   info.keys = n;
-  if (n == 1) {  // SPEC §4.9: a single key position is the constant motion
+  if (n == 1) {  // design §4.9: a single key position is the constant motion
     info.controls = 1;
     info.notes.push_back("a single key position: constant motion");
     return MotionT<P>(Curve<P>::bezier(owned()), {0.0}, std::move(info));
@@ -318,7 +318,7 @@ MotionT<P> design(std::span<const P> keysIn, const MotionSpec& spec) {
       auto params = parametersFor<P>(keys, spec.param, spec.distance_radius, false);
       std::size_t p = 0;
       // The dense error (DesignInfo::fit_max_error): at the data and inside every span,
-      // against the piecewise-linear interpolant of the data (seed eqn 2.14).
+      // against the piecewise-linear interpolant of the data (math (2.14)).
       std::vector<double> denseU;
       std::vector<P> denseRef;
       for (std::size_t k = 0; k < n; ++k) {

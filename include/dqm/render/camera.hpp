@@ -1,6 +1,6 @@
 // dqmotion render: the orbit camera of the 3D view (orbit, pan, zoom, reset, chosen view).
 //
-// Scene coordinates are the fixed frame W (SPEC §3: x right, y up, z toward the camera). The eye
+// Scene coordinates are the fixed frame W (design §3: x right, y up, z toward the camera). The eye
 // sits at target + distance * (cos(pitch) sin(yaw), sin(pitch), cos(pitch) cos(yaw)); yaw = pitch
 // = 0 is the front view (looking down -z, as the video is seen). Matrices act on column vectors
 // and follow OpenGL's conventions (right-handed eye space, clip z in [-1, 1]).

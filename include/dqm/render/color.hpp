@@ -37,7 +37,7 @@ inline constexpr Rgb kBlack{0, 0, 0};
 inline constexpr Rgb kWhite{255, 255, 255};
 }  // namespace colors
 
-/// The 13 joints of seed §4.1/§5.4.2 in the order SPEC §1.2 lists them, with their colours.
+/// The 13 joints of math §4.1/§5.4.2 in the order design §1.2 lists them, with their colours.
 struct NamedColor {
   std::string_view name;
   Rgb color;
@@ -57,7 +57,7 @@ inline constexpr std::array<NamedColor, 13> kJointColors{{
     {"right ankle", {106, 90, 205}},
     {"left ankle", {112, 128, 144}},
 }};
-/// The 9 limbs of seed §4.2 with their colours.
+/// The 9 limbs of math §4.2 with their colours.
 inline constexpr std::array<NamedColor, 9> kLimbColors{{
     {"spine", {128, 0, 0}},
     {"right upper arm", {0, 0, 255}},

@@ -24,7 +24,7 @@ struct Mesh {
 };
 
 /// Cylinder of the given radius from (0,0,0) to (0,-length,0) (a limb hangs down at V_init,
-/// SPEC §3 limb pose), capped, `sides` facets.
+/// design §3 limb pose), capped, `sides` facets.
 Mesh makeCylinder(float radius, float length, int sides, Rgb color = colors::kWhite);
 /// UV sphere of radius r at the origin.
 Mesh makeSphere(float radius, int slices, int stacks, Rgb color = colors::kWhite);
@@ -33,7 +33,7 @@ Mesh makeBox(std::array<float, 3> lo, std::array<float, 3> hi, Rgb color = color
 /// A coordinate frame: three unit-length axis rods along +x (blue), +y (green), +z (purple)
 /// (seed_app.md "3D view"), rod radius `radius`, each with a cone-shaped tip.
 Mesh makeFrame(float radius = 0.04f);
-/// A right-hand object in the hand frame M (SPEC §3: origin at the middle-finger MCP, y toward the
+/// A right-hand object in the hand frame M (design §3: origin at the middle-finger MCP, y toward the
 /// fingers, x toward the index finger, z out of the palm): a palm plate below the origin, four
 /// fingers above it and a thumb on the index side. About 1 unit tall.
 Mesh makeHandObject();

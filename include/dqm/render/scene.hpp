@@ -1,6 +1,6 @@
 // dqmotion render: what the 3D view shows (pure data, no GL).
 //
-// Positions and poses are in the fixed frame W (SPEC §3). A PoseLayer is one motion (captured,
+// Positions and poses are in the fixed frame W (design §3). A PoseLayer is one motion (captured,
 // key positions, or a designed motion) drawn as glyphs at every "density"-th pose (coordinate
 // frames, the hand object, limb cylinders or joint points) and/or as a trajectory polyline through
 // the translations. Poses are RigidTransform{R, d} (world_T_part: p_W = R p_part + d).
@@ -51,8 +51,8 @@ struct Scene {
   std::vector<PoseLayer> layers;
   std::vector<LineLayer> lines;  ///< extra polylines (skeleton, axes)
   bool whiteBackground = false;
-  double density = 1.0;     ///< fraction (0, 1] of each layer's poses drawn as glyphs (seed §5.4)
-  double objectSize = 0.7;  ///< (0, 1], scales frames, objects, cylinders, points (seed §5.4)
+  double density = 1.0;     ///< fraction (0, 1] of each layer's poses drawn as glyphs (math §5.4)
+  double objectSize = 0.7;  ///< (0, 1], scales frames, objects, cylinders, points (math §5.4)
   /// W length of a glyph at objectSize 1; 0 = automatic (10 % of the scene's bounding diagonal,
   /// so pictures of pixel-unit and normalised-unit data look alike).
   double glyphLength = 0;
@@ -73,7 +73,7 @@ struct Scene {
 /// evenly from the first to the last (both included when m >= 2). Density outside (0, 1] is clamped.
 std::vector<std::size_t> densityIndices(std::size_t n, double density);
 
-/// Rigid transforms of a list of dual quaternions (SPEC §3 conversion; throws DegeneratePose).
+/// Rigid transforms of a list of dual quaternions (design §3 conversion; throws DegeneratePose).
 std::vector<RigidTransform> toRigid(const std::vector<DualQuaternion>& poses);
 
 }  // namespace dqm::render

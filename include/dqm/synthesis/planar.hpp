@@ -44,7 +44,7 @@ struct PlanarPose {
 /// and *why says what was found (a tilt of the rotation axis in degrees or a z translation).
 std::optional<PlanarPose> planarPose(const DualQuaternion& q, double tol = 1e-6,
                                      std::string* why = nullptr);
-/// The planar pose as a dual quaternion (seed eqn 2.5: Q0 = 1/2 d Q).
+/// The planar pose as a dual quaternion (math (2.5): Q0 = 1/2 d Q).
 DualQuaternion toDualQuaternion(const PlanarPose& p);
 
 using ImageSpacePoint = std::array<double, 4>;

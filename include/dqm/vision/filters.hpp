@@ -1,4 +1,4 @@
-// dqmotion vision: MediaPipe's landmark smoothing for video (SPEC §5): the one-euro filter
+// dqmotion vision: MediaPipe's landmark smoothing for video (design §5): the one-euro filter
 // (mediapipe/util/filtering/one_euro_filter.cc, Casiez et al. 2012), the low-pass visibility
 // filter, and LandmarksSmoothingCalculator's per-landmark use of them. Timestamps in microseconds.
 #pragma once

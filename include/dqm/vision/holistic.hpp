@@ -1,5 +1,5 @@
 // dqmotion vision: the Holistic tracker — MediaPipe Holistic's pose + both hands pipeline on the
-// models of @mediapipe/holistic@0.5.1675471629, executed by XNNPACK (SPEC §5).
+// models of @mediapipe/holistic@0.5.1675471629, executed by XNNPACK (design §5).
 //
 // Output: dqm::capture::LandmarkFrame in MediaPipe's normalised image coordinates (x, y in [0,1]
 // from the top-left, y down; pose z relative to the hips' midpoint, hand z relative to the wrist,

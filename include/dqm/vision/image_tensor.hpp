@@ -1,4 +1,4 @@
-// dqmotion vision: MediaPipe's ImageToTensorCalculator (SPEC §5), sampling like its GL converter: a rotated region of
+// dqmotion vision: MediaPipe's ImageToTensorCalculator (design §5), sampling like its GL converter: a rotated region of
 // an image, resampled bilinearly into a w×h RGB float tensor (NHWC, row-major) with values in
 // [lo, hi]. With keep_aspect_ratio the region is first widened to the tensor's aspect ratio and
 // the letterbox padding is returned.

@@ -1,4 +1,4 @@
-// dqmotion vision: where MediaPipe's model files are (SPEC §5).
+// dqmotion vision: where MediaPipe's model files are (design §5).
 //
 // The one lookup rule (scripts/fetch-models applies the same):
 //   1. an explicit directory (the --models option),

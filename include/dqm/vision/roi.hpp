@@ -1,4 +1,4 @@
-// dqmotion vision: MediaPipe's detection / region-of-interest arithmetic (SPEC §5), as free
+// dqmotion vision: MediaPipe's detection / region-of-interest arithmetic (design §5), as free
 // functions. Each cites the MediaPipe calculator whose logic it reproduces (public repository
 // google-ai-edge/mediapipe, mediapipe/calculators/{tflite,tensor,util}/ and modules/holistic_landmark/).
 //

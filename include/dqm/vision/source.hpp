@@ -1,4 +1,4 @@
-// dqmotion vision: frame sources (SPEC §1.1, §5): a webcam (OpenCV VideoCapture by device index
+// dqmotion vision: frame sources (design §1.1, §5): a webcam (OpenCV VideoCapture by device index
 // or /dev/video* path, requested size and fps) or a live stream in a named pipe (FIFO, e.g. a
 // camera relayed by another process as y4m or MJPEG), a video file, an image file, or a folder of
 // images (sorted by name, timestamped at a given fps). Frames are 8-bit BGR; t in seconds from the

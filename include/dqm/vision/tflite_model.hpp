@@ -1,4 +1,4 @@
-// dqmotion vision: a TFLite model read into plain structs (SPEC §5, reference/tflite_format.md).
+// dqmotion vision: a TFLite model read into plain structs (design §5, reference/tflite_format.md).
 //
 // Storage: tensor shapes as in the file (activations NHWC); constant data as float32 (FLOAT16 and
 // sparse constants are folded to dense float32 at load: DEQUANTIZE and DENSIFY operators disappear)

@@ -1,6 +1,6 @@
 // Uses the installed libraries: reads a paper table (io), turns it into tracks, writes and reads
 // back its glTF scene (io's tinygltf, a private dependency of the static library) and measures
-// the pose distance of the first two key positions (geometry; seed eqn 3.7).
+// the pose distance of the first two key positions (geometry; math (3.7)).
 // Prints "rows N gltf-nodes M distance D".
 #include <cstdio>
 #include <exception>

@@ -6,7 +6,7 @@
 //   - the key positions' extras reach userData (t of each key);
 //   - an AnimationMixer playing the motion's clip, set to a sample's time, puts the motion's node
 //     where dqmotion's session JSON of the same export puts it (its translation d = (Q0 Q* - Q Q0*)
-//     / (Q Q*), seed eqn 2.8), and halfway between two samples at their lerp (glTF LINEAR).
+//     / (Q Q*), math (2.8)), and halfway between two samples at their lerp (glTF LINEAR).
 // Usage: node check_gltf.mjs --glb X.glb --session X.json --motion NAME [--tolerance 1e-5]
 // Prints one JSON line of what it saw; exit 0 when every check passes, 1 otherwise, 2 for usage.
 import { chromium } from 'playwright-core';
@@ -39,7 +39,7 @@ const mul = (a, b) => [  // Hamilton product, (x, y, z, w)
   a[3] * b[3] - a[0] * b[0] - a[1] * b[1] - a[2] * b[2],
 ];
 const conj = (q) => [-q[0], -q[1], -q[2], q[3]];
-const translation = (p) => {  // seed eqn 2.8
+const translation = (p) => {  // math (2.8)
   const Q = p.slice(0, 4), Q0 = p.slice(4, 8);
   const a = mul(Q0, conj(Q)), b = mul(Q, conj(Q0));
   const n = Q.reduce((s, x) => s + x * x, 0);

@@ -57,7 +57,7 @@ bool glAvailable(std::string* why) { return dqm::render::testing::renderer(why) 
     if (!glAvailable(&why)) GTEST_SKIP() << "no OpenGL context: " << why; \
   } while (0)
 
-/// The table as the command reads it: io's conversion into W (SPEC §8, convert.hpp).
+/// The table as the command reads it: io's conversion into W (design §8, convert.hpp).
 std::vector<DualQuaternion> tableKeys() { return io::readTracks(kTable).tracks.at(0).presentPoses(); }
 std::vector<RigidTransform> tablePoses() { return toRigid(tableKeys()); }
 }  // namespace

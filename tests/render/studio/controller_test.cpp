@@ -79,9 +79,9 @@ TEST(Controller, KeyPositionCaptureFindsThePauses) {
   const auto& track = c.capture()->tracks[0];
   EXPECT_EQ(track.poses.size(), testdata::makeSequence().frames.size());
   for (std::size_t k = 0; k < keys.size(); ++k) {
-    // The spatial hand frame's origin is P9 and R = Rz(theta) (SPEC §3). A key position is the
+    // The spatial hand frame's origin is P9 and R = Rz(theta) (design §3). A key position is the
     // mean of the pause's poses, all within the detector's threshold of the pose that began the
-    // pause (SPEC §4.7), so it lies within that threshold of the true key pose.
+    // pause (design §4.7), so it lies within that threshold of the true key pose.
     const DualQuaternion truth = dualQuatFromRotationTranslation(
         quatFromAxisAngle(Vec3(0, 0, 1), keys[k].theta), keys[k].d);
     const capture::KeyPositionOptions defaults;
@@ -440,7 +440,7 @@ TEST(Controller, GestureStartsAndStopsTheRecording) {
   EXPECT_LT(poses.back().t, seq.frames[stopAt].t);
 }
 
-// ---- the crash journal (SPEC §6: a recording survives a crash, at most the last second lost) ----
+// ---- the crash journal (design §6: a recording survives a crash, at most the last second lost) ----
 
 namespace {
 /// Poses of two captures agree exactly (same frames, same recorder arithmetic).

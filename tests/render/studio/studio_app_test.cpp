@@ -327,7 +327,7 @@ TEST(StudioApp, SigkillMidRecordingIsRecoveredAtTheNextStart) {
   const auto frames = rep.frames();
   ASSERT_FALSE(frames.empty());
   for (std::size_t k = 0; k < frames.size(); ++k) EXPECT_EQ(frames[k].frame, frames[0].frame + static_cast<std::int64_t>(k));
-  // SPEC §6: at most the last second is lost. Source time is wall time here (real-time playback).
+  // design §6: at most the last second is lost. Source time is wall time here (real-time playback).
   const double lost = lastT - frames.back().t;
   std::printf("SIGKILL after %ld recorded frames (t %.3f s): journal holds %zu frames up to t %.3f s, %ld frames = %.3f s lost (tail %s)\n",
               lastFrame - frames[0].frame + 1, lastT, frames.size(), frames.back().t,

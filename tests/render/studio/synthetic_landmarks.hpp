@@ -1,7 +1,7 @@
 // Test data: a landmark sequence of a standing person whose right hand pauses at known key poses
-// (SPEC §4.7: "the user pauses, the pose is stored"), in MediaPipe's normalised image values.
+// (design §4.7: "the user pauses, the pose is stored"), in MediaPipe's normalised image values.
 // Hand key pose k: middle-finger MCP P9 at d_k (W pixels), fingers rotated by theta_k about W's z
-// (palm to the camera: R = Rz(theta_k), SPEC §3).
+// (palm to the camera: R = Rz(theta_k), design §3).
 #pragma once
 
 #include <cmath>
