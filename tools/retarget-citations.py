@@ -475,6 +475,7 @@ def main(argv):
                 tmp = path + ".retarget-tmp"
                 with open(tmp, "w", encoding="utf-8", newline="") as f:
                     f.write(new)
+                os.chmod(tmp, os.stat(path).st_mode & 0o7777)  # keep an executable script executable
                 os.replace(tmp, path)
 
     if a.check:
