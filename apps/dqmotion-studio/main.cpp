@@ -41,7 +41,7 @@ namespace fs = std::filesystem;
 using namespace dqm;
 using namespace dqm::studio;
 namespace dqm::studio {
-void mechanismSection(Controller& c);  // mechanism_pane.cpp (issue 18 item 5)
+void mechanismSection(Controller& c, double viewAspect);  // mechanism_pane.cpp (issue 18 item 5)
 }
 
 namespace {
@@ -786,7 +786,7 @@ struct App {
         c.samplesPerMotion = std::clamp(c.samplesPerMotion, Controller::kMinSamples, Controller::kMaxSamples);
       tooltip("samples per designed motion (the `samples N` script action)");
     }
-    if (ImGui::CollapsingHeader("Mechanism", ImGuiTreeNodeFlags_DefaultOpen)) mechanismSection(c);
+    if (ImGui::CollapsingHeader("Mechanism", ImGuiTreeNodeFlags_DefaultOpen)) mechanismSection(c, motionAspect());
     if (ImGui::CollapsingHeader("General Settings", ImGuiTreeNodeFlags_DefaultOpen)) {
       if (ImGui::Button("Reset Key Positions")) act([&] { c.resetKeyPositions(); });
       ImGui::SameLine();

@@ -11,7 +11,7 @@
 
 namespace dqm::studio {
 
-void mechanismSection(Controller& c) {
+void mechanismSection(Controller& c, double viewAspect) {
   Mechanism& m = c.mechanism;
   m.advance(ImGui::GetIO().DeltaTime);
   auto guarded = [&](auto f) {
@@ -21,7 +21,13 @@ void mechanismSection(Controller& c) {
       c.setMessage(e.what());
     }
   };
-  if (ImGui::Button("Synthesize")) guarded([&] { c.synthesizeMechanism(); });
+  // a new linkage: the 3D view is framed again so that its pivots and links are in the picture
+  // (the keys alone can leave a planar linkage's fixed pivots out of view)
+  if (ImGui::Button("Synthesize"))
+    guarded([&] {
+      c.synthesizeMechanism();
+      c.resetView(render::View::Front, viewAspect);
+    });
   if (ImGui::IsItemHovered())
     ImGui::SetTooltip(
         "four-bar linkages through the active track's key positions: planar keys give planar "
