@@ -13,6 +13,8 @@
 #include <iostream>
 #include <string>
 
+#include <spdlog/spdlog.h>
+
 #include "command.hpp"
 #include "source_options.hpp"
 #include "interrupt.hpp"
@@ -38,8 +40,7 @@ struct CalibrateArgs {
 
 int runCalibrate(const CalibrateArgs& a) {
   if (!io::calibrationFormatFor(a.output)) {
-    std::cerr << "dqmotion calibrate: -o " << a.output
-              << ": a calibration file is .yaml, .yml or .json\n";
+    spdlog::error(text("dqmotion calibrate: -o ", a.output, ": a calibration file is .yaml, .yml or .json"));
     return kUsage;
   }
   vision::CalibrationOptions o;
@@ -48,8 +49,8 @@ int runCalibrate(const CalibrateArgs& a) {
     char x = 0, extra = 0;
     if (std::sscanf(a.board.c_str(), "%d%c%d%c", &cols, &x, &rows, &extra) != 3 ||
         (x != 'x' && x != 'X')) {
-      std::cerr << "dqmotion calibrate: --board " << a.board
-                << ": expected COLSxROWS inner corners, e.g. 9x6 (a board of 10x7 squares)\n";
+      spdlog::error(text("dqmotion calibrate: --board ", a.board,
+                         ": expected COLSxROWS inner corners, e.g. 9x6 (a board of 10x7 squares)"));
       return kUsage;
     }
     o.board_cols = cols;
@@ -61,7 +62,7 @@ int runCalibrate(const CalibrateArgs& a) {
   try {
     o.validate();
   } catch (const std::invalid_argument& e) {
-    std::cerr << "dqmotion calibrate: " << e.what() << "\n";
+    spdlog::error(text("dqmotion calibrate: ", e.what()));
     return kUsage;
   }
   if (int rc = checkPaths("calibrate", {{"input", a.input}}, {{"-o", a.output}})) return rc;
@@ -73,9 +74,9 @@ int runCalibrate(const CalibrateArgs& a) {
   const long total = source->count().value_or(0);
   Progress progress("calibrate", total > 0 ? (total + a.every - 1) / a.every : 0, "frames");
   if (live)
-    std::cerr << "dqmotion calibrate: show the " << a.board
-              << " board (inner corners) at many angles and distances; stops at " << a.maxViews
-              << " views or Ctrl-C\n";
+    spdlog::info(text("dqmotion calibrate: show the ", a.board,
+                      " board (inner corners) at many angles and distances; stops at ", a.maxViews,
+                      " views or Ctrl-C"));
   int lastViews = 0;
   vision::CalibrationResult result;
   try {
@@ -84,8 +85,7 @@ int runCalibrate(const CalibrateArgs& a) {
         [&](long frames, int views) {
           progress.update(frames);
           if (live && views != lastViews) {
-            std::cerr << "dqmotion calibrate: view " << views << " of " << a.maxViews << " (frame "
-                      << frames << ")\n";
+            spdlog::info(text("dqmotion calibrate: view ", views, " of ", a.maxViews, " (frame ", frames, ")"));
             lastViews = views;
           }
         },
@@ -93,13 +93,13 @@ int runCalibrate(const CalibrateArgs& a) {
   } catch (const vision::ChessboardNotFound& e) {
     if (!interrupt::requested()) throw;
     progress.finish();
-    std::cerr << "dqmotion calibrate: interrupted (" << interrupt::signalName() << "): " << e.what()
-              << "; nothing written\n";
+    spdlog::error(text("dqmotion calibrate: interrupted (", interrupt::signalName(), "): ", e.what(),
+                       "; nothing written"));
     return interrupt::exitCode();
   }
   progress.finish();
   for (const auto& m : source->missing())
-    std::cerr << "dqmotion calibrate: warning: " << m << ": cannot decode the image; skipped\n";
+    spdlog::warn(text("dqmotion calibrate: warning: ", m, ": cannot decode the image; skipped"));
 
   io::CalibrationRecord rec;
   rec.intrinsics = result.intrinsics;
@@ -120,13 +120,13 @@ int runCalibrate(const CalibrateArgs& a) {
               k.p2, k.k3);
   std::printf("calibrate: rms reprojection error %.3f px -> %s\n", result.rms_px, a.output.c_str());
   if (result.rms_px > 1.0)
-    std::cerr << "dqmotion calibrate: warning: the rms reprojection error is above 1 px: blurred "
-                 "or mis-detected "
-                 "views (check --board and --square, hold the board still)\n";
+    spdlog::warn(
+        "dqmotion calibrate: warning: the rms reprojection error is above 1 px: blurred "
+        "or mis-detected "
+        "views (check --board and --square, hold the board still)");
   if (interrupt::requested()) {
-    std::cerr << "dqmotion calibrate: interrupted (" << interrupt::signalName()
-              << "): calibrated from the " << result.views << " views found and written to "
-              << a.output << "\n";
+    spdlog::error(text("dqmotion calibrate: interrupted (", interrupt::signalName(), "): calibrated from the ",
+                       result.views, " views found and written to ", a.output));
     return interrupt::exitCode();
   }
   return kOk;
@@ -191,8 +191,7 @@ static Registrar reg("calibrate",
                      [](CLI::App& app) -> Handler {
                        app.allow_extras();
                        return [] {
-                         std::cerr
-                             << "dqmotion calibrate: this build has no vision library (OpenCV)\n";
+                         spdlog::error("dqmotion calibrate: this build has no vision library (OpenCV)");
                          return kRuntime;
                        };
                      });

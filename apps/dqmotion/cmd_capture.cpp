@@ -30,9 +30,12 @@
 #include <vector>
 
 #include "camera_options.hpp"
+#include <spdlog/spdlog.h>
+
 #include "command.hpp"
 #include "interrupt.hpp"
 #include "paths.hpp"
+#include "stdout_output.hpp"
 
 #ifdef DQM_HAVE_CAPTURE
 #include "dqm/capture/capture.hpp"
@@ -272,7 +275,7 @@ int runCapture(const CaptureArgs& a) {
   } else if (a.mode == "limbs") {
     kind = CaptureKind::kLimbs;
   } else {
-    std::cerr << "dqmotion capture: --mode must be hand-planar, hand-spatial, joints or limbs\n";
+    spdlog::error("dqmotion capture: --mode must be hand-planar, hand-spatial, joints or limbs");
     return kUsage;
   }
 
@@ -282,7 +285,7 @@ int runCapture(const CaptureArgs& a) {
   ro.mode.key_positions = a.key_positions;
   if (kind == CaptureKind::kHand) {
     if (!a.parts.empty()) {
-      std::cerr << "dqmotion capture: --parts is for joints and limbs; use --hand for the hand\n";
+      spdlog::error("dqmotion capture: --parts is for joints and limbs; use --hand for the hand");
       return kUsage;
     }
     ro.mode.parts = {BodyPart::of(a.hand == "left" ? Hand::kLeft : Hand::kRight)};
@@ -293,13 +296,13 @@ int runCapture(const CaptureArgs& a) {
     const PartKind want = kind == CaptureKind::kJoints ? PartKind::kJoint : PartKind::kLimb;
     for (const auto& p : ro.mode.parts)
       if (p.kind != want) {
-        std::cerr << "dqmotion capture: '" << name(p) << "' is not a "
-                  << (want == PartKind::kJoint ? "joint" : "limb") << " (--mode " << a.mode << ")\n";
+        spdlog::error(text("dqmotion capture: '", name(p), "' is not a ",
+                           (want == PartKind::kJoint ? "joint" : "limb"), " (--mode ", a.mode, ")"));
         return kUsage;
       }
   }
   if (a.points && kind != CaptureKind::kJoints) {
-    std::cerr << "dqmotion capture: --points is for --mode joints\n";
+    spdlog::error("dqmotion capture: --points is for --mode joints");
     return kUsage;
   }
   CaptureArgs args = a;
@@ -364,41 +367,42 @@ int runCapture(const CaptureArgs& a) {
   Capture& c = rec.capture();
   if (a.smooth == "offline") smoothCaptureOffline(c, filter, ro.keys);  // zero lag, keys again
   if (interrupt::requested() && c.frames == 0) {
-    std::cerr << "dqmotion capture: interrupted (" << interrupt::signalName()
-              << ") before any frame was recorded: nothing written\n";
+    spdlog::error(text("dqmotion capture: interrupted (", interrupt::signalName(),
+                       ") before any frame was recorded: nothing written"));
     return interrupt::exitCode();
   }
   if (n == 0) throw std::invalid_argument(a.input + ": no landmark frames");
   if (c.frames == 0) {
-    std::cerr << "dqmotion capture: nothing was recorded"
-              << (a.gesture ? " (no start gesture in the file)" : "") << "\n";
+    spdlog::error(text("dqmotion capture: nothing was recorded", (a.gesture ? " (no start gesture in the file)" : "")));
     return kBadInput;
   }
 
-  std::cerr << "dqmotion capture: " << describe(c.mode) << "; " << c.frames << " of " << n
-            << " frames recorded, " << c.width << "x" << c.height << " px"
-            << (a.smooth == "off" ? "" : ", smoothing " + a.smooth) << "\n";
-  std::cerr << "  frame: " << (c.frame == PoseFrame::kCamera ? "camera (C, metres)" : "pixels (W, px)") << "\n";
-  if (c.camera) std::cerr << "  " << cameraLine("camera", *c.camera).substr(8) << "\n";
-  if (!fc.note.empty()) std::cerr << "  NOTE: " << fc.note << "\n";
+  spdlog::info(text("dqmotion capture: ", describe(c.mode), "; ", c.frames, " of ", n, " frames recorded, ", c.width,
+                    "x", c.height, " px", (a.smooth == "off" ? "" : ", smoothing " + a.smooth)));
+  spdlog::info(text("  frame: ", (c.frame == PoseFrame::kCamera ? "camera (C, metres)" : "pixels (W, px)")));
+  if (c.camera) spdlog::info("  " + cameraLine("camera", *c.camera).substr(8));
+  if (!fc.note.empty()) spdlog::info("  NOTE: " + fc.note);
   {
     CaptureQuality q = assessCapture(c);  // issue 12 item 7: in every header and the summary
     q.frames_read = n;
     args.quality = describe(q);
-    for (const auto& l : args.quality) std::cerr << "  " << l << "\n";
+    for (const auto& l : args.quality) {  // the assessment's "WARNING: ..." lines are warnings
+      if (l.rfind("WARNING: ", 0) == 0) spdlog::warn("  " + l);
+      else spdlog::info("  " + l);
+    }
   }
   if (!args.splits.empty()) {
-    std::cerr << "  WARNING: the tracker switched people " << args.splits.size() << " time(s):";
-    for (const auto& sp : args.splits) std::cerr << " frame " << sp.frame << " (" << sp.why << ");";
-    std::cerr << " segment " << args.segmentLine << "\n";
+    std::string w = text("  WARNING: the tracker switched people ", args.splits.size(), " time(s):");
+    for (const auto& sp : args.splits) w += text(" frame ", sp.frame, " (", sp.why, ");");
+    spdlog::warn(w + text(" segment ", args.segmentLine));
   }
   for (const auto& tr : c.tracks) {
     std::map<std::string_view, std::size_t> why;
     for (const auto& m : tr.marked) ++why[toString(m.status)];
-    std::cerr << "  " << name(tr.part) << ": " << tr.poses.size() << " poses";
-    if (a.key_positions) std::cerr << ", " << tr.key_positions.size() << " key positions";
-    for (const auto& [w, k] : why) std::cerr << ", " << k << " " << w;
-    std::cerr << "\n";
+    std::string line = text("  ", name(tr.part), ": ", tr.poses.size(), " poses");
+    if (a.key_positions) line += text(", ", tr.key_positions.size(), " key positions");
+    for (const auto& [w, k] : why) line += text(", ", k, " ", w);
+    spdlog::info(line);
   }
 
   // no file written may be the input or another of the files (each part's name included)
@@ -424,14 +428,14 @@ int runCapture(const CaptureArgs& a) {
   files.commit();
   for (auto& m : manifests)
     for (const auto& p : m.finish())
-      std::cerr << "dqmotion capture: removed " << p.string()
-                << " (a part of an earlier capture to the same name that this one does not have)\n";
+      spdlog::info(text("dqmotion capture: removed ", p.string(),
+                        " (a part of an earlier capture to the same name that this one does not have)"));
   for (const auto& p : written) std::cout << p.string() << "\n";
   if (interrupt::requested()) {
-    std::cerr << "dqmotion capture: interrupted (" << interrupt::signalName() << "): kept " << c.frames
-              << " frames (of " << n << " read) in";
-    for (const auto& p : written) std::cerr << " " << p.string();
-    std::cerr << "\n";
+    std::string m = text("dqmotion capture: interrupted (", interrupt::signalName(), "): kept ", c.frames,
+                         " frames (of ", n, " read) in");
+    for (const auto& p : written) m += " " + shownOutput(p);
+    spdlog::error(m);
     return interrupt::exitCode();
   }
   return kOk;

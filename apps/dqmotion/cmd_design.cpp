@@ -6,6 +6,8 @@
 #include <iostream>
 #include <memory>
 
+#include <spdlog/spdlog.h>
+
 #include "command.hpp"
 #include "design_jobs.hpp"
 #include "dqm/io/atomic_file.hpp"
@@ -344,7 +346,7 @@ Registrar reg(
         if (int rc = checkOutputExtension("design", {"--control-points", a->controlPoints}, {".csv"}, "a pose CSV"))
           return rc;
         const DesignResult r = runDesignJob(job);
-        for (const auto& n : r.notes) std::cerr << "dqmotion design: " << n << "\n";
+        for (const auto& n : r.notes) spdlog::info(text("dqmotion design: ", n));
         for (const auto& p : r.written) std::cout << p.string() << "\n";
         return kOk;
       };

@@ -19,6 +19,7 @@
 #include "dqm/io/session.hpp"
 #include "export_common.hpp"
 #include "paths.hpp"
+#include "stdout_output.hpp"
 
 namespace dqm::cli {
 namespace {
@@ -65,12 +66,12 @@ int writeBodyBvh(const io::TrackSet& set, const std::string& input, const std::f
         "without --parts or --frame pixels); this input gives " +
         std::string(set.body_landmarks ? "them in W pixels" : "no body landmarks") + "; nothing written");
   const io::BodyBvh b = io::bodyBvh(set.body_landmarks->t, set.body_landmarks->points);
-  for (const auto& n : b.notes) std::cerr << "  note: " << n << "\n";
+  for (const auto& n : b.notes) spdlog::info("  note: " + n);
   if (int rc = checkPaths("export", {{"input", input}}, {{"-o", out}})) return rc;
   if (out.has_parent_path()) std::filesystem::create_directories(out.parent_path());
   const bool existed = std::filesystem::is_regular_file(out);
   io::writeBvh(out, b.bvh);
-  if (existed) std::cerr << "dqmotion export: replaced " << out.string() << "\n";
+  if (existed) spdlog::info("dqmotion export: replaced " + out.string());
   std::cout << out.string() << "\n";
   return kOk;
 }
@@ -95,8 +96,8 @@ int runExport(const ExportArgs& a) {
   if (outFmt != io::FileFormat::PoseCsv && outFmt != io::FileFormat::Trc && outFmt != io::FileFormat::Mot &&
       outFmt != io::FileFormat::SeedTxt && outFmt != io::FileFormat::SessionJson && outFmt != io::FileFormat::Bvh &&
       outFmt != io::FileFormat::Gltf) {
-    std::cerr << "dqmotion export: cannot write '" << a.output
-              << "': the output name must end in .csv, .trc, .mot, .sto, .txt, .json, .bvh, .glb or .gltf\n";
+    spdlog::error(text("dqmotion export: cannot write '", a.output,
+                       "': the output name must end in .csv, .trc, .mot, .sto, .txt, .json, .bvh, .glb or .gltf"));
     return kUsage;
   }
   if (int rc = checkPaths("export", {{"input", a.input}}, {{"-o", a.output}})) return rc;
@@ -106,15 +107,15 @@ int runExport(const ExportArgs& a) {
   if (outFmt == io::FileFormat::Bvh) in = bvhLandmarkInput(std::move(in));
   io::TrackSet set = io::tracksFromInput(std::move(in), o);
   spdlog::info("dqmotion export: read {} ({}): {} track(s)", inName, io::toString(inFmt), set.tracks.size());
-  for (const auto& n : set.notes) std::cerr << "  note: " << n << "\n";
+  for (const auto& n : set.notes) spdlog::info("  note: " + n);
   if ((a.resample.samples > 0 || a.resample.rate > 0) && outFmt == io::FileFormat::Gltf) {
     // glTF holds the capture, its key positions and the motions designed through them (the
     // seed's object view): the motions are added, nothing is replaced
-    for (const auto& n : addKeyPositionMotions(set, a.resample)) std::cerr << "  note: " << n << "\n";
+    for (const auto& n : addKeyPositionMotions(set, a.resample)) spdlog::info("  note: " + n);
   } else if (a.resample.samples > 0 || a.resample.rate > 0) {
     const auto notes = resampleTracks(set, a.resample);
     set.body_landmarks.reset();  // the output is the designed motions, not the captured landmarks
-    for (const auto& n : notes) std::cerr << "  note: " << n << "\n";
+    for (const auto& n : notes) spdlog::info("  note: " + n);
   }
   const std::filesystem::path out(a.output);
   if (outFmt == io::FileFormat::Bvh) return writeBodyBvh(set, a.input, out);
@@ -126,12 +127,12 @@ int runExport(const ExportArgs& a) {
   for (const auto& p : outs)
     if (std::filesystem::is_regular_file(p.path)) existed.push_back(p.path);
   for (const auto& l : io::leftOutBy(out, set))  // what the format cannot hold (issue 13 item 5)
-    std::cerr << "dqmotion export: " << out.filename().string() << " leaves out " << l << "\n";
+    spdlog::info(text("dqmotion export: ", shownOutput(out, out.filename().string()), " leaves out ", l));
   const auto written = io::writeTracks(out, set, o, &removed);
-  for (const auto& p : existed) std::cerr << "dqmotion export: replaced " << p.string() << "\n";
+  for (const auto& p : existed) spdlog::info("dqmotion export: replaced " + p.string());
   for (const auto& p : removed)
-    std::cerr << "dqmotion export: removed " << p.string() << " (a part of an earlier export to "
-              << out.filename().string() << " that this one does not have)\n";
+    spdlog::info(text("dqmotion export: removed ", p.string(), " (a part of an earlier export to ",
+                      out.filename().string(), " that this one does not have)"));
   for (const auto& p : written) std::cout << p.string() << "\n";
   return kOk;
 }

@@ -11,6 +11,8 @@
 #include <system_error>
 #include <vector>
 
+#include <spdlog/spdlog.h>
+
 #include "command.hpp"
 #include "data_dir.hpp"
 #if DQM_HAVE_VISION
@@ -92,8 +94,9 @@ Registrar reg(
       return [a] { return runModels(*a); };
 #else
       return [] {
-        std::cerr << "dqmotion models: this build has no tracker (no vision library): it needs no "
-                     "models\n";
+        spdlog::error(
+            "dqmotion models: this build has no tracker (no vision library): it needs no "
+            "models");
         return static_cast<int>(kRuntime);
       };
 #endif

@@ -11,6 +11,8 @@
 #include <string>
 #include <vector>
 
+#include <spdlog/spdlog.h>
+
 #include "command.hpp"
 #include "dqm/io/atomic_file.hpp"
 #include "dqm/io/convert.hpp"
@@ -77,7 +79,7 @@ std::vector<InputPart> readParts(const fs::path& path, io::FileFormat format) {
   io::ConvertOptions co;
   co.format = format;
   const io::TrackSet set = io::readTracks(path, co);
-  for (const auto& n : set.notes) std::cerr << "dqmotion render: " << io::inputName(path) << ": " << n << "\n";
+  for (const auto& n : set.notes) spdlog::info(text("dqmotion render: ", io::inputName(path), ": ", n));
   std::vector<InputPart> parts;
   for (const auto& track : set.tracks) {
     InputPart part;
@@ -349,7 +351,7 @@ Built build(const Options& o) {
       }
       const motion::Motion& m = td.pieces.front();
       for (const auto& note : td.info.notes)
-        std::cerr << "dqmotion render: " << part.label << " " << r.method << ": " << note << "\n";
+        spdlog::info(text("dqmotion render: ", part.label, " ", r.method, ": ", note));
       InputPart designed;
       // "right knee bezier" (not "right knee key positions bezier")
       const std::string keysSuffix = " key positions";
@@ -578,7 +580,7 @@ int run(const Options& o) {
   // H.264 (render::VideoWriter), written to a temporary renamed over OUT by close(); the codec
   // fallback and odd-size padding are said on stderr.
   render::VideoWriterOptions vo;
-  vo.onNote = [](const std::string& s) { std::cerr << "dqmotion render: warning: " << s << "\n"; };
+  vo.onNote = [](const std::string& s) { spdlog::warn("dqmotion render: warning: " + s); };
   render::VideoFile video(o.output, w, h, o.fps, std::move(vo));
   Progress progress("render", static_cast<long>(steps.size()));
   for (std::size_t s = 0; s < steps.size(); ++s) {

@@ -320,13 +320,11 @@ Outcome runInto(const std::string& input, const fs::path& dir, const RunArgs& a,
     if (r.existed) {
       static std::mutex m;
       std::lock_guard<std::mutex> lock(m);
-      std::cerr << "dqmotion run: replaced the earlier results in " << dir.string() << ": "
-                << r.replaced.size() << " file(s) rewritten, " << r.removed.size()
-                << " no longer produced and removed";
-      for (std::size_t i = 0; i < r.removed.size() && i < 20; ++i)
-        std::cerr << (i ? ", " : " (") << r.removed[i];
-      if (!r.removed.empty()) std::cerr << (r.removed.size() > 20 ? ", ...)" : ")");
-      std::cerr << "\n";
+      std::string said = text("dqmotion run: replaced the earlier results in ", dir.string(), ": ", r.replaced.size(),
+                           " file(s) rewritten, ", r.removed.size(), " no longer produced and removed");
+      for (std::size_t i = 0; i < r.removed.size() && i < 20; ++i) said += text((i ? ", " : " ("), r.removed[i]);
+      if (!r.removed.empty()) said += (r.removed.size() > 20 ? ", ...)" : ")");
+      spdlog::info(said);
     }
   } catch (const std::exception& e) {
     out.code = kRuntime;
@@ -420,19 +418,19 @@ int runAll(RunArgs a) {
       const auto listed = readManifest(a.manifest);
       a.inputs.insert(a.inputs.end(), listed.begin(), listed.end());
     } catch (const std::invalid_argument& e) {
-      std::cerr << "dqmotion run: " << e.what() << "\n";
+      spdlog::error(text("dqmotion run: ", e.what()));
       return kBadInput;
     }
   }
   if (a.inputs.empty()) {
-    std::cerr << "dqmotion run: no inputs (give them on the command line or in --manifest FILE)\n";
+    spdlog::error("dqmotion run: no inputs (give them on the command line or in --manifest FILE)");
     return a.manifest.empty() ? kUsage : kBadInput;
   }
   Shard shard;
   try {
     shard = shardOf(a);
   } catch (const std::invalid_argument& e) {
-    std::cerr << "dqmotion run: " << e.what() << "\n";
+    spdlog::error(text("dqmotion run: ", e.what()));
     return kUsage;
   }
   const bool resume = !a.noResume && (a.resume || !a.manifest.empty());
@@ -452,15 +450,15 @@ int runAll(RunArgs a) {
   for (const auto& in : a.inputs) {
     if (isCamera(in)) continue;
     if (samePath(in, outdir)) {
-      std::cerr << "dqmotion run: -o " << outdir.string() << " is the input " << in
-                << ": refusing to overwrite an input; choose another output folder\n";
+      spdlog::error(text("dqmotion run: -o ", outdir.string(), " is the input ", in,
+                         ": refusing to overwrite an input; choose another output folder"));
       return kUsage;
     }
     for (const auto& d : dirs)
       if (isInside(in, d)) {
-        std::cerr << "dqmotion run: the input " << in << " lies in " << d.string()
-                  << ", which this run replaces with its results: refusing to overwrite an input; "
-                     "choose another output folder\n";
+        spdlog::error(text("dqmotion run: the input ", in, " lies in ", d.string(),
+                           ", which this run replaces with its results: refusing to overwrite an input; "
+                           "choose another output folder"));
         return kUsage;
       }
   }
@@ -507,11 +505,11 @@ int runAll(RunArgs a) {
     }
     for (const std::size_t i : mine)
       std::cout << a.inputs[i] << " -> " << dirs[i].string() << "\n" << results[i].report;
-    std::cerr << "dqmotion run: interrupted (" << interrupt::signalName() << "): " << finished << " of "
-              << mine.size() << " input(s) done";
-    if (!kept.empty()) std::cerr << ", kept " << kept;
-    if (notStarted) std::cerr << ", " << notStarted << " not started";
-    std::cerr << "\n";
+    std::string said = text("dqmotion run: interrupted (", interrupt::signalName(), "): ", finished, " of ",
+                         mine.size(), " input(s) done");
+    if (!kept.empty()) said += text(", kept ", kept);
+    if (notStarted) said += text(", ", notStarted, " not started");
+    spdlog::error(said);
     return interrupt::exitCode();
   }
   std::size_t skipped = 0;

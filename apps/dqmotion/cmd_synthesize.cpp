@@ -15,6 +15,8 @@
 #include <numbers>
 #include <sstream>
 
+#include <spdlog/spdlog.h>
+
 #include "command.hpp"
 #include "dqm/io/atomic_file.hpp"
 #include "dqm/io/convert.hpp"
@@ -268,7 +270,7 @@ void writeAnimation(std::vector<Canvas> frames, const std::string& path) {
   const int W = 800, H = 600;
   render::VideoWriterOptions vo;
   vo.fps = 30;
-  vo.onNote = [](const std::string& n) { std::cerr << "dqmotion synthesize: " << n << "\n"; };
+  vo.onNote = [](const std::string& n) { spdlog::info("dqmotion synthesize: " + n); };
   render::VideoWriter video(path, vo);
   for (auto& f : frames) {
     f.lo = lo;
@@ -276,8 +278,8 @@ void writeAnimation(std::vector<Canvas> frames, const std::string& path) {
     video.write(toImage(f, W, H));
   }
   const render::VideoResult r = video.finish();
-  std::cerr << "dqmotion synthesize: " << path << ": " << r.frames << " frames, " << r.width << "x"
-            << r.height << ", " << render::toString(r.codec) << "\n";
+  spdlog::info(text("dqmotion synthesize: ", path, ": ", r.frames, " frames, ", r.width, "x", r.height, ", ",
+                    render::toString(r.codec)));
 #else
   (void)frames;
   throw std::runtime_error("--animate " + path + ": this build has no video writer");
@@ -358,7 +360,7 @@ int runSpherical(const SynthArgs& a, const Keys& k) {
   if (rot.size() < 5)
     throw std::invalid_argument(k.name + ": found " + std::to_string(rot.size()) +
                                 " key positions; spherical four-bar synthesis needs at least 5");
-  for (const auto& n : k.notes) std::cerr << "dqmotion synthesize: " << n << "\n";
+  for (const auto& n : k.notes) spdlog::info(text("dqmotion synthesize: ", n));
   synthesis::SphericalRankOptions ropt;
   ropt.min_transmission_deg = a.minTransmission;
   ropt.max_link_ratio = a.maxLinkRatio;
@@ -458,18 +460,17 @@ int runSpherical(const SynthArgs& a, const Keys& k) {
   }
   files.commit();
   if (!best)
-    std::cerr << "dqmotion synthesize: no spherical candidate (" << r.dyads.size() << " dyads, "
-              << r.excluded << " pairs excluded by --max-arc)\n";
+    spdlog::warn(text("dqmotion synthesize: no spherical candidate (", r.dyads.size(), " dyads, ", r.excluded,
+                      " pairs excluded by --max-arc)"));
   else if (!anyGood)
-    std::cerr << "dqmotion synthesize: no candidate without defects; the best fit (spherical "
-                 "RRRR, max residual "
-              << degrees(best->max_residual) << " deg) is written, not recommended\n";
+    spdlog::warn(text("dqmotion synthesize: no candidate without defects; the best fit (spherical "
+                      "RRRR, max residual ",
+                      degrees(best->max_residual), " deg) is written, not recommended"));
   else
-    std::cerr << "dqmotion synthesize: spherical RRRR " << best->grashof << ", max residual "
-              << degrees(best->max_residual) << " deg (" << r.candidates.size()
-              << " candidates)\n";
-  std::cerr << "dqmotion synthesize: translations ignored: spread " << num(tf.spread)
-            << ", the sphere-centre fit leaves " << num(tf.max) << " " << k.units << " at most\n";
+    spdlog::info(text("dqmotion synthesize: spherical RRRR ", best->grashof, ", max residual ",
+                      degrees(best->max_residual), " deg (", r.candidates.size(), " candidates)"));
+  spdlog::info(text("dqmotion synthesize: translations ignored: spread ", num(tf.spread),
+                    ", the sphere-centre fit leaves ", num(tf.max), " ", k.units, " at most"));
   std::cout << a.output << "\n";
   if (!a.couplerCsv.empty()) std::cout << a.couplerCsv << "\n";
   if (!a.drawing.empty()) std::cout << a.drawing << "\n";
@@ -520,8 +521,9 @@ int runSynthesize(const SynthArgs& a) {
          return !synthesis::planarPose(q, a.planarTolerance).has_value();
        }))) {
     if (a.kind == "auto")
-      std::cerr << "dqmotion synthesize: the key positions are not planar: spherical four-bar "
-                   "synthesis from their rotations (--kind planar insists on planar)\n";
+      spdlog::info(
+          "dqmotion synthesize: the key positions are not planar: spherical four-bar "
+          "synthesis from their rotations (--kind planar insists on planar)");
     return runSpherical(a, k);
   }
   std::vector<PlanarPose> keys;
@@ -546,7 +548,7 @@ int runSynthesize(const SynthArgs& a) {
   if (keys.size() < 5)
     throw std::invalid_argument(k.name + ": found " + std::to_string(keys.size()) +
                                 " planar key positions; four-bar synthesis needs at least 5");
-  for (const auto& n : k.notes) std::cerr << "dqmotion synthesize: " << n << "\n";
+  for (const auto& n : k.notes) spdlog::info(text("dqmotion synthesize: ", n));
 
   const synthesis::SynthesisResult r = synthesis::synthesize(keys, dopt, ropt);
   const Evaluation* best = r.candidates.empty() ? nullptr : &r.candidates.front();
@@ -621,16 +623,16 @@ int runSynthesize(const SynthArgs& a) {
   }
   files.commit();
   if (!best)
-    std::cerr << "dqmotion synthesize: no candidate linkage (" << r.dyads.size() << " dyads, "
-              << r.excluded << " pairs excluded by --max-length / --pivot-region)\n";
+    spdlog::warn(text("dqmotion synthesize: no candidate linkage (", r.dyads.size(), " dyads, ", r.excluded,
+                      " pairs excluded by --max-length / --pivot-region)"));
   else if (!anyGood)
-    std::cerr << "dqmotion synthesize: no candidate without defects; the best fit ("
-              << best->linkage.typeName() << ", max residual "
-              << io::formatDouble(best->max_residual) << ") is written, not recommended\n";
+    spdlog::warn(text("dqmotion synthesize: no candidate without defects; the best fit (",
+                      best->linkage.typeName(), ", max residual ", io::formatDouble(best->max_residual),
+                      ") is written, not recommended"));
   else
-    std::cerr << "dqmotion synthesize: " << best->linkage.typeName() << " " << best->grashof
-              << ", max residual " << io::formatDouble(best->max_residual) << " " << k.units << " ("
-              << r.candidates.size() << " candidates)\n";
+    spdlog::info(text("dqmotion synthesize: ", best->linkage.typeName(), " ", best->grashof, ", max residual ",
+                      io::formatDouble(best->max_residual), " ", k.units, " (", r.candidates.size(),
+                      " candidates)"));
   std::cout << a.output << "\n";
   if (!a.couplerCsv.empty()) std::cout << a.couplerCsv << "\n";
   if (!a.drawing.empty()) std::cout << a.drawing << "\n";
@@ -753,13 +755,13 @@ Registrar reg(
       return [a]() -> int {
         const auto ext = std::filesystem::path(a->drawing).extension();
         if (!a->drawing.empty() && ext != ".svg" && ext != ".png") {
-          std::cerr << "dqmotion synthesize: --drawing must end in .svg or .png\n";
+          spdlog::error("dqmotion synthesize: --drawing must end in .svg or .png");
           return kUsage;
         }
         std::string aext = std::filesystem::path(a->animate).extension().string();
         for (char& ch : aext) ch = char(std::tolower(static_cast<unsigned char>(ch)));
         if (!a->animate.empty() && aext != ".mp4") {
-          std::cerr << "dqmotion synthesize: --animate must end in .mp4 (H.264)\n";
+          spdlog::error("dqmotion synthesize: --animate must end in .mp4 (H.264)");
           return kUsage;
         }
         return runSynthesize(*a);

@@ -15,9 +15,12 @@
 #include <optional>
 #include <string>
 
+#include <spdlog/spdlog.h>
+
 #include "command.hpp"
 #include "source_options.hpp"
 #include "paths.hpp"
+#include "stdout_output.hpp"
 #include "interrupt.hpp"
 
 #if DQM_HAVE_VISION
@@ -47,8 +50,8 @@ using Writer = io::LandmarkJsonlWriter;  // design §7 landmark lines
 int runTrack(const TrackArgs& a) {
   // The overlay is an H.264 MP4 (render::VideoWriter): another name would lie about its content.
   if (!a.overlay.empty() && !render::isMp4Path(a.overlay)) {
-    std::cerr << "dqmotion track: --overlay " << a.overlay
-              << ": the overlay is an H.264 video; its name must end in .mp4\n";
+    spdlog::error(text("dqmotion track: --overlay ", a.overlay,
+                       ": the overlay is an H.264 video; its name must end in .mp4"));
     return kUsage;
   }
   // never the input as an output, nor both outputs one file; one writer per output at a time
@@ -66,7 +69,7 @@ int runTrack(const TrackArgs& a) {
     render::VideoWriterOptions vo;
     vo.fps = source->fps();
     vo.mismatch = render::VideoWriterOptions::Mismatch::kFit;
-    vo.onNote = [](const std::string& s) { std::cerr << "dqmotion track: warning: --overlay: " << s << "\n"; };
+    vo.onNote = [](const std::string& s) { spdlog::warn("dqmotion track: warning: --overlay: " + s); };
     video.emplace(a.overlay, std::move(vo));
   }
   const bool still = source->kind() == vision::SourceKind::kImage;
@@ -129,28 +132,28 @@ int runTrack(const TrackArgs& a) {
   std::optional<render::VideoResult> overlay;
   if (video && video->frames() > 0) overlay = video->finish();  // the MP4's index, renamed over --overlay
   if (overlay && overlay->fitted > 0)
-    std::cerr << "dqmotion track: warning: --overlay: " << overlay->fitted << " of " << overlay->frames
-              << " frames had another size than the first (" << overlay->frameWidth << "x" << overlay->frameHeight
-              << ") and were scaled to fit, letterboxed\n";
+    spdlog::warn(text("dqmotion track: warning: --overlay: ", overlay->fitted, " of ", overlay->frames,
+                      " frames had another size than the first (", overlay->frameWidth, "x", overlay->frameHeight,
+                      ") and were scaled to fit, letterboxed"));
   progress.finish();
   const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   if (interrupt::requested()) {
-    std::cerr << "dqmotion track: interrupted (" << interrupt::signalName() << "): kept " << frames
-              << " frames in " << a.output;
-    if (overlay) std::cerr << " and the overlay video " << a.overlay << " (" << overlay->frames << " frames, whole)";
-    std::cerr << "\n";
+    std::string msg = text("dqmotion track: interrupted (", interrupt::signalName(), "): kept ", frames,
+                         " frames in ", shownOutput(a.output));
+    if (overlay) msg += text(" and the overlay video ", a.overlay, " (", overlay->frames, " frames, whole)");
+    spdlog::error(msg);
     return interrupt::exitCode();
   }
   // Frames that could not be read: a cut or damaged video, undecodable images of a folder.
   for (const auto& m : source->missing())
-    std::cerr << "dqmotion track: warning: " << m << ": cannot decode the image; its frame is missing\n";
+    spdlog::warn(text("dqmotion track: warning: ", m, ": cannot decode the image; its frame is missing"));
   if (lost.empty() && source->kind() == vision::SourceKind::kVideo && source->count() &&
       (a.maxFrames <= 0 || read < a.maxFrames) && read < *source->count())
-    std::cerr << "dqmotion track: warning: the video ended after " << read << " of " << *source->count()
-              << " frames: truncated or damaged (" << a.input << ")\n";
+    spdlog::warn(text("dqmotion track: warning: the video ended after ", read, " of ", *source->count(),
+                      " frames: truncated or damaged (", a.input, ")"));
   if (!lost.empty()) {  // one error line; the landmark file holds every frame read before
-    std::cerr << "dqmotion track: error: " << lost << "; " << frames << " frames tracked and written to "
-              << a.output << "\n";
+    spdlog::error(text("dqmotion track: error: ", lost, "; ", frames, " frames tracked and written to ",
+                       shownOutput(a.output)));
     return kRuntime;
   }
   if (frames == 0) throw vision::MediaError(a.input, "no frames could be read");
@@ -199,7 +202,7 @@ static Registrar reg("track", "Track body and hand landmarks in a camera, video,
 static Registrar reg("track", "Track landmarks (not built: needs the vision library)", 10, [](CLI::App& app) -> Handler {
   app.allow_extras();
   return [] {
-    std::cerr << "dqmotion track: this build has no vision library (OpenCV, XNNPACK, flatbuffers)\n";
+    spdlog::error("dqmotion track: this build has no vision library (OpenCV, XNNPACK, flatbuffers)");
     return kRuntime;
   };
 });

@@ -20,6 +20,8 @@
 #include <vector>
 
 #include "camera_options.hpp"
+#include <spdlog/spdlog.h>
+
 #include "command.hpp"
 #include "dqm/io/atomic_file.hpp"
 #include "dqm/io/convert.hpp"
@@ -157,14 +159,14 @@ namespace {
 
 int runView(const ViewArgs& a) {
   if (fs::path(a.output).extension() != ".html" && fs::path(a.output).extension() != ".htm") {
-    std::cerr << "dqmotion view: cannot write '" << a.output << "': the output name must end in .html\n";
+    spdlog::error(text("dqmotion view: cannot write '", a.output, "': the output name must end in .html"));
     return kUsage;
   }
   std::vector<NamedPath> ins;
   for (const auto& i : a.inputs) ins.push_back({"input", i});
   if (int rc = checkPaths("view", ins, {{"-o", a.output}})) return rc;
   const ViewerWritten w = writeViewer(a.inputs, a.output, a.three, a.title, settingsOf(a.camera));
-  for (const auto& p : w.problems) std::cerr << "dqmotion view: warning: " << p << "\n";
+  for (const auto& p : w.problems) spdlog::warn(text("dqmotion view: warning: ", p));
   std::cout << "wrote " << a.output << " (" << w.tracks << " track(s) from " << w.inputs << " input(s), "
             << (w.bytes + 512) / 1024 << " KiB; open it in a browser, no network needed)\n";
   return kOk;

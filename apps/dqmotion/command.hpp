@@ -10,6 +10,7 @@
 
 #include <cstdio>
 #include <functional>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -74,7 +75,19 @@ class Progress {
 };
 
 /// The CLI's diagnostics (spdlog's default logger, stderr, "%v"): --quiet = warnings and errors
-/// only, --verbose = debug messages too. Set up by main() after parsing.
+/// only, --verbose = debug messages too. Every diagnostic of the CLI goes through it: notes and
+/// summaries spdlog::info, warnings spdlog::warn, detail spdlog::debug, the message before a
+/// non-zero exit spdlog::error (always shown). main() sets it up at info before parsing and again
+/// with the flags after.
 void setupLogging(bool quiet, bool verbose);
+
+/// The text `x...` would print on an ostream (the same number formatting as std::cerr <<), for a
+/// diagnostic passed to spdlog whole.
+template <class... T>
+std::string text(const T&... x) {
+  std::ostringstream s;
+  (s << ... << x);
+  return s.str();
+}
 
 }  // namespace dqm::cli

@@ -40,7 +40,8 @@ double nowSeconds() {
 }  // namespace
 
 void setupLogging(bool quiet, bool verbose) {
-  auto logger = spdlog::stderr_logger_mt("dqmotion");
+  auto logger = spdlog::get("dqmotion");
+  if (!logger) logger = spdlog::stderr_logger_mt("dqmotion");
   logger->set_pattern("%v");
   logger->set_level(quiet ? spdlog::level::warn : verbose ? spdlog::level::debug : spdlog::level::info);
   logger->flush_on(spdlog::level::debug);
@@ -119,6 +120,7 @@ void Progress::finish() {
 
 int main(int argc, char** argv) {
   using namespace dqm::cli;
+  setupLogging(false, false);  // the messages before and while parsing; the flags' level after
   CLI::App app{
       "dqmotion: webcam motion capture and rational motion design with dual quaternions.\n"
       "Run 'dqmotion COMMAND --help' for a command's options and an example."};
@@ -151,7 +153,7 @@ int main(int argc, char** argv) {
   try {
     streaming = toStdout.prepare(args, names);
   } catch (const std::exception& e) {
-    std::cerr << "dqmotion: " << e.what() << "\n";
+    spdlog::error(text("dqmotion: ", e.what()));
     return kUsage;
   }
   std::vector<char*> av = {argv[0]};
@@ -170,16 +172,16 @@ int main(int argc, char** argv) {
     try {
       return streaming ? toStdout.run(handler) : handler();
     } catch (const dqm::io::ParseError& e) {
-      std::cerr << "dqmotion " << sub->get_name() << ": " << e.what() << "\n";
+      spdlog::error(text("dqmotion ", sub->get_name(), ": ", e.what()));
       return kBadInput;
     } catch (const dqm::DegeneratePose& e) {
-      std::cerr << "dqmotion " << sub->get_name() << ": bad input: " << e.what() << "\n";
+      spdlog::error(text("dqmotion ", sub->get_name(), ": bad input: ", e.what()));
       return kBadInput;
     } catch (const std::invalid_argument& e) {
-      std::cerr << "dqmotion " << sub->get_name() << ": bad input: " << e.what() << "\n";
+      spdlog::error(text("dqmotion ", sub->get_name(), ": bad input: ", e.what()));
       return kBadInput;
     } catch (const std::exception& e) {
-      std::cerr << "dqmotion " << sub->get_name() << ": error: " << e.what() << "\n";
+      spdlog::error(text("dqmotion ", sub->get_name(), ": error: ", e.what()));
       return kRuntime;
     }
   }

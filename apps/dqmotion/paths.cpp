@@ -5,6 +5,8 @@
 #include <iostream>
 #include <system_error>
 
+#include <spdlog/spdlog.h>
+
 #include "command.hpp"
 
 namespace dqm::cli {
@@ -72,7 +74,7 @@ bool isInside(const fs::path& p0, const fs::path& dir) {
 int checkPaths(const std::string& command, const std::vector<NamedPath>& inputs,
                const std::vector<NamedPath>& outputs) {
   auto refuse = [&](const std::string& why) {
-    std::cerr << "dqmotion " << command << ": " << why << "\n";
+    spdlog::error(text("dqmotion ", command, ": ", why));
     return kUsage;
   };
   for (std::size_t i = 0; i < outputs.size(); ++i) {
@@ -105,8 +107,8 @@ int checkOutputExtension(const std::string& command, const NamedPath& output,
     if (ext == e) return kOk;
   std::string names;
   for (const auto& e : extensions) names += (names.empty() ? "" : " or ") + e;
-  std::cerr << "dqmotion " << command << ": " << output.label << " " << output.path.string() << ": writes "
-            << content << "; name it " << names << "\n";
+  spdlog::error(text("dqmotion ", command, ": ", output.label, " ", output.path.string(), ": writes ", content,
+                     "; name it ", names));
   return kUsage;
 }
 

@@ -11,7 +11,10 @@
 #include <stdexcept>
 #include <system_error>
 
+#include <fcntl.h>
 #include <unistd.h>
+
+#include <spdlog/spdlog.h>
 
 #include "command.hpp"
 
@@ -31,7 +34,32 @@ const std::map<std::string, std::vector<std::string>>& streamFormats() {
   return m;
 }
 
+/// The temporary file `-o -` writes first (empty when there is none), for shownOutput.
+fs::path& stdoutFile() {
+  static fs::path f;
+  return f;
+}
+
+/// Every diagnostic names the result "<stdout>": the command's report (what it printed on its
+/// standard output, captured in `report`) goes to stderr at info level with the temporary file's
+/// name replaced.
+void logReport(const fs::path& report, const std::string& tmp) {
+  std::ifstream in(report, std::ios::binary);
+  for (std::string line; std::getline(in, line);) {
+    for (std::size_t at = line.find(tmp); !tmp.empty() && at != std::string::npos;
+         at = line.find(tmp, at + 8))
+      line.replace(at, tmp.size(), "<stdout>");
+    spdlog::info(line);
+  }
+}
+
 }  // namespace
+
+std::string shownOutput(const std::filesystem::path& path, const std::string& otherwise) {
+  return !stdoutFile().empty() && path == stdoutFile() ? "<stdout>" : otherwise;
+}
+
+std::string shownOutput(const std::filesystem::path& path) { return shownOutput(path, path.string()); }
 
 bool StdoutOutput::prepare(std::vector<std::string>& args,
                            const std::vector<std::string>& commands) {
@@ -73,42 +101,49 @@ bool StdoutOutput::prepare(std::vector<std::string>& args,
   command_ = args[cmd];
   dir_ = name;
   file_ = dir_ / ("stdout." + format);
+  stdoutFile() = file_;
   args[at] = joined ? "--output=" + file_.string() : file_.string();
   return true;
 }
 
 int StdoutOutput::run(const std::function<int()>& command) {
-  // the command's own standard output (its report) goes to stderr meanwhile
+  // the command's own standard output (its report) is kept in a file of the folder meanwhile
+  // (a dot file: not a result) and then said on stderr, naming the result <stdout>
   std::cout.flush();
   std::fflush(stdout);
+  const fs::path report = dir_ / ".report";
   const int saved = ::dup(STDOUT_FILENO);
-  if (saved < 0 || ::dup2(STDERR_FILENO, STDOUT_FILENO) < 0) {
-    std::cerr << "dqmotion " << command_ << ": cannot redirect standard output for -o -\n";
+  const int fd = ::open(report.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0600);
+  if (saved < 0 || fd < 0 || ::dup2(fd, STDOUT_FILENO) < 0) {
+    if (fd >= 0) ::close(fd);
+    if (saved >= 0) ::close(saved);
+    spdlog::error(text("dqmotion ", command_, ": cannot redirect standard output for -o -"));
     return kRuntime;
   }
-  int rc = kRuntime;
-  try {
-    rc = command();
-  } catch (...) {
+  ::close(fd);
+  auto restore = [&] {
     std::cout.flush();
     std::fflush(stdout);
     ::dup2(saved, STDOUT_FILENO);
     ::close(saved);
+    logReport(report, file_.string());
+  };
+  int rc = kRuntime;
+  try {
+    rc = command();
+  } catch (...) {
+    restore();
     throw;
   }
-  std::cout.flush();
-  std::fflush(stdout);
-  ::dup2(saved, STDOUT_FILENO);
-  ::close(saved);
+  restore();
   if (rc != kOk) return rc;
   std::vector<fs::path> written;
   std::error_code ec;
   for (const auto& e : fs::directory_iterator(dir_, ec))
     if (e.path().filename().string().rfind('.', 0) != 0) written.push_back(e.path());
   if (written.size() != 1) {
-    std::cerr << "dqmotion " << command_ << ": -o - needs one output file, this wrote "
-              << written.size()
-              << " (one per track or part): choose one part with --parts, or give -o a file name\n";
+    spdlog::error(text("dqmotion ", command_, ": -o - needs one output file, this wrote ", written.size(),
+                       " (one per track or part): choose one part with --parts, or give -o a file name"));
     return kUsage;
   }
   std::ifstream in(written.front(), std::ios::binary);
@@ -118,14 +153,12 @@ int StdoutOutput::run(const std::function<int()>& command) {
     const std::streamsize n = in.gcount();
     if (n > 0 &&
         std::fwrite(buf, 1, static_cast<std::size_t>(n), stdout) != static_cast<std::size_t>(n)) {
-      std::cerr << "dqmotion " << command_
-                << ": cannot write standard output: " << std::strerror(errno) << "\n";
+      spdlog::error(text("dqmotion ", command_, ": cannot write standard output: ", std::strerror(errno)));
       return kRuntime;
     }
   }
   if (std::fflush(stdout) != 0) {
-    std::cerr << "dqmotion " << command_
-              << ": cannot write standard output: " << std::strerror(errno) << "\n";
+    spdlog::error(text("dqmotion ", command_, ": cannot write standard output: ", std::strerror(errno)));
     return kRuntime;
   }
   return kOk;

@@ -2,7 +2,8 @@
 // result is one stream file - track (landmark JSON Lines), capture and design (CSV), export (CSV,
 // or with --output-format another of its text formats: trc, mot, sto, txt, json, bvh) - `-o -`
 // (also `--output -`, `--output=-`) is rewritten before parsing to a file in a fresh temporary
-// folder; the command runs with its own standard output sent to stderr (its report, notes), and
+// folder; the command runs with its own standard output kept aside (its report: said on stderr
+// at info level once it ends, the file named <stdout>), and
 // when it succeeds the file is copied to standard output and the folder removed. A command that
 // wrote several files (one CSV per part) fails: -o - needs one.
 #pragma once
@@ -13,6 +14,11 @@
 #include <vector>
 
 namespace dqm::cli {
+
+/// "<stdout>" when `path` is the temporary file `-o -` writes first, else `otherwise` (the
+/// one-argument form: the path as given): how the commands' messages name their output.
+std::string shownOutput(const std::filesystem::path& path, const std::string& otherwise);
+std::string shownOutput(const std::filesystem::path& path);
 
 class StdoutOutput {
  public:

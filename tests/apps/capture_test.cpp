@@ -609,3 +609,22 @@ TEST(CaptureCli, ATrackerThatSwitchesPeopleIsSplitAndOnlyOneSegmentIsRecorded) {
   EXPECT_EQ(run("capture '" + in.string() + "' --mode limbs --parts spine --segment 4 -o '" + out.string() + "'").rc, 2);
   EXPECT_EQ(run("capture '" + in.string() + "' --mode limbs --parts spine --segment middle -o '" + out.string() + "'").rc, 1);
 }
+
+// --quiet (issue 16 item 4): the summary and notes go, the warning stays, word for word.
+TEST(CaptureCli, QuietKeepsTheWarningThatTheTrackerSwitchedPeople) {
+  const fs::path in = twoPeopleFile(), out = workDir() / "split-quiet.csv";
+  const CliRun loud = run("capture '" + in.string() + "' --mode limbs --parts spine -o '" + out.string() + "'");
+  const CliRun quiet = run("capture '" + in.string() + "' --mode limbs --parts spine -o '" + out.string() + "' --quiet");
+  ASSERT_EQ(loud.rc, 0) << loud.err;
+  ASSERT_EQ(quiet.rc, 0) << quiet.err;
+  EXPECT_NE(loud.err.find("dqmotion capture: "), std::string::npos) << loud.err;  // the summary
+  EXPECT_EQ(quiet.err.find("dqmotion capture: "), std::string::npos) << quiet.err;
+  EXPECT_NE(quiet.err.find("  WARNING: the tracker switched people 2 time(s): frame 60 (body moved"), std::string::npos)
+      << quiet.err;
+  std::istringstream lines(quiet.err);
+  for (std::string l; std::getline(lines, l);) {  // warnings only, each as the default says it
+    EXPECT_EQ(l.rfind("  WARNING: ", 0), 0u) << l;
+    EXPECT_NE(loud.err.find("\n" + l + "\n"), std::string::npos) << l << "\n" << loud.err;
+  }
+  EXPECT_EQ(quiet.out, loud.out);  // the files written, on stdout either way
+}

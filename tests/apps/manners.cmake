@@ -1,14 +1,19 @@
 # Command-line manners (issue 16 item 4): --version of the CLI and the studio; the studio's
 # options through CLI11 (bad values refused with exit 1, before any window); progress lines on
-# stderr when it is not a terminal, --quiet and --verbose; the generated bash completion and man
+# stderr when it is not a terminal, --quiet and --verbose (for every diagnostic of track, capture,
+# design, export, run and calibrate), -o - naming <stdout>; the generated bash completion and man
 # page. Included by tests/apps/CMakeLists.txt (registers the test) and run as its script (cmake -P).
 if(NOT CMAKE_SCRIPT_MODE_FILE)
   set(_studio "")
   if(TARGET dqmotion-studio)
     set(_studio $<TARGET_FILE:dqmotion-studio>)
   endif()
+  set(_vision OFF)
+  if(TARGET dqm_vision)
+    set(_vision ON)
+  endif()
   add_test(NAME apps_manners
-    COMMAND ${CMAKE_COMMAND} -DDQMOTION=$<TARGET_FILE:dqmotion> "-DSTUDIO=${_studio}"
+    COMMAND ${CMAKE_COMMAND} -DDQMOTION=$<TARGET_FILE:dqmotion> "-DSTUDIO=${_studio}" -DVISION=${_vision}
             -DVERSION=${PROJECT_VERSION} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/apps_manners
             -DSRC=${PROJECT_SOURCE_DIR} -DDOCS=${CMAKE_BINARY_DIR}/apps/dqmotion -P ${CMAKE_CURRENT_LIST_FILE})
   set_tests_properties(apps_manners PROPERTIES TIMEOUT 300
@@ -102,6 +107,150 @@ dqm_expect(1 out capture ${LM} --mode joints --parts right-wrist,left-wrist -o -
 dqm_expect_match("${out}" "-o - needs one output file, this wrote 2" "-o - with two parts")
 dqm_expect(1 out export ${T31} -o - --output-format glb)
 dqm_expect_match("${out}" "--output-format glb" "-o - with a binary format")
+
+# --quiet and --verbose for every diagnostic (issue 16 item 4), for track, capture, design, export,
+# run and calibrate. A normal run: the default says something on stderr (notes, a summary or
+# progress lines: DQM_PROGRESS_INTERVAL=0 prints one at each update), --quiet nothing at all, and
+# --verbose every line the default says (progress lines left out: their rates follow the machine).
+# A run that warns: --quiet still says each warning and nothing else. An error: --quiet says the
+# same message and exits with the same code. (design, export and run have no warnings of their
+# own; capture's, "WARNING: the tracker switched people", is checked in capture_test.cpp.)
+function(stderr_of ERR RC)  # ARGN: dqmotion's arguments
+  execute_process(COMMAND ${CMAKE_COMMAND} -E env DQM_PROGRESS_INTERVAL=0 ${DQMOTION} ${ARGN}
+                  RESULT_VARIABLE rc OUTPUT_QUIET ERROR_VARIABLE err)
+  set(${ERR} "${err}" PARENT_SCOPE)
+  set(${RC} "${rc}" PARENT_SCOPE)
+endfunction()
+# the lines of TEXT other than progress lines ("run: 1/2 inputs (50%), ..."), ";" kept as "<semi>"
+function(said_lines TEXT OUT)
+  string(REPLACE ";" "<semi>" t "${TEXT}")
+  string(REGEX MATCHALL "[^\n]+" all "${t}")
+  set(kept "")
+  foreach(l IN LISTS all)
+    if(NOT l MATCHES "^[a-z-]+: [0-9]")
+      list(APPEND kept "${l}")
+    endif()
+  endforeach()
+  set(${OUT} "${kept}" PARENT_SCOPE)
+endfunction()
+function(quiet_normal WHAT)  # ARGN: the command
+  stderr_of(e0 rc0 ${ARGN})
+  stderr_of(eq rcq ${ARGN} --quiet)
+  stderr_of(ev rcv --verbose ${ARGN})
+  if(NOT rc0 EQUAL 0 OR NOT rcq EQUAL 0 OR NOT rcv EQUAL 0)
+    message(FATAL_ERROR "${WHAT}: exit ${rc0} / ${rcq} (--quiet) / ${rcv} (--verbose)\n${e0}\n${eq}\n${ev}")
+  endif()
+  if(e0 STREQUAL "")
+    message(FATAL_ERROR "${WHAT}: the default says nothing on stderr (nothing for --quiet to leave out)")
+  endif()
+  if(NOT eq STREQUAL "")
+    message(FATAL_ERROR "${WHAT} --quiet: stderr is not empty:\n${eq}")
+  endif()
+  said_lines("${e0}" l0)
+  string(REPLACE ";" "<semi>" evs "${ev}")
+  foreach(l IN LISTS l0)
+    string(FIND "\n${evs}" "\n${l}\n" at)
+    if(at LESS 0)
+      message(FATAL_ERROR "${WHAT} --verbose leaves out the default's line '${l}':\n${ev}")
+    endif()
+  endforeach()
+endfunction()
+function(quiet_warns WHAT WARNING)  # ARGN: the command; WARNING: a regex of the warning
+  stderr_of(e0 rc0 ${ARGN})
+  stderr_of(eq rcq --quiet ${ARGN})
+  if(NOT rc0 EQUAL 0 OR NOT rcq EQUAL 0)
+    message(FATAL_ERROR "${WHAT}: exit ${rc0} / ${rcq} (--quiet)\n${e0}\n${eq}")
+  endif()
+  dqm_expect_match("${e0}" "${WARNING}" "${WHAT}: the warning")
+  dqm_expect_match("${eq}" "${WARNING}" "${WHAT} --quiet: the warning")
+  said_lines("${eq}" lq)
+  string(REPLACE ";" "<semi>" e0s "${e0}")
+  foreach(l IN LISTS lq)
+    if(NOT l MATCHES "warning: ")
+      message(FATAL_ERROR "${WHAT} --quiet says more than warnings: '${l}'\n${eq}")
+    endif()
+    string(FIND "\n${e0s}" "\n${l}\n" at)
+    if(at LESS 0)
+      message(FATAL_ERROR "${WHAT} --quiet: '${l}' is not what the default says:\n${e0}")
+    endif()
+  endforeach()
+endfunction()
+function(quiet_error WHAT RC ERROR)  # ARGN: the command; ERROR: a regex of the message
+  stderr_of(e0 rc0 ${ARGN})
+  stderr_of(eq rcq ${ARGN} --quiet)
+  if(NOT rc0 EQUAL RC OR NOT rcq EQUAL RC)
+    message(FATAL_ERROR "${WHAT}: exit ${rc0} / ${rcq} (--quiet), expected ${RC}\n${e0}\n${eq}")
+  endif()
+  dqm_expect_match("${e0}" "${ERROR}" "${WHAT}: the error")
+  if(NOT eq STREQUAL e0)
+    message(FATAL_ERROR "${WHAT} --quiet says another error:\n${eq}\nthan the default:\n${e0}")
+  endif()
+endfunction()
+set(M ${WORK}/m)
+file(MAKE_DIRECTORY ${M})
+quiet_normal("export" export ${T31} -o ${M}/export.csv)
+quiet_normal("capture" capture ${LM} --mode joints --parts right-wrist -o ${M}/capture.csv)
+quiet_normal("design" design --method bspline --degree 3 --samples 21 ${SRC}/data/captures/vtest_right_wrist_px.csv
+             -o ${M}/design.csv)
+quiet_normal("run" ${RUN} -o ${M}/run)
+file(WRITE ${M}/bad.csv "this is not a pose table\n1,2\n")
+quiet_error("export to an unknown format" 1 "^dqmotion export: cannot write '[^']*export.xyz': the output name must end in"
+            export ${T31} -o ${M}/export.xyz)
+quiet_error("export of a bad input" 2 "^dqmotion export: " export ${M}/bad.csv -o ${M}/bad-out.csv)
+quiet_error("capture --mode" 1 "^dqmotion capture: --mode must be hand-planar, hand-spatial, joints or limbs\n$"
+            capture ${LM} --mode sideways -o ${M}/c2.csv)
+quiet_error("design of a bad input" 2 "^dqmotion design: " design ${M}/bad.csv -o ${M}/d2.csv)
+quiet_error("run without inputs" 1 "^dqmotion run: no inputs \\(give them on the command line or in --manifest FILE\\)\n$"
+            run -o ${M}/r2)
+set(SAMPLES /usr/share/doc/opencv-doc/examples/data)
+if(VISION)
+  quiet_error("calibrate -o .txt" 1 "^dqmotion calibrate: -o [^\n]*cal.txt: a calibration file is .yaml, .yml or .json\n$"
+              calibrate ${M} -o ${M}/cal.txt)
+  quiet_error("track --overlay .avi" 1
+              "^dqmotion track: --overlay [^\n]*o.avi: the overlay is an H.264 video; its name must end in .mp4\n$"
+              track ${M} -o ${M}/t.jsonl --overlay ${M}/o.avi)
+endif()
+if(VISION AND EXISTS ${SAMPLES}/left01.jpg)
+  file(MAKE_DIRECTORY ${M}/boards)
+  foreach(i 01 02 03 04 05 06 07 08 09 11 12 13 14)
+    file(COPY_FILE ${SAMPLES}/left${i}.jpg ${M}/boards/left${i}.jpg)
+  endforeach()
+  quiet_normal("calibrate" calibrate ${M}/boards -o ${M}/cal.yaml)
+  file(WRITE ${M}/boards/zz-broken.jpg "not a picture")
+  quiet_warns("calibrate with a broken picture" "dqmotion calibrate: warning: [^\n]*zz-broken.jpg: cannot decode the image; skipped\n"
+              calibrate ${M}/boards -o ${M}/cal2.yaml)
+  set(models "$ENV{DQM_MODEL_DIR}")
+  if(models STREQUAL "")
+    set(models "$ENV{HOME}/.cache/dqmotion/models")
+  endif()
+  if(EXISTS ${models}/pose_detection.tflite AND EXISTS ${models}/pose_landmark_lite.tflite)
+    file(MAKE_DIRECTORY ${M}/pictures)
+    file(COPY_FILE ${SAMPLES}/left01.jpg ${M}/pictures/a.jpg)
+    file(COPY_FILE ${SAMPLES}/left02.jpg ${M}/pictures/c.jpg)
+    quiet_normal("track" track ${M}/pictures -o ${M}/track.jsonl --complexity 0 --no-hands)
+    file(WRITE ${M}/pictures/b.jpg "not a picture")
+    quiet_warns("track with a broken picture" "dqmotion track: warning: [^\n]*b.jpg: cannot decode the image; its frame is missing\n"
+                track ${M}/pictures -o ${M}/track2.jsonl --complexity 0 --no-hands)
+    # -o - : the report names <stdout>
+    stderr_of(err rc track ${M}/pictures -o - --complexity 0 --no-hands)
+    dqm_expect_match("${err}" "<stdout>" "track -o -: the report")
+  else()
+    message(STATUS "manners: no tracker models in ${models}: track's --quiet not checked")
+  endif()
+endif()
+# -o - : the report (the file written, notes) names <stdout>, not the temporary file written
+# first; with --quiet nothing at all
+foreach(c "capture;${LM};--mode;joints;--parts;right-wrist" "export;${T31}" "design;--method;bspline;--degree;3;--samples;5;${T31}")
+  list(GET c 0 name)
+  stderr_of(err rc ${c} -o -)
+  if(NOT rc EQUAL 0 OR NOT err MATCHES "(^|\n)<stdout>\n" OR err MATCHES "dqmotion-stdout")
+    message(FATAL_ERROR "${name} -o -: exit ${rc}; the report should name <stdout>:\n${err}")
+  endif()
+  stderr_of(err rc ${c} -o - --quiet)
+  if(NOT rc EQUAL 0 OR NOT err STREQUAL "")
+    message(FATAL_ERROR "${name} -o - --quiet: exit ${rc}, stderr:\n${err}")
+  endif()
+endforeach()
 
 # the bash completion: commands, then a command's options
 set(COMP ${DOCS}/dqmotion.bash-completion)
