@@ -148,6 +148,30 @@ std::string list(std::size_t n, F f) {
   return s + "]";
 }
 
+// The end of a synthesis JSON, the same for planar and spherical four-bars: whether one is
+// recommended, the note when none is, the best linkage, the candidates and the dyads.
+template <class Result, class Candidate, class CandidateJson, class DyadJson>
+void writeLinkageTail(std::ostream& j, const Result& r, const Candidate* best, bool anyGood,
+                      const char* noCandidate, std::size_t maxCandidates,
+                      CandidateJson candidateJson, DyadJson dyadJson) {
+  j << "  \"recommended\": " << boolean(anyGood) << ",\n";
+  if (!best)
+    j << "  \"note\": \"" << noCandidate << "\",\n";
+  else if (!anyGood)
+    j << "  \"note\": \"no candidate without defects: the linkage below is the best fit and is not "
+         "recommended\",\n";
+  j << "  \"linkage\": " << (best ? candidateJson(*best, 1, "  ") : "null") << ",\n";
+  j << "  \"candidates_total\": " << r.candidates.size() << ",\n";
+  j << "  \"excluded\": " << r.excluded << ",\n";
+  const std::size_t nc = std::min(maxCandidates, r.candidates.size());
+  j << "  \"candidates\": [";
+  for (std::size_t i = 0; i < nc; ++i)
+    j << (i ? ", " : "") << candidateJson(r.candidates[i], i + 1, "  ");
+  j << "],\n";
+  j << "  \"dyads\": " << list(r.dyads.size(), [&](std::size_t i) { return dyadJson(r.dyads[i]); })
+    << "\n}\n";
+}
+
 std::string dyadJson(const Dyad& d) {
   std::string s = "{\"type\": " + str(synthesis::toString(d.type));
   switch (d.type) {
@@ -278,8 +302,8 @@ void writeAnimation(std::vector<Canvas> frames, const std::string& path) {
     video.write(toImage(f, W, H));
   }
   const render::VideoResult r = video.finish();
-  spdlog::info(text("dqmotion synthesize: ", path, ": ", r.frames, " frames, ", r.width, "x", r.height, ", ",
-                    render::toString(r.codec)));
+  spdlog::info(text("dqmotion synthesize: ", path, ": ", r.frames, " frames, ", r.width, "x",
+                    r.height, ", ", render::toString(r.codec)));
 #else
   (void)frames;
   throw std::runtime_error("--animate " + path + ": this build has no video writer");
@@ -333,8 +357,8 @@ std::string sphericalCandidateJson(const synthesis::SphericalEvaluation& e, std:
     << (e.transmission_min ? "[" + num(*e.transmission_min) + ", " + num(*e.transmission_max) + "]"
                            : "null")
     << ",\n";
-  o << in << "\"link_arcs_deg\": "
-    << list(4, [&](std::size_t i) { return degrees(e.arcs[i]); }) << ",\n";
+  o << in << "\"link_arcs_deg\": " << list(4, [&](std::size_t i) { return degrees(e.arcs[i]); })
+    << ",\n";
   o << in << "\"link_arcs\": \"ground, driver, coupler, follower\",\n";
   o << in << "\"link_ratio\": " << num(e.link_ratio) << "\n" << ind << "}";
   return o.str();
@@ -385,31 +409,17 @@ int runSpherical(const SynthArgs& a, const Keys& k) {
        "translations are fitted by one sphere centre (R_i q + d_i = c) and what that fit leaves "
        "is ignored\", \"spread\": "
     << num(tf.spread) << ", \"centre\": " << vec3(tf.centre)
-    << ", \"moving_centre\": " << vec3(tf.moving_centre)
-    << ", \"key_residuals\": " << list(tf.residuals.size(), [&](std::size_t i) {
-         return num(tf.residuals[i]);
-       }) << ", \"rms\": " << num(tf.rms) << ", \"max\": " << num(tf.max) << "},\n";
+    << ", \"moving_centre\": " << vec3(tf.moving_centre) << ", \"key_residuals\": "
+    << list(tf.residuals.size(), [&](std::size_t i) { return num(tf.residuals[i]); })
+    << ", \"rms\": " << num(tf.rms) << ", \"max\": " << num(tf.max) << "},\n";
   j << "  \"checks\": {\"min_transmission_deg\": " << num(a.minTransmission)
     << ", \"max_link_ratio\": " << num(a.maxLinkRatio)
     << ", \"max_arc_deg\": " << (ropt.max_arc ? num(a.maxArcDeg) : "null") << "},\n";
-  j << "  \"recommended\": " << boolean(anyGood) << ",\n";
-  if (!best)
-    j << "  \"note\": \"no candidate: fewer than two real spherical dyads through the keys, or "
-         "none within --max-arc\",\n";
-  else if (!anyGood)
-    j << "  \"note\": \"no candidate without defects: the linkage below is the best fit and is not "
-         "recommended\",\n";
-  j << "  \"linkage\": " << (best ? sphericalCandidateJson(*best, 1, "  ") : "null") << ",\n";
-  j << "  \"candidates_total\": " << r.candidates.size() << ",\n";
-  j << "  \"excluded\": " << r.excluded << ",\n";
-  const std::size_t nc = std::min(a.candidates, r.candidates.size());
-  j << "  \"candidates\": [";
-  for (std::size_t i = 0; i < nc; ++i)
-    j << (i ? ", " : "") << sphericalCandidateJson(r.candidates[i], i + 1, "  ");
-  j << "],\n";
-  j << "  \"dyads\": "
-    << list(r.dyads.size(), [&](std::size_t i) { return sphericalDyadJson(r.dyads[i]); })
-    << "\n}\n";
+  writeLinkageTail(
+      j, r, best, anyGood,
+      "no candidate: fewer than two real spherical dyads through the keys, or none within "
+      "--max-arc",
+      a.candidates, sphericalCandidateJson, sphericalDyadJson);
 
   io::AtomicFileSet files;
   auto parent = [](const std::string& p) {
@@ -452,20 +462,21 @@ int runSpherical(const SynthArgs& a, const Keys& k) {
     parent(a.animate);
     std::vector<Canvas> frames;
     for (const auto& [t, R] : synthesis::sphericalCouplerMotion(*best, a.animateFrames))
-      frames.push_back(sphericalFrame(
-          *best, rot, R,
-          "spherical RRRR " + best->grashof + "   crank " +
-              io::formatDouble(std::round(t * kDeg * 10) / 10) + " deg"));
+      frames.push_back(sphericalFrame(*best, rot, R,
+                                      "spherical RRRR " + best->grashof + "   crank " +
+                                          io::formatDouble(std::round(t * kDeg * 10) / 10) +
+                                          " deg"));
     writeAnimation(std::move(frames), a.animate);
   }
   files.commit();
   if (!best)
-    spdlog::warn(text("dqmotion synthesize: no spherical candidate (", r.dyads.size(), " dyads, ", r.excluded,
-                      " pairs excluded by --max-arc)"));
+    spdlog::warn(text("dqmotion synthesize: no spherical candidate (", r.dyads.size(), " dyads, ",
+                      r.excluded, " pairs excluded by --max-arc)"));
   else if (!anyGood)
-    spdlog::warn(text("dqmotion synthesize: no candidate without defects; the best fit (spherical "
-                      "RRRR, max residual ",
-                      degrees(best->max_residual), " deg) is written, not recommended"));
+    spdlog::warn(
+        text("dqmotion synthesize: no candidate without defects; the best fit (spherical "
+             "RRRR, max residual ",
+             degrees(best->max_residual), " deg) is written, not recommended"));
   else
     spdlog::info(text("dqmotion synthesize: spherical RRRR ", best->grashof, ", max residual ",
                       degrees(best->max_residual), " deg (", r.candidates.size(), " candidates)"));
@@ -479,12 +490,11 @@ int runSpherical(const SynthArgs& a, const Keys& k) {
 }
 
 int runSynthesize(const SynthArgs& a) {
-  if (int rc =
-          checkPaths("synthesize", {{"input", a.input}},
-                     {{"-o", a.output},
-                      {"--coupler-csv", a.couplerCsv},
-                      {"--drawing", a.drawing},
-                      {"--animate", a.animate}}))
+  if (int rc = checkPaths("synthesize", {{"input", a.input}},
+                          {{"-o", a.output},
+                           {"--coupler-csv", a.couplerCsv},
+                           {"--drawing", a.drawing},
+                           {"--animate", a.animate}}))
     return rc;
   synthesis::DyadOptions dopt;
   dopt.types.clear();
@@ -573,22 +583,9 @@ int runSynthesize(const SynthArgs& a) {
     << (ropt.pivot_region ? list(4, [&](std::size_t i) { return num((*ropt.pivot_region)[i]); })
                           : "null")
     << "},\n";
-  j << "  \"recommended\": " << boolean(anyGood) << ",\n";
-  if (!best)
-    j << "  \"note\": \"no candidate: no pair of the dyads found satisfies the constraints\",\n";
-  else if (!anyGood)
-    j << "  \"note\": \"no candidate without defects: the linkage below is the best fit and is not "
-         "recommended\",\n";
-  j << "  \"linkage\": " << (best ? candidateJson(*best, 1, "  ") : "null") << ",\n";
-  j << "  \"candidates_total\": " << r.candidates.size() << ",\n";
-  j << "  \"excluded\": " << r.excluded << ",\n";
-  const std::size_t nc = std::min(a.candidates, r.candidates.size());
-  j << "  \"candidates\": [";
-  for (std::size_t i = 0; i < nc; ++i)
-    j << (i ? ", " : "") << candidateJson(r.candidates[i], i + 1, "  ");
-  j << "],\n";
-  j << "  \"dyads\": " << list(r.dyads.size(), [&](std::size_t i) { return dyadJson(r.dyads[i]); })
-    << "\n}\n";
+  writeLinkageTail(j, r, best, anyGood,
+                   "no candidate: no pair of the dyads found satisfies the constraints",
+                   a.candidates, candidateJson, dyadJson);
 
   io::AtomicFileSet files;
   auto parent = [](const std::string& p) {
@@ -613,26 +610,25 @@ int runSynthesize(const SynthArgs& a) {
     std::vector<Canvas> frames;
     const bool angle = synthesis::driverIsAngle(best->linkage, best->driver);
     for (const auto& [t, pose] : synthesis::couplerMotion(*best, a.animateFrames))
-      frames.push_back(planarFrame(*best, keys, pose,
-                                   best->linkage.typeName() + " " + best->grashof + "   " +
-                                       (angle ? "crank " + io::formatDouble(
-                                                               std::round(t * kDeg * 10) / 10) +
-                                                    " deg"
-                                              : "slider " + io::formatDouble(t))));
+      frames.push_back(planarFrame(
+          *best, keys, pose,
+          best->linkage.typeName() + " " + best->grashof + "   " +
+              (angle ? "crank " + io::formatDouble(std::round(t * kDeg * 10) / 10) + " deg"
+                     : "slider " + io::formatDouble(t))));
     writeAnimation(std::move(frames), a.animate);
   }
   files.commit();
   if (!best)
-    spdlog::warn(text("dqmotion synthesize: no candidate linkage (", r.dyads.size(), " dyads, ", r.excluded,
-                      " pairs excluded by --max-length / --pivot-region)"));
+    spdlog::warn(text("dqmotion synthesize: no candidate linkage (", r.dyads.size(), " dyads, ",
+                      r.excluded, " pairs excluded by --max-length / --pivot-region)"));
   else if (!anyGood)
     spdlog::warn(text("dqmotion synthesize: no candidate without defects; the best fit (",
-                      best->linkage.typeName(), ", max residual ", io::formatDouble(best->max_residual),
-                      ") is written, not recommended"));
+                      best->linkage.typeName(), ", max residual ",
+                      io::formatDouble(best->max_residual), ") is written, not recommended"));
   else
-    spdlog::info(text("dqmotion synthesize: ", best->linkage.typeName(), " ", best->grashof, ", max residual ",
-                      io::formatDouble(best->max_residual), " ", k.units, " (", r.candidates.size(),
-                      " candidates)"));
+    spdlog::info(text("dqmotion synthesize: ", best->linkage.typeName(), " ", best->grashof,
+                      ", max residual ", io::formatDouble(best->max_residual), " ", k.units, " (",
+                      r.candidates.size(), " candidates)"));
   std::cout << a.output << "\n";
   if (!a.couplerCsv.empty()) std::cout << a.couplerCsv << "\n";
   if (!a.drawing.empty()) std::cout << a.drawing << "\n";
@@ -644,8 +640,7 @@ Registrar reg(
     "synthesize",
     "Synthesize planar (4R, slider-crank, ...) or spherical four-bar linkages through key "
     "positions",
-    35,
-    [](CLI::App& app) -> Handler {
+    35, [](CLI::App& app) -> Handler {
       auto a = std::make_shared<SynthArgs>();
       app.footer(
           "IN is any pose file dqmotion reads (pose CSV, paper table, session JSON, seed .txt, "
@@ -738,8 +733,7 @@ Registrar reg(
       app.add_option("--coupler-samples", a->couplerSamples, "samples of --coupler-csv")
           ->check(CLI::Range(2, 1000000))
           ->capture_default_str();
-      app.add_option("--drawing", a->drawing,
-                     "also draw the linkage at every key (.svg or .png)");
+      app.add_option("--drawing", a->drawing, "also draw the linkage at every key (.svg or .png)");
       app.add_option("--animate", a->animate,
                      "also a video of the linkage moving through its circuit (.mp4, H.264)");
       app.add_option("--animate-frames", a->animateFrames, "frames of --animate (30 per second)")
@@ -749,8 +743,7 @@ Registrar reg(
                      "auto (planar keys: planar, else spherical), planar or spherical")
           ->check(CLI::IsMember({"auto", "planar", "spherical"}))
           ->capture_default_str();
-      app.add_option("--max-arc", a->maxArcDeg,
-                     "spherical: no link arc larger than this (degrees)")
+      app.add_option("--max-arc", a->maxArcDeg, "spherical: no link arc larger than this (degrees)")
           ->check(CLI::Range(0.0, 180.0));
       return [a]() -> int {
         const auto ext = std::filesystem::path(a->drawing).extension();
