@@ -12,12 +12,17 @@ if(NOT CMAKE_SCRIPT_MODE_FILE)
   if(TARGET dqm_vision)
     set(_vision ON)
   endif()
-  add_test(NAME apps_manners
-    COMMAND ${CMAKE_COMMAND} -DDQMOTION=$<TARGET_FILE:dqmotion> "-DSTUDIO=${_studio}" -DVISION=${_vision}
-            -DVERSION=${PROJECT_VERSION} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/apps_manners
-            -DSRC=${PROJECT_SOURCE_DIR} -DDOCS=${CMAKE_BINARY_DIR}/apps/dqmotion -P ${CMAKE_CURRENT_LIST_FILE})
-  set_tests_properties(apps_manners PROPERTIES TIMEOUT 300
-    ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
+  # four tests, one per part of the script, so that they run side by side (one took 300 s and
+  # more in the asan build on a loaded 2-core machine)
+  foreach(part output quiet vision shell)
+    add_test(NAME apps_manners_${part}
+      COMMAND ${CMAKE_COMMAND} -DDQMOTION=$<TARGET_FILE:dqmotion> "-DSTUDIO=${_studio}" -DVISION=${_vision}
+              -DVERSION=${PROJECT_VERSION} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/apps_manners_${part}
+              -DPART=${part} -DSRC=${PROJECT_SOURCE_DIR} -DDOCS=${CMAKE_BINARY_DIR}/apps/dqmotion
+              -P ${CMAKE_CURRENT_LIST_FILE})
+    set_tests_properties(apps_manners_${part} PROPERTIES TIMEOUT 600
+      ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
+  endforeach()
   return()
 endif()
 
@@ -25,16 +30,18 @@ file(REMOVE_RECURSE ${WORK})
 file(MAKE_DIRECTORY ${WORK})
 include(${CMAKE_CURRENT_LIST_DIR}/lib/expect.cmake)
 set(LM ${SRC}/data/landmarks/arm_raise.jsonl)
+set(T31 ${SRC}/data/paper_tables/table_3_1_planar.csv)
+set(RUN run ${WORK}/a.jsonl ${WORK}/b.jsonl --no-pictures --formats csv)
+file(COPY_FILE ${LM} ${WORK}/a.jsonl)
+file(COPY_FILE ${LM} ${WORK}/b.jsonl)
 
+if(PART STREQUAL "output")
 # --version
 dqm_expect(0 out --version)
 dqm_expect_match("${out}" "^dqmotion ${VERSION}\n$" "dqmotion --version")
 
 # progress: a line per update with DQM_PROGRESS_INTERVAL=0 (stderr is a pipe here), the total,
 # the share and a rate; the last line says done
-file(COPY_FILE ${LM} ${WORK}/a.jsonl)
-file(COPY_FILE ${LM} ${WORK}/b.jsonl)
-set(RUN run ${WORK}/a.jsonl ${WORK}/b.jsonl --no-pictures --formats csv)
 execute_process(COMMAND ${CMAKE_COMMAND} -E env DQM_PROGRESS_INTERVAL=0 ${DQMOTION} ${RUN} -o ${WORK}/p1
                 RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
 if(NOT rc EQUAL 0)
@@ -76,7 +83,6 @@ dqm_expect_match("${out}" "excludes" "--quiet with --verbose")
 
 # -o - : the result on standard output, the same bytes as the file -o would write; the command's
 # report goes to stderr; no file named "-"; several files (one per part) refused
-set(T31 ${SRC}/data/paper_tables/table_3_1_planar.csv)
 function(same_as_file WHAT FILE)  # ARGN: the command, without -o
   execute_process(COMMAND ${DQMOTION} ${ARGN} -o ${FILE} RESULT_VARIABLE rc1 OUTPUT_QUIET ERROR_VARIABLE e1)
   execute_process(COMMAND ${DQMOTION} ${ARGN} -o - WORKING_DIRECTORY ${WORK}
@@ -107,6 +113,7 @@ dqm_expect(1 out capture ${LM} --mode joints --parts right-wrist,left-wrist -o -
 dqm_expect_match("${out}" "-o - needs one output file, this wrote 2" "-o - with two parts")
 dqm_expect(1 out export ${T31} -o - --output-format glb)
 dqm_expect_match("${out}" "--output-format glb" "-o - with a binary format")
+endif()  # output
 
 # --quiet and --verbose for every diagnostic (issue 16 item 4), for track, capture, design, export,
 # run and calibrate. A normal run: the default says something on stderr (notes, a summary or
@@ -188,12 +195,14 @@ function(quiet_error WHAT RC ERROR)  # ARGN: the command; ERROR: a regex of the 
 endfunction()
 set(M ${WORK}/m)
 file(MAKE_DIRECTORY ${M})
+file(WRITE ${M}/bad.csv "this is not a pose table\n1,2\n")
+set(SAMPLES /usr/share/doc/opencv-doc/examples/data)
+if(PART STREQUAL "quiet")
 quiet_normal("export" export ${T31} -o ${M}/export.csv)
 quiet_normal("capture" capture ${LM} --mode joints --parts right-wrist -o ${M}/capture.csv)
 quiet_normal("design" design --method bspline --degree 3 --samples 21 ${SRC}/data/captures/vtest_right_wrist_px.csv
              -o ${M}/design.csv)
 quiet_normal("run" ${RUN} -o ${M}/run)
-file(WRITE ${M}/bad.csv "this is not a pose table\n1,2\n")
 quiet_error("export to an unknown format" 1 "^dqmotion export: cannot write '[^']*export.xyz': the output name must end in"
             export ${T31} -o ${M}/export.xyz)
 quiet_error("export of a bad input" 2 "^dqmotion export: " export ${M}/bad.csv -o ${M}/bad-out.csv)
@@ -202,15 +211,15 @@ quiet_error("capture --mode" 1 "^dqmotion capture: --mode must be hand-planar, h
 quiet_error("design of a bad input" 2 "^dqmotion design: " design ${M}/bad.csv -o ${M}/d2.csv)
 quiet_error("run without inputs" 1 "^dqmotion run: no inputs \\(give them on the command line or in --manifest FILE\\)\n$"
             run -o ${M}/r2)
-set(SAMPLES /usr/share/doc/opencv-doc/examples/data)
-if(VISION)
+endif()  # quiet
+if(PART STREQUAL "vision" AND VISION)
   quiet_error("calibrate -o .txt" 1 "^dqmotion calibrate: -o [^\n]*cal.txt: a calibration file is .yaml, .yml or .json\n$"
               calibrate ${M} -o ${M}/cal.txt)
   quiet_error("track --overlay .avi" 1
               "^dqmotion track: --overlay [^\n]*o.avi: the overlay is an H.264 video; its name must end in .mp4\n$"
               track ${M} -o ${M}/t.jsonl --overlay ${M}/o.avi)
 endif()
-if(VISION AND EXISTS ${SAMPLES}/left01.jpg)
+if(PART STREQUAL "vision" AND VISION AND EXISTS ${SAMPLES}/left01.jpg)
   file(MAKE_DIRECTORY ${M}/boards)
   foreach(i 01 02 03 04 05 06 07 08 09 11 12 13 14)
     file(COPY_FILE ${SAMPLES}/left${i}.jpg ${M}/boards/left${i}.jpg)
@@ -240,6 +249,7 @@ if(VISION AND EXISTS ${SAMPLES}/left01.jpg)
 endif()
 # -o - : the report (the file written, notes) names <stdout>, not the temporary file written
 # first; with --quiet nothing at all
+if(PART STREQUAL "quiet")
 foreach(c "capture;${LM};--mode;joints;--parts;right-wrist" "export;${T31}" "design;--method;bspline;--degree;3;--samples;5;${T31}")
   list(GET c 0 name)
   stderr_of(err rc ${c} -o -)
@@ -251,7 +261,12 @@ foreach(c "capture;${LM};--mode;joints;--parts;right-wrist" "export;${T31}" "des
     message(FATAL_ERROR "${name} -o - --quiet: exit ${rc}, stderr:\n${err}")
   endif()
 endforeach()
+endif()  # quiet
 
+if(NOT PART STREQUAL "shell")
+  message(STATUS "manners (${PART}): ok")
+  return()
+endif()
 # the bash completion: commands, then a command's options
 set(COMP ${DOCS}/dqmotion.bash-completion)
 dqm_expect_file(${COMP})
@@ -309,4 +324,4 @@ if(STUDIO)
   dqm_expect(1 out --landmarks)
   dqm_expect_match("${out}" "--landmarks" "studio: a missing value")
 endif()
-message(STATUS "manners: ok")
+message(STATUS "manners (${PART}): ok")

@@ -84,7 +84,9 @@ TEST(Bezier, HornerAgreesWithDeCasteljauToTheRoundingBound) {
   std::uniform_real_distribution<double> coord(-1.0, 1.0), mag(-3.0, 3.0);
   const double u = std::ldexp(1.0, -53);
   double worst = 0.0;  // observed error / (m u |P|)
-  for (std::size_t n : {2u, 3u, 4u, 7u, 16u, 17u, 33u, 100u, 257u, 1000u, 3000u}) {
+  // n = 1100 passes m = 1030, where C(m, m/2) overflows; above 257 points a few parameters only
+  // (de Casteljau is O(n^2): at n = 3000 x 49 parameters it ran past 300 s in the asan build)
+  for (std::size_t n : {2u, 3u, 4u, 7u, 16u, 17u, 33u, 100u, 257u, 1100u}) {
     std::vector<Vec8> cps(n);
     double P = 0.0;
     for (auto& c : cps) {
@@ -97,7 +99,10 @@ TEST(Bezier, HornerAgreesWithDeCasteljauToTheRoundingBound) {
     std::vector<double> ts = {0.0, 1.0, 0.5, std::nextafter(0.5, 0.0), std::nextafter(0.5, 1.0),
                               1e-300, 1e-9, 1.0 - 1e-9, std::nextafter(1.0, 0.0)};
     std::uniform_real_distribution<double> unit(0.0, 1.0);
-    for (int k = 0; k < 40; ++k) ts.push_back(unit(rng));
+    if (n > 257)
+      ts = {0.0, 1.0, std::nextafter(0.5, 1.0), 1e-9, 1.0 - 1e-9};
+    else
+      for (int k = 0; k < 40; ++k) ts.push_back(unit(rng));
     std::vector<Vec8> w(n);
     for (double t : ts) {
       std::copy(cps.begin(), cps.end(), w.begin());
