@@ -1,3 +1,4 @@
+add_subdirectory(common)
 add_subdirectory(dqmotion)
 if(DQM_BUILD_GUI AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/dqmotion-studio/CMakeLists.txt)
   add_subdirectory(dqmotion-studio)

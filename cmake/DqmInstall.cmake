@@ -39,6 +39,10 @@ if(TARGET dqmotion_docs)
     install(FILES ${PROJECT_BINARY_DIR}/apps/dqmotion/dqmotion.1 DESTINATION ${CMAKE_INSTALL_MANDIR}/man1 COMPONENT bin)
   endif()
 endif()
+if(TARGET dqmotion_studio_completion)
+  install(FILES ${PROJECT_BINARY_DIR}/apps/dqmotion-studio/dqmotion-studio.bash-completion
+    DESTINATION ${CMAKE_INSTALL_DATADIR}/bash-completion/completions RENAME dqmotion-studio COMPONENT bin)
+endif()
 if(TARGET dqmotion_studio_docs)
   install(FILES ${PROJECT_BINARY_DIR}/apps/dqmotion-studio/dqmotion-studio.1
     DESTINATION ${CMAKE_INSTALL_MANDIR}/man1 COMPONENT bin)

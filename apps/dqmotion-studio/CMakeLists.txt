@@ -36,7 +36,7 @@ find_package(OpenGL REQUIRED COMPONENTS OpenGL)
 find_package(CLI11 REQUIRED)
 add_executable(dqmotion-studio main.cpp options.cpp mechanism_pane.cpp)
 target_link_libraries(dqmotion-studio PRIVATE dqm_studio_core PkgConfig::IMGUI glfw OpenGL::OpenGL
-  ${CMAKE_DL_LIBS} CLI11::CLI11)
+  ${CMAKE_DL_LIBS} CLI11::CLI11 dqm_cli_common)
 target_compile_definitions(dqmotion-studio PRIVATE DQM_VERSION="${PROJECT_VERSION}")
 if(TARGET dqm_studio_live)
   target_link_libraries(dqmotion-studio PRIVATE dqm_studio_live dqm_vision)
@@ -44,7 +44,14 @@ if(TARGET dqm_studio_live)
 endif()
 dqm_warnings(dqmotion-studio)
 
-# The man page, from the built binary's --help (help2man; installed by cmake/DqmInstall.cmake).
+# The bash completion (apps/common/completion.hpp) and the man page, from the built binary's
+# --bash-completion and --help (help2man); installed by cmake/DqmInstall.cmake.
+add_custom_command(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/dqmotion-studio.bash-completion
+  COMMAND ${CMAKE_COMMAND} -E env ASAN_OPTIONS=detect_leaks=0 $<TARGET_FILE:dqmotion-studio>
+    --bash-completion > dqmotion-studio.bash-completion
+  DEPENDS dqmotion-studio WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
+  COMMENT "Generating the bash completion of dqmotion-studio")
+add_custom_target(dqmotion_studio_completion ALL DEPENDS ${CMAKE_CURRENT_BINARY_DIR}/dqmotion-studio.bash-completion)
 find_program(DQM_HELP2MAN help2man)
 if(DQM_HELP2MAN)
   add_custom_command(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/dqmotion-studio.1

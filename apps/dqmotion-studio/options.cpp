@@ -5,6 +5,8 @@
 
 #include <CLI/CLI.hpp>
 
+#include "completion.hpp"
+
 namespace dqm::studio {
 
 std::optional<StudioOptions> parseStudioOptions(int argc, char** argv,
@@ -19,6 +21,7 @@ std::optional<StudioOptions> parseStudioOptions(int argc, char** argv,
       "export them.",
       "dqmotion-studio"};
   app.set_version_flag("--version", "dqmotion-studio " DQM_VERSION);
+  cli::addCompletionFlag(app, "dqmotion-studio");
   app.footer(footer);
   app.get_formatter()->column_width(30);
   app.add_option(

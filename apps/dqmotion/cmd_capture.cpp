@@ -318,10 +318,20 @@ int runCapture(const CaptureArgs& a) {
   interrupt::install();  // SIGINT / SIGTERM: stop reading, write what was captured, exit 130 / 143
   io::LandmarkJsonlReader reader(a.input);
   std::vector<LandmarkFrame> frames;  // read once; split where the tracker switched people
-  while (!interrupt::requested()) {
-    auto f = reader.next();
-    if (!f) break;
-    frames.push_back(std::move(*f));
+  {
+    // progress (issue 16 item 4): KiB of a regular file, or frames from a pipe or standard input
+    std::error_code ec;
+    const bool sized = a.input != "-" && std::filesystem::is_regular_file(a.input, ec);
+    const auto bytes = sized ? std::filesystem::file_size(a.input, ec) : std::uintmax_t{0};
+    const bool kib = sized && !ec && bytes > 0;
+    Progress reading("capture", kib ? static_cast<long>((bytes + 1023) / 1024) : 0, kib ? "KiB" : "frames");
+    while (!interrupt::requested()) {
+      auto f = reader.next();
+      if (!f) break;
+      frames.push_back(std::move(*f));
+      reading.update(kib ? static_cast<long>(reader.bytesRead() / 1024) : static_cast<long>(frames.size()));
+    }
+    if (kib) reading.update(static_cast<long>((reader.bytesRead() + 1023) / 1024));
   }
   const std::size_t n = frames.size();
   args.splits = findIdentitySplits(frames);
@@ -358,10 +368,14 @@ int runCapture(const CaptureArgs& a) {
   Recorder rec(ro);
 
   double last_t = 0;
-  for (std::size_t i = from; i < to; ++i) {
-    if (i == from && !a.gesture) rec.start(frames[i].t);
-    rec.push(frames[i]);
-    last_t = frames[i].t;
+  {
+    Progress recording("capture", static_cast<long>(to - from), "frames");
+    for (std::size_t i = from; i < to; ++i) {
+      if (i == from && !a.gesture) rec.start(frames[i].t);
+      rec.push(frames[i]);
+      last_t = frames[i].t;
+      recording.update(static_cast<long>(i - from + 1));
+    }
   }
   if (rec.recording()) rec.stop(last_t);
   Capture& c = rec.capture();

@@ -143,7 +143,7 @@ int main(int argc, char** argv) {
     CLI::App* sub = app.add_subcommand(c.name, c.description);
     handlers[sub] = c.setup(*sub);
   }
-  addCompletionFlag(app);
+  addCompletionFlag(app, "dqmotion");
   // -o - : the result on standard output (stdout_output.hpp)
   std::vector<std::string> args(argv + 1, argv + argc);
   std::vector<std::string> names;

@@ -32,6 +32,11 @@ for f in bin/dqmotion include/dqm/geometry/dual_quaternion.hpp include/dqm/io/co
          share/man/man1/dqmotion.1 share/bash-completion/completions/dqmotion; do
   [ -e "$prefix/$f" ] || fail "not installed: $f"
 done
+if [ -e "$prefix/bin/dqmotion-studio" ]; then
+  for f in share/bash-completion/completions/dqmotion-studio share/man/man1/dqmotion-studio.1; do
+    [ -e "$prefix/$f" ] || fail "not installed: $f"
+  done
+fi
 [ ! -e "$prefix/bin/dqmotion-data-dirs.txt" ] || fail "the build tree's data list was installed"
 say "installed $(find "$prefix" -type f | wc -l) files, $(du -sk "$prefix" | cut -f1) KiB"
 

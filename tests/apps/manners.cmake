@@ -53,6 +53,32 @@ dqm_expect_match("${err}" "run: 2/2 inputs \\(100%\\), [0-9.]+ s, done\n" "progr
 if(out MATCHES "run: [12]/2")
   message(FATAL_ERROR "progress went to stdout:\n${out}")
 endif()
+# capture: the file read (KiB of a regular file, frames from standard input), then the frames recorded
+execute_process(COMMAND ${CMAKE_COMMAND} -E env DQM_PROGRESS_INTERVAL=0 ${DQMOTION} capture ${LM} --mode joints
+                        --parts right-wrist -o ${WORK}/pc.csv
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "capture with progress: exit ${rc}\n${out}\n${err}")
+endif()
+file(SIZE ${LM} lm_bytes)
+math(EXPR lm_kib "(${lm_bytes} + 1023) / 1024")
+dqm_expect_match("${err}" "(^|\n)capture: [0-9]+/${lm_kib} KiB \\([0-9]+%\\), [0-9.]+ KiB/s, ETA [0-9]+ s\n" "capture: reading")
+dqm_expect_match("${err}" "(^|\n)capture: ${lm_kib}/${lm_kib} KiB \\(100%\\), [0-9.]+ s, done\n" "capture: read")
+dqm_expect_match("${err}" "(^|\n)capture: 1/77 frames \\(1%\\), [0-9.]+ fps, ETA [0-9]+ s\n" "capture: recording")
+dqm_expect_match("${err}" "(^|\n)capture: 77/77 frames \\(100%\\), [0-9.]+ s, done\n" "capture: recorded")
+execute_process(COMMAND ${CMAKE_COMMAND} -E env DQM_PROGRESS_INTERVAL=0 ${DQMOTION} capture - --mode joints
+                        --parts right-wrist -o ${WORK}/pc2.csv
+                INPUT_FILE ${LM} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+dqm_expect_match("${err}" "(^|\n)capture: 77 frames, [0-9.]+ fps, done\n" "capture from stdin: frames read")
+if(err MATCHES "KiB")
+  message(FATAL_ERROR "capture from standard input counted KiB:\n${err}")
+endif()
+execute_process(COMMAND ${CMAKE_COMMAND} -E env DQM_PROGRESS_INTERVAL=0 ${DQMOTION} capture ${LM} --mode joints
+                        --parts right-wrist -o ${WORK}/pc3.csv --quiet
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT rc EQUAL 0 OR NOT err STREQUAL "")
+  message(FATAL_ERROR "capture --quiet: exit ${rc}, stderr:\n${err}")
+endif()
 # --quiet: no progress (before or after the command); --verbose: what each step does
 foreach(where before after)
   if(where STREQUAL "before")
@@ -292,6 +318,7 @@ complete(--manifest dqmotion run --ma)
 complete(--shard dqmotion --quiet run --sh)
 complete(--models dqmotion models --mo)
 complete(--no-pictures dqmotion demo --no-p)
+complete(pixels dqmotion capture x.jsonl --frame p)  # an option's listed values (CLI::IsMember)
 # the man page
 find_program(HELP2MAN help2man)
 if(HELP2MAN)
@@ -304,6 +331,30 @@ endif()
 # the studio: --version and its options' checks (CLI11), all before a window opens
 if(STUDIO)
   set(DQMOTION ${STUDIO})  # dqm_expect runs ${DQMOTION}
+  # its bash completion: the built file is what --bash-completion prints; options, an option's
+  # listed values (--frame camera|pixels), file names for FILE
+  set(COMP ${DOCS}/../dqmotion-studio/dqmotion-studio.bash-completion)
+  dqm_expect_file(${COMP})
+  dqm_expect(0 gen --bash-completion)
+  file(READ ${COMP} built)
+  if(NOT built STREQUAL gen)
+    message(FATAL_ERROR "the built completion differs from `dqmotion-studio --bash-completion`")
+  endif()
+  function(complete_studio WANT)
+    list(LENGTH ARGN n)
+    string(REPLACE ";" " " words "${ARGN}")
+    execute_process(COMMAND ${BASH} -c "source '${COMP}'; COMP_WORDS=(${words}); COMP_CWORD=$((${n} - 1)); _dqmotion_studio; echo \"\${COMPREPLY[*]}\""
+                    WORKING_DIRECTORY ${SRC} RESULT_VARIABLE rc OUTPUT_VARIABLE got ERROR_VARIABLE err)
+    string(STRIP "${got}" got)
+    if(NOT rc EQUAL 0 OR NOT " ${got} " MATCHES " ${WANT} ")
+      message(FATAL_ERROR "completing '${ARGN}': got '${got}' (exit ${rc}, ${err}), expected ${WANT} in it")
+    endif()
+  endfunction()
+  complete_studio(--landmarks dqmotion-studio --land)
+  complete_studio(--calibration dqmotion-studio --cal)
+  complete_studio(pixels dqmotion-studio --frame p)
+  complete_studio(camera dqmotion-studio --fov 50 --frame "''")
+  complete_studio(README.md dqmotion-studio --landmarks READ)
   dqm_expect(0 out --version)
   dqm_expect_match("${out}" "^dqmotion-studio ${VERSION}\n$" "dqmotion-studio --version")
   dqm_expect(0 out --help)

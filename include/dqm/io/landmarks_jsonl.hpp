@@ -65,6 +65,7 @@ class LandmarkJsonlReader {
   /// The next frame, or nullopt at the end of the file.
   std::optional<capture::LandmarkFrame> next();
   std::size_t line() const { return line_; }  ///< line number of the last frame read
+  std::uint64_t bytesRead() const { return bytes_; }  ///< bytes consumed so far (for progress)
 
  private:
   std::string path_;  ///< as named in errors ("<stdin>" for "-")
