@@ -4,7 +4,8 @@ if(NOT (TARGET dqm_render AND TARGET dqm_capture AND TARGET dqm_motion AND TARGE
   message(STATUS "dqmotion-studio: needs render, capture, motion and io; not built")
   return()
 endif()
-add_library(dqm_studio_core STATIC controller.cpp cameras.cpp mechanism.cpp mechanism_actions.cpp video_overlay.cpp)
+add_library(dqm_studio_core STATIC controller.cpp cameras.cpp mechanism.cpp mechanism_actions.cpp video_overlay.cpp
+  segments.cpp)
 target_include_directories(dqm_studio_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(dqm_studio_core PUBLIC dqm_render dqm_capture dqm_motion dqm_io dqm_geometry dqm_synthesis)
 dqm_warnings(dqm_studio_core)
@@ -34,7 +35,7 @@ pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
 find_package(glfw3 3.3 REQUIRED)
 find_package(OpenGL REQUIRED COMPONENTS OpenGL)
 find_package(CLI11 REQUIRED)
-add_executable(dqmotion-studio main.cpp options.cpp mechanism_pane.cpp)
+add_executable(dqmotion-studio main.cpp options.cpp mechanism_pane.cpp segment_pane.cpp)
 target_link_libraries(dqmotion-studio PRIVATE dqm_studio_core PkgConfig::IMGUI glfw OpenGL::OpenGL
   ${CMAKE_DL_LIBS} CLI11::CLI11)
 target_compile_definitions(dqmotion-studio PRIVATE DQM_VERSION="${PROJECT_VERSION}")

@@ -346,12 +346,9 @@ bool Controller::pushFrame(const capture::LandmarkFrame& f) {
   }
   if (r.recorded) {
     ++edits_;
-    // Kept for the identity splits at the stop (the pixel landmarks are all they look at).
-    capture::LandmarkFrame slim = f;
-    slim.pose_world.reset();
-    slim.left_hand_world.reset();
-    slim.right_hand_world.reset();
-    rec_frames_.push_back(std::move(slim));
+    // Kept for the identity splits at the stop, and (world landmarks too) to record a segment
+    // again from its own frames when the tracker switched people (segments.cpp).
+    rec_frames_.push_back(f);
     if (frameRecorded) frameRecorded(f);
   }
   if (r.event == capture::GestureEvent::kRecordingStarted) message_ = "recording (gesture)";
@@ -527,28 +524,16 @@ void Controller::stopRecording() {
 }
 
 void Controller::finishRecording(const std::string& how) {
-  newCapture(recorder_->capture());
+  capture::Capture whole = recorder_->capture();
+  const capture::RecorderOptions used = recorder_->options();
   recorder_.reset();
   // One person, never two (issue 12 item 6): where the tracker switched people. The frames of a
   // dropped stop gesture are not part of the capture.
-  std::erase_if(rec_frames_, [&](const capture::LandmarkFrame& f) { return f.t > capture_->t_stop; });
+  std::erase_if(rec_frames_, [&](const capture::LandmarkFrame& f) { return f.t > whole.t_stop; });
   splits_ = capture::findIdentitySplits(rec_frames_);
-  capture::CaptureQuality q = capture::assessCapture(*capture_);
-  q.frames_read = rec_frames_.size();
-  q.splits = splits_.size();
-  quality_ = capture::describe(q);
+  keepSegments(std::move(whole), used);  // the capture: the longest segment; its quality report
   std::size_t warnings = 0;
   for (const auto& l : quality_) warnings += l.rfind("WARNING: ", 0) == 0 ? 1 : 0;
-  if (!splits_.empty()) {
-    std::ostringstream w;
-    w.setf(std::ios::fixed);
-    w.precision(2);
-    w << "WARNING: the tracker switched people " << splits_.size() << (splits_.size() == 1 ? " time" : " times")
-      << " during the recording (first at frame " << splits_.front().frame << ", t " << splits_.front().t
-      << " s: " << splits_.front().why << "); the poses before and after are different people";
-    quality_.push_back(w.str());
-    ++warnings;
-  }
   rec_frames_.clear();
   rec_frames_.shrink_to_fit();
   message_ = how + ": " + std::to_string(capture_->frames) + " frames, " + std::to_string(poseCount()) +
@@ -1026,9 +1011,14 @@ void Controller::recover() {
   const capture::RecorderOptions ropt = recorderOptions(byGesture);
   capture::Recorder rec(ropt);
   const auto frames = rep.frames();
-  if (frame == capture::PoseFrame::kCamera) {
-    // The journal's landmark frames carry no world landmarks (io/journal.hpp), so C cannot be
-    // placed again from them: the capture is the journaled poses and key positions themselves.
+  // A journal's frames carry their world landmarks (io/journal.hpp, frame bits 3-5), so a capture
+  // in C is placed again from them like one in W: pushed through the recorder, it gives what the
+  // uninterrupted recording gave (its key positions made at the stop included). A journal written
+  // before world landmarks were journaled cannot be placed again: its journaled poses are taken.
+  const bool world = std::any_of(frames.begin(), frames.end(), [](const capture::LandmarkFrame& f) {
+    return f.pose_world || f.left_hand_world || f.right_hand_world;
+  });
+  if (frame == capture::PoseFrame::kCamera && !world) {
     capture::Capture& c = rec.capture();
     c.camera = journalCamera;
     c.width = rep.meta.width;
@@ -1072,6 +1062,9 @@ void Controller::recover() {
   message_ = "recovered the unfinished recording: " + std::to_string(frames.size()) + " frames, " +
              std::to_string(poseCount()) + " poses, " + std::to_string(keyCount()) + " key positions (journal " +
              io::toString(rep.tail) + ")";
+  if (frame == capture::PoseFrame::kCamera)
+    message_ += world ? "; placed in frame C again from the journaled world landmarks"
+                      : "; in frame C as journaled (a journal without world landmarks)";
   if (rep.tail == io::JournalTail::Corrupt) {
     // Damaged inside: keep the whole file as it was, and make its good prefix the journal, so a
     // second crash recovers the same frames again.
@@ -1113,6 +1106,7 @@ void Controller::newCapture(capture::Capture c, std::vector<bool> timed) {
   mechanism.clear();  // a new capture: the Mechanism section synthesizes again (issue 18)
   selected_ = -1;
   ++edits_;
+  ++capture_serial_;  // the segments of an earlier recording no longer apply (segments.cpp)
   resetView();
 }
 
@@ -1619,8 +1613,10 @@ std::string Controller::wroteFiles(const std::vector<fs::path>& files) {
 
 std::string Controller::exportNote() const {
   // io's writers state the frame and units the tracks carry (io::TrackSet::frame): say it here too
-  if (!capture_ || capture_->frame != capture::PoseFrame::kCamera) return "";
-  return "; in frame C (metres" + (capture_->camera ? ", camera " + capture_->camera->source : std::string()) + ")";
+  // A recording the tracker split holds one segment (segments.cpp): the export says which.
+  const std::string seg = segments().size() > 1 ? "; segment " + segmentDescription() : std::string();
+  if (!capture_ || capture_->frame != capture::PoseFrame::kCamera) return seg;
+  return "; in frame C (metres" + (capture_->camera ? ", camera " + capture_->camera->source : std::string()) + ")" + seg;
 }
 
 std::vector<fs::path> Controller::exportCaptured(const fs::path& out) {
@@ -1862,6 +1858,9 @@ const char* Controller::scriptHelp() {
   export-keys OUT | export-captured OUT | export-motion TYPE OUT   (.csv .json .txt .trc .glb)
   export-scene OUT.glb     the capture, its key positions and every designed motion (glTF)
   export-video OUT.mp4         the 3D view as a video
+  segment longest|first|all|N  where the tracker switched people, the capture (designs, plots,
+                               exports) holds one segment, recorded again from its own frames
+                               (default longest), or all of them joined as recorded
   save-session OUT.json | open-session IN.json
   screenshot OUT.png | quit    (application only))";
 }
@@ -2020,6 +2019,7 @@ void Controller::runAction(const std::string& rawLine) {
   else if (a == "save-session") { need(1); saveSession(w[1]); message_ = "session saved to " + w[1] + exportNote(); }
   else if (a == "open-session") { need(1); openSession(w[1]); }
   else if (runMechanismAction(w)) {}
+  else if (runSegmentAction(w)) {}
   else if (shellAction && shellAction(a, w.size() > 1 ? w[1] : "")) {}
   else throw std::invalid_argument("unknown action '" + a + "' (see --help)");
 }

@@ -10,6 +10,7 @@
 #pragma once
 
 #include <array>
+#include <cstdint>
 #include <deque>
 #include <filesystem>
 #include <functional>
@@ -234,6 +235,37 @@ class Controller {
   const std::vector<std::string>& qualityReport() const { return quality_; }
   /// Where the tracker switched people during the last recording (capture::findIdentitySplits).
   const std::vector<capture::IdentitySplit>& identitySplits() const { return splits_; }
+
+  // ---- the segments of the last recording (issue 12 item 6: one person, never two) ----------
+  // segments.cpp. The identity splits cut a recording into segments; the capture (and so every
+  // design, plot and export) holds the chosen one, recorded again from its own frames only, so no
+  // key position, smoothing filter or PnP seed crosses a split; or, chosen explicitly, all of them
+  // joined as they were recorded (the CLI's --segment all). After a recording: the longest, as
+  // the CLI's default.
+  struct Segment {
+    std::size_t number = 0;                      ///< 1-based
+    std::size_t frames = 0;                      ///< recorded frames in it
+    std::int64_t firstFrame = 0, lastFrame = 0;  ///< source frame numbers of its first and last
+    double t0 = 0, t1 = 0;                       ///< s, its first and last frame's time
+    double duration() const { return t1 - t0; }  ///< s, first to last frame
+  };
+  /// The last recording's segments (one when nobody switched); empty when the capture is not a
+  /// recording of this controller (none yet, an import, a session, a recovered journal).
+  const std::vector<Segment>& segments() const;
+  const capture::SegmentChoice& segmentChoice() const { return seg_.choice; }
+  /// The number of the segment the capture holds (1-based); 0 when it holds all of them joined
+  /// or when there are no segments.
+  std::size_t shownSegment() const;
+  /// "2 of 3 (longest): frames 237 to 509, 273 of 795 frames" (capture::SegmentSelection);
+  /// "" without segments.
+  std::string segmentDescription() const;
+  /// One line per segment for the capture pane and print-segments: "segment 2: frames 200 to 359
+  /// (160 frames), t 6.667 to 11.967 s, 5.300 s (shown)".
+  std::vector<std::string> segmentLines() const;
+  /// The capture becomes the chosen segment (a new capture: its edits are replaced, as after a
+  /// recording). Throws std::invalid_argument while recording, without segments, or for a number
+  /// beyond them; the capture is then unchanged.
+  void chooseSegment(const capture::SegmentChoice& choice);
 
   // ---- the capture and its editing (row under the 3D view) -----------------------------------
   const capture::Capture* capture() const { return capture_.get(); }
@@ -460,6 +492,26 @@ class Controller {
   std::vector<capture::LandmarkFrame> rec_frames_;
   std::vector<std::string> quality_;
   std::vector<capture::IdentitySplit> splits_;
+  /// The last recording's segments (segments.cpp): its frames (with world landmarks, kept only
+  /// when it has splits) and options, to record a segment again; the whole capture as recorded.
+  struct SegmentState {
+    std::size_t capture = 0;  ///< capture_serial_ of the capture it belongs to (0 = none)
+    std::vector<capture::LandmarkFrame> frames;
+    capture::RecorderOptions options;
+    capture::Capture whole;
+    std::size_t read = 0;  ///< frames of the whole recording
+    std::vector<Segment> list;
+    capture::SegmentChoice choice;
+    capture::SegmentSelection selection;
+  };
+  SegmentState seg_;
+  std::size_t capture_serial_ = 0;  ///< bumps with every newCapture
+  /// At the stop: keeps the segments of `whole` (recorded from rec_frames_ with `options`), makes
+  /// the default segment the capture and assesses it.
+  void keepSegments(capture::Capture whole, const capture::RecorderOptions& options);
+  /// The capture from the segment `choice` picks, and its quality report.
+  void showSegment(const capture::SegmentChoice& choice);
+  bool runSegmentAction(const std::vector<std::string>& words);
   // The depth readout: its own framer (seeded frame to frame) and the last second per part.
   std::optional<capture::CameraFramer> depth_framer_;
   std::vector<DepthReadout> depth_;

@@ -42,6 +42,7 @@ using namespace dqm;
 using namespace dqm::studio;
 namespace dqm::studio {
 void mechanismSection(Controller& c, double viewAspect);  // mechanism_pane.cpp (issue 18 item 5)
+void segmentSection(Controller& c);                       // segment_pane.cpp (issue 12 item 6)
 }
 
 namespace {
@@ -62,6 +63,7 @@ saves. Shell script actions:
   open-media-paused INPUT            the same, paused before its first frame (then step / play)
   close-media | reconnect | list-cameras | print-status (the status line, on stdout)
   print-quality                      the last recording's quality report, 'quality: ' lines
+  print-segments                     its segments between identity splits, 'segments: ' lines
   wait-frames N                      wait until N more live frames arrived (or the source ends)
   wait-end                           wait until the live source ends or is lost, print its state
   wait SECONDS                       run the UI for SECONDS, playing the landmark source in real time
@@ -730,6 +732,7 @@ struct App {
     }
     if (ImGui::CollapsingHeader("Camera and depth", ImGuiTreeNodeFlags_DefaultOpen)) cameraSection();
     if (ImGui::CollapsingHeader("Quality of the last recording", ImGuiTreeNodeFlags_DefaultOpen)) qualitySection();
+    if (ImGui::CollapsingHeader("Segments (one person each)", ImGuiTreeNodeFlags_DefaultOpen)) segmentSection(c);
     if (ImGui::CollapsingHeader("Source", ImGuiTreeNodeFlags_DefaultOpen)) sourceSection();
     if (ImGui::CollapsingHeader("Motion Properties", ImGuiTreeNodeFlags_DefaultOpen)) {
       ImGui::Checkbox("Continuous Motion", &c.view.continuous);
@@ -1097,6 +1100,12 @@ int main(int argc, char** argv) {
     if (name == "print-quality") {
       if (app.c.qualityReport().empty()) std::printf("quality: no recording yet\n");
       for (const auto& l : app.c.qualityReport()) std::printf("quality: %s\n", l.c_str());
+      std::fflush(stdout);
+      return true;
+    }
+    if (name == "print-segments") {
+      if (app.c.segments().empty()) std::printf("segments: no recording yet\n");
+      for (const auto& l : app.c.segmentLines()) std::printf("segments: %s\n", l.c_str());
       std::fflush(stdout);
       return true;
     }
