@@ -488,7 +488,7 @@ class Controller {
   /// The recording's frame and intrinsics, fixed at its start (recorderOptions, the journal).
   capture::PoseFrame rec_frame_ = capture::PoseFrame::kPixels;
   std::optional<capture::CameraIntrinsics> rec_camera_;
-  /// The frames of the recording (without world landmarks): the identity splits at its stop.
+  /// The frames of the recording (with their world landmarks): the identity splits at its stop.
   std::vector<capture::LandmarkFrame> rec_frames_;
   std::vector<std::string> quality_;
   std::vector<capture::IdentitySplit> splits_;

@@ -1119,7 +1119,8 @@ TEST(ControllerCameraFrame, ASwitchOfPeopleIsAWarningAfterTheRecording) {
       << c.message();
   EXPECT_NE(c.statusLine().find("WARNING: the tracker switched people"), std::string::npos);
   EXPECT_EQ(c.qualityReport().back().rfind("WARNING: the tracker switched people", 0), 0u);
-  EXPECT_EQ(c.qualityReport()[1], "identity splits: 1");
+  // The capture holds the longest segment (segments_test.cpp): the report says which.
+  EXPECT_EQ(c.qualityReport()[1], "identity splits: 1; segment 2 of 2 (longest): frames 200 to 641, 442 of 642 frames");
 }
 
 TEST(ControllerCameraFrame, ARecordingInCIsRecoveredInCFromItsJournal) {
