@@ -77,8 +77,10 @@ void Controller::keepSegments(capture::Capture whole, const capture::RecorderOpt
 
 void Controller::showSegment(const capture::SegmentChoice& choice) {
   // One segment (nobody switched): its frames are not kept, and every choice is the whole.
-  const capture::SegmentSelection sel =
+  capture::SegmentSelection sel =
       seg_.frames.empty() ? seg_.selection : capture::selectSegment(seg_.frames, splits_, choice);
+  if (!seg_.frames.empty() && choice.kind == capture::SegmentChoice::Kind::kAll)  // the studio's words, not the CLI's
+    sel.description = "all " + std::to_string(sel.count) + " joined as recorded (the splits say they are different people)";
   capture::Capture c;
   if (seg_.frames.empty() || choice.kind == capture::SegmentChoice::Kind::kAll) {
     c = seg_.whole;  // one person throughout, or all segments joined: the recording as it was made

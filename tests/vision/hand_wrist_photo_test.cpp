@@ -22,7 +22,8 @@
 // wrist, each times Z / f, across the line of sight, and no depth noise of the hand enters it.
 // The tracker's first 0.5 s converge from the detection ROI (docs/camera_frame.md: the spine's
 // depth moves 10 cm): the bound applies from frame 15 on (the nearer view's left hand is 5.6-14 cm
-// off in frames 0-7, (c) above, the body's arm not yet settled).
+// off in frames 0-7 with its two wrists only 2-5 px apart in the image: the placements, (b) and
+// (c), had not settled).
 // Measured (printed; docs/camera_frame.md): the gap's median 3-37 mm, its maximum 11-47 mm, against
 // half palms of 44-51 mm. The hand's OWN depth (HandDepth::kOwn, printed too) lies 0.24-0.59 m beyond
 // the body's wrist on these hands (12-36 % of the distance), which is why small hands take the

@@ -206,6 +206,8 @@ TEST(ControllerSegments, ChoosingASegmentGivesDesignsAndExportsOfItsFramesOnly) 
   EXPECT_EQ(c.keyCount(), 3u);
   EXPECT_LT(c.capture()->tracks[0].key_positions.front().t, frames[kSwitchW].t);
   EXPECT_NE(c.qualityReport().back().find("all 2 segments are joined"), std::string::npos) << c.qualityReport().back();
+  EXPECT_EQ(c.segmentDescription(), "all 2 joined as recorded (the splits say they are different people)");
+  EXPECT_NE(c.message().find("segment all 2 joined as recorded"), std::string::npos) << c.message();
   for (const auto& l : c.segmentLines()) EXPECT_NE(l.find("(shown, joined)"), std::string::npos) << l;
   // And back to the default.
   c.runAction("segment longest");
