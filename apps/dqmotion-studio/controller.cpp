@@ -1614,9 +1614,11 @@ std::string Controller::wroteFiles(const std::vector<fs::path>& files) {
 std::string Controller::exportNote() const {
   // io's writers state the frame and units the tracks carry (io::TrackSet::frame): say it here too
   // A recording the tracker split holds one segment (segments.cpp): the export says which.
-  const std::string seg = segments().size() > 1 ? "; segment " + segmentDescription() : std::string();
+  const std::string seg =
+      segments().size() > 1 ? "; segment " + segmentDescription() : std::string();
   if (!capture_ || capture_->frame != capture::PoseFrame::kCamera) return seg;
-  return "; in frame C (metres" + (capture_->camera ? ", camera " + capture_->camera->source : std::string()) + ")" + seg;
+  return "; in frame C (metres" +
+         (capture_->camera ? ", camera " + capture_->camera->source : std::string()) + ")" + seg;
 }
 
 std::vector<fs::path> Controller::exportCaptured(const fs::path& out) {

@@ -732,7 +732,8 @@ struct App {
     }
     if (ImGui::CollapsingHeader("Camera and depth", ImGuiTreeNodeFlags_DefaultOpen)) cameraSection();
     if (ImGui::CollapsingHeader("Quality of the last recording", ImGuiTreeNodeFlags_DefaultOpen)) qualitySection();
-    if (ImGui::CollapsingHeader("Segments (one person each)", ImGuiTreeNodeFlags_DefaultOpen)) segmentSection(c);
+    if (ImGui::CollapsingHeader("Segments (one person each)", ImGuiTreeNodeFlags_DefaultOpen))
+      segmentSection(c);
     if (ImGui::CollapsingHeader("Source", ImGuiTreeNodeFlags_DefaultOpen)) sourceSection();
     if (ImGui::CollapsingHeader("Motion Properties", ImGuiTreeNodeFlags_DefaultOpen)) {
       ImGui::Checkbox("Continuous Motion", &c.view.continuous);

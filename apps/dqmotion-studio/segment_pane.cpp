@@ -27,7 +27,8 @@ void segmentSection(Controller& c) {
       c.setMessage(std::string("error: ") + e.what());
     }
   };
-  ImGui::TextWrapped("the tracker switched people: the capture, its designs and exports hold the chosen segment");
+  ImGui::TextWrapped(
+      "the tracker switched people: the capture, its designs and exports hold the chosen segment");
   ImGui::BeginDisabled(c.recording());
   const std::size_t shown = c.shownSegment();
   const auto lines = c.segmentLines();
@@ -41,13 +42,16 @@ void segmentSection(Controller& c) {
     }
     ImGui::PopID();
   }
-  if (ImGui::RadioButton("all, joined as recorded (different people in one trajectory)", shown == 0)) {
+  if (ImGui::RadioButton("all, joined as recorded (different people in one trajectory)",
+                         shown == 0)) {
     capture::SegmentChoice ch;
     ch.kind = capture::SegmentChoice::Kind::kAll;
     choose(ch);
   }
   if (ImGui::IsItemHovered())
-    ImGui::SetTooltip("as dqmotion capture --segment all: the motions then join the people on both sides of a split");
+    ImGui::SetTooltip(
+        "as dqmotion capture --segment all: the motions then join the people on both sides of a "
+        "split");
   if (ImGui::SmallButton("Longest")) choose(capture::SegmentChoice{});
   ImGui::EndDisabled();
 }

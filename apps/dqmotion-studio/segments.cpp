@@ -14,6 +14,7 @@
 #include <cstdio>
 #include <sstream>
 #include <stdexcept>
+#include <utility>
 
 #include "controller.hpp"
 
@@ -39,9 +40,13 @@ std::vector<std::string> Controller::segmentLines() const {
   const bool all = !segments().empty() && shown == 0;
   for (const Segment& s : segments()) {
     char b[256];
-    std::snprintf(b, sizeof b, "segment %zu: frames %lld to %lld (%zu frames), t %.3f to %.3f s, %.3f s%s", s.number,
-                  static_cast<long long>(s.firstFrame), static_cast<long long>(s.lastFrame), s.frames, s.t0, s.t1,
-                  s.duration(), all ? " (shown, joined)" : s.number == shown ? " (shown)" : "");
+    std::snprintf(b, sizeof b,
+                  "segment %zu: frames %lld to %lld (%zu frames), t %.3f to %.3f s, %.3f s%s",
+                  s.number, static_cast<long long>(s.firstFrame),
+                  static_cast<long long>(s.lastFrame), s.frames, s.t0, s.t1, s.duration(),
+                  all                 ? " (shown, joined)"
+                  : s.number == shown ? " (shown)"
+                                      : "");
     out.emplace_back(b);
   }
   return out;
@@ -66,12 +71,15 @@ void Controller::keepSegments(capture::Capture whole, const capture::RecorderOpt
   for (const auto& sp : splits_) add(sp.index);
   add(rec_frames_.size());
   seg_.options = options;
-  seg_.options.control = capture::StartStop::kCommand;  // a segment runs from its first frame to its last
+  seg_.options.control =
+      capture::StartStop::kCommand;  // a segment runs from its first frame to its last
   seg_.whole = std::move(whole);
-  if (!splits_.empty()) seg_.frames = rec_frames_;  // to record a segment again; not needed for one
   seg_.read = rec_frames_.size();
   seg_.choice = capture::SegmentChoice{};  // the longest
   seg_.selection = capture::selectSegment(rec_frames_, splits_, seg_.choice);
+  if (!splits_.empty())
+    seg_.frames = std::move(rec_frames_);  // to record a segment again; not needed for one
+  rec_frames_.clear();
   showSegment(seg_.choice);
 }
 
@@ -79,8 +87,10 @@ void Controller::showSegment(const capture::SegmentChoice& choice) {
   // One segment (nobody switched): its frames are not kept, and every choice is the whole.
   capture::SegmentSelection sel =
       seg_.frames.empty() ? seg_.selection : capture::selectSegment(seg_.frames, splits_, choice);
-  if (!seg_.frames.empty() && choice.kind == capture::SegmentChoice::Kind::kAll)  // the studio's words, not the CLI's
-    sel.description = "all " + std::to_string(sel.count) + " joined as recorded (the splits say they are different people)";
+  if (!seg_.frames.empty() &&
+      choice.kind == capture::SegmentChoice::Kind::kAll)  // the studio's words, not the CLI's
+    sel.description = "all " + std::to_string(sel.count) +
+                      " joined as recorded (the splits say they are different people)";
   capture::Capture c;
   if (seg_.frames.empty() || choice.kind == capture::SegmentChoice::Kind::kAll) {
     c = seg_.whole;  // one person throughout, or all segments joined: the recording as it was made
@@ -106,12 +116,14 @@ void Controller::showSegment(const capture::SegmentChoice& choice) {
     std::ostringstream w;
     w.setf(std::ios::fixed);
     w.precision(2);
-    w << "WARNING: the tracker switched people " << splits_.size() << (splits_.size() == 1 ? " time" : " times")
-      << " during the recording (first at frame " << splits_.front().frame << ", t " << splits_.front().t
-      << " s: " << splits_.front().why << "); the poses before and after are different people: "
+    w << "WARNING: the tracker switched people " << splits_.size()
+      << (splits_.size() == 1 ? " time" : " times") << " during the recording (first at frame "
+      << splits_.front().frame << ", t " << splits_.front().t << " s: " << splits_.front().why
+      << "); the poses before and after are different people: "
       << (choice.kind == capture::SegmentChoice::Kind::kAll
               ? "all " + std::to_string(seg_.list.size()) + " segments are joined"
-              : "the capture holds segment " + std::to_string(sel.first + 1) + " of " + std::to_string(seg_.list.size()))
+              : "the capture holds segment " + std::to_string(sel.first + 1) + " of " +
+                    std::to_string(seg_.list.size()))
       << " (segment N | all to choose)";
     quality_.push_back(w.str());
   }
@@ -120,22 +132,27 @@ void Controller::showSegment(const capture::SegmentChoice& choice) {
 void Controller::chooseSegment(const capture::SegmentChoice& choice) {
   if (recording()) throw std::invalid_argument("segment: stop recording first");
   if (segments().empty())
-    throw std::invalid_argument("segment: the capture is not a recording of this session (record one first)");
-  if (choice.kind == capture::SegmentChoice::Kind::kNumber && (choice.number < 1 || choice.number > seg_.list.size()))
+    throw std::invalid_argument(
+        "segment: the capture is not a recording of this session (record one first)");
+  if (choice.kind == capture::SegmentChoice::Kind::kNumber &&
+      (choice.number < 1 || choice.number > seg_.list.size()))
     throw std::invalid_argument("segment " + choice.toString() + ": the recording has " +
-                                std::to_string(seg_.list.size()) + (seg_.list.size() == 1 ? " segment" : " segments"));
+                                std::to_string(seg_.list.size()) +
+                                (seg_.list.size() == 1 ? " segment" : " segments"));
   showSegment(choice);
-  message_ = "segment " + seg_.selection.description + ": " + std::to_string(poseCount()) + " poses, " +
-             std::to_string(keyCount()) + " key positions";
+  message_ = "segment " + seg_.selection.description + ": " + std::to_string(poseCount()) +
+             " poses, " + std::to_string(keyCount()) + " key positions";
   if (splits_.empty()) message_ += " (nobody switched: the whole recording)";
 }
 
 bool Controller::runSegmentAction(const std::vector<std::string>& w) {
   if (w.empty() || w[0] != "segment") return false;
-  if (w.size() != 2) throw std::invalid_argument("segment: expected one of longest, first, all or a number N >= 1");
+  if (w.size() != 2)
+    throw std::invalid_argument("segment: expected one of longest, first, all or a number N >= 1");
   const auto choice = capture::SegmentChoice::parse(w[1]);
   if (!choice)
-    throw std::invalid_argument("segment: expected one of longest, first, all or a number N >= 1, got '" + w[1] + "'");
+    throw std::invalid_argument(
+        "segment: expected one of longest, first, all or a number N >= 1, got '" + w[1] + "'");
   chooseSegment(*choice);
   return true;
 }

@@ -25,9 +25,9 @@
 // off in frames 0-7 with its two wrists only 2-5 px apart in the image: the placements, (b) and
 // (c), had not settled).
 // Measured (printed; docs/camera_frame.md): the gap's median 3-37 mm, its maximum 11-47 mm, against
-// half palms of 44-51 mm. The hand's OWN depth (HandDepth::kOwn, printed too) lies 0.24-0.59 m beyond
-// the body's wrist on these hands (12-36 % of the distance), which is why small hands take the
-// body's. The basketball photos' hands (~10 px across) are not checked: the two models' wrists
+// half palms of 44-51 mm. The hand's OWN depth (HandDepth::kOwn, printed too) lies 0.24-0.59 m
+// beyond the body's wrist on these hands (12-36 % of the distance), which is why small hands take
+// the body's. The basketball photos' hands (~10 px across) are not checked: the two models' wrists
 // there are 2-35 px apart in the image (a known limit, still_sequence_test.cpp).
 #include <gtest/gtest.h>
 
@@ -47,7 +47,7 @@ namespace {
 using namespace capture;
 namespace vt = testing;
 
-constexpr int kFrames = 150;       // 5 s at 30 fps
+constexpr int kFrames = 150;           // 5 s at 30 fps
 constexpr std::int64_t kSettled = 15;  // the tracker's first 0.5 s converge (see above)
 
 const std::vector<LandmarkFrame>& tracked(const vt::StillPhoto& p) {
@@ -94,7 +94,8 @@ std::vector<WristGap> measure(const std::vector<LandmarkFrame>& frames, Hand h, 
     g.gap = d.norm();
     g.farther = d.dot(ray);
     g.across = (d - g.farther * ray).norm();
-    g.imagePx = std::hypot(((*img)[0].x - (*f.pose)[wi].x) * f.width, ((*img)[0].y - (*f.pose)[wi].y) * f.height);
+    g.imagePx = std::hypot(((*img)[0].x - (*f.pose)[wi].x) * f.width,
+                           ((*img)[0].y - (*f.pose)[wi].y) * f.height);
     g.palm = (P9 - P0).norm();
     g.origin = std::abs((P9 - W).norm() - g.palm);
     g.distance = W.norm();
@@ -130,16 +131,20 @@ void print(const std::string& what, const std::vector<WristGap>& g) {
     all = std::max(all, e.gap);
   }
   std::printf(
-      "%-34s %3zu frames (%3zu depth from the body), distance %.3f m, half palm %.4f m; from frame %lld: wrist gap "
-      "|P0-W| median %.4f max %.4f m (across %.4f / %.4f, farther %+.4f m median), image gap median %.2f max %.2f "
+      "%-34s %3zu frames (%3zu depth from the body), distance %.3f m, half palm %.4f m; from frame "
+      "%lld: wrist gap "
+      "|P0-W| median %.4f max %.4f m (across %.4f / %.4f, farther %+.4f m median), image gap "
+      "median %.2f max %.2f "
       "px, | |P9-W| - |P9-P0| | max %.4f m; all frames: gap max %.4f m\n",
       what.c_str(), g.size(), fromBody, med([](const WristGap& e) { return e.distance; }),
       med([](const WristGap& e) { return e.palm / 2; }), static_cast<long long>(kSettled),
       med([](const WristGap& e) { return e.gap; }), mx([](const WristGap& e) { return e.gap; }),
-      med([](const WristGap& e) { return e.across; }), mx([](const WristGap& e) { return e.across; }),
-      med([](const WristGap& e) { return e.farther; }), med([](const WristGap& e) { return e.imagePx; }),
-      mx([](const WristGap& e) { return e.imagePx; }), mx([](const WristGap& e) { return e.origin; }),
-      all);
+      med([](const WristGap& e) { return e.across; }),
+      mx([](const WristGap& e) { return e.across; }),
+      med([](const WristGap& e) { return e.farther; }),
+      med([](const WristGap& e) { return e.imagePx; }),
+      mx([](const WristGap& e) { return e.imagePx; }),
+      mx([](const WristGap& e) { return e.origin; }), all);
 }
 
 #if defined(__SANITIZE_ADDRESS__)

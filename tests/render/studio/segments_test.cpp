@@ -36,7 +36,9 @@ using namespace dqm::studio;
 
 namespace {
 
-fs::path tmpDir() { return dqm::testing::scratchDir("studio_test"); }
+fs::path tmpDir() {
+  return dqm::testing::scratchDir("studio_test");
+}
 
 constexpr std::size_t kSwitchW = 200;  // makeSequence(): 642 frames at 30 fps
 
@@ -53,12 +55,14 @@ std::vector<capture::LandmarkFrame> twoPeopleW() {
   return frames;
 }
 
-std::vector<capture::LandmarkFrame> slice(const std::vector<capture::LandmarkFrame>& f, std::size_t b, std::size_t e) {
+std::vector<capture::LandmarkFrame> slice(const std::vector<capture::LandmarkFrame>& f,
+                                          std::size_t b, std::size_t e) {
   return {f.begin() + static_cast<std::ptrdiff_t>(b), f.begin() + static_cast<std::ptrdiff_t>(e)};
 }
 
 /// What recording `frames` alone gives, with the same settings (`setup`: script actions).
-capture::Capture recordedAlone(const std::vector<capture::LandmarkFrame>& frames, const std::vector<std::string>& setup) {
+capture::Capture recordedAlone(const std::vector<capture::LandmarkFrame>& frames,
+                               const std::vector<std::string>& setup) {
   Controller c;
   c.setLandmarks(frames, "alone.jsonl");
   for (const auto& a : setup) c.runAction(a);
@@ -67,7 +71,8 @@ capture::Capture recordedAlone(const std::vector<capture::LandmarkFrame>& frames
   return c.capture() ? *c.capture() : capture::Capture{};
 }
 
-void expectSamePose(const capture::PoseSample& a, const capture::PoseSample& b, const std::string& what) {
+void expectSamePose(const capture::PoseSample& a, const capture::PoseSample& b,
+                    const std::string& what) {
   EXPECT_EQ(a.frame, b.frame) << what;
   EXPECT_EQ(a.t, b.t) << what;
   EXPECT_EQ(a.pose.array(), b.pose.array()) << what;  // bit for bit
@@ -84,7 +89,8 @@ void expectSameCapture(const capture::Capture& a, const capture::Capture& b) {
     const auto &x = a.tracks[t], &y = b.tracks[t];
     ASSERT_EQ(x.part, y.part);
     ASSERT_EQ(x.poses.size(), y.poses.size()) << "track " << t;
-    for (std::size_t k = 0; k < x.poses.size(); ++k) expectSamePose(x.poses[k], y.poses[k], "pose " + std::to_string(k));
+    for (std::size_t k = 0; k < x.poses.size(); ++k)
+      expectSamePose(x.poses[k], y.poses[k], "pose " + std::to_string(k));
     ASSERT_EQ(x.recorded.size(), y.recorded.size());
     for (std::size_t k = 0; k < x.recorded.size(); ++k)
       expectSamePose(x.recorded[k], y.recorded[k], "recorded " + std::to_string(k));
@@ -95,7 +101,9 @@ void expectSameCapture(const capture::Capture& a, const capture::Capture& b) {
   }
 }
 
-bool sameBits(const DualQuaternion& a, const DualQuaternion& b) { return a.array() == b.array(); }
+bool sameBits(const DualQuaternion& a, const DualQuaternion& b) {
+  return a.array() == b.array();
+}
 
 }  // namespace
 
@@ -137,14 +145,18 @@ TEST(ControllerSegments, ListsTheSegmentsAndHoldsTheLongestRecordedAlone) {
   const auto lines = c.segmentLines();
   ASSERT_EQ(lines.size(), 2u);
   EXPECT_EQ(lines[0], "segment 1: frames 0 to 199 (200 frames), t 0.000 to 6.633 s, 6.633 s");
-  EXPECT_EQ(lines[1], "segment 2: frames 200 to 641 (442 frames), t 6.667 to 21.367 s, 14.700 s (shown)");
+  EXPECT_EQ(lines[1],
+            "segment 2: frames 200 to 641 (442 frames), t 6.667 to 21.367 s, 14.700 s (shown)");
   // The quality report is the shown segment's, of the whole recording's frames.
   ASSERT_GE(c.qualityReport().size(), 2u);
-  EXPECT_EQ(c.qualityReport()[0].rfind("frames: 642 read, 442 recorded", 0), 0u) << c.qualityReport()[0];
-  EXPECT_EQ(c.qualityReport()[1], "identity splits: 1; segment 2 of 2 (longest): frames 200 to 641, 442 of 642 frames");
+  EXPECT_EQ(c.qualityReport()[0].rfind("frames: 642 read, 442 recorded", 0), 0u)
+      << c.qualityReport()[0];
+  EXPECT_EQ(c.qualityReport()[1],
+            "identity splits: 1; segment 2 of 2 (longest): frames 200 to 641, 442 of 642 frames");
   EXPECT_NE(c.qualityReport().back().find("the capture holds segment 2 of 2"), std::string::npos)
       << c.qualityReport().back();
-  EXPECT_NE(c.message().find("WARNING: the tracker switched people 1 time"), std::string::npos) << c.message();
+  EXPECT_NE(c.message().find("WARNING: the tracker switched people 1 time"), std::string::npos)
+      << c.message();
 }
 
 TEST(ControllerSegments, ChoosingASegmentGivesDesignsAndExportsOfItsFramesOnly) {
@@ -162,7 +174,8 @@ TEST(ControllerSegments, ChoosingASegmentGivesDesignsAndExportsOfItsFramesOnly) 
   EXPECT_EQ(c.segmentChoice().kind, capture::SegmentChoice::Kind::kNumber);
   expectSameCapture(*c.capture(), recordedAlone(slice(frames, 0, kSwitchW), setup));
   EXPECT_EQ(c.keyCount(), 1u);
-  EXPECT_NE(c.message().find("segment 1 of 2 (1): frames 0 to 199, 200 of 642 frames"), std::string::npos)
+  EXPECT_NE(c.message().find("segment 1 of 2 (1): frames 0 to 199, 200 of 642 frames"),
+            std::string::npos)
       << c.message();
   EXPECT_EQ(c.segmentLines()[0].substr(c.segmentLines()[0].size() - 7), "(shown)");
   const fs::path poses1 = tmpDir() / "segment1.csv";
@@ -205,10 +218,13 @@ TEST(ControllerSegments, ChoosingASegmentGivesDesignsAndExportsOfItsFramesOnly) 
   EXPECT_EQ(c.poseCount(), frames.size());
   EXPECT_EQ(c.keyCount(), 3u);
   EXPECT_LT(c.capture()->tracks[0].key_positions.front().t, frames[kSwitchW].t);
-  EXPECT_NE(c.qualityReport().back().find("all 2 segments are joined"), std::string::npos) << c.qualityReport().back();
-  EXPECT_EQ(c.segmentDescription(), "all 2 joined as recorded (the splits say they are different people)");
+  EXPECT_NE(c.qualityReport().back().find("all 2 segments are joined"), std::string::npos)
+      << c.qualityReport().back();
+  EXPECT_EQ(c.segmentDescription(),
+            "all 2 joined as recorded (the splits say they are different people)");
   EXPECT_NE(c.message().find("segment all 2 joined as recorded"), std::string::npos) << c.message();
-  for (const auto& l : c.segmentLines()) EXPECT_NE(l.find("(shown, joined)"), std::string::npos) << l;
+  for (const auto& l : c.segmentLines())
+    EXPECT_NE(l.find("(shown, joined)"), std::string::npos) << l;
   // And back to the default.
   c.runAction("segment longest");
   EXPECT_EQ(c.shownSegment(), 2u);
@@ -226,7 +242,8 @@ TEST(ControllerSegments, BadChoicesAreRefusedAndChangeNothing) {
   const fs::path csv = tmpDir() / "segments_import.csv";
   c.runAction("export-captured " + csv.string());
   const capture::Capture before = *c.capture();
-  for (const char* bad : {"segment 3", "segment 0", "segment -1", "segment two", "segment", "segment 1 2", "segment 1.5"}) {
+  for (const char* bad : {"segment 3", "segment 0", "segment -1", "segment two", "segment",
+                          "segment 1 2", "segment 1.5"}) {
     SCOPED_TRACE(bad);
     EXPECT_THROW(c.runAction(bad), std::invalid_argument);
     expectSameCapture(*c.capture(), before);
@@ -235,7 +252,8 @@ TEST(ControllerSegments, BadChoicesAreRefusedAndChangeNothing) {
   try {
     c.runAction("segment 3");
   } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("the recording has 2 segments"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("the recording has 2 segments"), std::string::npos)
+        << e.what();
   }
   // Not while recording.
   c.runAction("rewind");
@@ -258,7 +276,8 @@ TEST(ControllerSegments, OnePersonThroughoutIsOneSegmentAndChangesNothing) {
   c.runAction("record-all");
   EXPECT_TRUE(c.identitySplits().empty());
   ASSERT_EQ(c.segments().size(), 1u);
-  EXPECT_EQ(c.segmentLines().at(0), "segment 1: frames 0 to 641 (642 frames), t 0.000 to 21.367 s, 21.367 s (shown)");
+  EXPECT_EQ(c.segmentLines().at(0),
+            "segment 1: frames 0 to 641 (642 frames), t 0.000 to 21.367 s, 21.367 s (shown)");
   EXPECT_EQ(c.segmentDescription(), "1 of 1 (one person throughout)");
   EXPECT_EQ(c.exportNote(), "");  // nothing to say in W without splits
   const capture::Capture whole = *c.capture();
@@ -270,7 +289,8 @@ TEST(ControllerSegments, OnePersonThroughoutIsOneSegmentAndChangesNothing) {
   EXPECT_NE(c.message().find("nobody switched"), std::string::npos) << c.message();
   EXPECT_THROW(c.runAction("segment 2"), std::invalid_argument);
   // The quality report has no splits line, as before segments existed.
-  for (const auto& l : c.qualityReport()) EXPECT_EQ(l.find("identity splits"), std::string::npos) << l;
+  for (const auto& l : c.qualityReport())
+    EXPECT_EQ(l.find("identity splits"), std::string::npos) << l;
 }
 
 // ---- in the camera frame C: nothing blended across the split ---------------------------------
@@ -313,7 +333,8 @@ TEST(ControllerSegments, InTheCameraFrameTheSmoothingNeverCrossesTheSplit) {
   const capture::Capture alone = recordedAlone(slice(frames, kSwitchC, frames.size()), setup);
   expectSameCapture(*c.capture(), alone);
   EXPECT_EQ(c.keyCount(), 1u);
-  EXPECT_NE(c.exportNote().find("in frame C (metres, camera fov 60 deg (default)); segment 2 of 2"), std::string::npos)
+  EXPECT_NE(c.exportNote().find("in frame C (metres, camera fov 60 deg (default)); segment 2 of 2"),
+            std::string::npos)
       << c.exportNote();
   const DualQuaternion first2 = c.capture()->tracks[0].poses.front().pose;
 
@@ -322,11 +343,13 @@ TEST(ControllerSegments, InTheCameraFrameTheSmoothingNeverCrossesTheSplit) {
   // (its derivative is itself low-passed, so the cutoff has not risen yet): more than 1 cm short.
   c.runAction("segment all");
   const auto& joined = c.capture()->tracks[0].poses;
-  const auto at = std::find_if(joined.begin(), joined.end(),
-                               [](const capture::PoseSample& p) { return p.frame == static_cast<std::int64_t>(kSwitchC); });
+  const auto at = std::find_if(joined.begin(), joined.end(), [](const capture::PoseSample& p) {
+    return p.frame == static_cast<std::int64_t>(kSwitchC);
+  });
   ASSERT_NE(at, joined.end());
   const double gap = (translation(at->pose) - translation(first2)).norm();
-  EXPECT_GT(gap, 0.01) << "joined, the first pose after the split is " << gap << " m from the second person's";
+  EXPECT_GT(gap, 0.01) << "joined, the first pose after the split is " << gap
+                       << " m from the second person's";
   EXPECT_LT(gap, 0.17 + 1e-3);
 }
 
@@ -365,7 +388,8 @@ TEST(ControllerSegments, ARecordingInCRecoveredFromItsJournalEqualsTheUninterrup
   constexpr std::size_t kCrashAt = 320;  // both pauses held 4 s or more: 2 keys
   for (const bool smooth : {false, true}) {
     SCOPED_TRACE(smooth ? "smoothing on" : "smoothing off");
-    const std::vector<std::string> setup{"frame camera", "fov 55", smooth ? "smooth on" : "smooth off",
+    const std::vector<std::string> setup{"frame camera", "fov 55",
+                                         smooth ? "smooth on" : "smooth off",
                                          "capture key-position spatial"};
     const fs::path j = tmpDir() / (smooth ? "recover-c-smooth.dqj" : "recover-c.dqj");
     {
@@ -391,7 +415,8 @@ TEST(ControllerSegments, ARecordingInCRecoveredFromItsJournalEqualsTheUninterrup
     r.setJournalPath(j);
     ASSERT_TRUE(r.pendingRecovery());
     r.recover();
-    EXPECT_NE(r.message().find("placed in frame C again from the journaled world landmarks"), std::string::npos)
+    EXPECT_NE(r.message().find("placed in frame C again from the journaled world landmarks"),
+              std::string::npos)
         << r.message();
     ASSERT_NE(r.capture(), nullptr);
     ASSERT_EQ(r.capture()->frame, capture::PoseFrame::kCamera);
@@ -410,7 +435,8 @@ TEST(ControllerSegments, ARecordingInCRecoveredFromItsJournalEqualsTheUninterrup
     ASSERT_EQ(journaled.size(), 2u);
     bool anyDiffers = false;
     for (std::size_t i = 0; i < journaled.size(); ++i)
-      anyDiffers = anyDiffers || !sameBits(journaled[i].pose, u.capture()->tracks[0].key_positions[i].pose);
+      anyDiffers =
+          anyDiffers || !sameBits(journaled[i].pose, u.capture()->tracks[0].key_positions[i].pose);
     EXPECT_TRUE(anyDiffers);
     r.discardRecovery();
   }
