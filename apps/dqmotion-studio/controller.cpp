@@ -1042,13 +1042,17 @@ void Controller::recover() {
     c.frames = static_cast<std::size_t>(
         std::count_if(frames.begin(), frames.end(), [&](const capture::LandmarkFrame& f) { return f.t >= t0; }));
   } else {
+    rec_frames_.clear();
     if (!byGesture) rec.start(startT);
     bool stoppedByGesture = false;
-    for (const auto& f : frames)
-      if (rec.push(f).event == capture::GestureEvent::kRecordingStopped) {
+    for (const auto& f : frames) {
+      const capture::PushResult pr = rec.push(f);
+      if (pr.recorded) rec_frames_.push_back(f);  // for the identity splits, as at a stop
+      if (pr.event == capture::GestureEvent::kRecordingStopped) {
         stoppedByGesture = true;
         break;
       }
+    }
     if (!stoppedByGesture && rec.recording()) rec.stop(frames.empty() ? startT : frames.back().t);
   }
   history_ = frames;
@@ -1056,7 +1060,17 @@ void Controller::recover() {
   resetDepth();
   if (!frames.empty()) live_ = frames.back();
   source_ = rep.meta.source;
-  newCapture(rec.capture());
+  if (rec_frames_.empty()) {
+    splits_.clear();
+    newCapture(rec.capture());
+  } else {
+    // One person, never two, in a recovered recording too: its segments as at a stop (segments.cpp).
+    const double stop = rec.capture().t_stop;
+    std::erase_if(rec_frames_, [&](const capture::LandmarkFrame& f) { return f.t > stop; });
+    splits_ = capture::findIdentitySplits(rec_frames_);
+    keepSegments(rec.capture(), ropt);
+    rec_frames_.clear();
+  }
   const fs::path journal = pending_->path;
   pending_.reset();
   message_ = "recovered the unfinished recording: " + std::to_string(frames.size()) + " frames, " +
@@ -1065,6 +1079,7 @@ void Controller::recover() {
   if (frame == capture::PoseFrame::kCamera)
     message_ += world ? "; placed in frame C again from the journaled world landmarks"
                       : "; in frame C as journaled (a journal without world landmarks)";
+  if (!splits_.empty() && !quality_.empty()) message_ += "; " + quality_.back();  // the switch of people
   if (rep.tail == io::JournalTail::Corrupt) {
     // Damaged inside: keep the whole file as it was, and make its good prefix the journal, so a
     // second crash recovers the same frames again.

@@ -60,13 +60,16 @@ std::vector<capture::LandmarkFrame> slice(const std::vector<capture::LandmarkFra
   return {f.begin() + static_cast<std::ptrdiff_t>(b), f.begin() + static_cast<std::ptrdiff_t>(e)};
 }
 
-/// What recording `frames` alone gives, with the same settings (`setup`: script actions).
+/// What recording `frames` alone gives, with the same settings (`setup`: script actions; `after`:
+/// actions after the recording, e.g. a segment choice).
 capture::Capture recordedAlone(const std::vector<capture::LandmarkFrame>& frames,
-                               const std::vector<std::string>& setup) {
+                               const std::vector<std::string>& setup,
+                               const std::vector<std::string>& after = {}) {
   Controller c;
   c.setLandmarks(frames, "alone.jsonl");
   for (const auto& a : setup) c.runAction(a);
   c.runAction("record-all");
+  for (const auto& a : after) c.runAction(a);
   EXPECT_NE(c.capture(), nullptr);
   return c.capture() ? *c.capture() : capture::Capture{};
 }
@@ -440,4 +443,38 @@ TEST(ControllerSegments, ARecordingInCRecoveredFromItsJournalEqualsTheUninterrup
     EXPECT_TRUE(anyDiffers);
     r.discardRecovery();
   }
+}
+
+TEST(ControllerSegments, ARecoveredRecordingIsCutAtItsSplitsToo) {
+  const auto frames = twoPeopleW();
+  constexpr std::size_t kCrashAt = 500;  // segments of 200 and 300 frames
+  const std::vector<std::string> setup{"capture key-position planar"};
+  const fs::path j = tmpDir() / "recover-two-people.dqj";
+  {
+    Controller c;
+    c.setJournalPath(j);
+    c.setLandmarks(frames, "two-people.jsonl");
+    for (const auto& a : setup) c.runAction(a);
+    c.runAction("record");
+    c.advance(kCrashAt);
+    ASSERT_TRUE(c.recording());
+  }  // dropped mid-recording
+  Controller r;
+  r.setJournalPath(j);
+  ASSERT_TRUE(r.pendingRecovery());
+  r.recover();
+  ASSERT_EQ(r.identitySplits().size(), 1u);
+  EXPECT_EQ(r.identitySplits()[0].frame, static_cast<std::int64_t>(kSwitchW));
+  ASSERT_EQ(r.segments().size(), 2u);
+  EXPECT_EQ(r.segments()[1].frames, kCrashAt - kSwitchW);
+  EXPECT_EQ(r.shownSegment(), 2u);  // the longest
+  expectSameCapture(*r.capture(), recordedAlone(slice(frames, kSwitchW, kCrashAt), setup));
+  EXPECT_NE(r.message().find("WARNING: the tracker switched people 1 time"), std::string::npos)
+      << r.message();
+  r.runAction("segment 1");
+  expectSameCapture(*r.capture(), recordedAlone(slice(frames, 0, kSwitchW), setup));
+  r.runAction("segment all");  // the recording as it was made, joined
+  expectSameCapture(*r.capture(),
+                    recordedAlone(slice(frames, 0, kCrashAt), setup, {"segment all"}));
+  r.discardRecovery();
 }
