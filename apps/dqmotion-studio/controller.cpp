@@ -9,6 +9,7 @@
 #include <sstream>
 #include <stdexcept>
 #include <system_error>
+#include <utility>
 
 #include "dqm/io/calibration_file.hpp"
 #include "dqm/io/convert.hpp"
@@ -352,6 +353,7 @@ bool Controller::pushFrame(const capture::LandmarkFrame& f) {
     slim.left_hand_world.reset();
     slim.right_hand_world.reset();
     rec_frames_.push_back(std::move(slim));
+    rec_body_.push_back(f);  // whole, for the body exports
     if (frameRecorded) frameRecorded(f);
   }
   if (r.event == capture::GestureEvent::kRecordingStarted) message_ = "recording (gesture)";
@@ -504,6 +506,7 @@ void Controller::startRecording(bool byGesture) {
   const capture::RecorderOptions opt = recorderOptions(byGesture);
   recorder_ = std::make_unique<capture::Recorder>(opt);
   rec_frames_.clear();
+  rec_body_.clear();
   const double t = cursor_ < frames_.size() ? frames_[cursor_].t : live_ ? live_->t : 0.0;
   const std::string where = plan.frame == capture::PoseFrame::kCamera
                                 ? " in frame C (m), camera " + plan.camera->source
@@ -529,6 +532,9 @@ void Controller::stopRecording() {
 void Controller::finishRecording(const std::string& how) {
   newCapture(recorder_->capture());
   recorder_.reset();
+  capture_body_ = std::move(rec_body_);  // the body exports' frames, without a dropped stop gesture
+  rec_body_.clear();
+  std::erase_if(capture_body_, [&](const capture::LandmarkFrame& f) { return f.t > capture_->t_stop; });
   // One person, never two (issue 12 item 6): where the tracker switched people. The frames of a
   // dropped stop gesture are not part of the capture.
   std::erase_if(rec_frames_, [&](const capture::LandmarkFrame& f) { return f.t > capture_->t_stop; });
@@ -1067,6 +1073,8 @@ void Controller::recover() {
   if (!frames.empty()) live_ = frames.back();
   source_ = rep.meta.source;
   newCapture(rec.capture());
+  for (const auto& f : frames)  // the body exports' frames: those of the recovered recording
+    if (f.t >= capture_->t_start && f.t <= capture_->t_stop) capture_body_.push_back(f);
   const fs::path journal = pending_->path;
   pending_.reset();
   message_ = "recovered the unfinished recording: " + std::to_string(frames.size()) + " frames, " +
@@ -1113,6 +1121,7 @@ void Controller::newCapture(capture::Capture c, std::vector<bool> timed) {
   mechanism.clear();  // a new capture: the Mechanism section synthesizes again (issue 18)
   selected_ = -1;
   ++edits_;
+  capture_body_.clear();  // set again by finishRecording / recover for a recording
   resetView();
 }
 
@@ -1720,6 +1729,12 @@ void Controller::saveSession(const fs::path& path) {
       s.landmark_file = fs::absolute(source_).string();
     else
       s.landmarks = frames_;
+  } else if (!capture_body_.empty()) {
+    // A live recording's landmark frames (with world landmarks) go with it: the session reopens
+    // as their landmark source, and `dqmotion export SESSION -o x.bvh` reads them too.
+    s.source.width = capture_body_.front().width;
+    s.source.height = capture_body_.front().height;
+    s.landmarks = capture_body_;
   }
   std::string base;
   for (const auto& c : s.captures)
@@ -1861,6 +1876,11 @@ const char* Controller::scriptHelp() {
   view front|side|top|iso | orbit DX DY | pan DX DY | zoom FACTOR
   export-keys OUT | export-captured OUT | export-motion TYPE OUT   (.csv .json .txt .trc .glb)
   export-scene OUT.glb     the capture, its key positions and every designed motion (glTF)
+  export-body OUT [ANGLES]     the body from the last recording's landmark frames (else the
+                               landmark source's): .bvh skeleton, .trc the 33 landmarks, .mot/.sto
+                               joint angles (ANGLES: e.g. knee_flexion_r,elbow_flexion_l; default
+                               all), as `dqmotion export` writes them, in the studio's frame
+                               (camera frame C in metres by default; the files say which)
   export-video OUT.mp4         the 3D view as a video
   save-session OUT.json | open-session IN.json
   screenshot OUT.png | quit    (application only))";
@@ -2009,6 +2029,17 @@ void Controller::runAction(const std::string& rawLine) {
   else if (a == "zoom") { need(1); camera.zoom(toDouble(w[1], "zoom")); }
   else if (a == "export-keys") { need(1); message_ = wroteFiles(exportKeyPositions(w[1])) + exportNote(); }
   else if (a == "export-captured") { need(1); message_ = wroteFiles(exportCaptured(w[1])) + exportNote(); }
+  else if (a == "export-body") {
+    need(1);
+    std::vector<std::string> angles;
+    if (w.size() > 2) {
+      std::string item;
+      for (char ch : w[2] + ",")
+        if (ch != ',') item += ch;
+        else if (!item.empty()) angles.push_back(std::exchange(item, std::string()));
+    }
+    exportBody(w[1], angles);  // sets the message (files, frame, notes)
+  }
   else if (a == "export-scene") { need(1); message_ = wroteFiles(exportScene(w[1])) + exportNote(); }
   else if (a == "export-motion") {
     need(2);

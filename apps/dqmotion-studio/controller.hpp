@@ -306,6 +306,20 @@ class Controller {
   /// The capture, its key positions and every designed motion (each an animated object) as one
   /// glTF scene (.glb/.gltf, io/gltf.hpp; docs/exports.md), in the capture's frame and units.
   std::vector<std::filesystem::path> exportScene(const std::filesystem::path& out) const;
+  /// The body (issue 14 item 6; export_body.cpp) in the format of the extension: .bvh (the
+  /// skeleton, io/bvh.hpp), .trc (the 33 body landmarks), .mot / .sto (joint angles `angles`,
+  /// empty = all; docs/joint_angles.md), from bodyFrames() through the same io functions and
+  /// options as `dqmotion export LANDMARKS -o OUT` with the studio's frame settings (--frame,
+  /// --calibration, --fov): camera frame C in metres by default. Throws std::invalid_argument
+  /// naming what is missing (no frames, no body landmarks, BVH in W, an angle's landmarks), and
+  /// then writes nothing (every writer is atomic).
+  std::vector<std::filesystem::path> exportBody(const std::filesystem::path& out,
+                                                const std::vector<std::string>& angles = {});
+  /// The landmark frames the body exports use: the last recording's (kept with its capture, with
+  /// their world landmarks; a recovered recording's from its journal), else the landmark source's.
+  const std::vector<capture::LandmarkFrame>& bodyFrames() const;
+  /// "the last recording (N frames)" / "the landmark source (N frames)" / "" (none).
+  std::string bodyFramesSource() const;
   /// "Download Video": the skeleton / 3D view rendered frame by frame (headless) to MP4.
   void exportViewVideo(const std::filesystem::path& out, int width = 640, int height = 480) const;
   /// Saves the session; a recovered recording's kept journal is then removed (it is safe).
@@ -466,6 +480,9 @@ class Controller {
   std::vector<std::deque<std::pair<double, double>>> depth_history_;
   std::vector<capture::BodyPart> depth_parts_;
   bool depth_skip_ = false;  ///< advance() skips the readout for frames long before its last
+  /// The body exports (export_body.cpp): the frames of the recording in progress, whole (world
+  /// landmarks too), and those of the capture's recording (empty when the capture is not one).
+  std::vector<capture::LandmarkFrame> rec_body_, capture_body_;
 };
 
 }  // namespace dqm::studio

@@ -800,7 +800,8 @@ struct App {
       }
       ImGui::SetNextItemWidth(260);
       ImGui::InputText("export to", exportPath, sizeof exportPath);
-      tooltip(".csv (pose CSV), .json (session), .txt (seed app), .trc (OpenSim), .glb (glTF)");
+      tooltip(".csv (pose CSV), .json (session), .txt (seed app), .trc (OpenSim), .glb (glTF); Export Body:\n"
+              ".bvh, .trc (33 landmarks), .mot/.sto (joint angles)");
       if (ImGui::Button("Export Key Positions")) act([&] { c.setMessage(Controller::wroteFiles(c.exportKeyPositions(exportPath)) + c.exportNote()); });
       ImGui::SameLine();
       if (ImGui::Button("Export Captured Motion")) act([&] { c.setMessage(Controller::wroteFiles(c.exportCaptured(exportPath)) + c.exportNote()); });
@@ -811,6 +812,10 @@ struct App {
         c.setMessage(Controller::wroteFiles(c.exportScene(p)) + c.exportNote());
       });
       tooltip("the capture, its key positions and every designed motion as one .glb (Blender, three.js)");
+      ImGui::SameLine();
+      if (ImGui::Button("Export Body")) act([&] { c.exportBody(exportPath); });  // sets the message
+      tooltip(".bvh skeleton, .trc the 33 landmarks or .mot/.sto joint angles (the extension chooses) from the\n"
+              "last recording's landmark frames, else the landmark source's, as `dqmotion export` writes them");
       for (int i = 0; i < kMotionTypes; ++i) {
         const auto t = static_cast<MotionType>(i);
         if (!c.motionChoice(t).enabled) continue;

@@ -396,6 +396,8 @@ LandmarkTable bodyLandmarks(const std::vector<capture::LandmarkFrame>& frames, c
   return tab;
 }
 
+}  // namespace
+
 TrackSet tracksFromLandmarks(const std::vector<capture::LandmarkFrame>& frames,
                              const std::string& source, const ConvertOptions& o) {
   if (frames.empty()) throw std::invalid_argument(source + ": no landmark frames");
@@ -470,8 +472,6 @@ TrackSet tracksFromLandmarks(const std::vector<capture::LandmarkFrame>& frames,
   }
   return set;
 }
-
-}  // namespace
 
 TrackSet TrackSet::emptyLike() const {
   TrackSet s;

@@ -140,6 +140,11 @@ struct ConvertOptions {
   std::vector<std::string> angles;
 };
 
+/// Landmark frames (already read) captured as a landmark JSONL input is (see the top): what
+/// tracksFromInput does with them, `source` naming them in the notes and the files written. The
+/// studio exports its recordings' frames through it (issue 14 item 6), as the CLI does.
+TrackSet tracksFromLandmarks(const std::vector<capture::LandmarkFrame>& frames, const std::string& source,
+                             const ConvertOptions& options = {});
 /// Read any supported input once (readInput: a file, a pipe, a FIFO, "-" = stdin; format as in
 /// options.format) and convert it. Throws ParseError for bad files (and the input limits) and
 /// std::invalid_argument for an unsupported format.

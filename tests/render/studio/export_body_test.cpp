@@ -1,0 +1,251 @@
+// The studio's body exports (issue 14 item 6): `export-body OUT` writes BVH, OpenSim .mot/.sto and
+// the 33-landmark TRC from the landmark frames of a recording made in the studio, or of the
+// landmark file it has open, byte for byte as `dqmotion export LANDMARKS -o OUT` writes them (the
+// same io functions and options: the studio's frame settings are the CLI's --frame / --fov);
+// input that cannot fill a format is refused naming what is missing, and nothing is written.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "common/scratch_dir.hpp"
+#include "controller.hpp"
+#include "dqm/capture/landmarks.hpp"
+#include "dqm/io/bvh.hpp"
+#include "dqm/io/landmarks_jsonl.hpp"
+#include "dqm/io/session.hpp"
+
+namespace fs = std::filesystem;
+using namespace dqm;
+using namespace dqm::studio;
+
+namespace {
+
+fs::path tmpDir() { return dqm::testing::scratchDir("studio_export_body"); }
+const fs::path kArm = fs::path(DQM_DATA_DIR) / "landmarks" / "arm_raise.jsonl";
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+/// `dqmotion export IN -o OUT ARGS`, its exit status (stdout and stderr to a log beside OUT).
+int cli(const fs::path& in, const fs::path& out, const std::string& args = "") {
+  fs::create_directories(out.parent_path());
+  const std::string cmd = std::string("'") + DQMOTION + "' export '" + in.string() + "' -o '" + out.string() +
+                          "' " + args + " >'" + out.string() + ".log' 2>&1";
+  const int rc = std::system(cmd.c_str());
+  return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
+}
+
+const char* kFormats[] = {"arm.bvh", "arm.trc", "arm.mot", "arm.sto"};
+
+/// The studio's files in `studio` equal the CLI's from kArm (written to `cliDir`), byte for byte.
+void expectSameAsCli(const fs::path& studio, const fs::path& cliDir, const std::string& cliArgs = "") {
+  for (const char* f : kFormats) {
+    ASSERT_EQ(cli(kArm, cliDir / f, cliArgs), 0) << slurp(cliDir / (std::string(f) + ".log"));
+    ASSERT_TRUE(fs::exists(studio / f)) << f;
+    const std::string a = slurp(studio / f), b = slurp(cliDir / f);
+    EXPECT_FALSE(a.empty()) << f;
+    EXPECT_EQ(a, b) << f << ": the studio's file differs from dqmotion export's";
+  }
+}
+
+void exportAll(Controller& c, const fs::path& dir) {
+  for (const char* f : kFormats) c.runAction("export-body " + (dir / f).string());
+}
+
+std::string refusal(Controller& c, const std::string& action) {
+  try {
+    c.runAction(action);
+  } catch (const std::exception& e) {  // invalid_argument, or io::ParseError for a bad input
+    return e.what();
+  }
+  return "(no refusal)";
+}
+
+}  // namespace
+
+TEST(ControllerExportBody, ALandmarkFileOpenedInTheStudioExportsAsTheCliDoes) {
+  Controller c;
+  c.loadLandmarks(kArm);
+  const fs::path dir = tmpDir() / "file";
+  exportAll(c, dir);
+  EXPECT_NE(c.message().find("from the landmark source (77 frames); in frame C (metres, camera fov"),
+            std::string::npos)
+      << c.message();
+  expectSameAsCli(dir, tmpDir() / "file-cli");
+  // the frame is said in the files: the TRC's header, the .mot's note
+  EXPECT_NE(slurp(dir / "arm.trc").find("frame=C"), std::string::npos);
+  EXPECT_NE(slurp(dir / "arm.mot").find("frame C (metres)"), std::string::npos);
+  // the BVH is the skeleton of the CLI's test: 21 joints, 77 frames at 0.25 s
+  const io::Bvh b = io::readBvh(dir / "arm.bvh");
+  EXPECT_EQ(b.joints.size(), 21u);
+  EXPECT_EQ(b.frames.size(), 77u);
+  EXPECT_DOUBLE_EQ(b.frame_time, 0.25);
+}
+
+TEST(ControllerExportBody, TheStudiosFieldOfViewIsTheClisFov) {
+  Controller c;
+  c.loadLandmarks(kArm);
+  c.runAction("fov 75");
+  const fs::path dir = tmpDir() / "fov";
+  exportAll(c, dir);
+  expectSameAsCli(dir, tmpDir() / "fov-cli", "--fov 75");
+  // and another field of view gives other numbers (the setting is used)
+  EXPECT_NE(slurp(dir / "arm.trc"), slurp(tmpDir() / "file-cli" / "arm.trc"));
+}
+
+TEST(ControllerExportBody, ARecordingFromALiveSourceKeepsItsLandmarkFramesForTheExport) {
+  // The shell's tracker pushes frames (with world landmarks) one by one, as a camera or video does;
+  // the live source is named as the video file is.
+  const auto frames = io::readLandmarksJsonl(kArm.string());
+  Controller c;
+  c.setLiveSource(kArm.string(), 4);
+  c.setCaptureType(CaptureType::KeyPosition);
+  c.setSpace(capture::Space::kSpatial);
+  c.pushFrame(frames.front());  // before the recording: not part of it
+  c.startRecording(false);
+  for (std::size_t i = 1; i < frames.size(); ++i) c.pushFrame(frames[i]);
+  // not while recording
+  EXPECT_NE(refusal(c, "export-body " + (tmpDir() / "live" / "early.bvh").string()).find("stop recording"),
+            std::string::npos);
+  c.stopRecording();
+  ASSERT_EQ(c.bodyFrames().size(), frames.size() - 1);
+  EXPECT_EQ(c.bodyFrames().front().t, frames[1].t);
+  const fs::path dir = tmpDir() / "live";
+  exportAll(c, dir);
+  EXPECT_NE(c.message().find("from the last recording (76 frames)"), std::string::npos) << c.message();
+  // the CLI on the same 76 frames
+  const fs::path part = tmpDir() / "live-frames.jsonl";
+  io::writeLandmarksJsonl(part.string(), {frames.begin() + 1, frames.end()});
+  for (const char* f : kFormats) {
+    ASSERT_EQ(cli(part, tmpDir() / "live-cli" / f), 0);
+    std::string want = slurp(tmpDir() / "live-cli" / f), got = slurp(dir / f);
+    // the source's name is the one difference (the file the CLI read vs the live source's)
+    for (std::string* s : {&want}) {
+      for (std::size_t at; (at = s->find(part.string())) != std::string::npos;) s->replace(at, part.string().size(), kArm.string());
+    }
+    EXPECT_EQ(got, want) << f;
+  }
+  // the session carries the recording's frames: reopened, the same body; the CLI reads them too
+  c.saveSession(tmpDir() / "live.json");
+  Controller d;
+  d.openSession(tmpDir() / "live.json");
+  EXPECT_EQ(d.bodyFrames().size(), frames.size() - 1);
+  d.runAction("export-body " + (tmpDir() / "reopened" / "arm.bvh").string());
+  EXPECT_EQ(slurp(tmpDir() / "reopened" / "arm.bvh"), slurp(dir / "arm.bvh"));
+  ASSERT_EQ(cli(tmpDir() / "live.json", tmpDir() / "session-cli" / "arm.bvh"), 0);
+  EXPECT_EQ(slurp(tmpDir() / "session-cli" / "arm.bvh"), slurp(dir / "arm.bvh"));
+  // a new capture that is not a recording (an import) has no recording frames: the source's
+  d.importFile(fs::path(DQM_DATA_DIR) / "paper_tables" / "table_3_1_planar.csv");
+  EXPECT_EQ(d.bodyFramesSource(), "the landmark source (76 frames)");
+}
+
+TEST(ControllerExportBody, RecordAllOfTheLandmarkFileIsTheFileItself) {
+  Controller c;
+  c.loadLandmarks(kArm);
+  c.setCaptureType(CaptureType::Joint);
+  c.setSpace(capture::Space::kSpatial);
+  c.toggleJoint(capture::Joint::kRightWrist);
+  c.recordAll();
+  EXPECT_EQ(c.bodyFramesSource(), "the last recording (77 frames)");
+  const fs::path dir = tmpDir() / "all";
+  exportAll(c, dir);
+  for (const char* f : kFormats) EXPECT_EQ(slurp(dir / f), slurp(tmpDir() / "file" / f)) << f;
+}
+
+TEST(ControllerExportBody, WhatTheDataCannotFillIsRefusedNamingItAndNothingIsWritten) {
+  const fs::path dir = tmpDir() / "bad";
+  fs::create_directories(dir);
+  const fs::path keep = dir / "keep.bvh";
+  std::ofstream(keep) << "an earlier file\n";
+  auto nothingWritten = [&](const std::vector<std::string>& names) {
+    for (const auto& n : names) EXPECT_FALSE(fs::exists(dir / n)) << n;
+    EXPECT_EQ(slurp(keep), "an earlier file\n");
+    for (const auto& e : fs::directory_iterator(dir)) {
+      const std::string n = e.path().filename().string();
+      EXPECT_TRUE(n == "keep.bvh" || n == "knees.mot") << "left behind: " << n;
+    }
+  };
+  {  // nothing to export
+    Controller c;
+    EXPECT_NE(refusal(c, "export-body " + keep.string()).find("no landmark frames"), std::string::npos);
+    EXPECT_NE(refusal(c, "export-body").find("needs 1 argument"), std::string::npos);
+  }
+  const auto frames = io::readLandmarksJsonl(kArm.string());
+  {  // a hand-only recording: no pose in any frame
+    auto hands = frames;
+    for (auto& f : hands) {
+      f.pose.reset();
+      f.pose_world.reset();
+    }
+    ASSERT_TRUE(hands[10].right_hand.has_value());
+    Controller c;
+    c.setLandmarks(hands, "hands.jsonl");
+    c.setCaptureType(CaptureType::KeyPosition);
+    c.setSpace(capture::Space::kSpatial);
+    c.recordAll();
+    for (const char* f : {"keep.bvh", "hands.trc", "hands.mot"}) {
+      const std::string m = refusal(c, "export-body " + (dir / f).string());
+      EXPECT_NE(m.find("the last recording (77 frames) has no body landmarks"), std::string::npos) << m;
+      EXPECT_NE(m.find("nothing written"), std::string::npos) << m;
+    }
+  }
+  {  // no heels or toes: the BVH's feet and the ankle angles cannot be filled; the knees can
+    auto feet = frames;
+    for (auto& f : feet)
+      for (int i : {capture::pose::kLeftHeel, capture::pose::kRightHeel, capture::pose::kLeftFootIndex,
+                    capture::pose::kRightFootIndex}) {
+        auto& p = (*f.pose)[static_cast<std::size_t>(i)];
+        p.x = p.y = p.z = NAN;
+        (*f.pose_world)[static_cast<std::size_t>(i)] = {NAN, NAN, NAN};
+      }
+    Controller c;
+    c.setLandmarks(feet, "feet.jsonl");
+    std::string m = refusal(c, "export-body " + keep.string());
+    EXPECT_NE(m.find("left_heel"), std::string::npos) << m;
+    m = refusal(c, "export-body " + (dir / "feet.mot").string());
+    EXPECT_NE(m.find("ankle_dorsiflexion_r needs right_heel, right_foot_index"), std::string::npos) << m;
+    m = refusal(c, "export-body " + (dir / "feet.sto").string() + " ankle_dorsiflexion_l");
+    EXPECT_NE(m.find("ankle_dorsiflexion_l needs left_heel, left_foot_index"), std::string::npos) << m;
+    m = refusal(c, "export-body " + (dir / "feet.mot").string() + " no_such_angle");
+    EXPECT_NE(m.find("no_such_angle"), std::string::npos) << m;
+    c.runAction("export-body " + (dir / "knees.mot").string() + " knee_flexion_r,knee_flexion_l");
+    const std::string knees = slurp(dir / "knees.mot");
+    EXPECT_NE(knees.find("knee_flexion_r"), std::string::npos);
+    EXPECT_EQ(knees.find("ankle"), std::string::npos);
+  }
+  {  // the pixel frame W: no BVH (it is in metres in C); formats the body exports do not write
+    Controller c;
+    c.loadLandmarks(kArm);
+    c.runAction("frame pixels");
+    std::string m = refusal(c, "export-body " + keep.string());
+    EXPECT_NE(m.find("BVH needs the 33 body landmarks in metres in the camera frame C"), std::string::npos) << m;
+    m = refusal(c, "export-body " + (dir / "arm.csv").string());
+    EXPECT_NE(m.find(".bvh (skeleton), .trc"), std::string::npos) << m;
+    m = refusal(c, "export-body " + (dir / "arm.trc").string() + " knee_flexion_r");
+    EXPECT_NE(m.find("for a .mot / .sto only"), std::string::npos) << m;
+  }
+  {  // a landmark file without world landmarks cannot be placed in C
+    auto flat = frames;
+    for (auto& f : flat) {
+      f.pose_world.reset();
+      f.left_hand_world.reset();
+      f.right_hand_world.reset();
+    }
+    Controller c;
+    c.setLandmarks(flat, "flat.jsonl");
+    c.runAction("frame camera");
+    EXPECT_NE(refusal(c, "export-body " + keep.string()).find("world landmarks"), std::string::npos);
+  }
+  nothingWritten({"hands.trc", "hands.mot", "feet.mot", "feet.sto", "arm.csv", "arm.trc"});
+}
