@@ -533,6 +533,7 @@ void Controller::finishRecording(const std::string& how) {
   newCapture(recorder_->capture());
   recorder_.reset();
   capture_body_ = std::move(rec_body_);  // the body exports' frames, without a dropped stop gesture
+  capture_body_source_ = source_;
   rec_body_.clear();
   std::erase_if(capture_body_, [&](const capture::LandmarkFrame& f) { return f.t > capture_->t_stop; });
   // One person, never two (issue 12 item 6): where the tracker switched people. The frames of a
@@ -1075,6 +1076,7 @@ void Controller::recover() {
   newCapture(rec.capture());
   for (const auto& f : frames)  // the body exports' frames: those of the recovered recording
     if (f.t >= capture_->t_start && f.t <= capture_->t_stop) capture_body_.push_back(f);
+  capture_body_source_ = source_;
   const fs::path journal = pending_->path;
   pending_.reset();
   message_ = "recovered the unfinished recording: " + std::to_string(frames.size()) + " frames, " +

@@ -483,6 +483,7 @@ class Controller {
   /// The body exports (export_body.cpp): the frames of the recording in progress, whole (world
   /// landmarks too), and those of the capture's recording (empty when the capture is not one).
   std::vector<capture::LandmarkFrame> rec_body_, capture_body_;
+  std::string capture_body_source_;  ///< the source the recording's frames came from
 };
 
 }  // namespace dqm::studio

@@ -55,13 +55,15 @@ std::vector<fs::path> Controller::exportBody(const fs::path& out, const std::vec
   o.camera.calibration = calibration_path_.string();
   if (fov_given_ && !calibration_) o.camera.fov = fov_;
   o.angles = angles;
-  io::TrackSet set = io::tracksFromLandmarks(frames, source_, o);
+  // The source named in the files: the recording's (a landmark file opened since is another).
+  io::TrackSet set = io::tracksFromLandmarks(frames, capture_body_.empty() ? source_ : capture_body_source_, o);
   if (!set.body_landmarks ||
       std::none_of(set.body_landmarks->points.begin(), set.body_landmarks->points.end(),
                    [](const auto& row) { return std::any_of(row.begin(), row.end(), [](const auto& p) { return p.has_value(); }); }))
     throw std::invalid_argument(what + ": no frame of " + bodyFramesSource() + " places the body in frame " +
-                                (set.frame == capture::PoseFrame::kCamera ? "C (no world landmarks with the pose)"
-                                                                         : "W") +
+                                (set.frame == capture::PoseFrame::kCamera
+                                     ? "C (placing a pose needs its world landmarks, every landmark finite)"
+                                     : "W (every frame's pose has a landmark that is not finite)") +
                                 "; nothing written");
   const std::string where = set.frame == capture::PoseFrame::kCamera
                                 ? "; in frame C (metres" + (set.camera ? ", camera " + set.camera->source : std::string()) + ")"

@@ -200,7 +200,8 @@ TEST(ControllerExportBody, WhatTheDataCannotFillIsRefusedNamingItAndNothingIsWri
       EXPECT_NE(m.find("nothing written"), std::string::npos) << m;
     }
   }
-  {  // no heels or toes: the BVH's feet and the ankle angles cannot be filled; the knees can
+  {  // no heels or toes (not finite): in C the body cannot be placed (PnP takes every landmark); in W
+     // the ankle angles cannot be filled, and the knees can
     auto feet = frames;
     for (auto& f : feet)
       for (int i : {capture::pose::kLeftHeel, capture::pose::kRightHeel, capture::pose::kLeftFootIndex,
@@ -212,7 +213,8 @@ TEST(ControllerExportBody, WhatTheDataCannotFillIsRefusedNamingItAndNothingIsWri
     Controller c;
     c.setLandmarks(feet, "feet.jsonl");
     std::string m = refusal(c, "export-body " + keep.string());
-    EXPECT_NE(m.find("left_heel"), std::string::npos) << m;
+    EXPECT_NE(m.find("no frame of the landmark source (77 frames) places the body in frame C"), std::string::npos) << m;
+    c.runAction("frame pixels");
     m = refusal(c, "export-body " + (dir / "feet.mot").string());
     EXPECT_NE(m.find("ankle_dorsiflexion_r needs right_heel, right_foot_index"), std::string::npos) << m;
     m = refusal(c, "export-body " + (dir / "feet.sto").string() + " ankle_dorsiflexion_l");
