@@ -101,7 +101,8 @@ TEST(ControllerExportBody, TheStudiosFieldOfViewIsTheClisFov) {
   exportAll(c, dir);
   expectSameAsCli(dir, tmpDir() / "fov-cli", "--fov 75");
   // and another field of view gives other numbers (the setting is used)
-  EXPECT_NE(slurp(dir / "arm.trc"), slurp(tmpDir() / "file-cli" / "arm.trc"));
+  ASSERT_EQ(cli(kArm, tmpDir() / "fov-default" / "arm.trc"), 0);
+  EXPECT_NE(slurp(dir / "arm.trc"), slurp(tmpDir() / "fov-default" / "arm.trc"));
 }
 
 TEST(ControllerExportBody, ARecordingFromALiveSourceKeepsItsLandmarkFramesForTheExport) {
@@ -160,7 +161,7 @@ TEST(ControllerExportBody, RecordAllOfTheLandmarkFileIsTheFileItself) {
   EXPECT_EQ(c.bodyFramesSource(), "the last recording (77 frames)");
   const fs::path dir = tmpDir() / "all";
   exportAll(c, dir);
-  for (const char* f : kFormats) EXPECT_EQ(slurp(dir / f), slurp(tmpDir() / "file" / f)) << f;
+  expectSameAsCli(dir, tmpDir() / "all-cli");
 }
 
 TEST(ControllerExportBody, WhatTheDataCannotFillIsRefusedNamingItAndNothingIsWritten) {
