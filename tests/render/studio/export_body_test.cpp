@@ -63,6 +63,21 @@ void exportAll(Controller& c, const fs::path& dir) {
   for (const char* f : kFormats) c.runAction("export-body " + (dir / f).string());
 }
 
+/// The studio's files in `dir` equal the CLI's from `frames` (written to a file of their own;
+/// the one difference, the source's name in the TRC and .mot, is put back to kArm's).
+void expectSameAsCliOn(const std::vector<capture::LandmarkFrame>& frames, const fs::path& dir, const std::string& tag) {
+  const fs::path part = tmpDir() / (tag + "-frames.jsonl");
+  io::writeLandmarksJsonl(part.string(), frames);
+  for (const char* f : kFormats) {
+    ASSERT_EQ(cli(part, tmpDir() / (tag + "-cli") / f), 0);
+    std::string want = slurp(tmpDir() / (tag + "-cli") / f);
+    for (std::size_t at; (at = want.find(part.string())) != std::string::npos;)
+      want.replace(at, part.string().size(), kArm.string());
+    EXPECT_FALSE(want.empty()) << f;
+    EXPECT_EQ(slurp(dir / f), want) << f << ": the studio's file differs from dqmotion export's";
+  }
+}
+
 std::string refusal(Controller& c, const std::string& action) {
   try {
     c.runAction(action);
@@ -126,17 +141,7 @@ TEST(ControllerExportBody, ARecordingFromALiveSourceKeepsItsLandmarkFramesForThe
   exportAll(c, dir);
   EXPECT_NE(c.message().find("from the last recording (76 frames)"), std::string::npos) << c.message();
   // the CLI on the same 76 frames
-  const fs::path part = tmpDir() / "live-frames.jsonl";
-  io::writeLandmarksJsonl(part.string(), {frames.begin() + 1, frames.end()});
-  for (const char* f : kFormats) {
-    ASSERT_EQ(cli(part, tmpDir() / "live-cli" / f), 0);
-    std::string want = slurp(tmpDir() / "live-cli" / f), got = slurp(dir / f);
-    // the source's name is the one difference (the file the CLI read vs the live source's)
-    for (std::string* s : {&want}) {
-      for (std::size_t at; (at = s->find(part.string())) != std::string::npos;) s->replace(at, part.string().size(), kArm.string());
-    }
-    EXPECT_EQ(got, want) << f;
-  }
+  expectSameAsCliOn({frames.begin() + 1, frames.end()}, dir, "live");
   // the session carries the recording's frames: reopened, the same body; the CLI reads them too
   c.saveSession(tmpDir() / "live.json");
   Controller d;
@@ -149,6 +154,29 @@ TEST(ControllerExportBody, ARecordingFromALiveSourceKeepsItsLandmarkFramesForThe
   // a new capture that is not a recording (an import) has no recording frames: the source's
   d.importFile(fs::path(DQM_DATA_DIR) / "paper_tables" / "table_3_1_planar.csv");
   EXPECT_EQ(d.bodyFramesSource(), "the landmark source (76 frames)");
+}
+
+TEST(ControllerExportBody, ARecordingRecoveredFromItsJournalExportsItsJournaledFrames) {
+  const auto frames = io::readLandmarksJsonl(kArm.string());
+  const fs::path j = tmpDir() / "crash.dqj";
+  {
+    Controller c;
+    c.setJournalPath(j);
+    c.loadLandmarks(kArm);
+    c.runAction("capture continuous spatial");
+    c.runAction("record");
+    c.advance(40);
+    ASSERT_TRUE(c.recording());
+  }  // dropped mid-recording (a crash)
+  Controller c;
+  c.setJournalPath(j);
+  ASSERT_TRUE(c.pendingRecovery());
+  c.recover();
+  EXPECT_EQ(c.bodyFramesSource(), "the last recording (40 frames)");
+  const fs::path dir = tmpDir() / "recovered";
+  exportAll(c, dir);
+  expectSameAsCliOn({frames.begin(), frames.begin() + 40}, dir, "recovered");
+  c.discardRecovery();
 }
 
 TEST(ControllerExportBody, RecordAllOfTheLandmarkFileIsTheFileItself) {
