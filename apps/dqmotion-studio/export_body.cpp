@@ -45,7 +45,7 @@ std::vector<fs::path> Controller::exportBody(const fs::path& out, const std::vec
     throw std::invalid_argument(what + " is the landmark file it reads; choose another name; nothing written");
   if (std::none_of(frames.begin(), frames.end(), [](const capture::LandmarkFrame& f) { return f.pose.has_value(); }))
     throw std::invalid_argument(what + ": " + bodyFramesSource() +
-                                " has no body landmarks (no pose in any frame: a hand-only recording?); BVH, TRC "
+                                " has no body landmarks (no pose in any frame: nobody tracked, or only hands); BVH, TRC "
                                 "and .mot need the 33 body landmarks; nothing written");
   // The studio's frame settings are the CLI's --frame, --calibration and --fov.
   io::ConvertOptions o;
