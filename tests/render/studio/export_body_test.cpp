@@ -27,7 +27,9 @@ using namespace dqm::studio;
 
 namespace {
 
-fs::path tmpDir() { return dqm::testing::scratchDir("studio_export_body"); }
+fs::path tmpDir() {
+  return dqm::testing::scratchDir("studio_export_body");
+}
 const fs::path kArm = fs::path(DQM_DATA_DIR) / "landmarks" / "arm_raise.jsonl";
 
 std::string slurp(const fs::path& p) {
@@ -40,8 +42,8 @@ std::string slurp(const fs::path& p) {
 /// `dqmotion export IN -o OUT ARGS`, its exit status (stdout and stderr to a log beside OUT).
 int cli(const fs::path& in, const fs::path& out, const std::string& args = "") {
   fs::create_directories(out.parent_path());
-  const std::string cmd = std::string("'") + DQMOTION + "' export '" + in.string() + "' -o '" + out.string() +
-                          "' " + args + " >'" + out.string() + ".log' 2>&1";
+  const std::string cmd = std::string("'") + DQMOTION + "' export '" + in.string() + "' -o '" +
+                          out.string() + "' " + args + " >'" + out.string() + ".log' 2>&1";
   const int rc = std::system(cmd.c_str());
   return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
 }
@@ -49,7 +51,8 @@ int cli(const fs::path& in, const fs::path& out, const std::string& args = "") {
 const char* kFormats[] = {"arm.bvh", "arm.trc", "arm.mot", "arm.sto"};
 
 /// The studio's files in `studio` equal the CLI's from kArm (written to `cliDir`), byte for byte.
-void expectSameAsCli(const fs::path& studio, const fs::path& cliDir, const std::string& cliArgs = "") {
+void expectSameAsCli(const fs::path& studio, const fs::path& cliDir,
+                     const std::string& cliArgs = "") {
   for (const char* f : kFormats) {
     ASSERT_EQ(cli(kArm, cliDir / f, cliArgs), 0) << slurp(cliDir / (std::string(f) + ".log"));
     ASSERT_TRUE(fs::exists(studio / f)) << f;
@@ -65,7 +68,8 @@ void exportAll(Controller& c, const fs::path& dir) {
 
 /// The studio's files in `dir` equal the CLI's from `frames` (written to a file of their own;
 /// the one difference, the source's name in the TRC and .mot, is put back to kArm's).
-void expectSameAsCliOn(const std::vector<capture::LandmarkFrame>& frames, const fs::path& dir, const std::string& tag) {
+void expectSameAsCliOn(const std::vector<capture::LandmarkFrame>& frames, const fs::path& dir,
+                       const std::string& tag) {
   const fs::path part = tmpDir() / (tag + "-frames.jsonl");
   io::writeLandmarksJsonl(part.string(), frames);
   for (const char* f : kFormats) {
@@ -94,8 +98,9 @@ TEST(ControllerExportBody, ALandmarkFileOpenedInTheStudioExportsAsTheCliDoes) {
   c.loadLandmarks(kArm);
   const fs::path dir = tmpDir() / "file";
   exportAll(c, dir);
-  EXPECT_NE(c.message().find("from the landmark source (77 frames); in frame C (metres, camera fov"),
-            std::string::npos)
+  EXPECT_NE(
+      c.message().find("from the landmark source (77 frames); in frame C (metres, camera fov"),
+      std::string::npos)
       << c.message();
   expectSameAsCli(dir, tmpDir() / "file-cli");
   // the frame is said in the files: the TRC's header, the .mot's note
@@ -132,14 +137,16 @@ TEST(ControllerExportBody, ARecordingFromALiveSourceKeepsItsLandmarkFramesForThe
   c.startRecording(false);
   for (std::size_t i = 1; i < frames.size(); ++i) c.pushFrame(frames[i]);
   // not while recording
-  EXPECT_NE(refusal(c, "export-body " + (tmpDir() / "live" / "early.bvh").string()).find("stop recording"),
+  EXPECT_NE(refusal(c, "export-body " + (tmpDir() / "live" / "early.bvh").string())
+                .find("stop recording"),
             std::string::npos);
   c.stopRecording();
   ASSERT_EQ(c.bodyFrames().size(), frames.size() - 1);
   EXPECT_EQ(c.bodyFrames().front().t, frames[1].t);
   const fs::path dir = tmpDir() / "live";
   exportAll(c, dir);
-  EXPECT_NE(c.message().find("from the last recording (76 frames)"), std::string::npos) << c.message();
+  EXPECT_NE(c.message().find("from the last recording (76 frames)"), std::string::npos)
+      << c.message();
   // the CLI on the same 76 frames
   expectSameAsCliOn({frames.begin() + 1, frames.end()}, dir, "live");
   // the session carries the recording's frames: reopened, the same body; the CLI reads them too
@@ -207,7 +214,8 @@ TEST(ControllerExportBody, WhatTheDataCannotFillIsRefusedNamingItAndNothingIsWri
   };
   {  // nothing to export
     Controller c;
-    EXPECT_NE(refusal(c, "export-body " + keep.string()).find("no landmark frames"), std::string::npos);
+    EXPECT_NE(refusal(c, "export-body " + keep.string()).find("no landmark frames"),
+              std::string::npos);
     EXPECT_NE(refusal(c, "export-body").find("needs 1 argument"), std::string::npos);
   }
   const auto frames = io::readLandmarksJsonl(kArm.string());
@@ -225,16 +233,17 @@ TEST(ControllerExportBody, WhatTheDataCannotFillIsRefusedNamingItAndNothingIsWri
     c.recordAll();
     for (const char* f : {"keep.bvh", "hands.trc", "hands.mot"}) {
       const std::string m = refusal(c, "export-body " + (dir / f).string());
-      EXPECT_NE(m.find("the last recording (77 frames) has no body landmarks"), std::string::npos) << m;
+      EXPECT_NE(m.find("the last recording (77 frames) has no body landmarks"), std::string::npos)
+          << m;
       EXPECT_NE(m.find("nothing written"), std::string::npos) << m;
     }
   }
-  {  // no heels or toes (not finite): in C the body cannot be placed (PnP takes every landmark); in W
-     // the ankle angles cannot be filled, and the knees can
+  {  // no heels or toes (not finite): in C the body cannot be placed (PnP takes every landmark); in
+     // W the ankle angles cannot be filled, and the knees can
     auto feet = frames;
     for (auto& f : feet)
-      for (int i : {capture::pose::kLeftHeel, capture::pose::kRightHeel, capture::pose::kLeftFootIndex,
-                    capture::pose::kRightFootIndex}) {
+      for (int i : {capture::pose::kLeftHeel, capture::pose::kRightHeel,
+                    capture::pose::kLeftFootIndex, capture::pose::kRightFootIndex}) {
         auto& p = (*f.pose)[static_cast<std::size_t>(i)];
         p.x = p.y = p.z = NAN;
         (*f.pose_world)[static_cast<std::size_t>(i)] = {NAN, NAN, NAN};
@@ -242,12 +251,16 @@ TEST(ControllerExportBody, WhatTheDataCannotFillIsRefusedNamingItAndNothingIsWri
     Controller c;
     c.setLandmarks(feet, "feet.jsonl");
     std::string m = refusal(c, "export-body " + keep.string());
-    EXPECT_NE(m.find("no frame of the landmark source (77 frames) places the body in frame C"), std::string::npos) << m;
+    EXPECT_NE(m.find("no frame of the landmark source (77 frames) places the body in frame C"),
+              std::string::npos)
+        << m;
     c.runAction("frame pixels");
     m = refusal(c, "export-body " + (dir / "feet.mot").string());
-    EXPECT_NE(m.find("ankle_dorsiflexion_r needs right_heel, right_foot_index"), std::string::npos) << m;
+    EXPECT_NE(m.find("ankle_dorsiflexion_r needs right_heel, right_foot_index"), std::string::npos)
+        << m;
     m = refusal(c, "export-body " + (dir / "feet.sto").string() + " ankle_dorsiflexion_l");
-    EXPECT_NE(m.find("ankle_dorsiflexion_l needs left_heel, left_foot_index"), std::string::npos) << m;
+    EXPECT_NE(m.find("ankle_dorsiflexion_l needs left_heel, left_foot_index"), std::string::npos)
+        << m;
     m = refusal(c, "export-body " + (dir / "feet.mot").string() + " no_such_angle");
     EXPECT_NE(m.find("no_such_angle"), std::string::npos) << m;
     c.runAction("export-body " + (dir / "knees.mot").string() + " knee_flexion_r,knee_flexion_l");
@@ -260,7 +273,9 @@ TEST(ControllerExportBody, WhatTheDataCannotFillIsRefusedNamingItAndNothingIsWri
     c.loadLandmarks(kArm);
     c.runAction("frame pixels");
     std::string m = refusal(c, "export-body " + keep.string());
-    EXPECT_NE(m.find("BVH needs the 33 body landmarks in metres in the camera frame C"), std::string::npos) << m;
+    EXPECT_NE(m.find("BVH needs the 33 body landmarks in metres in the camera frame C"),
+              std::string::npos)
+        << m;
     m = refusal(c, "export-body " + (dir / "arm.csv").string());
     EXPECT_NE(m.find(".bvh (skeleton), .trc"), std::string::npos) << m;
     m = refusal(c, "export-body " + (dir / "arm.trc").string() + " knee_flexion_r");
@@ -276,7 +291,8 @@ TEST(ControllerExportBody, WhatTheDataCannotFillIsRefusedNamingItAndNothingIsWri
     Controller c;
     c.setLandmarks(flat, "flat.jsonl");
     c.runAction("frame camera");
-    EXPECT_NE(refusal(c, "export-body " + keep.string()).find("world landmarks"), std::string::npos);
+    EXPECT_NE(refusal(c, "export-body " + keep.string()).find("world landmarks"),
+              std::string::npos);
   }
   nothingWritten({"hands.trc", "hands.mot", "feet.mot", "feet.sto", "arm.csv", "arm.trc"});
 }
