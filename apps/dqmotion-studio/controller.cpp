@@ -9,6 +9,7 @@
 #include <sstream>
 #include <stdexcept>
 #include <system_error>
+#include <utility>
 
 #include "dqm/io/calibration_file.hpp"
 #include "dqm/io/convert.hpp"
@@ -346,8 +347,9 @@ bool Controller::pushFrame(const capture::LandmarkFrame& f) {
   }
   if (r.recorded) {
     ++edits_;
-    // Kept for the identity splits at the stop, and (world landmarks too) to record a segment
-    // again from its own frames when the tracker switched people (segments.cpp).
+    // Kept whole (world landmarks too) for the identity splits at the stop, to record a segment
+    // again from its own frames when the tracker switched people (segments.cpp), and for the
+    // body exports (export_body.cpp).
     rec_frames_.push_back(f);
     if (frameRecorded) frameRecorded(f);
   }
@@ -531,7 +533,10 @@ void Controller::finishRecording(const std::string& how) {
   // dropped stop gesture are not part of the capture.
   std::erase_if(rec_frames_, [&](const capture::LandmarkFrame& f) { return f.t > whole.t_stop; });
   splits_ = capture::findIdentitySplits(rec_frames_);
+  std::vector<capture::LandmarkFrame> body = rec_frames_;  // the body exports' frames (all segments)
   keepSegments(std::move(whole), used);  // the capture: the longest segment; its quality report
+  capture_body_ = std::move(body);
+  capture_body_source_ = source_;
   std::size_t warnings = 0;
   for (const auto& l : quality_) warnings += l.rfind("WARNING: ", 0) == 0 ? 1 : 0;
   rec_frames_.clear();
@@ -1060,6 +1065,9 @@ void Controller::recover() {
   resetDepth();
   if (!frames.empty()) live_ = frames.back();
   source_ = rep.meta.source;
+  std::vector<capture::LandmarkFrame> body;  // the body exports' frames: the recovered recording's
+  for (const auto& f : frames)
+    if (f.t >= rec.capture().t_start && f.t <= rec.capture().t_stop) body.push_back(f);
   if (rec_frames_.empty()) {
     splits_.clear();
     newCapture(rec.capture());
@@ -1071,6 +1079,8 @@ void Controller::recover() {
     keepSegments(rec.capture(), ropt);
     rec_frames_.clear();
   }
+  capture_body_ = std::move(body);
+  capture_body_source_ = source_;
   const fs::path journal = pending_->path;
   pending_.reset();
   message_ = "recovered the unfinished recording: " + std::to_string(frames.size()) + " frames, " +
@@ -1122,6 +1132,7 @@ void Controller::newCapture(capture::Capture c, std::vector<bool> timed) {
   selected_ = -1;
   ++edits_;
   ++capture_serial_;  // the segments of an earlier recording no longer apply (segments.cpp)
+  capture_body_.clear();  // set again by finishRecording / recover for a recording
   resetView();
 }
 
@@ -1733,6 +1744,12 @@ void Controller::saveSession(const fs::path& path) {
       s.landmark_file = fs::absolute(source_).string();
     else
       s.landmarks = frames_;
+  } else if (!capture_body_.empty()) {
+    // A live recording's landmark frames (with world landmarks) go with it: the session reopens
+    // as their landmark source, and `dqmotion export SESSION -o x.bvh` reads them too.
+    s.source.width = capture_body_.front().width;
+    s.source.height = capture_body_.front().height;
+    s.landmarks = capture_body_;
   }
   std::string base;
   for (const auto& c : s.captures)
@@ -1874,6 +1891,11 @@ const char* Controller::scriptHelp() {
   view front|side|top|iso | orbit DX DY | pan DX DY | zoom FACTOR
   export-keys OUT | export-captured OUT | export-motion TYPE OUT   (.csv .json .txt .trc .glb)
   export-scene OUT.glb     the capture, its key positions and every designed motion (glTF)
+  export-body OUT [ANGLES]     the body from the last recording's landmark frames (else the
+                               landmark source's): .bvh skeleton, .trc the 33 landmarks, .mot/.sto
+                               joint angles (ANGLES: e.g. knee_flexion_r,elbow_flexion_l; default
+                               all), as `dqmotion export` writes them, in the studio's frame
+                               (camera frame C in metres by default; the files say which)
   export-video OUT.mp4         the 3D view as a video
   segment longest|first|all|N  where the tracker switched people, the capture (designs, plots,
                                exports) holds one segment, recorded again from its own frames
@@ -2025,6 +2047,17 @@ void Controller::runAction(const std::string& rawLine) {
   else if (a == "zoom") { need(1); camera.zoom(toDouble(w[1], "zoom")); }
   else if (a == "export-keys") { need(1); message_ = wroteFiles(exportKeyPositions(w[1])) + exportNote(); }
   else if (a == "export-captured") { need(1); message_ = wroteFiles(exportCaptured(w[1])) + exportNote(); }
+  else if (a == "export-body") {
+    need(1);
+    std::vector<std::string> angles;
+    if (w.size() > 2) {
+      std::string item;
+      for (char ch : w[2] + ",")
+        if (ch != ',') item += ch;
+        else if (!item.empty()) angles.push_back(std::exchange(item, std::string()));
+    }
+    exportBody(w[1], angles);  // sets the message (files, frame, notes)
+  }
   else if (a == "export-scene") { need(1); message_ = wroteFiles(exportScene(w[1])) + exportNote(); }
   else if (a == "export-motion") {
     need(2);

@@ -101,7 +101,9 @@ void Controller::showSegment(const capture::SegmentChoice& choice) {
     rec.stop(seg_.frames[sel.end - 1].t);
     c = rec.capture();
   }
+  std::vector<capture::LandmarkFrame> body = std::move(capture_body_);  // the same recording's
   newCapture(std::move(c));  // bumps capture_serial_: the segments belong to this capture
+  capture_body_ = std::move(body);
   seg_.capture = capture_serial_;
   seg_.choice = choice;
   seg_.selection = sel;
