@@ -12,6 +12,8 @@ equations and sections with the SAME numbers, so a citation keeps its number and
     seed eqn 2.14        -> math (2.14)         seed eqns 3.4-3.7   -> math (3.4)-(3.7)
     seed eqns 2.13, 2.8  -> math (2.13), (2.8)  seed eqn 2.5/2.7    -> math (2.5)/(2.7)
     seed §3.4, §5.4.1    -> math §3.4, §5.4.1   seed §4.1, eqn 4.1  -> math §4.1, (4.1)
+    (../shared/)reference/seed_app.md, seed_app.md        -> docs/seed_app.md
+    (../shared/)reference/tflite_format.md, tflite_format.md -> docs/tflite.md
 
 A citation may wrap onto the next comment line ("... (seed eqn\\n//  2.8)"). Only comments are
 rewritten: `//` and `/* */` in C++ and JavaScript, `#` in CMake, shell and Python; in Markdown
@@ -27,7 +29,11 @@ Usage:
     tools/retarget-citations.py --dry-run [ROOT] print what would change, write nothing
     tools/retarget-citations.py --check [ROOT]   exit 1, listing every comment that still cites
                                                  SPEC or the seed, or cites a design/math section
-                                                 or equation the docs do not define
+                                                 or equation the docs do not define, or cites a
+                                                 Markdown file that is not in the repository
+                                                 (a path from ROOT, from the citing file's folder
+                                                 or from docs/), or a heading of such a file that
+                                                 it does not have (`docs/seed_app.md "3D view"`)
     --strings (with --check): also list string literals that cite SPEC or the seed (not an error)
     tools/retarget-citations.py --self-test      the rules on fixed cases (exit 1 if one fails)
 
@@ -219,6 +225,14 @@ RE_SEED_EQN = re.compile(r"\b[Ss]eed" + GAP + r"(?:eqns?\.?|equations?|eq\.)" + 
 RE_SPEC_POSS = re.compile(r"\bSPEC's(?=[ \t]+(?:W\b|frame\b|\())")
 RE_SPEC_BARE = re.compile(r"\bSPEC(?=[ \t]+(?:hand[ \t]+frame|frame|W)\b)")
 RE_SPEC_FILE = re.compile(r"(?:\.\./)?(?:shared/)?\bSPEC\.md\b")
+# The notes on the original app and on the TFLite format, once kept beside the repository in
+# ../shared/reference/, now docs/seed_app.md and docs/tflite.md.
+RE_REF_SEED_APP = re.compile(r"(?<![\w./-])(?:(?:\.\./)?(?:shared/)?reference/)?seed_app\.md\b")
+RE_REF_TFLITE = re.compile(r"(?<![\w./-])(?:(?:\.\./)?(?:shared/)?reference/)?tflite_format\.md\b")
+
+# A Markdown file a comment names (a relative path), optionally followed by a quoted heading.
+RE_MD_FILE = re.compile(r"(?<![\w./:-])(?P<path>(?:\.\.?/)*(?:[\w-][\w.-]*/)*[\w-][\w.-]*\.md)\b(?![\w-])"
+                        r"(?:'s)?(?:[ \t]+\"(?P<heading>[^\"\n]+)\")?")
 
 # What --check refuses once the rewrite has run: any SPEC (upper case, a word) or a numbered seed
 # citation; and design/math citations that the docs do not define.
@@ -286,6 +300,10 @@ def rewrite(text, mask, counts, capitalise=False):
         add(m, "design §3's", "SPEC's")
     for m in RE_SPEC_FILE.finditer(text):
         add(m, "docs/design.md", "SPEC.md")
+    for m in RE_REF_SEED_APP.finditer(text):
+        add(m, "docs/seed_app.md", "seed_app.md")
+    for m in RE_REF_TFLITE.finditer(text):
+        add(m, "docs/tflite.md", "tflite_format.md")
 
     edits.sort()
     out, pos = [], 0
@@ -307,6 +325,53 @@ def rewrite(text, mask, counts, capitalise=False):
 # ---------------------------------------------------------------------------------------------
 
 
+def headings_of(text):
+    """The headings of a Markdown text, lower case, without their '#'s."""
+    return {h.strip().lower() for h in re.findall(r"^#{1,6}[ \t]+(.+?)[ \t#]*$", text, re.M)}
+
+
+class RepoFiles:
+    """Which Markdown files exist under ROOT, and their headings (read once each)."""
+
+    def __init__(self, root):
+        self.root = root
+        self.cache = {}
+
+    def resolve(self, rel_file, cited):
+        """The repo-relative path a citation in rel_file names, or None: tried from ROOT, from the
+        citing file's folder, then from docs/; never a path outside ROOT."""
+        for base in ("", os.path.dirname(rel_file), "docs"):
+            rel = os.path.normpath(os.path.join(base, cited)).replace(os.sep, "/")
+            if rel.startswith("../") or rel == "..":
+                continue
+            if os.path.isfile(os.path.join(self.root, rel)):
+                return rel
+        return None
+
+    def headings(self, rel):
+        if rel not in self.cache:
+            with open(os.path.join(self.root, rel), encoding="utf-8") as f:
+                self.cache[rel] = headings_of(f.read())
+        return self.cache[rel]
+
+
+class FixedFiles:
+    """RepoFiles over a dict {path: Markdown text}, for --self-test."""
+
+    def __init__(self, texts):
+        self.texts = texts
+
+    def resolve(self, rel_file, cited):
+        for base in ("", os.path.dirname(rel_file), "docs"):
+            rel = os.path.normpath(os.path.join(base, cited)).replace(os.sep, "/")
+            if rel in self.texts:
+                return rel
+        return None
+
+    def headings(self, rel):
+        return headings_of(self.texts[rel])
+
+
 def defined(root):
     design, math_sec, math_eqn = set(), set(), set()
     head = re.compile(r"^#{1,6}[ \t]+§(" + SEC + r")\b", re.M)
@@ -319,11 +384,11 @@ def defined(root):
     if os.path.exists(p):
         with open(p, encoding="utf-8") as f:
             math_eqn.update(re.findall(r"\\tag\{(" + EQ + r")\}", f.read()))
-    return design, math_sec, math_eqn
+    return design, math_sec, math_eqn, RepoFiles(root)
 
 
 def check_text(text, mask, rel, defs, problems):
-    design, math_sec, math_eqn = defs
+    design, math_sec, math_eqn, repo_files = defs
 
     def where(pos):
         return "%s:%d" % (rel, text.count("\n", 0, pos) + 1)
@@ -356,6 +421,14 @@ def check_text(text, mask, rel, defs, problems):
             for e in re.findall(EQ, m.group("list")):
                 if e not in math_eqn:
                     problems.append("%s: math (%s) is not an equation of docs/math.md: %s" % (where(m.start()), e, snippet(m)))
+    for m in RE_MD_FILE.finditer(text):
+        if not mask.covers(m.start(), m.end("path")):
+            continue
+        target = repo_files.resolve(rel, m.group("path"))
+        if target is None:
+            problems.append("%s: cites %s, which is not a file in the repository: %s" % (where(m.start()), m.group("path"), snippet(m)))
+        elif m.group("heading") and mask.covers(m.start(), m.end()) and m.group("heading").strip().lower() not in repo_files.headings(target):
+            problems.append("%s: %s has no heading %r: %s" % (where(m.start()), target, m.group("heading"), snippet(m)))
 
 
 # ---------------------------------------------------------------------------------------------
@@ -393,6 +466,14 @@ SELF_TESTS = [
     ("markdown", "SPEC §3 fixes W. See `SPEC §3`.\n", "Design §3 fixes W. See `SPEC §3`.\n"),
     ("markdown", "as (SPEC §7 landmarks)\n```\nSPEC §7\n```\n", "as (design §7 landmarks)\n```\nSPEC §7\n```\n"),
     ("markdown", "the product (../shared/SPEC.md).\n", "the product (docs/design.md).\n"),
+    ("cpp", "// (reference/tflite_format.md): x\n", "// (docs/tflite.md): x\n"),
+    ("cpp", "// names from reference/seed_app.md, landmarks\n", "// names from docs/seed_app.md, landmarks\n"),
+    ("cpp", "// colours (shared/reference/seed_app.md), RGB\n", "// colours (docs/seed_app.md), RGB\n"),
+    ("cpp", '// x blue (seed_app.md "3D view")\n', '// x blue (docs/seed_app.md "3D view")\n'),
+    ("cpp", "// ../shared/reference/tflite_format.md's inventory\n", "// docs/tflite.md's inventory\n"),
+    ("cpp", "// docs/seed_app.md, docs/tflite.md\n", "// docs/seed_app.md, docs/tflite.md\n"),
+    ("cpp", "// my_seed_app.md and x/seed_app.md\n", "// my_seed_app.md and x/seed_app.md\n"),
+    ("cpp", 'f("reference/seed_app.md");\n', 'f("reference/seed_app.md");\n'),
 ]
 
 
@@ -405,8 +486,16 @@ def self_test():
             failed += 1
             print("FAIL %s %r\n  got  %r\n  want %r" % (kind, text, got, want))
     # --check: what is left and what the docs do not define
-    defs = ({"3"}, {"3.2"}, {"2.8"})
-    cases = [("// design §3, math §3.2, math (2.8)\n", 0), ("// design §9\n", 1), ("// math §7.1\n", 1),
+    defs = ({"3"}, {"3.2"}, {"2.8"},
+            FixedFiles({"docs/seed_app.md": "# App\n## 3D view\ntext\n## Motion colours #\n", "README.md": "# R\n",
+                        "docs/tflite.md": "# T\n## Anchors\n"}))
+    cases = [("// docs/seed_app.md \"3D view\", docs/tflite.md\n", 0), ("// docs/seed_app.md \"Motion colours\"\n", 0),
+             ("// docs/seed_app.md \"3d VIEW\"\n", 0), ("// docs/seed_app.md \"Skeleton pane\"\n", 1),
+             ("// reference/seed_app.md\n", 1), ("// ../shared/reference/tflite_format.md's inventory\n", 1),
+             ("// seed_app.md \"3D view\"\n", 0), ("// see README.md and ../../README.md\n", 1),
+             ("// docs/tflite.md's inventory\n", 0), ("// docs/missing.md\n", 1), ('f("docs/missing.md");\n', 0),
+             ("// https://example.org/notes.md\n", 0),
+             ("// design §3, math §3.2, math (2.8)\n", 0), ("// design §9\n", 1), ("// math §7.1\n", 1),
              ("// math (2.99)\n", 1), ("// SPEC §3\n", 1), ("// seed eqn 2.8\n", 1), ('f("SPEC §3");\n', 0),
              ("// math §3.2, (2.8)\n", 0), ("// math §3.2, (2.9)\n", 1)]
     for text, want in cases:
@@ -483,7 +572,7 @@ def main(argv):
             print(p)
         for s in string_notes:
             print("note: " + s)
-        d, ms, me = defs
+        d, ms, me, _ = defs
         print("check: %d problem(s); docs define design §x %d, math §x %d, math (x) %d" % (len(problems), len(d), len(ms), len(me)),
               file=sys.stderr)
         return 1 if problems else 0
@@ -492,7 +581,7 @@ def main(argv):
         print("%4d  %s" % (k, rel))
     total = sum(counts.values())
     print("%s %d citation(s) in %d file(s): %s" % ("would rewrite" if a.dry_run else "rewrote", total, len(changed),
-          ", ".join("%s %d" % (r, counts[r]) for r in ("SPEC §", "SPEC's", "SPEC frame", "SPEC.md", "seed eqn", "seed §") if counts[r])))
+          ", ".join("%s %d" % (r, counts[r]) for r in ("SPEC §", "SPEC's", "SPEC frame", "SPEC.md", "seed eqn", "seed §", "seed_app.md", "tflite_format.md") if counts[r])))
     return 0
 
 

@@ -1451,7 +1451,7 @@ render::Scene Controller::skeletonScene() const {
     s.layers.push_back(std::move(layer));
   };
   const render::Rgb fg = view.white ? render::colors::kBlack : render::colors::kWhite;
-  // seed_app.md "Skeleton pane": landmarks 0,2,5,7,8 small, 11-16 and 23-28 large.
+  // docs/seed_app.md "Skeleton pane": landmarks 0,2,5,7,8 small, 11-16 and 23-28 large.
   points({0, 2, 5, 7, 8}, 0.6, fg);
   points({11, 12, 13, 14, 15, 16, 23, 24, 25, 26, 27, 28}, 1.2, fg);
   for (auto chain : {std::vector<int>{15, 13, 11, 23, 25, 27}, std::vector<int>{16, 14, 12, 24, 26, 28},

@@ -39,7 +39,7 @@ struct SessionMechanism;
 
 namespace dqm::studio {
 
-/// "Type of Capture" (seed_app.md control box; mutually exclusive).
+/// "Type of Capture" (docs/seed_app.md "Control box"; mutually exclusive).
 enum class CaptureType { None, Continuous, KeyPosition, Limb, Joint };
 const char* toString(CaptureType t);
 
@@ -72,7 +72,7 @@ struct DepthReadout {
   std::string problem;          ///< why there is no depth now ("" = there is)
 };
 
-/// "Type of Motion" rows (seed_app.md) plus the least-squares filter (design §4.5).
+/// "Type of Motion" rows (docs/seed_app.md) plus the least-squares filter (design §4.5).
 enum class MotionType { Screw = 0, Bezier, BSplineApprox, BSplineInterp, Fit };
 inline constexpr int kMotionTypes = 5;
 const char* toString(MotionType t);  ///< "screw", "bezier", "bspline", "interpolate", "fit"
@@ -88,7 +88,7 @@ struct MotionChoice {
   friend bool operator==(const MotionChoice&, const MotionChoice&) = default;
 };
 
-/// "Motion Properties" + density / object size sliders (seed_app.md).
+/// "Motion Properties" + density / object size sliders (docs/seed_app.md).
 struct ViewProps {
   bool continuous = true, keyPositions = true, trajectory = true, frames = true, object = false,
        white = false;

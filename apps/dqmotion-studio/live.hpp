@@ -1,7 +1,7 @@
 // dqmotion-studio: live input off the UI thread (issue 7) — a camera or video file read and
 // tracked on a worker thread (LiveSource), and the camera recording written to MP4 with the
 // landmark overlay on a second one (CameraRecorder), as the original's "Download Video" did
-// (seed_app.md, General Settings).
+// (docs/seed_app.md "General Settings").
 //
 // Times: LiveFrame.landmarks.t is seconds, strictly increasing over the whole life of a
 // LiveSource — a loop to the file's start or a reconnect continues the clock (and the frame

@@ -489,7 +489,8 @@ struct App {
       dl->AddText(ImVec2(p0.x + 8, ly), m.error.empty() ? col(motionColor(m.type)) : IM_COL32(255, 80, 80, 255), text.c_str());
       ly += 16;
     }
-    // The row under the view (seed_app.md): Select Position slider, Select, Delete, Select Positions.
+    // The row under the view (docs/seed_app.md "Screen"): Select Position slider, Select, Delete,
+    // Select Positions.
     int sel = std::max(0, c.selectedPose());
     const int n = static_cast<int>(c.poseCount());
     ImGui::SetNextItemWidth(avail.x * 0.42f);

@@ -1,7 +1,7 @@
 // dqmotion view: the page's script (docs/viewer.md). Reads the JSON block written by
 // dqm::io::viewerJson (include/dqm/io/viewer.hpp: times in s, positions in the data's units,
 // "p" = translation d, "r" = rotation quaternion x, y, z, w, scalar last as design §3) and draws it
-// with three.js as the seed's 3D canvas (reference/seed_app.md): coordinate frames (x blue,
+// with three.js as the seed's 3D canvas (docs/seed_app.md): coordinate frames (x blue,
 // y green, z purple), the hand object, limb cylinders from the parent joint along the limb, joint
 // points, trajectories through the translations; plus the body skeleton, a time slider, a legend
 // and canvas-2D plots of coordinates and angles over time with a cursor at the current time.
@@ -230,7 +230,8 @@ function rebuildStatics() {
 }
 
 // ---------------------------------------------------------------- skeleton
-// seed_app.md "Skeleton pane": polylines 15-13-11-23-25-27, 16-14-12-24-26-28, 11-12, 23-24, 7-2-0-5-8
+// docs/seed_app.md "Skeleton pane": polylines 15-13-11-23-25-27, 16-14-12-24-26-28, 11-12, 23-24,
+// 7-2-0-5-8
 const skeletonLines = [[15, 13, 11, 23, 25, 27], [16, 14, 12, 24, 26, 28], [11, 12], [23, 24], [7, 2, 0, 5, 8]];
 const skeletonPairs = skeletonLines.flatMap((l) => l.slice(1).map((b, i) => [l[i], b]));
 const skeletonJoints = [0, 2, 5, 7, 8, 11, 12, 13, 14, 15, 16, 23, 24, 25, 26, 27, 28];

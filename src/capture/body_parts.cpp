@@ -1,4 +1,4 @@
-// Joint and limb tables: names and colours from reference/seed_app.md, landmarks from design §3.
+// Joint and limb tables: names and colours from docs/seed_app.md, landmarks from design §3.
 #include "dqm/capture/body_parts.hpp"
 
 #include <algorithm>
@@ -113,7 +113,7 @@ std::string slug(const BodyPart& p) {
 
 Rgb colour(const BodyPart& p) {
   switch (p.kind) {
-    case PartKind::kHand: return {0, 0, 255};  // seed_app.md: continuous motion blue
+    case PartKind::kHand: return {0, 0, 255};  // docs/seed_app.md: continuous motion blue
     case PartKind::kJoint: return info(p.joint()).colour;
     case PartKind::kLimb: return info(p.limb()).colour;
   }

@@ -1,4 +1,4 @@
-// Editing a capture with undo (math §5.4 / reference/seed_app.md: Select, Delete, Select Positions,
+// Editing a capture with undo (math §5.4 / docs/seed_app.md: Select, Delete, Select Positions,
 // Reset Key Positions, Reset Continuous Motion - the seed's reset was a no-op after deletions).
 #include "dqm/capture/editing.hpp"
 

@@ -244,7 +244,7 @@ struct Meshes {
 
 Meshes makeMeshes(Builder& b) {
   Meshes m;
-  // seed_app.md "3D view": +x blue, +y green, +z purple
+  // docs/seed_app.md "3D view": +x blue, +y green, +z purple
   const int blue = b.material("axis_x", {0.1, 0.3, 1.0});
   const int green = b.material("axis_y", {0.1, 0.8, 0.2});
   const int purple = b.material("axis_z", {0.7, 0.2, 0.8});

@@ -174,7 +174,7 @@ std::vector<std::string> viewerProblems(const std::vector<ViewerInput>& inputs) 
 
 std::array<int, 3> viewerColour(const PoseTrack& t) {
   const std::string w = t.what + " " + t.name;
-  if (t.motion) {  // seed_app.md "Motion colours"
+  if (t.motion) {  // docs/seed_app.md "Motion colours"
     if (contains(w, "screw")) return {102, 102, 0};
     if (contains(w, "bezier") || contains(w, "Bézier")) return {255, 0, 0};
     if (contains(w, "interpolate") || contains(w, "interpolation")) {

@@ -415,7 +415,7 @@ Drawing figureOverlay(const Scene& scene, const OrbitCamera& camera, const Figur
     }
   }
   if (o.axes) {
-    // The W axes' directions as seen (x blue, y green, z purple: seed_app.md "3D view").
+    // The W axes' directions as seen (x blue, y green, z purple: docs/seed_app.md "3D view").
     const Mat3 Rv = camera.viewMatrix().block<3, 3>(0, 0);
     const double cx = layout.viewX + layout.viewW - 40.0, cy = layout.viewY + layout.viewH - 40.0,
                  r = 24;

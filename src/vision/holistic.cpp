@@ -78,7 +78,7 @@ std::string shapeText(const std::vector<int>& s) {
   return out + "]";
 }
 
-/// The tensor shapes each role expects (reference/tflite_format.md's inventory): a valid TFLite
+/// The tensor shapes each role expects (docs/tflite.md "Models"): a valid TFLite
 /// file that is not the right model is refused here, naming the file, not at the first frame.
 struct Expected {
   std::vector<int> input;

@@ -1,5 +1,5 @@
 // TFLite reader over the flatbuffers runtime, schema-less: fields are read by slot number
-// (vtable offset 4 + 2·slot) as listed in reference/tflite_format.md; every table, vector and
+// (vtable offset 4 + 2·slot) as listed in docs/tflite.md "Tables"; every table, vector and
 // string is checked by flatbuffers::Verifier before it is read.
 #include "dqm/vision/tflite_model.hpp"
 
@@ -164,8 +164,9 @@ std::string shapeText(const std::vector<int>& s) {
   return out + "]";
 }
 
-/// DENSIFY (reference/tflite_format.md): walk the levels in traversal order; a DENSE level
-/// multiplies the position by its size, a SPARSE_CSR level takes row pointers/column indices.
+/// DENSIFY (docs/tflite.md "Constants folded at load"): walk the levels in traversal order; a
+/// DENSE level multiplies the position by its size, a SPARSE_CSR level takes row pointers/column
+/// indices.
 std::vector<float> densify(const std::vector<float>& values, const Sparsity& sp,
                            const std::vector<int>& shape, Reader& r) {
   const std::size_t rank = shape.size();
@@ -440,7 +441,7 @@ Model parseChecked(std::span<const std::uint8_t> bytes, const std::string& file)
         op.activation != Activation::kRelu6 && op.activation != Activation::kReluN1To1)
       r.fail(std::string(opName(op.code)) + ": unsupported fused activation");
 
-    // Fold DENSIFY and DEQUANTIZE of constants at load (reference/tflite_format.md).
+    // Fold DENSIFY and DEQUANTIZE of constants at load (docs/tflite.md "Constants folded at load").
     if (op.code == OpCode::kDensify || op.code == OpCode::kDequantize) {
       if (op.inputs.size() != 1 || op.outputs.size() != 1 || op.inputs[0] < 0) r.fail("malformed DENSIFY/DEQUANTIZE");
       TensorInfo& in = model.tensors[static_cast<std::size_t>(op.inputs[0])];

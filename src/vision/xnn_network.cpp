@@ -1,6 +1,6 @@
 // TFLite graph -> XNNPACK subgraph (Debian 12's libxnnpack, git snapshot 2022-02-16).
 // THE one file that calls XNNPACK: its API changed upstream after this snapshot.
-// Mapping (reference/tflite_format.md): CONCATENATION as a last operator becomes extra outputs
+// Mapping (docs/tflite.md "XNNPACK"): CONCATENATION as a last operator becomes extra outputs
 // joined on the host; a channel STRIDED_SLICE becomes an exact 1×1 convolution with a 0/1 matrix;
 // MEAN over H,W becomes global average pooling (+ reshape); fused activations become clamps.
 #include "dqm/vision/network.hpp"
@@ -351,7 +351,7 @@ struct Network::Impl {
         const int end = (op.end_mask & 8) ? cin : (e[3] < 0 ? e[3] + cin : std::min(e[3], cin));
         if (begin < 0 || end <= begin) fail("STRIDED_SLICE: empty channel range");
         const auto cout = static_cast<std::size_t>(end - begin);
-        // Exact: each output is 1·x + 0·(others) (reference/tflite_format.md).
+        // Exact: each output is 1·x + 0·(others) (docs/tflite.md "XNNPACK").
         extraConstants.emplace_back(cout * static_cast<std::size_t>(cin), 0.0f);
         auto& w = extraConstants.back();
         for (std::size_t o = 0; o < cout; ++o) w[o * static_cast<std::size_t>(cin) + o + static_cast<std::size_t>(begin)] = 1.0f;

@@ -8,7 +8,7 @@
 using namespace dqm::capture;
 
 TEST(BodyParts, JointNamesColoursAndLandmarks) {
-  // reference/seed_app.md joint colours.
+  // docs/seed_app.md "Joint colours".
   EXPECT_EQ(info(Joint::kHead).name, "head");
   EXPECT_EQ(info(Joint::kHead).landmark, pose::kNose);
   EXPECT_EQ(info(Joint::kHead).colour, (Rgb{102, 0, 102}));

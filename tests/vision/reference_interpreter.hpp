@@ -1,5 +1,5 @@
 // A deliberately plain TFLite interpreter for tests: straightforward loops, double accumulation,
-// written from the operator definitions (reference/tflite_format.md, TensorFlow Lite's reference
+// written from the operator definitions (docs/tflite.md, TensorFlow Lite's reference
 // kernels' semantics), independent of XNNPACK. Slow; for checking the fast path only.
 // Tensors NHWC float32, row-major.
 #pragma once

@@ -16,7 +16,7 @@ namespace {
 constexpr float kPi = std::numbers::pi_v<float>;
 
 TEST(VisionSsdAnchors, CountsMatchTheModels) {
-  // reference/tflite_format.md: 2254 = 28²·2 + 14²·2 + 7²·6; palm: 2016 = 24²·2 + 12²·6.
+  // docs/tflite.md "Anchors": 2254 = 28²·2 + 14²·2 + 7²·6; palm: 2016 = 24²·2 + 12²·6.
   EXPECT_EQ(ssdAnchors({}).size(), 2254u);
   SsdAnchorOptions palm;
   palm.num_layers = 4;

@@ -1,5 +1,5 @@
 // The TFLite reader: fp16 conversion, folding of DEQUANTIZE/DENSIFY, the models' inventory
-// (reference/tflite_format.md), bad files, and the model lookup rule.
+// (docs/tflite.md), bad files, and the model lookup rule.
 #include "dqm/vision/tflite_model.hpp"
 
 #include <gtest/gtest.h>

@@ -1,5 +1,5 @@
 // dqmotion capture: the body parts that can be captured - 2 hands, 13 joints (math §4.1, §5.4.2),
-// 9 limbs (math §4.2) - with their display names and colours (reference/seed_app.md), CLI slugs
+// 9 limbs (math §4.2) - with their display names and colours (docs/seed_app.md), CLI slugs
 // and MediaPipe pose landmark indices (design §3).
 //
 // Names are the seed app's ("right upper arm", "left knee"); slugs are the same in lower case with
@@ -17,14 +17,14 @@ namespace dqm::capture {
 
 enum class Hand : std::uint8_t { kRight = 0, kLeft = 1 };
 
-/// The 13 joints, in the seed app's order (seed_app.md "Joint colours").
+/// The 13 joints, in the seed app's order (docs/seed_app.md "Joint colours").
 enum class Joint : std::uint8_t {
   kHead, kRightShoulder, kRightElbow, kRightWrist, kLeftShoulder, kLeftElbow, kLeftWrist,
   kRightHip, kRightKnee, kRightAnkle, kLeftHip, kLeftKnee, kLeftAnkle,
 };
 inline constexpr int kJointCount = 13;
 
-/// The 9 limbs, in the seed app's order (seed_app.md "Limb colours").
+/// The 9 limbs, in the seed app's order (docs/seed_app.md "Limb colours").
 enum class Limb : std::uint8_t {
   kSpine, kRightUpperArm, kRightLowerArm, kLeftUpperArm, kLeftLowerArm,
   kRightUpperLeg, kRightLowerLeg, kLeftUpperLeg, kLeftLowerLeg,
@@ -77,7 +77,8 @@ struct BodyPart {
 };
 std::string name(const BodyPart& p);  ///< "right hand", "left knee", "spine"
 std::string slug(const BodyPart& p);  ///< "right-hand", "left-knee", "spine"
-/// Colour of a joint or limb (seed_app.md); hands draw in the continuous-motion blue (0,0,255).
+/// Colour of a joint or limb (docs/seed_app.md); hands draw in the continuous-motion blue
+/// (0,0,255).
 Rgb colour(const BodyPart& p);
 
 /// Parse one joint or limb name or slug, case-insensitive, ' ' and '_' read as '-'

@@ -1,4 +1,4 @@
-// dqmotion capture: editing a capture afterwards (math §5.4, reference/seed_app.md: position
+// dqmotion capture: editing a capture afterwards (math §5.4, docs/seed_app.md: position
 // slider, Select, Delete, "Select Positions" by density, Reset Key Positions, Reset Continuous
 // Motion) with undo of the last edit (and the ones before it).
 //

@@ -91,7 +91,7 @@ void writeSeedTxt(const std::filesystem::path& path, const SeedFile& file,
 /// True if the first line is one of the seed headers.
 bool looksLikeSeedTxt(const std::string& head);
 
-/// The joint and limb names the seed app wrote (its own vocabulary, seed_app.md).
+/// The joint and limb names the seed app wrote (its own vocabulary, docs/seed_app.md).
 const std::vector<std::string>& seedJointNames();
 const std::vector<std::string>& seedLimbNames();
 

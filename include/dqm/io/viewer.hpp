@@ -39,7 +39,7 @@ struct ViewerInput {
 /// Empty when every input is in the same frame. Each entry names the inputs and their units.
 std::vector<std::string> viewerProblems(const std::vector<ViewerInput>& inputs);
 
-/// Display colour of a track (RGB 0..255): a designed motion by its method (seed_app.md: screw
+/// Display colour of a track (RGB 0..255): a designed motion by its method (docs/seed_app.md: screw
 /// 102,102,0; Bézier red; B-spline approximation green; interpolation 153,76,0, lighter for the
 /// chord and centripetal variants; the fit purple); a captured or key-position track by its body
 /// part (capture/body_parts.hpp; hands the continuous-motion blue).

@@ -1,4 +1,4 @@
-// dqmotion render: colours of the original app (shared/reference/seed_app.md), RGB 0-255.
+// dqmotion render: colours of the original app (docs/seed_app.md), RGB 0-255.
 // Storage: Rgb{r, g, b}, one byte each.
 #pragma once
 
@@ -14,7 +14,7 @@ struct Rgb {
 };
 
 namespace colors {
-// Motion colours (seed_app.md "Motion colours").
+// Motion colours (docs/seed_app.md "Motion colours").
 inline constexpr Rgb kContinuous{0, 0, 255};
 inline constexpr Rgb kScrew{102, 102, 0};
 inline constexpr Rgb kBezier{255, 0, 0};
@@ -28,7 +28,7 @@ inline constexpr Rgb kKeyPositionsOnWhite{0, 0, 0};
 /// Least-squares fit (no seed colour; the seed could not filter): teal.
 inline constexpr Rgb kLeastSquares{0, 160, 160};
 
-// Coordinate frame axes (seed_app.md "3D view": x blue, y green, z purple).
+// Coordinate frame axes (docs/seed_app.md "3D view": x blue, y green, z purple).
 inline constexpr Rgb kAxisX{0, 0, 255};
 inline constexpr Rgb kAxisY{0, 255, 0};
 inline constexpr Rgb kAxisZ{128, 0, 128};

@@ -31,7 +31,7 @@ Mesh makeSphere(float radius, int slices, int stacks, Rgb color = colors::kWhite
 /// Axis-aligned box with the given min/max corners.
 Mesh makeBox(std::array<float, 3> lo, std::array<float, 3> hi, Rgb color = colors::kWhite);
 /// A coordinate frame: three unit-length axis rods along +x (blue), +y (green), +z (purple)
-/// (seed_app.md "3D view"), rod radius `radius`, each with a cone-shaped tip.
+/// (docs/seed_app.md "3D view"), rod radius `radius`, each with a cone-shaped tip.
 Mesh makeFrame(float radius = 0.04f);
 /// A right-hand object in the hand frame M (design §3: origin at the middle-finger MCP, y toward the
 /// fingers, x toward the index finger, z out of the palm): a palm plate below the origin, four

@@ -56,7 +56,7 @@ struct Scene {
   /// W length of a glyph at objectSize 1; 0 = automatic (10 % of the scene's bounding diagonal,
   /// so pictures of pixel-unit and normalised-unit data look alike).
   double glyphLength = 0;
-  /// The selected pose, drawn yellow (seed_app.md) with its layer's glyph.
+  /// The selected pose, drawn yellow (docs/seed_app.md) with its layer's glyph.
   struct Selection {
     std::size_t layer = 0, pose = 0;
   };

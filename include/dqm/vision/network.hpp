@@ -1,4 +1,4 @@
-// dqmotion vision: a TFLite model executed by XNNPACK (design §5, reference/tflite_format.md).
+// dqmotion vision: a TFLite model executed by XNNPACK (design §5, docs/tflite.md).
 //
 // Tensors are float32, NHWC, row-major, as the model's shapes say. Every call into XNNPACK's
 // 2022 snapshot API lives in src/vision/xnn_network.cpp and nowhere else.

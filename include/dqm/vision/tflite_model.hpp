@@ -1,4 +1,4 @@
-// dqmotion vision: a TFLite model read into plain structs (design §5, reference/tflite_format.md).
+// dqmotion vision: a TFLite model read into plain structs (design §5, docs/tflite.md).
 //
 // Storage: tensor shapes as in the file (activations NHWC); constant data as float32 (FLOAT16 and
 // sparse constants are folded to dense float32 at load: DEQUANTIZE and DENSIFY operators disappear)
@@ -25,7 +25,7 @@ class ModelError : public std::runtime_error {
   std::string file_;
 };
 
-/// TFLite BuiltinOperator codes used by MediaPipe's models (reference/tflite_format.md).
+/// TFLite BuiltinOperator codes used by MediaPipe's models (docs/tflite.md "Enumerations").
 enum class OpCode : int {
   kAdd = 0,
   kConcatenation = 2,
