@@ -47,7 +47,7 @@ std::optional<StudioOptions> parseStudioOptions(int argc, char** argv,
          "x "
          "right, y up, z toward the viewer, so the subject has z < 0; placed by PnP of the "
          "tracker's "
-         "world landmarks) | pixels = SPEC's W (source-image pixels). Default: camera whenever the "
+         "world landmarks) | pixels = design §3's W (source-image pixels). Default: camera whenever the "
          "frames carry world landmarks (a camera or video the studio tracks always does; an old "
          "landmark file falls back to pixels, saying so). Planar capture is in px.")
       ->type_name("camera|pixels")

@@ -40,7 +40,7 @@ void addFrameOptions(CLI::App& app, CameraOptions& o) {
   app.add_option("--frame", o.frame,
                  "frame of spatial poses: camera (metres, origin at the camera, x right, y up, z "
                  "toward the viewer; placed by PnP of the tracker's world landmarks: the default) "
-                 "| pixels (SPEC's W: source-image pixels with MediaPipe's relative depth) "
+                 "| pixels (design §3's W: source-image pixels with MediaPipe's relative depth) "
                  "(docs/camera_frame.md)")
       ->check(CLI::IsMember({"camera", "pixels"}));
   addCameraOptions(app, o);

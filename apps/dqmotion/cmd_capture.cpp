@@ -459,7 +459,7 @@ static Registrar reg(
     "capture", "Capture hand, joint or limb poses and key positions from a landmark file", 20,
     [](CLI::App& app) -> Handler {
       auto a = std::make_shared<CaptureArgs>();
-      app.add_option("landmarks", a->input, "landmark file (JSON Lines, SPEC §7; - = standard input)")
+      app.add_option("landmarks", a->input, "landmark file (JSON Lines, design §7; - = standard input)")
           ->required()
           ->check(existingInput());  // missing or a folder: exit 2, as in every command
       app.add_option("-o,--output", a->output, "CSV to write (poses, or key positions with --key-positions)")
@@ -473,7 +473,7 @@ static Registrar reg(
                      "joints/limbs to capture, comma-separated slugs (right-knee,left-upper-leg,spine,"
                      "head,...; all-joints, all-limbs); default: all of the mode's kind");
       app.add_flag("--key-positions", a->key_positions,
-                   "recognise key positions (pauses, SPEC §4.7) and write them to -o");
+                   "recognise key positions (pauses, design §4.7) and write them to -o");
       app.add_option("--poses", a->poses_output, "with --key-positions: also write the continuous poses here");
       const capture::KeyPositionOptions kd, km = capture::KeyPositionOptions::metricDefaults();
       const capture::PoseFilterOptions fd, fm = capture::PoseFilterOptions::metricDefaults();
@@ -484,7 +484,7 @@ static Registrar reg(
                      "key positions: ... and within this distance, in the frame's units (default " +
                          fmt(kd.distance) + " px in W, " + fmt(km.distance) + " m in C; 0 = not used)");
       app.add_option("--threshold", a->threshold,
-                     "key positions: ... and within this pose distance (seed eqns 3.4-3.7; default " +
+                     "key positions: ... and within this pose distance (math (3.4)-(3.7); default " +
                          fmt(kd.threshold) + "; 0 = not used)");
       app.add_option("--radius", a->radius,
                      "key positions: pose-distance radius R (default " + fmt(kd.radius) + " px in W, " +

@@ -106,7 +106,7 @@ DesignResult runDesignJob(const DesignJob& job) {
   if (spec.method == motion::Method::Interpolate)
     md.set("knots", m.info().uniform_knots_fallback || spec.param != motion::Parametrization::Uniform
                         ? "averaged (NURBS Book eqn 9.8)"
-                        : "clamped uniform (seed eqn 2.20)");
+                        : "clamped uniform (math (2.20))");
   if (spec.method == motion::Method::Fit) {
     md.set("control poses", std::to_string(td.info.controls) + " (at most max(p+1, n/4) per piece)");
     md.set("fit max distance", io::formatDouble(td.info.fit_max_error));
@@ -261,7 +261,7 @@ Registrar reg(
           "A fit of a timed capture is sampled evenly in time and split at gaps (--max-gap):\n"
           "nothing is fitted across a gap, whose rows have no pose. The fit uses at most\n"
           "max(p+1, n/4) control poses and reports its error on a dense sampling.\n"
-          "Methods: screw (piecewise, seed eqn 2.14), bezier (degree n-1, eqn 2.15), bspline\n"
+          "Methods: screw (piecewise, math (2.14)), bezier (degree n-1, (2.15)), bspline\n"
           "(approximation, clamped uniform knots, eqns 2.16-2.17), interpolate (through every key,\n"
           "NURBS A9.1), fit (least squares, NURBS 9.4.1: --fit-controls H or --fit-tolerance T).\n"
           "Chord/centripetal parameters come from the pose distance with radius --radius (units of d).\n"
@@ -310,9 +310,9 @@ Registrar reg(
                      "(default: 0.5 s or 3 median steps if longer)")
           ->check(CLI::NonNegativeNumber);
       app.add_option("--radius", a->radius,
-                     "pose distance radius R (seed eqn 3.5), units of d (default 100 px; paper "
+                     "pose distance radius R (math (3.5)), units of d (default 100 px; paper "
                      "tables are read into pixels too)");
-      app.add_flag("--no-align", a->noAlign, "do not align the signs of the key positions (SPEC §3)");
+      app.add_flag("--no-align", a->noAlign, "do not align the signs of the key positions (design §3)");
       app.add_flag("--clamp-degree", a->clampDegree, "lower a degree the keys cannot carry instead of failing");
       app.add_flag("--homogeneous", a->homogeneous, "dq: write Q^(u) as evaluated (not normalised)");
       return [a]() -> int {

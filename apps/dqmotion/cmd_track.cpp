@@ -172,7 +172,7 @@ static Registrar reg("track", "Track body and hand landmarks in a camera, video,
                                       "camera index (0, 1, ...), /dev/videoN or a FIFO carrying a live stream, a "
                                       "video file, an image, or a folder of images (sorted by name)")
                            ->required();
-                       app.add_option("-o,--output", a->output, "landmark file to write (JSON Lines, SPEC §7)")
+                       app.add_option("-o,--output", a->output, "landmark file to write (JSON Lines, design §7)")
                            ->required();
                        app.add_option("--complexity", a->complexity, "pose model: 0 lite, 1 full, 2 heavy")
                            ->check(CLI::Range(0, 2));

@@ -68,7 +68,7 @@ void addResampleOptions(CLI::App& app, ResampleArgs& a) {
                  "Fit: lambda >= 0 of a second-difference penalty on the control poses (P-splines)")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
-  app.add_option("--radius", a.radius, "R of the pose distance, in the input's units (default 100 px in frame W, 0.1 m in the camera frame C; SPEC §3)")
+  app.add_option("--radius", a.radius, "R of the pose distance, in the input's units (default 100 px in frame W, 0.1 m in the camera frame C; design §3)")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
 }

@@ -10,12 +10,12 @@ The C++ library (geometry, motion, capture, io, vision) with NumPy arrays in and
     poses = motion.sample(100, normalized=True)                # (100, 8)
     dq.write("motion.glb", dq.motion_tracks(motion, 100))
 
-Conventions (SPEC §3; the C++ headers state them too):
+Conventions (design §3; the C++ headers state them too):
 
 * A quaternion is 4 numbers ``(x, y, z, w)``, the scalar LAST.
 * A pose is a dual quaternion of 8 numbers ``(Q1, Q2, Q3, Q4, Q0_1, Q0_2, Q0_3, Q0_4)``: the real
   part Q (the rotation) then the dual part Q0, each scalar last; ``Q0 = 1/2 d Q`` for a translation
-  d (seed eqn 2.7). Poses are homogeneous: ``s * pose`` (s != 0, also -1) is the same pose. Arrays of
+  d (math (2.7)). Poses are homogeneous: ``s * pose`` (s != 0, also -1) is the same pose. Arrays of
   poses are ``(N, 8)`` float64; where a function accepts gaps, a row of 8 NaN is "no pose".
 * Matrices are NumPy's row-major ``R[i, j]`` and act on column vectors: ``p' = R p + d``; a 4x4 is
   ``[[R, d], [0, 0, 0, 1]]``.
@@ -104,13 +104,13 @@ def quat_from_matrix(R):
 
 def quat_to_matrix(q):
     """Rotation matrices (..., 3, 3) of quaternions q (..., 4) = (x, y, z, w), any non-zero scale
-    (seed eqn 2.13 divided by q q*). InputError for |q| ~ 0 or NaN."""
+    (math (2.13) divided by q q*). InputError for |q| ~ 0 or NaN."""
     return _call(_core.quat_to_matrix, [(q, (4,), "quaternions")])
 
 
 def quat_from_axis_angle(axis, angle):
     """Quaternions (..., 4) of a rotation by angle (radians, (...)) about axis (..., 3), which is
-    normalised here: (sin(angle/2) axis, cos(angle/2)) (seed eqn 4.6). A zero axis is allowed only
+    normalised here: (sin(angle/2) axis, cos(angle/2)) (math (4.6)). A zero axis is allowed only
     with angle 0."""
     return _call(_core.quat_from_axis_angle, [(axis, (3,), "axes"), (angle, (), "angles")])
 
@@ -135,19 +135,19 @@ def matrix_to_euler(R):
 
 def dq_from_matrix(M):
     """Poses (..., 8) of rigid 4x4 matrices M (..., 4, 4) = [[R, d], [0, 0, 0, 1]]:
-    Q from R, Q0 = 1/2 d Q (seed eqn 2.7). InputError when M is not rigid."""
+    Q from R, Q0 = 1/2 d Q (math (2.7)). InputError when M is not rigid."""
     return _call(_core.dq_from_matrix, [(M, (4, 4), "4x4 matrices")])
 
 
 def dq_to_matrix(poses):
     """4x4 matrices (..., 4, 4) [[R, d], [0, 0, 0, 1]] of poses (..., 8), homogeneous or not
-    (seed eqns 2.13 and 2.8: R from Q / QQ*, d = (Q0 Q* - Q Q0*) / QQ*)."""
+    (math (2.13) and (2.8): R from Q / QQ*, d = (Q0 Q* - Q Q0*) / QQ*)."""
     return _call(_core.dq_to_matrix, [(poses, (8,), "poses")])
 
 
 def dq_from_quat_translation(q, d):
     """Poses (..., 8) of a rotation quaternion q (..., 4) (x, y, z, w; any non-zero scale: the
-    pose keeps it) and a translation d (..., 3): (q, 1/2 d q) (seed eqn 2.7)."""
+    pose keeps it) and a translation d (..., 3): (q, 1/2 d q) (math (2.7))."""
     return _call(_core.dq_from_quat_translation, [(q, (4,), "quaternions"), (d, (3,), "translations")])
 
 
@@ -162,7 +162,7 @@ def dq_from_euler_translation(e, d):
 
 
 def dq_translation(poses):
-    """Translations d (..., 3) of poses (..., 8): d = (Q0 Q* - Q Q0*) / (QQ*) (seed eqn 2.8)."""
+    """Translations d (..., 3) of poses (..., 8): d = (Q0 Q* - Q Q0*) / (QQ*) (math (2.8))."""
     return _call(_core.dq_translation, [(poses, (8,), "poses")])
 
 
@@ -185,7 +185,7 @@ def dq_multiply(a, b):
 
 def align_signs(poses):
     """A copy of poses (N, 8) with signs flipped (real and dual parts together) so that
-    Q_i . Q_(i-1) >= 0 along the sequence (SPEC §3), as design() does before blending."""
+    Q_i . Q_(i-1) >= 0 along the sequence (design §3), as design() does before blending."""
     a = _asarray(poses, "poses")
     if a.ndim != 2 or a.shape[1] != 8:
         raise InputError(f"poses: expected an array of shape (N, 8), got {a.shape}")
@@ -193,7 +193,7 @@ def align_signs(poses):
 
 
 def pose_distance(a, b, radius=BODY_DISTANCE_RADIUS):
-    """The biquaternion pose distance (seed eqns 3.4-3.7, SPEC §3) between poses a and b
+    """The biquaternion pose distance (math (3.4)-(3.7), design §3) between poses a and b
     (..., 8), broadcast; sign-invariant. radius R is a length in the poses' units (100 px for W,
     the default; 0.1 m for C; the seed used 10000 px = SEED_DISTANCE_RADIUS)."""
     return _call(lambda x, y: _core.pose_distance(x, y, float(radius)),
@@ -276,10 +276,10 @@ class Motion:
 def design(keys, method="bspline", degree=3, param="uniform", *, fit_controls=0, fit_tolerance=0.0,
            fit_smoothing=0.0, radius=BODY_DISTANCE_RADIUS, align_signs=True, clamp_degree=False,
            times=None):
-    """Design a rational motion through / near key poses (SPEC §4.1-4.6) and return a :class:`Motion`.
+    """Design a rational motion through / near key poses (design §4.1-4.6) and return a :class:`Motion`.
 
     keys: (N, 8) poses (homogeneous: a key's scale is its weight in the rational motion).
-    method: "screw" (piecewise, seed eqn 2.14), "bezier" (degree N-1, eqn 2.15), "bspline"
+    method: "screw" (piecewise, math (2.14)), "bezier" (degree N-1, (2.15)), "bspline"
     (approximation of degree ``degree`` with clamped uniform knots, eqns 2.16-2.17),
     "interpolate" (global interpolation, eqns 2.18-2.20 / NURBS Book §9.2.1) or "fit"
     (least-squares, NURBS Book §9.4.1; ``fit_controls`` control poses, else the fewest meeting
@@ -322,7 +322,7 @@ def motion_tracks(motion, n=101, name="motion", *, frame="pixels", width=640, he
 
 # ---------------------------------------------------------------------------- landmarks, capture
 def read_landmarks(path):
-    """Read a landmark JSON Lines file (SPEC §7) into a dict of arrays, N frames:
+    """Read a landmark JSON Lines file (design §7) into a dict of arrays, N frames:
     ``t`` (N,) seconds, ``frame`` (N,) int64, ``width`` / ``height`` (N,) pixels, ``pose``
     (N, 33, 4) = x, y, z, visibility (MediaPipe's normalised image coordinates), ``left_hand`` /
     ``right_hand`` (N, 21, 3), ``pose_world`` (N, 33, 3) and ``left_hand_world`` /
@@ -360,7 +360,7 @@ def capture(landmarks, mode="hand-spatial", *, hand="right", parts=None, key_pos
             threshold=None, hold=None, radius=None, point_threshold=None, angle=None, distance=None,
             hysteresis=None, window=None, min_visibility=None, smooth_mincutoff=None, smooth_beta=None):
     """Poses of a hand, limbs or joints from landmark frames, and their key positions, as
-    ``dqmotion capture`` computes them (SPEC §1.2-1.3, §4.7-4.9).
+    ``dqmotion capture`` computes them (design §1.2-1.3, §4.7-4.9).
 
     landmarks: a landmarks dict (:func:`read_landmarks`, :func:`track`) or a JSONL path.
     mode: "hand-planar", "hand-spatial", "joints", "limbs" (spatial) or "joints-planar",
@@ -373,7 +373,7 @@ def capture(landmarks, mode="hand-spatial", *, hand="right", parts=None, key_pos
     "offline" (One Euro filter; smooth_mincutoff, smooth_beta). gesture=True records only between
     the start and stop gestures.
 
-    Key positions (key_positions=True; pauses held ``hold`` seconds, SPEC §4.7): the detector's
+    Key positions (key_positions=True; pauses held ``hold`` seconds, design §4.7): the detector's
     settings ``threshold`` (pose distance), ``radius`` (its R), ``angle`` (degrees), ``distance``,
     ``point_threshold`` (joints), ``hysteresis``, ``window`` (s), ``hold`` (s); None = the defaults of
     the frame (pixels or metres; ``seed_preset=True``: the seed's R 10000, threshold 0.3).

@@ -417,9 +417,9 @@ PoseTable readPoseCsv(const InputText& in) {
     t.metadata.set("units", std::string(set.unit()));
     t.metadata.set("image size", std::to_string(set.width) + "x" + std::to_string(set.height));
     t.metadata.set("source", "seed report table " + pt.name + " (" + in.name + ")");
-    t.metadata.set("layout", pt.layout == PaperLayout::PlanarHand    ? "planar hand (SPEC §8)"
-                             : pt.layout == PaperLayout::SpatialHand ? "spatial hand, homogeneous (SPEC §8)"
-                                                                      : "limb (SPEC §8)");
+    t.metadata.set("layout", pt.layout == PaperLayout::PlanarHand    ? "planar hand (design §8)"
+                             : pt.layout == PaperLayout::SpatialHand ? "spatial hand, homogeneous (design §8)"
+                                                                      : "limb (design §8)");
     std::string notes;
     for (const auto& n : set.notes) notes += (notes.empty() ? "" : "; ") + n;
     t.metadata.set("conversion", notes);

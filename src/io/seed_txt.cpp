@@ -340,7 +340,7 @@ SeedFile parseSeedTxt(const std::string& text, const std::string& file, const Se
     else
       out.assumptions.push_back(
           "spatial hand quaternions read scalar-first (w,x,y,z), normalised, and turned from the "
-          "app's hand frame into SPEC's (Q_W = Rx(pi) Q Ry(pi)); the app stored hand positions as "
+          "app's hand frame into design §3's (Q_W = Rx(pi) Q Ry(pi)); the app stored hand positions as "
           "unit vectors, so absolute hand positions are not recoverable and are taken as "
           "normalised image coordinates, as the app's own importer did");
   }
@@ -349,7 +349,7 @@ SeedFile parseSeedTxt(const std::string& text, const std::string& file, const Se
   if (out.kind == SeedKind::LimbMotion)
     out.assumptions.push_back(
         "limb rotations recomputed from the limb direction rescaled to pixels (V_init = (0,-1,0), "
-        "SPEC 3)");
+        "design §3)");
   if (out.kind == SeedKind::JointMotion)
     out.assumptions.push_back("joint positions read as written (the app did not negate them)");
   if (jointRot)

@@ -392,6 +392,12 @@ TEST(RoundTrip, PaperTablesReadIntoOneLabelledFrameByEveryReader) {
     EXPECT_EQ(design.metadata.find("frame")->rfind("W ", 0), 0u) << name;
     EXPECT_EQ(*design.metadata.find("image size"), "640x480") << name;
     EXPECT_EQ(*design.metadata.find("kind"), "key positions") << name;
+    // the layout label cites the repo's own docs (docs/design.md §8), not a spec outside the repo
+    const std::string want = std::string(name) == "table_3_1_planar.csv"    ? "planar hand (design §8)"
+                             : std::string(name) == "table_3_2_spatial.csv" ? "spatial hand, homogeneous (design §8)"
+                                                                             : "limb (design §8)";
+    ASSERT_NE(design.metadata.find("layout"), nullptr) << name;
+    EXPECT_EQ(*design.metadata.find("layout"), want) << name;
     for (std::size_t k = 0; k < design.rows.size(); ++k)
       EXPECT_EQ(design.rows[k].pose->array(), other.tracks[0].poses[k]->array()) << name << " " << k;
   }

@@ -304,7 +304,7 @@ MotionT<P> design(std::span<const P> keysIn, const MotionSpec& spec) {
           char buf[64];
           std::snprintf(buf, sizeof buf, "%.3g", ip.growth);
           info.uniform_knots_fallback = true;
-          info.notes.push_back("uniform knots (seed eqn 2.20) are ill-conditioned for " +
+          info.notes.push_back("uniform knots (math (2.20)) are ill-conditioned for " +
                                std::to_string(n) + " key positions of degree " + std::to_string(p) +
                                " (growth " + buf +
                                "); used knots averaged from the uniform parameters (NURBS eqn 9.8)");
