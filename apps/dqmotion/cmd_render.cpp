@@ -42,14 +42,14 @@ namespace fs = std::filesystem;
 using render::Glyph;
 using render::Rgb;
 
-enum class PartKind { Hand, Limb, Joint };
+using capture::PartKind;  // the body part's kind (capture/body_parts.hpp, via render/color.hpp)
 
 /// One sequence of poses read from an input file.
 struct InputPart {
   std::string label;
   std::vector<DualQuaternion> poses;
   std::vector<double> t;  ///< seconds (or the motion parameter u); empty: pose index
-  PartKind kind = PartKind::Hand;
+  PartKind kind = PartKind::kHand;
   std::optional<Rgb> color;  ///< a colour the file itself implies (body part, motion kind)
   bool isMotion = false;     ///< a designed motion (drawn with its trajectory)
   bool untimed = false;      ///< t holds the motion parameter u (the input had no times)
@@ -84,7 +84,7 @@ std::vector<InputPart> readParts(const fs::path& path, io::FileFormat format) {
   for (const auto& track : set.tracks) {
     InputPart part;
     part.label = track.name.empty() ? (io::isStdinName(path) ? std::string("stdin") : path.stem().string()) : track.name;
-    part.kind = track.kind == "joint" ? PartKind::Joint : track.kind == "limb" ? PartKind::Limb : PartKind::Hand;
+    part.kind = track.kind == "joint" ? PartKind::kJoint : track.kind == "limb" ? PartKind::kLimb : PartKind::kHand;
     for (std::size_t i = 0; i < track.poses.size(); ++i) {
       if (!track.poses[i]) continue;  // a gap: no pose at that frame
       part.poses.push_back(*track.poses[i]);
@@ -100,7 +100,7 @@ std::vector<InputPart> readParts(const fs::path& path, io::FileFormat format) {
       method = method.substr(method.find_first_not_of(' ') == std::string::npos ? 0 : method.find_first_not_of(' '));
       method = method.substr(0, method.find(' '));
       part.color = colorOfMethod(lower(method));
-    } else if (part.kind != PartKind::Hand) {
+    } else if (part.kind != PartKind::kHand) {
       // "right knee" or "right knee key positions": the body part's colour
       part.color = render::bodyPartColor(partName(track.name));
     }
@@ -196,7 +196,7 @@ std::map<std::string, double> limbLengths(const std::vector<InputPart>& inputs) 
 #if DQM_HAVE_CAPTURE
   std::map<std::string, const InputPart*> byName;
   for (const auto& p : inputs)
-    if (p.kind == PartKind::Limb && !p.isMotion) byName.emplace(partName(p.label), &p);
+    if (p.kind == PartKind::kLimb && !p.isMotion) byName.emplace(partName(p.label), &p);
   // The limb whose parent point is landmark k on its own (both of its parent pair are k).
   auto startingAt = [&](int k) -> const InputPart* {
     for (const auto& l : capture::allLimbs())
@@ -256,7 +256,7 @@ std::optional<render::LineLayer> bodyContext(const std::vector<InputPart>& input
   skeleton.strip = false;
   skeleton.color = white ? Rgb{185, 185, 185} : Rgb{95, 95, 95};
   for (const auto& p : inputs) {
-    if (p.kind != PartKind::Limb || p.isMotion || p.poses.empty()) continue;
+    if (p.kind != PartKind::kLimb || p.isMotion || p.poses.empty()) continue;
     const auto len = lengths.find(partName(p.label));
     if (len == lengths.end()) continue;
     const RigidTransform T = rigidFromDualQuat(p.poses[p.poses.size() / 2]);
@@ -297,18 +297,18 @@ Built build(const Options& o) {
                                         : render::colors::kKeyPositions)
                              : paletteColor(colorIndex++);
     switch (part.kind) {
-      case PartKind::Hand:
+      case PartKind::kHand:
         layer.glyph = o.object ? (o.frames ? Glyph::FrameAndObject : Glyph::Object) : Glyph::Frame;
         break;
-      case PartKind::Limb: {
+      case PartKind::kLimb: {
         layer.glyph = Glyph::Cylinder;
         const auto len = lengths.find(partName(part.label));
         if (len != lengths.end()) layer.limbLength = len->second;
         break;
       }
-      case PartKind::Joint: layer.glyph = Glyph::Point; break;
+      case PartKind::kJoint: layer.glyph = Glyph::Point; break;
     }
-    if (o.frames && part.kind != PartKind::Hand) layer.glyph = Glyph::Frame;
+    if (o.frames && part.kind != PartKind::kHand) layer.glyph = Glyph::Frame;
     layer.trajectory = o.trajectory || part.isMotion;
     b.scene.layers.push_back(layer);
     b.parts.push_back(part);

@@ -196,19 +196,4 @@ void validateClampedKnots(std::span<const double> U, std::size_t count, std::siz
   }
 }
 
-std::vector<std::size_t> densitySelect(std::size_t count, double fraction) {
-  if (!(fraction > 0.0 && fraction <= 1.0))
-    throw std::invalid_argument("density must be in (0, 1], got " + std::to_string(fraction));
-  if (count == 0) return {};
-  std::size_t k = static_cast<std::size_t>(std::lround(fraction * static_cast<double>(count)));
-  k = std::clamp<std::size_t>(k, std::min<std::size_t>(count, 2), count);
-  std::vector<std::size_t> idx(k);
-  if (k == 1) return {0};
-  for (std::size_t j = 0; j < k; ++j)
-    idx[j] = static_cast<std::size_t>(std::llround(static_cast<double>(j) *
-                                                   static_cast<double>(count - 1) /
-                                                   static_cast<double>(k - 1)));
-  return idx;
-}
-
 }  // namespace dqm::motion

@@ -153,18 +153,3 @@ TEST(Knots, ValidationRejectsBadVectors) {
                std::invalid_argument);
   EXPECT_NO_THROW(validateClampedKnots(std::vector<double>{0, 0, 0.5, 1, 1}, 3, 1));
 }
-
-TEST(Density, EvenlySpacedWithBothEnds) {
-  EXPECT_EQ(densitySelect(10, 1.0).size(), 10u);
-  const auto half = densitySelect(11, 0.5);
-  ASSERT_EQ(half.size(), 6u);
-  EXPECT_EQ(half.front(), 0u);
-  EXPECT_EQ(half.back(), 10u);
-  for (std::size_t k = 1; k < half.size(); ++k) EXPECT_GT(half[k], half[k - 1]);
-  EXPECT_EQ(densitySelect(100, 0.001), (std::vector<std::size_t>{0, 99}));
-  EXPECT_EQ(densitySelect(1, 0.3), (std::vector<std::size_t>{0}));
-  EXPECT_TRUE(densitySelect(0, 0.3).empty());
-  EXPECT_THROW(densitySelect(10, 0.0), std::invalid_argument);
-  EXPECT_THROW(densitySelect(10, 1.5), std::invalid_argument);
-  EXPECT_THROW(densitySelect(10, std::nan("")), std::invalid_argument);
-}

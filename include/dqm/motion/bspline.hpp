@@ -69,10 +69,4 @@ std::vector<double> fittingKnots(std::span<const double> params, std::size_t con
 /// non-decreasing, clamped, interior multiplicity <= p. Throws std::invalid_argument (naming what).
 void validateClampedKnots(std::span<const double> U, std::size_t count, std::size_t p);
 
-/// "Density" selection (design §1.5, math §5.4.3 density slider): which of `count` poses are drawn
-/// when a fraction in (0, 1] of them is shown: max(min(count,2), round(fraction*count)) indices,
-/// evenly spaced, always including the first and the last. Throws std::invalid_argument for a
-/// fraction outside (0,1] or NaN.
-std::vector<std::size_t> densitySelect(std::size_t count, double fraction);
-
 }  // namespace dqm::motion

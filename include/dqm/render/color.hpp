@@ -6,12 +6,12 @@
 #include <cstdint>
 #include <string_view>
 
+#include "dqm/capture/body_parts.hpp"
+
 namespace dqm::render {
 
-struct Rgb {
-  std::uint8_t r = 0, g = 0, b = 0;
-  friend bool operator==(const Rgb&, const Rgb&) = default;
-};
+/// One colour type for the whole tree: the body parts' (capture, a layer below render).
+using Rgb = capture::Rgb;
 
 namespace colors {
 // Motion colours (docs/seed_app.md "Motion colours").
