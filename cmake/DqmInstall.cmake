@@ -156,7 +156,8 @@ include(CPack)
 
 # Everything the install rules above install (scripts/package builds this, not the tests).
 add_custom_target(dqm_installed)
-foreach(t ${_dqm_layer_targets} dqmotion dqmotion-studio dqmotion_docs dqmotion_studio_docs)
+foreach(t ${_dqm_layer_targets} dqmotion dqmotion-studio dqmotion_docs dqmotion_studio_docs
+    dqmotion_studio_completion)
   if(TARGET ${t})
     add_dependencies(dqm_installed ${t})
   endif()

@@ -186,6 +186,42 @@ TEST(ControllerExportBody, ARecordingRecoveredFromItsJournalExportsItsJournaledF
   c.discardRecovery();
 }
 
+// A recording in which the tracker switched people (issue 12 item 6): the body exports hold the
+// segment the studio shows, as `dqmotion export --segment N` does on the same frames; another
+// segment gives other files. From frame 40 on the body (and its hands) stands 0.45 image widths
+// to the left: 288 px in 0.25 s, beyond the split rule's 0.5 + 3 x 0.25 torso lengths (a torso of
+// about 100 px here), so the frames split in two: 0-39 (the longest) and 40-76.
+TEST(ControllerExportBody, TheSegmentShownIsTheSegmentExported) {
+  auto frames = io::readLandmarksJsonl(kArm.string());
+  for (std::size_t i = 40; i < frames.size(); ++i) {
+    for (auto& l : *frames[i].pose) l.x -= 0.45;
+    for (auto* h : {&frames[i].left_hand, &frames[i].right_hand})
+      if (*h)
+        for (auto& l : **h) l.x -= 0.45;
+  }
+  const fs::path two = tmpDir() / "two-people.jsonl";
+  io::writeLandmarksJsonl(two.string(), frames);
+  Controller c;
+  c.loadLandmarks(two);
+  c.setCaptureType(CaptureType::Joint);
+  c.setSpace(capture::Space::kSpatial);
+  c.toggleJoint(capture::Joint::kRightWrist);
+  c.recordAll();
+  ASSERT_EQ(c.segments().size(), 2u);
+  for (const std::string seg : {"1", "2"}) {
+    c.runAction("segment " + seg);
+    const fs::path dir = tmpDir() / ("segment" + seg);
+    for (const char* f : {"arm.trc", "arm.bvh"}) {
+      c.runAction("export-body " + (dir / f).string());
+      const fs::path want = tmpDir() / ("segment" + seg + "-cli") / f;
+      ASSERT_EQ(cli(two, want, "--segment " + seg), 0) << slurp(want.string() + ".log");
+      EXPECT_EQ(slurp(dir / f), slurp(want)) << "segment " << seg << " " << f;
+    }
+    EXPECT_EQ(io::readBvh(dir / "arm.bvh").frames.size(), seg == "1" ? 40u : 37u);
+  }
+  EXPECT_NE(slurp(tmpDir() / "segment1" / "arm.trc"), slurp(tmpDir() / "segment2" / "arm.trc"));
+}
+
 TEST(ControllerExportBody, RecordAllOfTheLandmarkFileIsTheFileItself) {
   Controller c;
   c.loadLandmarks(kArm);
