@@ -18,6 +18,7 @@ endif()
 file(REMOVE_RECURSE ${WORK})
 file(MAKE_DIRECTORY ${WORK})
 include(${CMAKE_CURRENT_LIST_DIR}/lib/expect.cmake)
+include(${CMAKE_CURRENT_LIST_DIR}/lib/bvh_blender.cmake)
 set(LM ${SRC}/data/landmarks/arm_raise.jsonl)
 
 if(PART STREQUAL "cli")
@@ -96,21 +97,4 @@ if(NOT BLENDER)
   return()
 endif()
 dqm_expect(0 out export ${LM} -o ${WORK}/arm.bvh)
-execute_process(COMMAND ${BVH_JOINTS} ${WORK}/arm.bvh ${LM} RESULT_VARIABLE rc OUTPUT_FILE ${WORK}/joints.txt
-                ERROR_VARIABLE err)
-if(NOT rc EQUAL 0)
-  message(FATAL_ERROR "dqm_bvh_joints: exit ${rc}\n${err}")
-endif()
-# Blender computes in single precision: ~1e-7 relative per product over chains of up to 8
-# joints at ~2.5 m from the origin: a few micrometres; 1e-5 m (10 um) is the tolerance.
-execute_process(
-  COMMAND ${BLENDER} -b --factory-startup --python-exit-code 1
-          --python-expr "import runpy; runpy.run_path('${CMAKE_CURRENT_LIST_DIR}/bvh_blender.py', run_name='__main__')"
-          -- ${WORK}/arm.bvh ${WORK}/joints.txt 1e-5
-  RESULT_VARIABLE rc OUTPUT_VARIABLE bout ERROR_VARIABLE berr)
-string(REGEX MATCHALL "BVH_BLENDER[^\n]*" report "${bout}")
-string(REPLACE ";" "\n" report "${report}")
-message(STATUS "Blender:\n${report}")
-if(NOT rc EQUAL 0 OR NOT bout MATCHES "BVH_BLENDER_OK")
-  message(FATAL_ERROR "Blender's BVH import check failed (exit ${rc}):\n${bout}\n${berr}")
-endif()
+dqm_blender_bvh_check(${WORK}/arm.bvh ${LM} "the CLI's BVH")

@@ -20,6 +20,7 @@ endif()
 file(REMOVE_RECURSE ${WORK})
 file(MAKE_DIRECTORY ${WORK})
 include(${CMAKE_CURRENT_LIST_DIR}/lib/expect.cmake)
+include(${CMAKE_CURRENT_LIST_DIR}/lib/bvh_blender.cmake)
 set(LM ${SRC}/data/landmarks/arm_raise.jsonl)
 find_program(BLENDER blender)
 if(NOT BLENDER)
@@ -48,20 +49,4 @@ file(READ ${WORK}/cli.bvh b)
 if(NOT a STREQUAL b)
   message(FATAL_ERROR "the studio's BVH differs from dqmotion export's")
 endif()
-execute_process(COMMAND ${BVH_JOINTS} ${WORK}/studio.bvh ${LM} RESULT_VARIABLE rc OUTPUT_FILE ${WORK}/joints.txt
-                ERROR_VARIABLE err)
-if(NOT rc EQUAL 0)
-  message(FATAL_ERROR "dqm_bvh_joints: exit ${rc}\n${err}")
-endif()
-# Blender computes in single precision: 1e-5 m, derived in tests/apps/bvh.cmake.
-execute_process(
-  COMMAND ${BLENDER} -b --factory-startup --python-exit-code 1
-          --python-expr "import runpy; runpy.run_path('${CMAKE_CURRENT_LIST_DIR}/bvh_blender.py', run_name='__main__')"
-          -- ${WORK}/studio.bvh ${WORK}/joints.txt 1e-5
-  RESULT_VARIABLE rc OUTPUT_VARIABLE bout ERROR_VARIABLE berr)
-string(REGEX MATCHALL "BVH_BLENDER[^\n]*" report "${bout}")
-string(REPLACE ";" "\n" report "${report}")
-message(STATUS "Blender on the studio's BVH:\n${report}")
-if(NOT rc EQUAL 0 OR NOT bout MATCHES "BVH_BLENDER_OK")
-  message(FATAL_ERROR "Blender's BVH import check of the studio's file failed (exit ${rc}):\n${bout}\n${berr}")
-endif()
+dqm_blender_bvh_check(${WORK}/studio.bvh ${LM} "the studio's BVH")
