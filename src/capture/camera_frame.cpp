@@ -5,6 +5,7 @@
 
 #include <Eigen/Dense>
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <limits>
@@ -120,31 +121,43 @@ Refined refine(const Problem& pb, const Pose& start, int max_iterations) {
   using Vec6 = Eigen::Matrix<double, 6, 1>;
   for (int it = 0; it < max_iterations; ++it) {
     out.iterations = it + 1;
-    Mat6 A = Mat6::Zero();
-    Vec6 g = Vec6::Zero();
+    // The normal equations A = sum w J^T J, g = sum w J^T r, J = Jp Jt (2x6) per point, with
+    // Jp = d(projection) / d p_c scaled to pixels = [fx/z, 0, -fx x/z^2; 0, fy/z, -fy y/z^2] and
+    // Jt = [-[p_c]x, I]. Written out in scalars (the zeros of Jp and Jt skipped): the same sums in
+    // the same order as the matrix products, and kept in registers, which matters under the
+    // sanitizers (this loop was most of a sanitized `dqmotion run`).
+    std::array<double, 36> A{};
+    std::array<double, 6> g{};
     for (std::size_t i = 0; i < pb.P.size(); ++i) {
       const Vec3 pc = out.T.R * pb.P[i] + out.T.t;
       const Vec2 r = residual(pb, pc, i);
       const double w = weight(pb, r.norm());
       const double iz = 1.0 / pc.z();
-      Eigen::Matrix<double, 2, 3> Jp;  // d(projection) / d p_c, scaled to pixels
-      Jp << pb.fx * iz, 0, -pb.fx * pc.x() * iz * iz, 0, pb.fy * iz, -pb.fy * pc.y() * iz * iz;
-      Eigen::Matrix<double, 3, 6> Jt;
-      Jt.leftCols<3>() << 0, pc.z(), -pc.y(), -pc.z(), 0, pc.x(), pc.y(), -pc.x(), 0;  // -[p_c]x
-      Jt.rightCols<3>().setIdentity();
-      const Eigen::Matrix<double, 2, 6> J = Jp * Jt;
-      A.noalias() += w * J.transpose() * J;
-      g.noalias() += w * J.transpose() * r;
+      const double x = pc.x(), y = pc.y(), z = pc.z();
+      const double a = pb.fx * iz, b = -pb.fx * x * iz * iz;  // Jp row 0: (a, 0, b)
+      const double c = pb.fy * iz, d = -pb.fy * y * iz * iz;  // Jp row 1: (0, c, d)
+      // Jt rows: (0, z, -y | 1 0 0), (-z, 0, x | 0 1 0), (y, -x, 0 | 0 0 1)
+      const std::array<double, 6> j0{b * y, a * z - b * x, -a * y, a, 0.0, b};
+      const std::array<double, 6> j1{-c * z + d * y, -d * x, c * x, 0.0, c, d};
+      for (std::size_t p = 0; p < 6; ++p) {
+        const double u0 = w * j0[p], u1 = w * j1[p];
+        for (std::size_t q = 0; q < 6; ++q) A[6 * p + q] += u0 * j0[q] + u1 * j1[q];
+        g[p] += u0 * r.x() + u1 * r.y();
+      }
     }
-    if (g.lpNorm<Eigen::Infinity>() <= 1e-14 * (1.0 + out.cost)) {
+    double gmax = 0;
+    for (double gi : g) gmax = std::max(gmax, std::abs(gi));
+    if (gmax <= 1e-14 * (1.0 + out.cost)) {
       out.converged = true;
       break;
     }
     bool accepted = false;
     while (lambda < 1e12) {
-      Mat6 Ad = A;
-      for (int d = 0; d < 6; ++d) Ad(d, d) += lambda * (A(d, d) + 1e-12);
-      const Vec6 delta = -Ad.ldlt().solve(g);
+      Mat6 Ad;
+      for (int p = 0; p < 6; ++p)
+        for (int q = 0; q < 6; ++q) Ad(p, q) = A[static_cast<std::size_t>(6 * p + q)];
+      for (int p = 0; p < 6; ++p) Ad(p, p) += lambda * (Ad(p, p) + 1e-12);
+      const Vec6 delta = -Ad.ldlt().solve(Eigen::Map<const Vec6>(g.data()));
       if (!delta.allFinite()) {
         lambda *= 10;
         continue;
