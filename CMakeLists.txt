@@ -32,6 +32,7 @@ option(DQM_BUILD_PYTHON "Build the Python module dqmotion (needs pybind11, Pytho
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(DqmWarnings)
+include(DqmPch)
 include(GNUInstallDirs)
 # Where the Python module (python/) is installed, relative to the prefix (Debian's layout).
 set(DQM_PYTHON_INSTALL_DIR "lib/python3/dist-packages" CACHE STRING
@@ -79,6 +80,7 @@ if(DQM_BUILD_PYTHON)
 endif()
 
 if(DQM_BUILD_TESTS)
+  dqm_test_pch_target()
   foreach(layer geometry motion synthesis capture io vision render apps reliability)
     if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/tests/${layer}/CMakeLists.txt)
       add_subdirectory(tests/${layer})

@@ -25,6 +25,7 @@ if(TARGET dqm_vision)
   target_compile_definitions(_dqmotion PRIVATE DQM_HAVE_VISION=1)
 endif()
 dqm_warnings(_dqmotion)
+dqm_pch(_dqmotion <pybind11/pybind11.h> <pybind11/numpy.h> <pybind11/stl.h> ${DQM_PCH_EIGEN} ${DQM_PCH_STD})
 set(_dqm_py_out ${CMAKE_BINARY_DIR}/python/dqmotion)
 set_target_properties(_dqmotion PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${_dqm_py_out})
 

@@ -9,6 +9,7 @@ add_library(dqm_studio_core STATIC controller.cpp cameras.cpp mechanism.cpp mech
 target_include_directories(dqm_studio_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(dqm_studio_core PUBLIC dqm_render dqm_capture dqm_motion dqm_io dqm_geometry dqm_synthesis)
 dqm_warnings(dqm_studio_core)
+dqm_pch(dqm_studio_core ${DQM_PCH_EIGEN} ${DQM_PCH_STD})
 
 # The live input (camera / video tracked off the UI thread, the camera recording as MP4), when the
 # tracker is built: its own library so tests drive it without a window.
@@ -44,6 +45,7 @@ if(TARGET dqm_studio_live)
   target_compile_definitions(dqmotion-studio PRIVATE DQM_HAVE_VISION=1)
 endif()
 dqm_warnings(dqmotion-studio)
+dqm_pch(dqmotion-studio <CLI/CLI.hpp> ${DQM_PCH_EIGEN} ${DQM_PCH_STD})
 
 # The bash completion (apps/common/completion.hpp) and the man page, from the built binary's
 # --bash-completion and --help (help2man); installed by cmake/DqmInstall.cmake.
