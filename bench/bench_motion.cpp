@@ -129,7 +129,7 @@ void keepFreedMemory() {
 void interpolateBench(benchmark::State& state, Parametrization param) {
   const auto data = smooth(std::size_t(state.range(0)));
   MotionSpec spec;
-  spec.method = Method::Interpolate;
+  spec.method = Method::kInterpolate;
   spec.degree = 3;
   spec.param = param;
   spec.align_signs = false;  // already aligned
@@ -153,9 +153,9 @@ void fitWarm(benchmark::State& state, bool byTolerance);
 void fitBench(benchmark::State& state, bool byTolerance) {
   const auto data = smooth(100000);
   MotionSpec spec;
-  spec.method = Method::Fit;
+  spec.method = Method::kFit;
   spec.degree = 3;
-  spec.param = Parametrization::Centripetal;
+  spec.param = Parametrization::kCentripetal;
   spec.align_signs = false;
   if (byTolerance)
     spec.fit_tolerance = 1e-4;
@@ -194,19 +194,19 @@ BENCHMARK_CAPTURE(sequential, screw, std::string("screw"));
 BENCHMARK_CAPTURE(sequentialRigid, screw_to_Rd, std::string("screw"));
 BENCHMARK_CAPTURE(randomAccess, screw, std::string("screw"));
 BENCHMARK_CAPTURE(randomRigid, screw_to_Rd, std::string("screw"));
-BENCHMARK_CAPTURE(interpolateBench, uniform, Parametrization::Uniform)
+BENCHMARK_CAPTURE(interpolateBench, uniform, Parametrization::kUniform)
     ->Arg(1000)->Arg(10000)->Arg(100000)->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(interpolateBench, chord, Parametrization::Chord)
+BENCHMARK_CAPTURE(interpolateBench, chord, Parametrization::kChord)
     ->Arg(1000)->Arg(10000)->Arg(100000)->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(interpolateBench, centripetal, Parametrization::Centripetal)
+BENCHMARK_CAPTURE(interpolateBench, centripetal, Parametrization::kCentripetal)
     ->Arg(1000)->Arg(10000)->Arg(100000)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(fitBench, controls, false)->Arg(100)->Arg(1000)->Arg(10000)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(fitBench, tolerance_1e-4, true)->Unit(benchmark::kMillisecond);
 // warm memory (see the header comment): keep these last
-BENCHMARK_CAPTURE(interpolateWarm, uniform, Parametrization::Uniform)
+BENCHMARK_CAPTURE(interpolateWarm, uniform, Parametrization::kUniform)
     ->Arg(1000)->Arg(10000)->Arg(100000)->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(interpolateWarm, chord, Parametrization::Chord)
+BENCHMARK_CAPTURE(interpolateWarm, chord, Parametrization::kChord)
     ->Arg(1000)->Arg(10000)->Arg(100000)->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(interpolateWarm, centripetal, Parametrization::Centripetal)
+BENCHMARK_CAPTURE(interpolateWarm, centripetal, Parametrization::kCentripetal)
     ->Arg(1000)->Arg(10000)->Arg(100000)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(fitWarm, controls, false)->Arg(1000)->Unit(benchmark::kMillisecond);

@@ -72,8 +72,8 @@ void motionUpdates(const capture::Track& track, bool newKey, std::int64_t k, Sta
     keys.reserve(track.key_positions.size());
     for (const auto& s : track.key_positions) keys.push_back(s.pose);
     motion::MotionSpec spec;
-    spec.method = motion::Method::Interpolate;
-    spec.param = motion::Parametrization::Centripetal;
+    spec.method = motion::Method::kInterpolate;
+    spec.param = motion::Parametrization::kCentripetal;
     spec.clamp_degree = true;
     try {
       const auto m = motion::designMotion(keys, spec);
@@ -88,9 +88,9 @@ void motionUpdates(const capture::Track& track, bool newKey, std::int64_t k, Sta
     window.reserve(600);
     for (std::size_t i = track.poses.size() - 600; i < track.poses.size(); ++i) window.push_back(track.poses[i].pose);
     motion::MotionSpec spec;
-    spec.method = motion::Method::Fit;
+    spec.method = motion::Method::kFit;
     spec.fit_controls = 20;
-    spec.param = motion::Parametrization::Chord;
+    spec.param = motion::Parametrization::kChord;
     try {
       const auto m = motion::designMotion(window, spec);
       for (const auto& q : m.sample(60)) st.nonfinite += !allFinite(q);

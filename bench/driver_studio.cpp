@@ -55,7 +55,7 @@ int main(int argc, char** argv) {
   const int samples = argc > 4 ? std::atoi(argv[4]) : 4;
   render::Framebuffer fb(w, h, samples);
   std::printf("GL: %s, viewport %dx%d, %dx MSAA\n", ctx->description().c_str(), w, h, samples);
-  c.resetView(render::View::Iso, double(w) / h);
+  c.resetView(render::View::kIso, double(w) / h);
   for (int density : {100, 10}) {
     for (bool object : {false, true}) {
       c.view.density = density;

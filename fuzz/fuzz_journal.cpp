@@ -19,7 +19,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     return 0;
   }
   if (r.valid_bytes + r.dropped_bytes != size) __builtin_trap();
-  if ((r.tail == dqm::io::JournalTail::Torn || r.tail == dqm::io::JournalTail::Corrupt) != !r.problem.empty())
+  if ((r.tail == dqm::io::JournalTail::kTorn || r.tail == dqm::io::JournalTail::kCorrupt) != !r.problem.empty())
     __builtin_trap();
   for (const auto& f : r.frames()) {
     dqm::fuzz::requireFinite(f.t);

@@ -27,7 +27,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   }
   // Text cells that the reader accepted but the writer refuses (',', '"', line breaks) cannot
   // occur: the reader splits on ','. So writing must succeed.
-  const auto again = dqm::io::parsePoseCsv(dqm::io::formatPoseCsv(table, dqm::io::PoseColumns::DualQuat), "rt.csv");
+  const auto again = dqm::io::parsePoseCsv(dqm::io::formatPoseCsv(table, dqm::io::PoseColumns::kDualQuat), "rt.csv");
   if (again.rows.size() != table.rows.size()) __builtin_trap();
   for (std::size_t i = 0; i < table.rows.size(); ++i) {
     const auto &a = table.rows[i], &b = again.rows[i];
@@ -37,7 +37,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     if (a.t != b.t || a.frame != b.frame || a.u != b.u) __builtin_trap();
     if (a.label != b.label || a.part != b.part) __builtin_trap();
   }
-  for (auto cols : {dqm::io::PoseColumns::Quat, dqm::io::PoseColumns::Euler, dqm::io::PoseColumns::Matrix}) {
+  for (auto cols : {dqm::io::PoseColumns::kQuat, dqm::io::PoseColumns::kEuler, dqm::io::PoseColumns::kMatrix}) {
     try {
       (void)dqm::io::formatPoseCsv(table, cols);
     } catch (const dqm::DegeneratePose&) {

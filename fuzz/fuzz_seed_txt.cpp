@@ -11,7 +11,7 @@
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);
   (void)dqm::io::looksLikeSeedTxt(text);
-  for (auto mode : {dqm::io::SeedMode::Auto, dqm::io::SeedMode::Planar, dqm::io::SeedMode::Spatial}) {
+  for (auto mode : {dqm::io::SeedMode::kAuto, dqm::io::SeedMode::kPlanar, dqm::io::SeedMode::kSpatial}) {
     dqm::io::SeedOptions o;
     o.mode = mode;
     try {

@@ -11,7 +11,7 @@
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);
   (void)dqm::io::looksLikeTrc(text);
-  for (auto axes : {dqm::io::TrcAxes::W, dqm::io::TrcAxes::OpenSim}) {
+  for (auto axes : {dqm::io::TrcAxes::kW, dqm::io::TrcAxes::kOpenSim}) {
     dqm::io::TrcReadOptions o;
     o.axes = axes;
     try {

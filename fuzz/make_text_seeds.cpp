@@ -92,8 +92,8 @@ int main(int argc, char** argv) {
   t.data_rate = 60;
   put(root / "trc" / "joints_mm.trc", dqm::io::formatTrc(t));
   dqm::io::TrcWriteOptions o;
-  o.units = dqm::io::TrcUnits::Pixels;
-  o.axes = dqm::io::TrcAxes::OpenSim;
+  o.units = dqm::io::TrcUnits::kPixels;
+  o.axes = dqm::io::TrcAxes::kOpenSim;
   put(root / "trc" / "joints_px_opensim.trc", dqm::io::formatTrc(t, o));
 
   // Pose CSV: Table 3.1's key positions in every column set, and a capture with a gap.
@@ -107,13 +107,13 @@ int main(int argc, char** argv) {
     r.pose = dqm::DualQuaternion::fromArray(table31[i]);
     pt.rows.push_back(r);
   }
-  for (auto cols : {dqm::io::PoseColumns::DualQuat, dqm::io::PoseColumns::Quat, dqm::io::PoseColumns::Euler,
-                    dqm::io::PoseColumns::Matrix})
+  for (auto cols : {dqm::io::PoseColumns::kDualQuat, dqm::io::PoseColumns::kQuat, dqm::io::PoseColumns::kEuler,
+                    dqm::io::PoseColumns::kMatrix})
     put(root / "pose_csv" / (std::string("keys_") + dqm::io::toString(cols) + ".csv"),
         dqm::io::formatPoseCsv(pt, cols));
   dqm::io::PoseTable cap;
   cap.metadata.set("kind", "captured");
-  cap.lead = dqm::io::LeadColumns::Capture;
+  cap.lead = dqm::io::LeadColumns::kCapture;
   for (int i = 0; i < 3; ++i) {
     dqm::io::PoseRow r;
     r.t = i / 60.0;
@@ -121,6 +121,6 @@ int main(int argc, char** argv) {
     if (i != 1) r.pose = dqm::DualQuaternion::fromArray(table31[i]);
     cap.rows.push_back(r);
   }
-  put(root / "pose_csv" / "capture_gap.csv", dqm::io::formatPoseCsv(cap, dqm::io::PoseColumns::Quat));
+  put(root / "pose_csv" / "capture_gap.csv", dqm::io::formatPoseCsv(cap, dqm::io::PoseColumns::kQuat));
   return 0;
 }

@@ -31,22 +31,22 @@ using capture::PartKind;
 
 const char* toString(CaptureType t) {
   switch (t) {
-    case CaptureType::None: return "none";
-    case CaptureType::Continuous: return "continuous";
-    case CaptureType::KeyPosition: return "key-position";
-    case CaptureType::Limb: return "limb";
-    case CaptureType::Joint: return "joint";
+    case CaptureType::kNone: return "none";
+    case CaptureType::kContinuous: return "continuous";
+    case CaptureType::kKeyPosition: return "key-position";
+    case CaptureType::kLimb: return "limb";
+    case CaptureType::kJoint: return "joint";
   }
   return "?";
 }
 
 const char* toString(MotionType t) {
   switch (t) {
-    case MotionType::Screw: return "screw";
-    case MotionType::Bezier: return "bezier";
-    case MotionType::BSplineApprox: return "bspline";
-    case MotionType::BSplineInterp: return "interpolate";
-    case MotionType::Fit: return "fit";
+    case MotionType::kScrew: return "screw";
+    case MotionType::kBezier: return "bezier";
+    case MotionType::kBSplineApprox: return "bspline";
+    case MotionType::kBSplineInterp: return "interpolate";
+    case MotionType::kFit: return "fit";
   }
   return "?";
 }
@@ -54,33 +54,33 @@ const char* toString(MotionType t) {
 std::optional<MotionType> parseMotionType(const std::string& s) {
   for (int i = 0; i < kMotionTypes; ++i)
     if (s == toString(static_cast<MotionType>(i))) return static_cast<MotionType>(i);
-  if (s == "approximation") return MotionType::BSplineApprox;
-  if (s == "interpolation") return MotionType::BSplineInterp;
+  if (s == "approximation") return MotionType::kBSplineApprox;
+  if (s == "interpolation") return MotionType::kBSplineInterp;
   return std::nullopt;
 }
 
 const char* toString(FrameSetting f) {
   switch (f) {
-    case FrameSetting::Auto: return "auto";
-    case FrameSetting::Camera: return "camera";
-    case FrameSetting::Pixels: return "pixels";
+    case FrameSetting::kAuto: return "auto";
+    case FrameSetting::kCamera: return "camera";
+    case FrameSetting::kPixels: return "pixels";
   }
   return "?";
 }
 
 std::optional<FrameSetting> parseFrameSetting(const std::string& s) {
-  for (auto f : {FrameSetting::Auto, FrameSetting::Camera, FrameSetting::Pixels})
+  for (auto f : {FrameSetting::kAuto, FrameSetting::kCamera, FrameSetting::kPixels})
     if (s == toString(f)) return f;
   return std::nullopt;
 }
 
 render::Rgb motionColor(MotionType t) {
   switch (t) {
-    case MotionType::Screw: return render::colors::kScrew;
-    case MotionType::Bezier: return render::colors::kBezier;
-    case MotionType::BSplineApprox: return render::colors::kBSplineApprox;
-    case MotionType::BSplineInterp: return render::colors::kBSplineInterp;
-    case MotionType::Fit: return render::colors::kLeastSquares;
+    case MotionType::kScrew: return render::colors::kScrew;
+    case MotionType::kBezier: return render::colors::kBezier;
+    case MotionType::kBSplineApprox: return render::colors::kBSplineApprox;
+    case MotionType::kBSplineInterp: return render::colors::kBSplineInterp;
+    case MotionType::kFit: return render::colors::kLeastSquares;
   }
   return render::colors::kContinuous;
 }
@@ -123,13 +123,13 @@ void withTimes(M& m, const std::vector<capture::PoseSample>& src, std::size_t sa
 
 motion::Method methodOf(MotionType t) {
   switch (t) {
-    case MotionType::Screw: return motion::Method::Screw;
-    case MotionType::Bezier: return motion::Method::Bezier;
-    case MotionType::BSplineApprox: return motion::Method::BSpline;
-    case MotionType::BSplineInterp: return motion::Method::Interpolate;
-    case MotionType::Fit: return motion::Method::Fit;
+    case MotionType::kScrew: return motion::Method::kScrew;
+    case MotionType::kBezier: return motion::Method::kBezier;
+    case MotionType::kBSplineApprox: return motion::Method::kBSpline;
+    case MotionType::kBSplineInterp: return motion::Method::kInterpolate;
+    case MotionType::kFit: return motion::Method::kFit;
   }
-  return motion::Method::BSpline;
+  return motion::Method::kBSpline;
 }
 
 render::Rgb partColor(const BodyPart& p) {
@@ -286,7 +286,7 @@ capture::Capture captureFromTracks(const io::TrackSet& set, std::vector<bool>* t
 }
 }  // namespace
 
-Controller::Controller() { camera.frame(render::Box3(Vec3(-320, -240, -100), Vec3(320, 240, 100)), render::View::Front, 4.0 / 3.0); }
+Controller::Controller() { camera.frame(render::Box3(Vec3(-320, -240, -100), Vec3(320, 240, 100)), render::View::kFront, 4.0 / 3.0); }
 Controller::~Controller() = default;
 
 // ---- inputs ---------------------------------------------------------------------------------
@@ -410,11 +410,11 @@ double Controller::sourceFps() const {
 
 void Controller::importFile(const fs::path& path) {
   const auto format = io::detectInputFormat(path);
-  if (format == io::FileFormat::LandmarksJsonl) {
+  if (format == io::FileFormat::kLandmarksJsonl) {
     loadLandmarks(path);
     return;
   }
-  if (format == io::FileFormat::SessionJson) {
+  if (format == io::FileFormat::kSessionJson) {
     openSession(path);
     return;
   }
@@ -435,12 +435,12 @@ void Controller::importFile(const fs::path& path) {
 void Controller::setCaptureType(CaptureType t) {
   if (recording()) throw std::invalid_argument("cannot change the type of capture while recording");
   type_ = t;
-  if (t == CaptureType::Limb || t == CaptureType::Joint) view.selectionUi = true;
+  if (t == CaptureType::kLimb || t == CaptureType::kJoint) view.selectionUi = true;
 }
 
 void Controller::setSpace(capture::Space s) {
   if (recording()) throw std::invalid_argument("cannot change planar/spatial while recording");
-  if (type_ == CaptureType::None) throw std::invalid_argument("choose a type of capture first");
+  if (type_ == CaptureType::kNone) throw std::invalid_argument("choose a type of capture first");
   space_ = s;
 }
 
@@ -453,19 +453,19 @@ void Controller::toggleLimb(capture::Limb l) {
 
 std::vector<BodyPart> Controller::chosenParts() const {
   std::vector<BodyPart> out;
-  if (type_ == CaptureType::Joint)
+  if (type_ == CaptureType::kJoint)
     for (auto j : joints_) out.push_back(BodyPart::of(j));
-  if (type_ == CaptureType::Limb)
+  if (type_ == CaptureType::kLimb)
     for (auto l : limbs_) out.push_back(BodyPart::of(l));
   return out;
 }
 
 std::string Controller::whyCannotRecord() const {
   if (recording()) return "already recording";
-  if (type_ == CaptureType::None) return "choose a type of capture";
+  if (type_ == CaptureType::kNone) return "choose a type of capture";
   if (!space_) return "choose planar or spatial";
-  if ((type_ == CaptureType::Joint || type_ == CaptureType::Limb) && chosenParts().empty())
-    return type_ == CaptureType::Joint ? "select at least one joint" : "select at least one limb";
+  if ((type_ == CaptureType::kJoint || type_ == CaptureType::kLimb) && chosenParts().empty())
+    return type_ == CaptureType::kJoint ? "select at least one joint" : "select at least one limb";
   return "";
 }
 
@@ -474,11 +474,11 @@ bool Controller::canStartRecording() const { return whyCannotRecord().empty(); }
 capture::RecorderOptions Controller::recorderOptions(bool byGesture) const {
   capture::RecorderOptions opt;
   switch (type_) {
-    case CaptureType::Continuous: opt.mode = capture::CaptureMode::hand(capture::Hand::kRight, *space_, false); break;
-    case CaptureType::KeyPosition: opt.mode = capture::CaptureMode::hand(capture::Hand::kRight, *space_, true); break;
-    case CaptureType::Joint: opt.mode = capture::CaptureMode::joints({joints_.begin(), joints_.end()}, *space_, false); break;
-    case CaptureType::Limb: opt.mode = capture::CaptureMode::limbs({limbs_.begin(), limbs_.end()}, *space_, false); break;
-    case CaptureType::None: break;
+    case CaptureType::kContinuous: opt.mode = capture::CaptureMode::hand(capture::Hand::kRight, *space_, false); break;
+    case CaptureType::kKeyPosition: opt.mode = capture::CaptureMode::hand(capture::Hand::kRight, *space_, true); break;
+    case CaptureType::kJoint: opt.mode = capture::CaptureMode::joints({joints_.begin(), joints_.end()}, *space_, false); break;
+    case CaptureType::kLimb: opt.mode = capture::CaptureMode::limbs({limbs_.begin(), limbs_.end()}, *space_, false); break;
+    case CaptureType::kNone: break;
   }
   opt.control = byGesture ? capture::StartStop::kGesture : capture::StartStop::kCommand;
   // The frame fixed at the recording's start (framePlan): in C the thresholds are in metres.
@@ -611,7 +611,7 @@ capture::CameraIntrinsics Controller::intrinsicsFor(int width, int height) const
 
 FramePlan Controller::framePlan() const {
   FramePlan p;
-  if (frame_setting_ == FrameSetting::Pixels) return p;
+  if (frame_setting_ == FrameSetting::kPixels) return p;
   if (space_ == capture::Space::kPlanar) {
     p.note = "planar capture is in the image plane (px)";
     return p;
@@ -623,7 +623,7 @@ FramePlan Controller::framePlan() const {
   bool world = live_source_ || (live_ && hasWorld(*live_));
   for (std::size_t i = 0; !world && i < frames_.size(); ++i) world = hasWorld(frames_[i]);
   if (!world) {
-    if (frame_setting_ == FrameSetting::Camera)
+    if (frame_setting_ == FrameSetting::kCamera)
       p.problem = "the camera frame needs world landmarks and the source's frames have none (a landmark file "
                   "written before they were): track the video again, or choose the pixel frame";
     else
@@ -663,7 +663,7 @@ capture::PoseFrame Controller::shownFrame() const {
 std::string Controller::units() const { return std::string(capture::unitOf(shownFrame())); }
 
 std::vector<BodyPart> Controller::readoutParts() const {
-  if (type_ == CaptureType::Joint || type_ == CaptureType::Limb) return chosenParts();
+  if (type_ == CaptureType::kJoint || type_ == CaptureType::kLimb) return chosenParts();
   return {BodyPart::of(capture::Hand::kRight)};  // hand capture is of the right hand
 }
 
@@ -764,7 +764,7 @@ std::string exact(double v) {
   return buf;
 }
 CaptureType parseCaptureType(const std::string& s) {
-  for (auto t : {CaptureType::Continuous, CaptureType::KeyPosition, CaptureType::Limb, CaptureType::Joint})
+  for (auto t : {CaptureType::kContinuous, CaptureType::kKeyPosition, CaptureType::kLimb, CaptureType::kJoint})
     if (s == toString(t)) return t;
   throw std::invalid_argument("unknown type of capture '" + s + "'");
 }
@@ -973,7 +973,7 @@ void Controller::recover() {
   const capture::Space space = rep.meta.mode == "planar" ? capture::Space::kPlanar : capture::Space::kSpatial;
   std::set<capture::Joint> joints;
   std::set<capture::Limb> limbs;
-  if (type == CaptureType::Joint || type == CaptureType::Limb)
+  if (type == CaptureType::kJoint || type == CaptureType::kLimb)
     for (const auto& p : capture::parseBodyParts(get("parts"))) {
       if (p.kind == PartKind::kJoint) joints.insert(p.joint());
       if (p.kind == PartKind::kLimb) limbs.insert(p.limb());
@@ -1011,8 +1011,8 @@ void Controller::recover() {
   rec_frame_ = frame;
   rec_camera_ = journalCamera;
   smoothing_ = sm != rep.meta.extra.end() && sm->second == "on";
-  if (type == CaptureType::Joint) joints_ = joints;
-  if (type == CaptureType::Limb) limbs_ = limbs;
+  if (type == CaptureType::kJoint) joints_ = joints;
+  if (type == CaptureType::kLimb) limbs_ = limbs;
   const capture::RecorderOptions ropt = recorderOptions(byGesture);
   capture::Recorder rec(ropt);
   const auto frames = rep.frames();
@@ -1090,7 +1090,7 @@ void Controller::recover() {
     message_ += world ? "; placed in frame C again from the journaled world landmarks"
                       : "; in frame C as journaled (a journal without world landmarks)";
   if (!splits_.empty() && !quality_.empty()) message_ += "; " + quality_.back();  // the switch of people
-  if (rep.tail == io::JournalTail::Corrupt) {
+  if (rep.tail == io::JournalTail::kCorrupt) {
     // Damaged inside: keep the whole file as it was, and make its good prefix the journal, so a
     // second crash recovers the same frames again.
     const fs::path damaged = freshName(journal, ".damaged");
@@ -1264,7 +1264,7 @@ void Controller::recompute() const {
       DesignedMotion d;
       d.type = type;
       d.track = ti;
-      const auto& src = type == MotionType::Fit ? track.poses : track.key_positions;
+      const auto& src = type == MotionType::kFit ? track.poses : track.key_positions;
       motion::MotionSpec spec;
       spec.method = methodOf(type);
       spec.degree = choice.degree;
@@ -1276,7 +1276,7 @@ void Controller::recompute() const {
       // R of the pose distance in the capture's units: 100 px in W, 0.1 m in C (issue 12)
       if (c->frame == capture::PoseFrame::kCamera)
         spec.distance_radius = capture::KeyPositionOptions::metricDefaults().radius;
-      if (type == MotionType::Fit) {
+      if (type == MotionType::kFit) {
         spec.fit_controls = choice.fitControls > 0
                                 ? std::min<std::size_t>(static_cast<std::size_t>(choice.fitControls), src.size())
                                 : 0;
@@ -1285,8 +1285,8 @@ void Controller::recompute() const {
       d.label = capture::name(track.part) + " " + toString(type);
       try {
         if (src.empty())
-          throw std::invalid_argument(type == MotionType::Fit ? "no captured poses" : "no key positions");
-        if ((type == MotionType::BSplineApprox || type == MotionType::BSplineInterp) &&
+          throw std::invalid_argument(type == MotionType::kFit ? "no captured poses" : "no key positions");
+        if ((type == MotionType::kBSplineApprox || type == MotionType::kBSplineInterp) &&
             static_cast<std::size_t>(std::max(1, choice.degree)) + 1 > src.size())
           throw std::invalid_argument(degreeRefusal(choice.degree, src.size()));
         if (track.part.kind == PartKind::kJoint) {
@@ -1294,7 +1294,7 @@ void Controller::recompute() const {
           for (const auto& s : src) pts.push_back(translation(s.pose));
           auto m = motion::designTrajectory(pts, spec);
           withTimes(m, src, spec.samples, timed, d);
-          if (type != MotionType::Screw && type != MotionType::Bezier)
+          if (type != MotionType::kScrew && type != MotionType::kBezier)
             d.label += " p=" + std::to_string(m.info().degree);
           for (const auto& p : m.sample(spec.samples)) {
             RigidTransform T;
@@ -1307,7 +1307,7 @@ void Controller::recompute() const {
           for (const auto& s : src) keys.push_back(s.pose);
           auto m = motion::designMotion(keys, spec);
           withTimes(m, src, spec.samples, timed, d);
-          if (type != MotionType::Screw && type != MotionType::Bezier)
+          if (type != MotionType::kScrew && type != MotionType::kBezier)
             d.label += " p=" + std::to_string(m.info().degree);
           d.samples = m.sample(spec.samples);
           d.poses = render::toRigid(d.samples);
@@ -1375,12 +1375,12 @@ render::Scene Controller::motionScene() const {
   const capture::Capture* c = recorder_ ? &recorder_->capture() : capture_.get();
   if (!c) return s;
   auto glyphFor = [&](const BodyPart& p) {
-    if (p.kind == PartKind::kLimb) return render::Glyph::Cylinder;
-    if (p.kind == PartKind::kJoint) return render::Glyph::Point;
-    if (view.frames && view.object) return render::Glyph::FrameAndObject;
-    if (view.object) return render::Glyph::Object;
-    if (view.frames) return render::Glyph::Frame;
-    return render::Glyph::None;
+    if (p.kind == PartKind::kLimb) return render::Glyph::kCylinder;
+    if (p.kind == PartKind::kJoint) return render::Glyph::kPoint;
+    if (view.frames && view.object) return render::Glyph::kFrameAndObject;
+    if (view.object) return render::Glyph::kObject;
+    if (view.frames) return render::Glyph::kFrame;
+    return render::Glyph::kNone;
   };
   std::optional<std::size_t> activeLayer;
   for (std::size_t ti = 0; ti < c->tracks.size(); ++ti) {
@@ -1403,7 +1403,7 @@ render::Scene Controller::motionScene() const {
       for (const auto& p : track.key_positions) layer.poses.push_back(rigidFromDualQuat(p.pose));
       layer.color = view.white ? render::colors::kKeyPositionsOnWhite : render::colors::kKeyPositions;
       layer.glyph = glyphFor(track.part);
-      if (layer.glyph == render::Glyph::None) layer.glyph = render::Glyph::Frame;
+      if (layer.glyph == render::Glyph::kNone) layer.glyph = render::Glyph::kFrame;
       layer.limbLength = limb;
       layer.glyphScale = 1.3;
       layer.fullDensity = true;
@@ -1439,7 +1439,7 @@ render::Scene Controller::skeletonScene() const {
   auto W = [&](int i) { return landmarkW(P[static_cast<std::size_t>(i)], f->width, f->height); };
   auto points = [&](std::initializer_list<int> idx, double scale, render::Rgb color) {
     render::PoseLayer layer;
-    layer.glyph = render::Glyph::Point;
+    layer.glyph = render::Glyph::kPoint;
     layer.glyphScale = scale;
     layer.color = color;
     layer.fullDensity = true;
@@ -1464,9 +1464,9 @@ render::Scene Controller::skeletonScene() const {
   // Trajectories of the tracked points: the wrist (hand capture), the selected joints, the
   // selected limbs' parent joints.
   std::vector<std::pair<std::vector<int>, render::Rgb>> tracked;
-  if (type_ == CaptureType::Joint)
+  if (type_ == CaptureType::kJoint)
     for (auto j : joints_) tracked.push_back({{capture::info(j).landmark}, partColor(BodyPart::of(j))});
-  else if (type_ == CaptureType::Limb)
+  else if (type_ == CaptureType::kLimb)
     for (auto l : limbs_) {
       const auto& in = capture::info(l);
       tracked.push_back({{in.parent[0], in.parent[1]}, partColor(BodyPart::of(l))});
@@ -1493,7 +1493,7 @@ render::OrbitCamera Controller::skeletonCamera(double aspect) const {
   const capture::LandmarkFrame* f = currentFrame();
   const double w = f && f->width > 0 ? f->width : 640, h = f && f->height > 0 ? f->height : 480;
   render::OrbitCamera cam;
-  cam.frame(render::Box3(Vec3(-w / 2, -h / 2, -50), Vec3(w / 2, h / 2, 50)), render::View::Front, aspect);
+  cam.frame(render::Box3(Vec3(-w / 2, -h / 2, -50), Vec3(w / 2, h / 2, 50)), render::View::kFront, aspect);
   return cam;
 }
 
@@ -1515,7 +1515,7 @@ std::vector<FigureItem> Controller::selectionFigure() const {
 std::optional<BodyPart> Controller::clickFigure(double u, double v, double radius) {
   std::optional<BodyPart> best;
   double bestD = radius;
-  if (type_ == CaptureType::Joint) {
+  if (type_ == CaptureType::kJoint) {
     for (const auto& p : kFigure) {
       const double d = std::hypot(u - p.u, v - p.v);
       if (d <= bestD) {
@@ -1524,7 +1524,7 @@ std::optional<BodyPart> Controller::clickFigure(double u, double v, double radiu
       }
     }
     if (best) toggleJoint(best->joint());
-  } else if (type_ == CaptureType::Limb) {
+  } else if (type_ == CaptureType::kLimb) {
     for (const auto& l : capture::allLimbs()) {
       const double d = segmentDistance(u, v, figureLimb(l.limb));
       if (d <= bestD) {
@@ -1667,8 +1667,8 @@ io::PoseTrack Controller::motionTrack(const DesignedMotion& m) const {
   pt.kind = track.part.kind == PartKind::kHand ? "hand" : track.part.kind == PartKind::kLimb ? "limb" : "joint";
   pt.space = std::string(capture::toString(capture_->mode.space));
   pt.what = std::string("motion: ") + toString(m.type) +
-            (m.type == MotionType::Screw || m.type == MotionType::Bezier ? "" : " degree " + std::to_string(choice.degree)) +
-            (m.type == MotionType::BSplineInterp ? std::string(" ") + motion::toString(choice.param) : "");
+            (m.type == MotionType::kScrew || m.type == MotionType::kBezier ? "" : " degree " + std::to_string(choice.degree)) +
+            (m.type == MotionType::kBSplineInterp ? std::string(" ") + motion::toString(choice.param) : "");
   pt.motion = true;
   pt.source = source_;
   // u per sample, and t in seconds through the motion's map u <-> t when its keys are timed
@@ -1700,7 +1700,7 @@ std::vector<fs::path> Controller::exportMotion(MotionType type, const fs::path& 
 
 std::vector<fs::path> Controller::exportScene(const fs::path& out) const {
   if (!capture_) throw std::invalid_argument("Export Scene: nothing captured");
-  if (io::outputFormatFromExtension(out) != io::FileFormat::Gltf)
+  if (io::outputFormatFromExtension(out) != io::FileFormat::kGltf)
     throw std::invalid_argument("Export Scene: " + out.string() + ": a scene is a glTF file; name it .glb or .gltf");
   io::TrackSet set = captureTracks(*capture_, source_, sourceFps(), false);
   for (auto& k : captureTracks(*capture_, source_, sourceFps(), true).tracks) set.tracks.push_back(std::move(k));
@@ -1767,8 +1767,8 @@ void Controller::saveSession(const fs::path& path) {
       d.method = motion::toString(methodOf(static_cast<MotionType>(i)));
       d.degree = c.degree;
       d.parametrisation = motion::toString(c.param);
-      d.control_points = static_cast<MotionType>(i) == MotionType::Fit ? c.fitControls : 0;
-      d.tolerance = static_cast<MotionType>(i) == MotionType::Fit && c.fitControls == 0 ? c.fitTolerance : 0;
+      d.control_points = static_cast<MotionType>(i) == MotionType::kFit ? c.fitControls : 0;
+      d.tolerance = static_cast<MotionType>(i) == MotionType::kFit && c.fitControls == 0 ? c.fitTolerance : 0;
       d.samples = samplesPerMotion;
       s.motions.push_back(d);
     }
@@ -1823,7 +1823,7 @@ void Controller::openSession(const fs::path& path) {
     ch.enabled = true;
     ch.degree = d.degree;
     ch.param = motion::parseParametrization(d.parametrisation);
-    if (*t == MotionType::Fit) {
+    if (*t == MotionType::kFit) {
       ch.fitControls = d.control_points;
       ch.fitTolerance = d.tolerance > 0 ? d.tolerance : ch.fitTolerance;
     }
@@ -1915,10 +1915,10 @@ void Controller::runAction(const std::string& rawLine) {
       throw std::invalid_argument("'" + a + "' needs " + std::to_string(n) + " argument(s)");
   };
   auto captureType = [](const std::string& s) {
-    if (s == "continuous") return CaptureType::Continuous;
-    if (s == "key-position" || s == "key") return CaptureType::KeyPosition;
-    if (s == "limb" || s == "limbs") return CaptureType::Limb;
-    if (s == "joint" || s == "joints") return CaptureType::Joint;
+    if (s == "continuous") return CaptureType::kContinuous;
+    if (s == "key-position" || s == "key") return CaptureType::kKeyPosition;
+    if (s == "limb" || s == "limbs") return CaptureType::kLimb;
+    if (s == "joint" || s == "joints") return CaptureType::kJoint;
     throw std::invalid_argument("unknown type of capture '" + s + "'");
   };
   auto spaceOf = [](const std::string& s) {
@@ -1995,7 +1995,7 @@ void Controller::runAction(const std::string& rawLine) {
   else if (a == "undo") undo();
   else if (a == "reset-keys") resetKeyPositions();
   else if (a == "reset-continuous") resetContinuous();
-  else if (a == "reset-view") resetView(w.size() > 1 ? viewOf(w[1]) : render::View::Front);
+  else if (a == "reset-view") resetView(w.size() > 1 ? viewOf(w[1]) : render::View::kFront);
   else if (a == "motion" || a == "motion-off") {
     need(1);
     const auto t = parseMotionType(w[1]);
@@ -2007,14 +2007,14 @@ void Controller::runAction(const std::string& rawLine) {
       // the active track's key positions must carry it (the fit's degree is checked against its
       // control poses when designed)
       const std::size_t keys = keyCount();
-      if ((*t == MotionType::BSplineApprox || *t == MotionType::BSplineInterp) && keys > 0 &&
+      if ((*t == MotionType::kBSplineApprox || *t == MotionType::kBSplineInterp) && keys > 0 &&
           static_cast<std::size_t>(degree) + 1 > keys)
         throw std::invalid_argument("motion " + w[1] + " " + w[2] + ": " + degreeRefusal(degree, keys));
       c.degree = degree;
     }
     c.enabled = a == "motion";
     if (a == "motion" && w.size() > 3) {
-      if (*t == MotionType::Fit) c.fitControls = toInt(w[3], "fit controls");
+      if (*t == MotionType::kFit) c.fitControls = toInt(w[3], "fit controls");
       else c.param = motion::parseParametrization(w[3]);
     }
   }

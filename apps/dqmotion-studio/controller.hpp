@@ -40,7 +40,7 @@ struct SessionMechanism;
 namespace dqm::studio {
 
 /// "Type of Capture" (docs/seed_app.md "Control box"; mutually exclusive).
-enum class CaptureType { None, Continuous, KeyPosition, Limb, Joint };
+enum class CaptureType { kNone, kContinuous, kKeyPosition, kLimb, kJoint };
 const char* toString(CaptureType t);
 
 /// The frame of spatial capture (issue 12 item 2; docs/camera_frame.md): the metric camera frame C
@@ -49,7 +49,7 @@ const char* toString(CaptureType t);
 /// frames carry world landmarks (a live camera or video the studio tracks itself always does; a
 /// landmark file written before they existed does not, and falls back to W with a note). Planar
 /// capture is always in W.
-enum class FrameSetting { Auto, Camera, Pixels };
+enum class FrameSetting { kAuto, kCamera, kPixels };
 const char* toString(FrameSetting f);  ///< "auto", "camera", "pixels"
 std::optional<FrameSetting> parseFrameSetting(const std::string& s);
 
@@ -73,7 +73,7 @@ struct DepthReadout {
 };
 
 /// "Type of Motion" rows (docs/seed_app.md) plus the least-squares filter (design §4.5).
-enum class MotionType { Screw = 0, Bezier, BSplineApprox, BSplineInterp, Fit };
+enum class MotionType { kScrew = 0, kBezier, kBSplineApprox, kBSplineInterp, kFit };
 inline constexpr int kMotionTypes = 5;
 const char* toString(MotionType t);  ///< "screw", "bezier", "bspline", "interpolate", "fit"
 std::optional<MotionType> parseMotionType(const std::string& s);
@@ -82,7 +82,7 @@ render::Rgb motionColor(MotionType t);
 struct MotionChoice {
   bool enabled = false;
   int degree = 3;  ///< B-spline approximation / interpolation / fit (clamped to what keys allow)
-  motion::Parametrization param = motion::Parametrization::Uniform;  ///< interpolation, fit
+  motion::Parametrization param = motion::Parametrization::kUniform;  ///< interpolation, fit
   int fitControls = 8;       ///< fit: control poses (0 = by tolerance)
   double fitTolerance = 0.05;  ///< fit: pose-distance tolerance when fitControls == 0
   friend bool operator==(const MotionChoice&, const MotionChoice&) = default;
@@ -289,7 +289,7 @@ class Controller {
   MotionChoice& motionChoice(MotionType t) { return choices_[static_cast<int>(t)]; }
   const MotionChoice& motionChoice(MotionType t) const { return choices_[static_cast<int>(t)]; }
   void setMotion(MotionType t, bool enabled, int degree = 3,
-                 motion::Parametrization p = motion::Parametrization::Uniform);
+                 motion::Parametrization p = motion::Parametrization::kUniform);
   /// The designed motions (recomputed when key positions or parameters changed).
   const std::vector<DesignedMotion>& motions() const;
   int samplesPerMotion = 101;  ///< kMinSamples ... kMaxSamples (the `samples` action, the UI)
@@ -299,7 +299,7 @@ class Controller {
   ViewProps view;
   render::OrbitCamera camera;
   /// "Reset To Original Position": frame everything in the chosen view.
-  void resetView(render::View v = render::View::Front, double aspect = 4.0 / 3.0);
+  void resetView(render::View v = render::View::kFront, double aspect = 4.0 / 3.0);
   /// The 3D motion view.
   render::Scene motionScene() const;
   /// The live 3D skeleton (current landmark frame) with trajectories of the tracked parts.
@@ -459,7 +459,7 @@ class Controller {
   std::optional<capture::LandmarkFrame> live_;
   std::vector<capture::LandmarkFrame> history_;  ///< frames seen since the source was set (skeleton trails)
 
-  CaptureType type_ = CaptureType::None;
+  CaptureType type_ = CaptureType::kNone;
   std::optional<capture::Space> space_;
   std::set<capture::Joint> joints_;
   std::set<capture::Limb> limbs_;
@@ -493,7 +493,7 @@ class Controller {
   void moveKeptJournalAside();
 
   // The frame of spatial capture and the camera.
-  FrameSetting frame_setting_ = FrameSetting::Auto;
+  FrameSetting frame_setting_ = FrameSetting::kAuto;
   double fov_ = capture::kDefaultHorizontalFovDeg;
   bool fov_given_ = false;
   std::filesystem::path calibration_path_;

@@ -32,12 +32,12 @@ std::vector<fs::path> Controller::exportBody(const fs::path& out,
                                              const std::vector<std::string>& angles) {
   const std::string what = "Export Body: " + out.string();
   const io::FileFormat fmt = io::outputFormatFromExtension(out);
-  if (fmt != io::FileFormat::Bvh && fmt != io::FileFormat::Trc && fmt != io::FileFormat::Mot)
+  if (fmt != io::FileFormat::kBvh && fmt != io::FileFormat::kTrc && fmt != io::FileFormat::kMot)
     throw std::invalid_argument(
         what +
         ": the body exports are .bvh (skeleton), .trc (the 33 landmarks) and "
         ".mot / .sto (joint angles); nothing written");
-  if (!angles.empty() && fmt != io::FileFormat::Mot)
+  if (!angles.empty() && fmt != io::FileFormat::kMot)
     throw std::invalid_argument(
         what + ": joint angles are chosen for a .mot / .sto only; nothing written");
   if (recording()) throw std::invalid_argument(what + ": stop recording first; nothing written");
@@ -60,8 +60,8 @@ std::vector<fs::path> Controller::exportBody(const fs::path& out,
         "and .mot need the 33 body landmarks; nothing written");
   // The studio's frame settings are the CLI's --frame, --calibration and --fov.
   io::ConvertOptions o;
-  o.camera.frame = frame_setting_ == FrameSetting::Camera   ? "camera"
-                   : frame_setting_ == FrameSetting::Pixels ? "pixels"
+  o.camera.frame = frame_setting_ == FrameSetting::kCamera   ? "camera"
+                   : frame_setting_ == FrameSetting::kPixels ? "pixels"
                                                             : "";
   o.camera.calibration = calibration_path_.string();
   if (fov_given_ && !calibration_) o.camera.fov = fov_;
@@ -91,7 +91,7 @@ std::vector<fs::path> Controller::exportBody(const fs::path& out,
           : "; in frame W (pixels)";
   std::vector<fs::path> written;
   std::string notes;
-  if (fmt == io::FileFormat::Bvh) {
+  if (fmt == io::FileFormat::kBvh) {
     // As the CLI's writeBodyBvh (apps/dqmotion/cmd_export.cpp): the skeleton is in metres in C.
     if (set.frame != capture::PoseFrame::kCamera)
       throw std::invalid_argument(

@@ -19,17 +19,17 @@ using Clock = std::chrono::steady_clock;
 
 const char* toString(LiveState s) {
   switch (s) {
-    case LiveState::Closed: return "closed";
-    case LiveState::Running: return "running";
-    case LiveState::Paused: return "paused";
-    case LiveState::Ended: return "ended";
-    case LiveState::Lost: return "LOST";
+    case LiveState::kClosed: return "closed";
+    case LiveState::kRunning: return "running";
+    case LiveState::kPaused: return "paused";
+    case LiveState::kEnded: return "ended";
+    case LiveState::kLost: return "LOST";
   }
   return "?";
 }
 
 std::string LiveStatus::line() const {
-  if (state == LiveState::Closed) return "no live source";
+  if (state == LiveState::kClosed) return "no live source";
   char buf[160];
   std::string s = description.empty() ? input : description;
   if (!camera) {
@@ -37,8 +37,8 @@ std::string LiveStatus::line() const {
     else std::snprintf(buf, sizeof buf, " frame %ld", position);
     s += buf;
   }
-  if (state == LiveState::Lost) return s + " LOST: " + error;
-  if (state != LiveState::Running) s += std::string(" ") + toString(state);
+  if (state == LiveState::kLost) return s + " LOST: " + error;
+  if (state != LiveState::kRunning) s += std::string(" ") + toString(state);
   if (loop) s += " loop";
   std::snprintf(buf, sizeof buf, ", camera %.1f fps, tracker %.1f fps", cameraFps, trackerFps);
   s += buf;
@@ -58,7 +58,7 @@ void LiveSource::close() {
   if (thread_.joinable()) thread_.join();
   std::lock_guard<std::mutex> lock(m_);
   queue_.clear();
-  status_.state = LiveState::Closed;
+  status_.state = LiveState::kClosed;
 }
 
 void LiveSource::open(const std::string& input, bool paused) {
@@ -100,7 +100,7 @@ void LiveSource::start(const std::string& input, double tOffset, std::int64_t fr
     const long delivered = status_.delivered;
     const bool loop = loop_;
     status_ = LiveStatus{};
-    status_.state = paused ? LiveState::Paused : LiveState::Running;
+    status_.state = paused ? LiveState::kPaused : LiveState::kRunning;
     status_.input = input;
     status_.delivered = delivered;
     status_.loop = loop;
@@ -113,8 +113,8 @@ void LiveSource::setPaused(bool paused) {
     std::lock_guard<std::mutex> lock(m_);
     paused_ = paused;
     if (!paused) steps_ = 0;
-    if (status_.state == LiveState::Running || status_.state == LiveState::Paused)
-      status_.state = paused ? LiveState::Paused : LiveState::Running;
+    if (status_.state == LiveState::kRunning || status_.state == LiveState::kPaused)
+      status_.state = paused ? LiveState::kPaused : LiveState::kRunning;
   }
   cv_.notify_all();
 }
@@ -124,7 +124,7 @@ void LiveSource::step() {
     std::lock_guard<std::mutex> lock(m_);
     paused_ = true;
     ++steps_;
-    if (status_.state == LiveState::Running) status_.state = LiveState::Paused;
+    if (status_.state == LiveState::kRunning) status_.state = LiveState::kPaused;
   }
   cv_.notify_all();
 }
@@ -156,12 +156,12 @@ LiveStatus LiveSource::status() const {
 
 bool LiveSource::active() const {
   std::lock_guard<std::mutex> lock(m_);
-  return status_.state != LiveState::Closed;
+  return status_.state != LiveState::kClosed;
 }
 
 void LiveSource::lost(const std::string& why) {
   std::lock_guard<std::mutex> lock(m_);
-  status_.state = LiveState::Lost;
+  status_.state = LiveState::kLost;
   status_.error = why;
 }
 
@@ -243,10 +243,10 @@ void LiveSource::run(std::string input, double tOffset, std::int64_t frameOffset
       }
       std::unique_lock<std::mutex> lock(m_);
       if (!loop_) {
-        status_.state = LiveState::Ended;
+        status_.state = LiveState::kEnded;
         cv_.wait(lock, [&] { return stop_ || loop_; });
         if (stop_) return;
-        status_.state = paused_ ? LiveState::Paused : LiveState::Running;
+        status_.state = paused_ ? LiveState::kPaused : LiveState::kRunning;
       }
       // Loop: the same file again, the clock running on after the last frame.
       tOffset = lastT_ + 1.0 / fps;

@@ -35,11 +35,11 @@ struct LiveFrame {
 };
 
 enum class LiveState {
-  Closed,   ///< nothing open
-  Running,  ///< frames coming
-  Paused,   ///< waiting for play or step (video files and cameras alike)
-  Ended,    ///< a video file reached its end (loop off)
-  Lost,     ///< the source failed: could not be opened, a read failed, a camera stopped, a file is
+  kClosed,   ///< nothing open
+  kRunning,  ///< frames coming
+  kPaused,   ///< waiting for play or step (video files and cameras alike)
+  kEnded,    ///< a video file reached its end (loop off)
+  kLost,     ///< the source failed: could not be opened, a read failed, a camera stopped, a file is
             ///< cut short; `error` says why, reconnect() opens it again
 };
 const char* toString(LiveState s);
@@ -53,7 +53,7 @@ struct LiveOptions {
 };
 
 struct LiveStatus {
-  LiveState state = LiveState::Closed;
+  LiveState state = LiveState::kClosed;
   std::string input;                 ///< as given to open()
   std::string description;           ///< "camera 0", "video vtest.avi"
   bool camera = false;

@@ -159,11 +159,11 @@ struct App {
       c.liveStatus = st.line();
       c.setLiveFps(st.fps);
     }
-    if (st.state == LiveState::Lost && st.error != lastLiveError) {
+    if (st.state == LiveState::kLost && st.error != lastLiveError) {
       lastLiveError = st.error;
       c.setMessage(st.description + " lost: " + st.error + " (Reconnect, or open another source)");
     }
-    if (!c.liveSource() && st.state != LiveState::Closed) {
+    if (!c.liveSource() && st.state != LiveState::kClosed) {
       live.close();  // a landmark file replaced the live source: stop reading and tracking it
       return;
     }
@@ -449,8 +449,8 @@ struct App {
         const ImVec2 a(o.x + side * static_cast<float>(item.u0), o.y + side * static_cast<float>(item.v0));
         dl->AddCircleFilled(a, item.selected ? 9.f : 6.f, item.selected ? col(item.color) : IM_COL32(200, 200, 200, 255));
       }
-      const char* hint = c.captureType() == CaptureType::Joint  ? "click joints to select them"
-                         : c.captureType() == CaptureType::Limb ? "click limbs to select them"
+      const char* hint = c.captureType() == CaptureType::kJoint  ? "click joints to select them"
+                         : c.captureType() == CaptureType::kLimb ? "click limbs to select them"
                                                                 : "choose Limb or Joint Motion Capture to select parts";
       dl->AddText(ImVec2(p0.x + 6, p0.y + avail.y - 20), IM_COL32(180, 180, 180, 255), hint);
     } else {
@@ -589,7 +589,7 @@ struct App {
   void togglePlay() {
 #if DQM_HAVE_VISION
     if (liveOpen()) {
-      live.setPaused(live.status().state != LiveState::Paused);
+      live.setPaused(live.status().state != LiveState::kPaused);
       return;
     }
 #endif
@@ -622,7 +622,7 @@ struct App {
 #if DQM_HAVE_VISION
     const LiveStatus st = live.status();
     if (liveNow) {
-      paused = st.state == LiveState::Paused;
+      paused = st.state == LiveState::kPaused;
       looping = st.loop;
     }
 #endif
@@ -670,7 +670,7 @@ struct App {
     ImGui::SameLine();
     if (ImGui::Button("Open video")) act([&] { openMedia(mediaPath); });
     if (live.active()) {
-      if (st.state == LiveState::Lost) {
+      if (st.state == LiveState::kLost) {
         ImGui::TextColored(ImVec4(1, 0.3f, 0.3f, 1), "%s lost: %s", st.description.c_str(), st.error.c_str());
         ImGui::SameLine();
       }
@@ -693,14 +693,14 @@ struct App {
     ImGui::Begin("Control box", nullptr, ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoCollapse);
     if (ImGui::CollapsingHeader("Type of Capture", ImGuiTreeNodeFlags_DefaultOpen)) {
       const std::pair<CaptureType, const char*> types[] = {
-          {CaptureType::Continuous, "Continuous Motion Capture"}, {CaptureType::KeyPosition, "Key Position Capture"},
-          {CaptureType::Limb, "Limb Motion Capture"}, {CaptureType::Joint, "Joint Motion Capture"}};
+          {CaptureType::kContinuous, "Continuous Motion Capture"}, {CaptureType::kKeyPosition, "Key Position Capture"},
+          {CaptureType::kLimb, "Limb Motion Capture"}, {CaptureType::kJoint, "Joint Motion Capture"}};
       ImGui::BeginDisabled(c.recording());
       for (const auto& [t, name] : types) {
         bool on = c.captureType() == t;
-        if (ImGui::Checkbox(name, &on)) act([&] { c.setCaptureType(on ? t : CaptureType::None); });
+        if (ImGui::Checkbox(name, &on)) act([&] { c.setCaptureType(on ? t : CaptureType::kNone); });
       }
-      ImGui::BeginDisabled(c.captureType() == CaptureType::None);
+      ImGui::BeginDisabled(c.captureType() == CaptureType::kNone);
       bool planar = c.space() == capture::Space::kPlanar, spatial = c.space() == capture::Space::kSpatial;
       if (ImGui::Checkbox("Planar", &planar) && planar) act([&] { c.setSpace(capture::Space::kPlanar); });
       ImGui::SameLine();
@@ -757,21 +757,21 @@ struct App {
         ImGui::PushStyleColor(ImGuiCol_Text, col4(motionColor(t) == render::Rgb{0, 0, 0} ? render::colors::kWhite : motionColor(t)));
         ImGui::Checkbox(names[i], &ch.enabled);
         ImGui::PopStyleColor();
-        if (t == MotionType::BSplineApprox || t == MotionType::BSplineInterp || t == MotionType::Fit) {
+        if (t == MotionType::kBSplineApprox || t == MotionType::kBSplineInterp || t == MotionType::kFit) {
           ImGui::SameLine(230);
           ImGui::SetNextItemWidth(70);
-          const int maxDeg = std::max(1, (t == MotionType::Fit ? static_cast<int>(c.poseCount()) : keys) - 1);
+          const int maxDeg = std::max(1, (t == MotionType::kFit ? static_cast<int>(c.poseCount()) : keys) - 1);
           ImGui::SliderInt("degree", &ch.degree, 1, std::max(1, std::min(maxDeg, 10)));
           tooltip("degrees 1 ... N-1 for N key positions");
         }
-        if (t == MotionType::BSplineInterp || t == MotionType::Fit) {
+        if (t == MotionType::kBSplineInterp || t == MotionType::kFit) {
           ImGui::SameLine();
           int p = static_cast<int>(ch.param);
           const char* ps[] = {"uniform", "chord", "centripetal"};
           ImGui::SetNextItemWidth(100);
           if (ImGui::Combo("##param", &p, ps, 3)) ch.param = static_cast<motion::Parametrization>(p);
         }
-        if (t == MotionType::Fit) {
+        if (t == MotionType::kFit) {
           ImGui::SetNextItemWidth(100);
           ImGui::InputInt("controls (0 = tolerance)", &ch.fitControls);
           ch.fitControls = std::max(0, ch.fitControls);
@@ -796,11 +796,11 @@ struct App {
       if (ImGui::Button("Reset Key Positions")) act([&] { c.resetKeyPositions(); });
       ImGui::SameLine();
       if (ImGui::Button("Reset Continuous Motion")) act([&] { c.resetContinuous(); });
-      if (ImGui::Button("Reset To Original Position")) act([&] { c.resetView(render::View::Front, motionAspect()); });
+      if (ImGui::Button("Reset To Original Position")) act([&] { c.resetView(render::View::kFront, motionAspect()); });
       tooltip("reset the 3D view (Home)");
-      for (auto v : {render::View::Side, render::View::Top, render::View::Iso}) {
+      for (auto v : {render::View::kSide, render::View::kTop, render::View::kIso}) {
         ImGui::SameLine();
-        const char* n = v == render::View::Side ? "side" : v == render::View::Top ? "top" : "iso";
+        const char* n = v == render::View::kSide ? "side" : v == render::View::kTop ? "top" : "iso";
         if (ImGui::SmallButton(n)) act([&] { c.resetView(v, motionAspect()); });
       }
       ImGui::SetNextItemWidth(260);
@@ -935,7 +935,7 @@ struct App {
     if (ImGui::IsKeyPressed(GLFW_KEY_SPACE, false)) togglePlay();
     if (ImGui::IsKeyPressed(GLFW_KEY_RIGHT, true)) stepOne();
     if (ImGui::IsKeyPressed(GLFW_KEY_L, false)) toggleLoop();
-    if (ImGui::IsKeyPressed(GLFW_KEY_HOME, false)) c.resetView(render::View::Front, motionAspect());
+    if (ImGui::IsKeyPressed(GLFW_KEY_HOME, false)) c.resetView(render::View::kFront, motionAspect());
   }
 
   /// Lay out and draw one frame.
@@ -1208,7 +1208,7 @@ int main(int argc, char** argv) {
     if (scripted) {
 #if DQM_HAVE_VISION
       const LiveState ls = app.live.status().state;
-      const bool liveDone = ls == LiveState::Ended || ls == LiveState::Lost || ls == LiveState::Closed;
+      const bool liveDone = ls == LiveState::kEnded || ls == LiveState::kLost || ls == LiveState::kClosed;
 #else
       const bool liveDone = true;
 #endif

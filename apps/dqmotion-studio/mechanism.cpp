@@ -197,17 +197,17 @@ std::vector<render::LineLayer> Mechanism::lines() const {
     std::vector<Vec3> moving;
     std::vector<Vec3> fixed;
     for (const synthesis::Dyad* d : {&L.a, &L.b}) {
-      if (d->type == DyadType::RR) {
+      if (d->type == DyadType::kRR) {
         const Vec3 P = T->apply(onPlane(d->moving_pivot));
         links.push_back(onPlane(d->fixed_pivot));
         links.push_back(P);
         moving.push_back(P);
         fixed.push_back(onPlane(d->fixed_pivot));
-      } else if (d->type == DyadType::PR) {
+      } else if (d->type == DyadType::kPR) {
         moving.push_back(T->apply(onPlane(d->moving_pivot)));
         ground.push_back(onPlane(d->line_point - span * d->line_direction));
         ground.push_back(onPlane(d->line_point + span * d->line_direction));
-      } else if (d->type == DyadType::RP) {
+      } else if (d->type == DyadType::kRP) {
         const Vec3 q = T->apply(onPlane(d->line_point));
         const Vec3 u = T->R * onPlane(d->line_direction);
         links.push_back(q - span * u);

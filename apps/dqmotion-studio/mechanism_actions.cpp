@@ -81,7 +81,7 @@ void Controller::addMechanismToScene(render::Scene& s) const {
     layer.name = "mechanism coupler";
     layer.poses = {*T};
     layer.color = render::Rgb{214, 39, 40};
-    layer.glyph = render::Glyph::Frame;
+    layer.glyph = render::Glyph::kFrame;
     layer.glyphScale = 1.5;
     layer.fullDensity = true;
     s.layers.push_back(std::move(layer));
@@ -89,7 +89,7 @@ void Controller::addMechanismToScene(render::Scene& s) const {
     path.name = "mechanism coupler path";
     path.poses = mechanism.path();
     path.color = render::Rgb{214, 39, 40};
-    path.glyph = render::Glyph::None;
+    path.glyph = render::Glyph::kNone;
     path.trajectory = true;
     path.glyphs = false;
     s.layers.push_back(std::move(path));

@@ -26,7 +26,7 @@ void mechanismSection(Controller& c, double viewAspect) {
   if (ImGui::Button("Synthesize"))
     guarded([&] {
       c.synthesizeMechanism();
-      c.resetView(render::View::Front, viewAspect);
+      c.resetView(render::View::kFront, viewAspect);
     });
   if (ImGui::IsItemHovered())
     ImGui::SetTooltip(

@@ -58,8 +58,8 @@ void copyKey(const io::PoseMetadata& from, io::PoseMetadata& to, const char* key
 
 std::string describe(const motion::MotionSpec& s, const motion::DesignInfo& info) {
   std::string d = std::string("motion: ") + motion::toString(s.method);
-  if (s.method != motion::Method::Screw) d += " degree " + std::to_string(info.degree);
-  if (s.method == motion::Method::Interpolate || s.method == motion::Method::Fit)
+  if (s.method != motion::Method::kScrew) d += " degree " + std::to_string(info.degree);
+  if (s.method == motion::Method::kInterpolate || s.method == motion::Method::kFit)
     d += std::string(" ") + motion::toString(s.param);
   return d;
 }
@@ -91,23 +91,23 @@ DesignResult runDesignJob(const DesignJob& job) {
   const bool pieces = td.pieces.size() > 1;
   // a fit with times is sampled evenly in time (its gaps become rows without a pose); the other
   // motions evenly in u, t through the map
-  const bool byTime = !times.empty() && spec.method == motion::Method::Fit;
+  const bool byTime = !times.empty() && spec.method == motion::Method::kFit;
   res.info = td.info;
   for (const auto& n : td.info.notes) res.notes.push_back(n);
 
   io::PoseTable out;
-  out.lead = io::LeadColumns::Motion;
+  out.lead = io::LeadColumns::kMotion;
   auto& md = out.metadata;
   md.set("kind", describe(spec, td.info));
   md.set("method", motion::toString(spec.method));
   md.set("degree", std::to_string(m.info().degree));
-  if (spec.method == motion::Method::Interpolate || spec.method == motion::Method::Fit)
+  if (spec.method == motion::Method::kInterpolate || spec.method == motion::Method::kFit)
     md.set("parametrisation", motion::toString(spec.param));
-  if (spec.method == motion::Method::Interpolate)
-    md.set("knots", m.info().uniform_knots_fallback || spec.param != motion::Parametrization::Uniform
+  if (spec.method == motion::Method::kInterpolate)
+    md.set("knots", m.info().uniform_knots_fallback || spec.param != motion::Parametrization::kUniform
                         ? "averaged (NURBS Book eqn 9.8)"
                         : "clamped uniform (math (2.20))");
-  if (spec.method == motion::Method::Fit) {
+  if (spec.method == motion::Method::kFit) {
     md.set("control poses", std::to_string(td.info.controls) + " (at most max(p+1, n/4) per piece)");
     md.set("fit max distance", io::formatDouble(td.info.fit_max_error));
     md.set("fit error", "the largest pose distance between the curve and the piecewise-linear "
@@ -121,7 +121,7 @@ DesignResult runDesignJob(const DesignJob& job) {
       md.set("fit pieces", std::to_string(td.pieces.size()) + " (split at gaps longer than " +
                                io::formatDouble(td.max_gap) + " s; nothing is fitted across a gap)");
   }
-  if (spec.method == motion::Method::Interpolate || spec.method == motion::Method::Fit)
+  if (spec.method == motion::Method::kInterpolate || spec.method == motion::Method::kFit)
     md.set("distance radius", io::formatDouble(spec.distance_radius));
   md.set("sign alignment", spec.align_signs ? "on" : "off");
   md.set("key positions", std::to_string(keys.size()));
@@ -136,7 +136,7 @@ DesignResult runDesignJob(const DesignJob& job) {
       md.set("time", "t in seconds: the piecewise-linear map u <-> t through the key positions' "
                      "(u_k, t_k)");
   }
-  md.set("poses", job.homogeneous && job.columns == io::PoseColumns::DualQuat
+  md.set("poses", job.homogeneous && job.columns == io::PoseColumns::kDualQuat
                       ? "homogeneous dual quaternions as evaluated"
                       : "unit dual quaternions (the same poses as the evaluated motion)");
   for (const char* k : {"mode", "body part", "part", "part kind", "frame", "units", "image size", "fps"})
@@ -176,7 +176,7 @@ DesignResult runDesignJob(const DesignJob& job) {
   if (job.output.has_parent_path()) std::filesystem::create_directories(job.output.parent_path());
   // the samples and the control points are committed together, after both are written
   io::AtomicFileSet files;
-  if (io::outputFormatFromExtension(job.output) == io::FileFormat::Gltf) {
+  if (io::outputFormatFromExtension(job.output) == io::FileFormat::kGltf) {
     // glTF (io/gltf.hpp): the key positions as frames and the motion as the animated object
     io::TrackSet set = io::tracksFromPoseTable(out, inName, "motion");
     set.tracks.front().name = describe(spec, td.info);
@@ -209,7 +209,7 @@ DesignResult runDesignJob(const DesignJob& job) {
       cp.metadata.set("knots", U);
     }
     if (pieces) cp.metadata.set("pieces", std::to_string(td.pieces.size()) + " (labels piece<i>-P<j>; each piece has its own knots)");
-    cp.metadata.set("weights", job.columns == io::PoseColumns::DualQuat
+    cp.metadata.set("weights", job.columns == io::PoseColumns::kDualQuat
                                    ? "kept (homogeneous dual quaternions)"
                                    : "lost (this column set holds poses only; use --columns dq)");
     for (const char* k : {"mode", "body part", "part", "part kind", "frame", "units", "image size"})
@@ -335,7 +335,7 @@ Registrar reg(
         job.spec.align_signs = !a->noAlign;
         job.spec.clamp_degree = a->clampDegree;
         job.spec.samples = a->samples;
-        if (job.spec.method == motion::Method::Fit && a->fitControls == 0 && !(a->fitTolerance > 0))
+        if (job.spec.method == motion::Method::kFit && a->fitControls == 0 && !(a->fitTolerance > 0))
           throw std::invalid_argument("--method fit needs --fit-controls H or --fit-tolerance T");
         if (int rc = checkPaths("design", {{"input", a->input}},
                                 {{"-o", a->output}, {"--control-points", a->controlPoints}}))

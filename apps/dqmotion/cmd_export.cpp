@@ -40,7 +40,7 @@ struct ExportArgs {
 /// BVH from a session: the body skeleton needs its landmarks (embedded, or the landmark file it
 /// names, relative to the session), read as a landmark JSONL input.
 io::InputText bvhLandmarkInput(io::InputText in) {
-  if (in.format != io::FileFormat::SessionJson) return in;
+  if (in.format != io::FileFormat::kSessionJson) return in;
   const io::Session s = io::parseSession(in.text, in.name);
   std::vector<capture::LandmarkFrame> frames = s.landmarks;
   if (frames.empty() && !s.landmark_file.empty()) {
@@ -54,7 +54,7 @@ io::InputText bvhLandmarkInput(io::InputText in) {
   io::InputText l = std::move(in);
   l.text.clear();
   for (const auto& fr : frames) l.text += io::formatLandmarkLine(fr) + "\n";
-  l.format = io::FileFormat::LandmarksJsonl;
+  l.format = io::FileFormat::kLandmarksJsonl;
   return l;
 }
 
@@ -83,9 +83,9 @@ int runExport(const ExportArgs& a) {
   o.units = io::trcUnitsFromString(a.units);
   o.axes = io::trcAxesFromString(a.axes);
   o.px_per_m = a.px_per_m;
-  o.seed_mode = a.seed_mode == "planar"    ? io::SeedMode::Planar
-                : a.seed_mode == "spatial" ? io::SeedMode::Spatial
-                                           : io::SeedMode::Auto;
+  o.seed_mode = a.seed_mode == "planar"    ? io::SeedMode::kPlanar
+                : a.seed_mode == "spatial" ? io::SeedMode::kSpatial
+                                           : io::SeedMode::kAuto;
   o.space = a.space;
   o.parts = a.parts;
   o.camera = settingsOf(a.camera);
@@ -93,9 +93,9 @@ int runExport(const ExportArgs& a) {
   o.format = io::formatFromName(a.format);
   o.angles = a.angles;
   const auto outFmt = io::outputFormatFromExtension(a.output);
-  if (outFmt != io::FileFormat::PoseCsv && outFmt != io::FileFormat::Trc && outFmt != io::FileFormat::Mot &&
-      outFmt != io::FileFormat::SeedTxt && outFmt != io::FileFormat::SessionJson && outFmt != io::FileFormat::Bvh &&
-      outFmt != io::FileFormat::Gltf) {
+  if (outFmt != io::FileFormat::kPoseCsv && outFmt != io::FileFormat::kTrc && outFmt != io::FileFormat::kMot &&
+      outFmt != io::FileFormat::kSeedTxt && outFmt != io::FileFormat::kSessionJson && outFmt != io::FileFormat::kBvh &&
+      outFmt != io::FileFormat::kGltf) {
     spdlog::error(text("dqmotion export: cannot write '", a.output,
                        "': the output name must end in .csv, .trc, .mot, .sto, .txt, .json, .bvh, .glb or .gltf"));
     return kUsage;
@@ -104,11 +104,11 @@ int runExport(const ExportArgs& a) {
   io::InputText in = io::readInput(a.input, o.format);  // read once; released once parsed
   const std::string inName = in.name;
   const auto inFmt = in.format;
-  if (outFmt == io::FileFormat::Bvh) in = bvhLandmarkInput(std::move(in));
+  if (outFmt == io::FileFormat::kBvh) in = bvhLandmarkInput(std::move(in));
   io::TrackSet set = io::tracksFromInput(std::move(in), o);
   spdlog::info("dqmotion export: read {} ({}): {} track(s)", inName, io::toString(inFmt), set.tracks.size());
   for (const auto& n : set.notes) spdlog::info("  note: " + n);
-  if ((a.resample.samples > 0 || a.resample.rate > 0) && outFmt == io::FileFormat::Gltf) {
+  if ((a.resample.samples > 0 || a.resample.rate > 0) && outFmt == io::FileFormat::kGltf) {
     // glTF holds the capture, its key positions and the motions designed through them (the
     // seed's object view): the motions are added, nothing is replaced
     for (const auto& n : addKeyPositionMotions(set, a.resample)) spdlog::info("  note: " + n);
@@ -118,7 +118,7 @@ int runExport(const ExportArgs& a) {
     for (const auto& n : notes) spdlog::info("  note: " + n);
   }
   const std::filesystem::path out(a.output);
-  if (outFmt == io::FileFormat::Bvh) return writeBodyBvh(set, a.input, out);
+  if (outFmt == io::FileFormat::kBvh) return writeBodyBvh(set, a.input, out);
   std::vector<NamedPath> outs;
   for (const auto& p : io::outputPaths(out, set)) outs.push_back({"-o", p});
   if (int rc = checkPaths("export", {{"input", a.input}}, outs)) return rc;

@@ -298,17 +298,17 @@ Built build(const Options& o) {
                              : paletteColor(colorIndex++);
     switch (part.kind) {
       case PartKind::kHand:
-        layer.glyph = o.object ? (o.frames ? Glyph::FrameAndObject : Glyph::Object) : Glyph::Frame;
+        layer.glyph = o.object ? (o.frames ? Glyph::kFrameAndObject : Glyph::kObject) : Glyph::kFrame;
         break;
       case PartKind::kLimb: {
-        layer.glyph = Glyph::Cylinder;
+        layer.glyph = Glyph::kCylinder;
         const auto len = lengths.find(partName(part.label));
         if (len != lengths.end()) layer.limbLength = len->second;
         break;
       }
-      case PartKind::kJoint: layer.glyph = Glyph::Point; break;
+      case PartKind::kJoint: layer.glyph = Glyph::kPoint; break;
     }
-    if (o.frames && part.kind != PartKind::kHand) layer.glyph = Glyph::Frame;
+    if (o.frames && part.kind != PartKind::kHand) layer.glyph = Glyph::kFrame;
     layer.trajectory = o.trajectory || part.isMotion;
     b.scene.layers.push_back(layer);
     b.parts.push_back(part);
@@ -319,7 +319,7 @@ Built build(const Options& o) {
       spec.degree = r.degree;
       spec.samples = static_cast<std::size_t>(o.samples);
       spec.clamp_degree = true;
-      if (spec.method == motion::Method::Fit) {
+      if (spec.method == motion::Method::kFit) {
         spec.fit_controls = std::min<std::size_t>(part.poses.size(),
                                                   static_cast<std::size_t>(std::max(2, r.degree + 1)));
         if (r.param != "uniform") {
@@ -330,9 +330,9 @@ Built build(const Options& o) {
           }
         }
       } else if (r.param == "chord") {
-        spec.param = motion::Parametrization::Chord;
+        spec.param = motion::Parametrization::kChord;
       } else if (r.param == "centripetal") {
-        spec.param = motion::Parametrization::Centripetal;
+        spec.param = motion::Parametrization::kCentripetal;
       } else if (r.param != "uniform") {
         throw std::invalid_argument("--motion: unknown parametrisation '" + r.param + "'");
       }
@@ -359,7 +359,7 @@ Built build(const Options& o) {
       if (base.size() > keysSuffix.size() && lower(base).compare(base.size() - keysSuffix.size(), keysSuffix.size(), keysSuffix) == 0)
         base.resize(base.size() - keysSuffix.size());
       designed.label = base + " " + r.method +
-                       (spec.method == motion::Method::Screw || spec.method == motion::Method::Bezier
+                       (spec.method == motion::Method::kScrew || spec.method == motion::Method::kBezier
                             ? ""
                             : " p=" + std::to_string(m.info().degree));
       designed.kind = part.kind;

@@ -120,7 +120,7 @@ Outcome runOne(const std::string& input, const fs::path& dir, const RunArgs& a) 
     fs::path landmarks;
     std::string reference;
     const bool camera = isCamera(input);
-    io::FileFormat fmt = io::FileFormat::Unknown;
+    io::FileFormat fmt = io::FileFormat::kUnknown;
     std::optional<io::InputText> streamed;  // a pipe, a FIFO or - (stdin): read once, here
     if (!camera) {
       std::error_code ec;
@@ -130,9 +130,9 @@ Outcome runOne(const std::string& input, const fs::path& dir, const RunArgs& a) 
       } else {
         streamed = io::readInput(input);
         fmt = streamed->format;
-        if (fmt != io::FileFormat::LandmarksJsonl)
+        if (fmt != io::FileFormat::kLandmarksJsonl)
           throw std::invalid_argument(streamed->name + ": " +
-                                      (fmt == io::FileFormat::Unknown ? std::string("not recognised")
+                                      (fmt == io::FileFormat::kUnknown ? std::string("not recognised")
                                                                       : "a " + io::toString(fmt)) +
                                       "; from a pipe or standard input `run` reads landmark JSONL "
                                       "(give a video or an image folder by its name)");
@@ -144,16 +144,16 @@ Outcome runOne(const std::string& input, const fs::path& dir, const RunArgs& a) 
       reference = "landmarks.jsonl";
       io::writeFileAtomically(landmarks, streamed->text);
       streamed.reset();
-    } else if (fmt == io::FileFormat::LandmarksJsonl) {
+    } else if (fmt == io::FileFormat::kLandmarksJsonl) {
       landmarks = input;
       reference = fs::absolute(input).string();
-    } else if (camera || fmt == io::FileFormat::Video || fmt == io::FileFormat::Image ||
-               (fmt == io::FileFormat::Unknown && fs::is_directory(input))) {
+    } else if (camera || fmt == io::FileFormat::kVideo || fmt == io::FileFormat::kImage ||
+               (fmt == io::FileFormat::kUnknown && fs::is_directory(input))) {
 #if DQM_HAVE_VISION
       landmarks = dir / "landmarks.jsonl";
       reference = "landmarks.jsonl";
       std::vector<std::string> args = {"track", input, "-o", landmarks.string()};
-      if (a.overlay && !camera && fmt == io::FileFormat::Video) {
+      if (a.overlay && !camera && fmt == io::FileFormat::kVideo) {
         args.push_back("--overlay");
         args.push_back((dir / "overlay.mp4").string());
       }

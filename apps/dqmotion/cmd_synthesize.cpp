@@ -73,7 +73,7 @@ Keys readKeys(const SynthArgs& a) {
   io::InputText text = io::readInput(a.input, io::formatFromName(a.format));
   Keys k;
   k.name = text.name;
-  if (text.format == io::FileFormat::PoseCsv || text.format == io::FileFormat::PaperTable ||
+  if (text.format == io::FileFormat::kPoseCsv || text.format == io::FileFormat::kPaperTable ||
       io::isPaperTableText(text.text)) {
     const io::PoseTable t = io::readPoseCsv(text);
     std::size_t gaps = 0;
@@ -175,21 +175,21 @@ void writeLinkageTail(std::ostream& j, const Result& r, const Candidate* best, b
 std::string dyadJson(const Dyad& d) {
   std::string s = "{\"type\": " + str(synthesis::toString(d.type));
   switch (d.type) {
-    case DyadType::RR:
+    case DyadType::kRR:
       s += ", \"fixed_pivot\": " + vec(d.fixed_pivot) +
            ", \"moving_pivot\": " + vec(d.moving_pivot) + ", \"length\": " + num(d.length);
       break;
-    case DyadType::PR:
+    case DyadType::kPR:
       s += ", \"moving_pivot\": " + vec(d.moving_pivot) +
            ", \"line\": {\"point\": " + vec(d.line_point) +
            ", \"direction\": " + vec(d.line_direction) + ", \"frame\": \"fixed\"}";
       break;
-    case DyadType::RP:
+    case DyadType::kRP:
       s += ", \"fixed_pivot\": " + vec(d.fixed_pivot) +
            ", \"line\": {\"point\": " + vec(d.line_point) +
            ", \"direction\": " + vec(d.line_direction) + ", \"frame\": \"moving\"}";
       break;
-    case DyadType::PP:
+    case DyadType::kPP:
       s += ", \"angle_deg\": " + num(d.angle * kDeg);
       break;
   }
@@ -248,7 +248,7 @@ std::string candidateJson(const Evaluation& e, std::size_t rank, const std::stri
 /// holds the driver's parameter).
 std::string couplerCsv(const Evaluation& e, std::size_t n, const Keys& keys) {
   io::PoseTable t;
-  t.lead = io::LeadColumns::Motion;
+  t.lead = io::LeadColumns::kMotion;
   t.hasLabel = true;
   t.metadata.set("kind",
                  "coupler motion of a " + e.linkage.typeName() + " four-bar (dqmotion synthesize)");
@@ -267,7 +267,7 @@ std::string couplerCsv(const Evaluation& e, std::size_t n, const Keys& keys) {
     r.pose = synthesis::toDualQuaternion(m[i].second);
     t.rows.push_back(std::move(r));
   }
-  return io::formatPoseCsv(t, io::PoseColumns::Quat);
+  return io::formatPoseCsv(t, io::PoseColumns::kQuat);
 }
 
 /// A drawing's bytes by the output's extension: SVG text, or a PNG of the canvas 800 px wide.
@@ -433,7 +433,7 @@ int runSpherical(const SynthArgs& a, const Keys& k) {
     // the coupler's full pose: its rotation, and the translation that keeps the fitted moving
     // centre q on the sphere centre c (d = c - R q, eqn S14)
     io::PoseTable t;
-    t.lead = io::LeadColumns::Motion;
+    t.lead = io::LeadColumns::kMotion;
     t.hasLabel = true;
     t.metadata.set("kind", "coupler motion of a spherical RRRR four-bar (dqmotion synthesize)");
     t.metadata.set("label", "the driver's angle in degrees");
@@ -450,7 +450,7 @@ int runSpherical(const SynthArgs& a, const Keys& k) {
       t.rows.push_back(std::move(row));
     }
     parent(a.couplerCsv);
-    files.add(a.couplerCsv).stream() << io::formatPoseCsv(t, io::PoseColumns::Quat);
+    files.add(a.couplerCsv).stream() << io::formatPoseCsv(t, io::PoseColumns::kQuat);
   }
   if (!a.drawing.empty()) {
     if (!best) throw std::invalid_argument("--drawing: no candidate linkage to draw");

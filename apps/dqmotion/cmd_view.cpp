@@ -104,7 +104,7 @@ ViewerWritten writeViewer(const std::vector<std::string>& paths, const fs::path&
   for (const auto& path : paths) {
     io::InputText text = io::readInput(path);
     std::optional<io::Session> session;
-    if (text.format == io::FileFormat::SessionJson) session = io::parseSession(text.text, text.name);
+    if (text.format == io::FileFormat::kSessionJson) session = io::parseSession(text.text, text.name);
     io::ViewerInput in;
     in.name = io::isStdinName(path) ? "stdin" : fs::path(path).filename().string();
     if (++names[in.name] > 1) in.name = fs::path(path).parent_path().filename().string() + "/" + in.name;

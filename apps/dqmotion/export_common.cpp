@@ -183,7 +183,7 @@ io::PoseTrack designTrack(const io::PoseTrack& in, const motion::MotionSpec& spe
     pieces = td.pieces.size();
     sampleDesign<DualQuaternion>(td, timed, N, rate, out, [](const DualQuaternion& q) { return q; });
   }
-  if (spec.method == motion::Method::Fit) {  // the dense error (DesignInfo::fit_max_error), stated
+  if (spec.method == motion::Method::kFit) {  // the dense error (DesignInfo::fit_max_error), stated
     char buf[160];
     std::snprintf(buf, sizeof buf, "; %zu control poses in %zu piece(s), fit max distance %.4g (dense)",
                   info.controls, pieces, info.fit_max_error);
@@ -199,10 +199,10 @@ io::PoseTrack designTrack(const io::PoseTrack& in, const motion::MotionSpec& spe
 
 std::string labelOf(const motion::MotionSpec& s) {
   std::string l = motion::toString(s.method);
-  if (s.method == motion::Method::BSpline || s.method == motion::Method::Interpolate ||
-      s.method == motion::Method::Fit)
+  if (s.method == motion::Method::kBSpline || s.method == motion::Method::kInterpolate ||
+      s.method == motion::Method::kFit)
     l += "-p" + std::to_string(s.degree);
-  if (s.method == motion::Method::Interpolate || s.method == motion::Method::Fit)
+  if (s.method == motion::Method::kInterpolate || s.method == motion::Method::kFit)
     l += std::string("-") + motion::toString(s.param);
   return l;
 }

@@ -42,13 +42,13 @@ void drawPlanarLinkage(Canvas& c, const synthesis::FourBar& L, const PlanarPose&
                        double o) {
   std::vector<V2> moving;
   for (const Dyad* d : {&L.a, &L.b}) {
-    if (d->type == DyadType::RR) {
+    if (d->type == DyadType::kRR) {
       const V2 P = p.apply(d->moving_pivot);
       c.line(d->fixed_pivot, P, kBlue, 2, false, o);
       moving.push_back(P);
-    } else if (d->type == DyadType::PR) {
+    } else if (d->type == DyadType::kPR) {
       moving.push_back(p.apply(d->moving_pivot));
-    } else if (d->type == DyadType::RP) {
+    } else if (d->type == DyadType::kRP) {
       const V2 q = p.apply(d->line_point), u = rot2(p.theta, d->line_direction);
       c.line(q - span * u, q + span * u, kGreen, 2, false, o);
     }
@@ -63,10 +63,10 @@ double planarSpan(const synthesis::Evaluation& e, std::span<const PlanarPose> ke
   std::vector<V2> pts;
   for (const auto& k : keys) pts.push_back(k.d);
   for (const Dyad* d : {&L.a, &L.b})
-    if (d->type == DyadType::RR || d->type == DyadType::RP) pts.push_back(d->fixed_pivot);
+    if (d->type == DyadType::kRR || d->type == DyadType::kRP) pts.push_back(d->fixed_pivot);
   for (const auto& kf : e.keys)
     for (const Dyad* d : {&L.a, &L.b})
-      if (d->type == DyadType::RR || d->type == DyadType::PR)
+      if (d->type == DyadType::kRR || d->type == DyadType::kPR)
         pts.push_back(kf.pose.apply(d->moving_pivot));
   V2 lo = pts.front(), hi = pts.front();
   for (const auto& p : pts) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
@@ -83,7 +83,7 @@ void planarBackground(Canvas& c, const synthesis::Evaluation& e, std::span<const
   for (const auto& [t, p] : m) curve.push_back(p.d);
   c.polyline(curve, kGrey, 1);
   for (const Dyad* d : {&L.a, &L.b})
-    if (d->type == DyadType::PR)
+    if (d->type == DyadType::kPR)
       c.line(d->line_point - 3 * span * d->line_direction,
              d->line_point + 3 * span * d->line_direction, kDark, 1, true);
   const double a = 0.08 * span;
@@ -97,7 +97,7 @@ void planarBackground(Canvas& c, const synthesis::Evaluation& e, std::span<const
 
 void planarFixedPivots(Canvas& c, const synthesis::FourBar& L) {
   for (const Dyad* d : {&L.a, &L.b})
-    if (d->type == DyadType::RR || d->type == DyadType::RP)
+    if (d->type == DyadType::kRR || d->type == DyadType::kRP)
       c.dots.push_back({d->fixed_pivot, 5, kBlack, kBlack, true});
 }
 

@@ -197,9 +197,9 @@ io::ConvertOptions convertOptions(const Opts& o) {
   c.width = o.width;
   c.height = o.height;
   if (c.width <= 0 || c.height <= 0) throw std::invalid_argument("width and height must be > 0");
-  c.seed_mode = o.seed_mode == "planar" ? io::SeedMode::Planar
-                : o.seed_mode == "spatial" ? io::SeedMode::Spatial
-                : o.seed_mode == "auto" ? io::SeedMode::Auto
+  c.seed_mode = o.seed_mode == "planar" ? io::SeedMode::kPlanar
+                : o.seed_mode == "spatial" ? io::SeedMode::kSpatial
+                : o.seed_mode == "auto" ? io::SeedMode::kAuto
                 : throw std::invalid_argument("seed_mode must be auto, planar or spatial");
   c.units = io::trcUnitsFromString(o.units);
   c.px_per_m = o.px_per_m;
@@ -238,7 +238,7 @@ void requireInput(const std::string& path) {
 /// writeTracks, and the body skeleton for .bvh as `dqmotion export` writes it (cmd_export.cpp's
 /// writeBodyBvh: the 33 body landmarks in C, io::bodyBvh, io::writeBvh).
 std::vector<std::string> writeAny(const std::string& path, const io::TrackSet& set, const io::ConvertOptions& o) {
-  if (io::outputFormatFromExtension(path) != io::FileFormat::Bvh) return strings(io::writeTracks(path, set, o));
+  if (io::outputFormatFromExtension(path) != io::FileFormat::kBvh) return strings(io::writeTracks(path, set, o));
   if (set.frame != capture::PoseFrame::kCamera || !set.body_landmarks)
     throw std::invalid_argument(
         "BVH needs the 33 body landmarks in metres in the camera frame C (landmarks with world landmarks, "

@@ -384,7 +384,7 @@ namespace {
 
 namespace P = capture::pose;
 
-enum class Rule { Triad, Swing, Identity };
+enum class Rule { kTriad, kSwing, kIdentity };
 
 /// Points of the skeleton derived from the landmarks (bvh.hpp's table).
 enum Point : int {
@@ -427,27 +427,27 @@ const Vec3 X(1, 0, 0), Y(0, 1, 0), Z(0, 0, 1);
 
 const std::vector<JointDef>& defs() {
   static const std::vector<JointDef> d = {
-      {"Hips", -1, kPelvis, kLHip, X, Rule::Triad, Y, 0, false},
-      {"Spine", 0, kPelvis, kChest, Y, Rule::Triad, X, 0, false},
-      {"Chest", 1, kChest, kLShoulder, X, Rule::Triad, Y, 1, false},
-      {"Neck", 2, kChest, kHeadMid, Y, Rule::Triad, X, 0, false},
-      {"Head", 3, kHeadMid, kNose, Z, Rule::Triad, X, 1, true},
-      {"LeftShoulder", 2, kChest, kLShoulder, X, Rule::Swing, Vec3::Zero(), 0, false},
-      {"LeftArm", 5, kLShoulder, kLElbow, X, Rule::Swing, Vec3::Zero(), 1, false},
-      {"LeftForeArm", 6, kLElbow, kLWrist, X, Rule::Swing, Vec3::Zero(), 1, false},
-      {"LeftHand", 7, kLWrist, kLHandEnd, X, Rule::Triad, Z, 1, true},
-      {"RightShoulder", 2, kChest, kRShoulder, -X, Rule::Swing, Vec3::Zero(), 0, false},
-      {"RightArm", 9, kRShoulder, kRElbow, -X, Rule::Swing, Vec3::Zero(), 1, false},
-      {"RightForeArm", 10, kRElbow, kRWrist, -X, Rule::Swing, Vec3::Zero(), 1, false},
-      {"RightHand", 11, kRWrist, kRHandEnd, -X, Rule::Triad, Z, 1, true},
-      {"LeftUpLeg", 0, kLHip, kLKnee, -Y, Rule::Swing, Vec3::Zero(), 1, false},
-      {"LeftLeg", 13, kLKnee, kLAnkle, -Y, Rule::Swing, Vec3::Zero(), 1, false},
-      {"LeftFoot", 14, kLAnkle, kLToe, Z, Rule::Triad, X, 1, false},
-      {"LeftToe", 15, kLToe, -1, Z, Rule::Identity, Vec3::Zero(), 1, false},
-      {"RightUpLeg", 0, kRHip, kRKnee, -Y, Rule::Swing, Vec3::Zero(), -1, false},
-      {"RightLeg", 17, kRKnee, kRAnkle, -Y, Rule::Swing, Vec3::Zero(), 1, false},
-      {"RightFoot", 18, kRAnkle, kRToe, Z, Rule::Triad, X, 1, false},
-      {"RightToe", 19, kRToe, -1, Z, Rule::Identity, Vec3::Zero(), 1, false},
+      {"Hips", -1, kPelvis, kLHip, X, Rule::kTriad, Y, 0, false},
+      {"Spine", 0, kPelvis, kChest, Y, Rule::kTriad, X, 0, false},
+      {"Chest", 1, kChest, kLShoulder, X, Rule::kTriad, Y, 1, false},
+      {"Neck", 2, kChest, kHeadMid, Y, Rule::kTriad, X, 0, false},
+      {"Head", 3, kHeadMid, kNose, Z, Rule::kTriad, X, 1, true},
+      {"LeftShoulder", 2, kChest, kLShoulder, X, Rule::kSwing, Vec3::Zero(), 0, false},
+      {"LeftArm", 5, kLShoulder, kLElbow, X, Rule::kSwing, Vec3::Zero(), 1, false},
+      {"LeftForeArm", 6, kLElbow, kLWrist, X, Rule::kSwing, Vec3::Zero(), 1, false},
+      {"LeftHand", 7, kLWrist, kLHandEnd, X, Rule::kTriad, Z, 1, true},
+      {"RightShoulder", 2, kChest, kRShoulder, -X, Rule::kSwing, Vec3::Zero(), 0, false},
+      {"RightArm", 9, kRShoulder, kRElbow, -X, Rule::kSwing, Vec3::Zero(), 1, false},
+      {"RightForeArm", 10, kRElbow, kRWrist, -X, Rule::kSwing, Vec3::Zero(), 1, false},
+      {"RightHand", 11, kRWrist, kRHandEnd, -X, Rule::kTriad, Z, 1, true},
+      {"LeftUpLeg", 0, kLHip, kLKnee, -Y, Rule::kSwing, Vec3::Zero(), 1, false},
+      {"LeftLeg", 13, kLKnee, kLAnkle, -Y, Rule::kSwing, Vec3::Zero(), 1, false},
+      {"LeftFoot", 14, kLAnkle, kLToe, Z, Rule::kTriad, X, 1, false},
+      {"LeftToe", 15, kLToe, -1, Z, Rule::kIdentity, Vec3::Zero(), 1, false},
+      {"RightUpLeg", 0, kRHip, kRKnee, -Y, Rule::kSwing, Vec3::Zero(), -1, false},
+      {"RightLeg", 17, kRKnee, kRAnkle, -Y, Rule::kSwing, Vec3::Zero(), 1, false},
+      {"RightFoot", 18, kRAnkle, kRToe, Z, Rule::kTriad, X, 1, false},
+      {"RightToe", 19, kRToe, -1, Z, Rule::kIdentity, Vec3::Zero(), 1, false},
   };
   return d;
 }
@@ -681,7 +681,7 @@ BodyBvh bodyBvh(const std::vector<double>& t, const std::vector<BodyLandmarks>& 
                                                             "Zrotation", "Xrotation", "Yrotation"}
                                  : std::vector<std::string>{"Zrotation", "Xrotation", "Yrotation"};
     if (D[j].end_site) b.end_site = length[j] * D[j].rest;
-    if (D[j].rule == Rule::Identity) {
+    if (D[j].rule == Rule::kIdentity) {
       // a display length: a quarter of the foot (the parent's bone), bvh.hpp
       b.end_site = 0.25 * length[static_cast<std::size_t>(D[j].parent)] * D[j].rest;
     }
@@ -707,11 +707,11 @@ BodyBvh bodyBvh(const std::vector<double>& t, const std::vector<BodyLandmarks>& 
       const Mat3 parent =
           d.parent < 0 ? Mat3::Identity() : world[static_cast<std::size_t>(d.parent)];
       Mat3 w = parent;
-      if (d.rule != Rule::Identity) {
+      if (d.rule != Rule::kIdentity) {
         const Vec3 b = (f.p[static_cast<std::size_t>(d.end)] - f.p[static_cast<std::size_t>(d.at)])
                            .normalized();
         std::optional<Mat3> fr;
-        if (d.rule == Rule::Triad) {
+        if (d.rule == Rule::kTriad) {
           fr = triadFrame(b, f.secondary[j]);
           if (!fr) ++triadFallbacks;
         }

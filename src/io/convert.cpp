@@ -134,8 +134,8 @@ TrackSet tracksFromSeed(const SeedFile& f, int width, int height) {
   set.width = width;
   set.height = height;
   set.notes = f.assumptions;
-  const std::string kind = f.kind == SeedKind::JointMotion  ? "joint"
-                           : f.kind == SeedKind::LimbMotion ? "limb"
+  const std::string kind = f.kind == SeedKind::kJointMotion  ? "joint"
+                           : f.kind == SeedKind::kLimbMotion ? "limb"
                                                             : "hand";
   for (const auto& p : f.parts) {
     PoseTrack t;
@@ -143,7 +143,7 @@ TrackSet tracksFromSeed(const SeedFile& f, int width, int height) {
     const auto bp = partOf(p.name);
     t.part = bp ? capture::slug(*bp) : "";
     t.kind = kind;
-    t.space = f.mode == SeedMode::Planar ? "planar" : "spatial";
+    t.space = f.mode == SeedMode::kPlanar ? "planar" : "spatial";
     t.key_positions = f.key_positions;
     t.what = f.key_positions ? "key positions" : "captured";
     for (const auto& q : p.poses) t.poses.emplace_back(q);
@@ -156,20 +156,20 @@ TrackSet tracksFromSeed(const SeedFile& f, int width, int height) {
 TrackSet tracksFromPaperTable(const PaperTable& table, int width, int height) {
   // What the seed app's saveKey would have written for these key positions (Q, then eqn 2.6 as
   // printed = -d), imported like any seed file: one conversion into W for all inputs.
-  SeedKind kind = table.layout == PaperLayout::Limb ? SeedKind::LimbMotion : SeedKind::KeyPositionCapture;
+  SeedKind kind = table.layout == PaperLayout::kLimb ? SeedKind::kLimbMotion : SeedKind::kKeyPositionCapture;
   std::string text = seedHeader(kind) + "-key positions\n";
-  const std::string partName = table.layout != PaperLayout::Limb ? "right hand"
+  const std::string partName = table.layout != PaperLayout::kLimb ? "right hand"
                                : table.name.find("spine") != std::string::npos ? "spine"
                                                                                : "right upper leg";
-  if (kind == SeedKind::LimbMotion) text += partName + "\n";
+  if (kind == SeedKind::kLimbMotion) text += partName + "\n";
   for (const auto& row : table.rows) {
     // the app held spatial real parts scalar-first and computed its dual part from them as if
     // scalar-last: take the printed numbers literally, as the app did (design §8)
-    const DualQuaternion literal = table.layout == PaperLayout::SpatialHand
+    const DualQuaternion literal = table.layout == PaperLayout::kSpatialHand
                                        ? DualQuaternion::fromArray(row.printed)
                                        : toPose(table.layout, row.printed);
     const Vec3 d = translationSeedEqn26AsPrinted(literal);
-    const auto r = table.layout == PaperLayout::SpatialHand
+    const auto r = table.layout == PaperLayout::kSpatialHand
                        ? std::array<double, 4>{row.printed[0], row.printed[1], row.printed[2], row.printed[3]}
                        : literal.real.array();
     text += formatDouble(r[0]) + "," + formatDouble(r[1]) + "," + formatDouble(r[2]) + "," +
@@ -185,7 +185,7 @@ TrackSet tracksFromPaperTable(const PaperTable& table, int width, int height) {
     t.name = table.name;
     t.source = "seed report " + table.name;
     // Table 4.2 is the spine; Table 4.1 does not say which femur (left or right upper leg)
-    if (table.layout == PaperLayout::Limb) t.part = partName == "spine" ? "spine" : "";
+    if (table.layout == PaperLayout::kLimb) t.part = partName == "spine" ? "spine" : "";
   }
   set.notes.insert(set.notes.begin(), "paper table " + table.name +
                                           " converted into W as the seed app would have exported "
@@ -554,13 +554,13 @@ TrackSet tracksFromInput(InputText in, const ConvertOptions& o) {
   if (in.text.empty()) throw ParseError(p, 0, "", "empty input (no bytes read)");
   TrackSet set;
   switch (fmt) {
-    case FileFormat::PaperTable: {
+    case FileFormat::kPaperTable: {
       const PaperTable table = parsePaperTable(in.text, in.path);
       release();
       set = tracksFromPaperTable(table, o.width, o.height);
       break;
     }
-    case FileFormat::SeedTxt: {
+    case FileFormat::kSeedTxt: {
       SeedOptions so;
       so.width = o.width;
       so.height = o.height;
@@ -571,7 +571,7 @@ TrackSet tracksFromInput(InputText in, const ConvertOptions& o) {
       set.source = p;
       break;
     }
-    case FileFormat::Trc: {
+    case FileFormat::kTrc: {
       TrcReadOptions ro;
       ro.px_per_m = o.px_per_m;
       ro.axes = o.axes;
@@ -580,19 +580,19 @@ TrackSet tracksFromInput(InputText in, const ConvertOptions& o) {
       set = tracksFromTrc(trc);
       break;
     }
-    case FileFormat::SessionJson: {
+    case FileFormat::kSessionJson: {
       const Session session = parseSession(in.text, p);
       release();
       set = tracksFromSession(session);
       if (set.source.empty()) set.source = p;
       break;
     }
-    case FileFormat::LandmarksJsonl: {
+    case FileFormat::kLandmarksJsonl: {
       std::vector<capture::LandmarkFrame> frames = parseLandmarksJsonl(in.text, p);
       release();
       return tracksFromLandmarks(frames, p, o);
     }
-    case FileFormat::PoseCsv: {
+    case FileFormat::kPoseCsv: {
       if (firstDataLineIs(in.text, kPointsCsvHeader)) {  // `capture --points`
         set = tracksFromPointsCsv(in.text, p);
         release();
@@ -607,19 +607,19 @@ TrackSet tracksFromInput(InputText in, const ConvertOptions& o) {
       throw std::invalid_argument(p + ": pose CSV reading is not built in this version");
 #endif
     }
-    case FileFormat::Video:
-    case FileFormat::Image:
-    case FileFormat::Mot:
-    case FileFormat::Bvh:
-    case FileFormat::Gltf:
+    case FileFormat::kVideo:
+    case FileFormat::kImage:
+    case FileFormat::kMot:
+    case FileFormat::kBvh:
+    case FileFormat::kGltf:
       throw std::invalid_argument(p + ": a " + toString(fmt) +
                                   " holds no poses; track it first (dqmotion run)");
-    case FileFormat::Unknown:
+    case FileFormat::kUnknown:
       throw ParseError(p, 1, "", "unrecognised file format (not a pose CSV, paper table, "
                                  "landmark JSONL, session JSON, seed .txt or TRC file; "
                                  "name it with --format)");
   }
-  if (fmt != FileFormat::LandmarksJsonl) selectParts(set, o.parts);
+  if (fmt != FileFormat::kLandmarksJsonl) selectParts(set, o.parts);
   return set;
 }
 
@@ -746,11 +746,11 @@ TrackSet seedTracks(const TrackSet& all, std::vector<std::string>* left = nullpt
 std::vector<std::string> leftOutBy(const std::filesystem::path& out, const TrackSet& set) {
   std::vector<std::string> left;
   switch (outputFormatFromExtension(out)) {
-    case FileFormat::Trc:
+    case FileFormat::kTrc:
       if (!(set.body_landmarks && !set.body_landmarks->points.empty())) (void)trcTracks(set, &left);
       break;
-    case FileFormat::SeedTxt: (void)seedTracks(set, &left); break;
-    case FileFormat::Mot:
+    case FileFormat::kSeedTxt: (void)seedTracks(set, &left); break;
+    case FileFormat::kMot:
       if (!set.body_landmarks) (void)continuousOnly(set, &left);
       break;
     default: break;
@@ -841,15 +841,15 @@ SeedFile seedFileFromTracks(const TrackSet& all) {
     planar = planar && t.space == "planar";
     key = key && t.key_positions;
   }
-  f.mode = planar ? SeedMode::Planar : SeedMode::Spatial;
+  f.mode = planar ? SeedMode::kPlanar : SeedMode::kSpatial;
   f.key_positions = key;
   if (kind == "hand") {
     if (set.tracks.size() != 1)
       throw std::invalid_argument("seed .txt holds one hand; the input has " +
                                   std::to_string(set.tracks.size()) + " tracks: pick one with --parts");
-    f.kind = key ? SeedKind::KeyPositionCapture : SeedKind::ContinuousMotion;
+    f.kind = key ? SeedKind::kKeyPositionCapture : SeedKind::kContinuousMotion;
   } else {
-    f.kind = kind == "joint" ? SeedKind::JointMotion : SeedKind::LimbMotion;
+    f.kind = kind == "joint" ? SeedKind::kJointMotion : SeedKind::kLimbMotion;
   }
   for (const auto& t : set.tracks) {
     SeedPart p;
@@ -948,7 +948,7 @@ MotTable jointAnglesFromTracks(const TrackSet& set, const std::vector<std::strin
 }
 
 std::vector<std::filesystem::path> outputPaths(const std::filesystem::path& out, const TrackSet& set) {
-  if (outputFormatFromExtension(out) != FileFormat::PoseCsv || set.tracks.size() <= 1) return {out};
+  if (outputFormatFromExtension(out) != FileFormat::kPoseCsv || set.tracks.size() <= 1) return {out};
   std::vector<std::filesystem::path> paths;
   for (const auto& t : set.tracks)
     paths.push_back(out.parent_path() / (out.stem().string() + "-" + fileSlug(t.name) + out.extension().string()));
@@ -961,10 +961,10 @@ std::vector<std::filesystem::path> writeTracks(const std::filesystem::path& out,
   const FileFormat fmt = outputFormatFromExtension(out);
   if (set.tracks.empty() && !set.body_landmarks) throw std::invalid_argument("nothing to write: no tracks");
   switch (fmt) {
-    case FileFormat::SessionJson:
+    case FileFormat::kSessionJson:
       writeSession(out, sessionFromTracks(set));
       return {out};
-    case FileFormat::Trc: {
+    case FileFormat::kTrc: {
       TrcWriteOptions w;
       w.units = o.units;
       w.px_per_m = o.px_per_m;
@@ -977,24 +977,24 @@ std::vector<std::filesystem::path> writeTracks(const std::filesystem::path& out,
       writeTrc(out, trajectoriesFromTracks(set), w);
       return {out};
     }
-    case FileFormat::Mot:
+    case FileFormat::kMot:
       writeMot(out, jointAnglesFromTracks(set, o.angles));
       return {out};
-    case FileFormat::Gltf: {  // io/gltf.hpp
+    case FileFormat::kGltf: {  // io/gltf.hpp
       GltfOptions g;
       g.px_per_m = o.px_per_m;
       g.binary = lowerExtension(out) != ".gltf";
       writeGltf(out, set, g);
       return {out};
     }
-    case FileFormat::SeedTxt: {
+    case FileFormat::kSeedTxt: {
       SeedOptions so;
       so.width = set.width > 0 ? set.width : o.width;
       so.height = set.height > 0 ? set.height : o.height;
       writeSeedTxt(out, seedFileFromTracks(set), so);
       return {out};
     }
-    case FileFormat::PoseCsv: {
+    case FileFormat::kPoseCsv: {
 #ifdef DQM_IO_HAVE_POSE_CSV
       const auto paths = outputPaths(out, set);
       std::vector<std::string> texts;  // every part formatted (and checked) before any is written

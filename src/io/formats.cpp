@@ -44,18 +44,18 @@ bool startsWith(const std::string& s, std::size_t at, std::string_view what) {
 
 std::string toString(FileFormat f) {
   switch (f) {
-    case FileFormat::PoseCsv: return "pose CSV";
-    case FileFormat::PaperTable: return "paper table";
-    case FileFormat::LandmarksJsonl: return "landmark JSONL";
-    case FileFormat::SessionJson: return "session JSON";
-    case FileFormat::SeedTxt: return "seed .txt";
-    case FileFormat::Trc: return "OpenSim TRC";
-    case FileFormat::Video: return "video";
-    case FileFormat::Image: return "image";
-    case FileFormat::Mot: return "OpenSim .mot";
-    case FileFormat::Bvh: return "BVH";
-    case FileFormat::Gltf: return "glTF 2.0";
-    case FileFormat::Unknown: break;
+    case FileFormat::kPoseCsv: return "pose CSV";
+    case FileFormat::kPaperTable: return "paper table";
+    case FileFormat::kLandmarksJsonl: return "landmark JSONL";
+    case FileFormat::kSessionJson: return "session JSON";
+    case FileFormat::kSeedTxt: return "seed .txt";
+    case FileFormat::kTrc: return "OpenSim TRC";
+    case FileFormat::kVideo: return "video";
+    case FileFormat::kImage: return "image";
+    case FileFormat::kMot: return "OpenSim .mot";
+    case FileFormat::kBvh: return "BVH";
+    case FileFormat::kGltf: return "glTF 2.0";
+    case FileFormat::kUnknown: break;
   }
   return "unknown";
 }
@@ -73,29 +73,29 @@ bool hasPoseColumnSet(const std::string& headerLine) {
 
 FileFormat detectFormat(const std::string& head) {
   // binary media first (magic bytes)
-  if (startsWith(head, 0, "\x89PNG\r\n\x1a\n")) return FileFormat::Image;
-  if (startsWith(head, 0, "\xff\xd8\xff")) return FileFormat::Image;
-  if (startsWith(head, 4, "ftyp")) return FileFormat::Video;
-  if (startsWith(head, 0, "RIFF") && startsWith(head, 8, "AVI ")) return FileFormat::Video;
-  if (startsWith(head, 0, "\x1a\x45\xdf\xa3")) return FileFormat::Video;
-  if (startsWith(head, 0, "glTF")) return FileFormat::Gltf;  // glTF 2.0 §4.4.3: the .glb magic
-  if (looksLikeTrc(head)) return FileFormat::Trc;
-  if (looksLikeSession(head)) return FileFormat::SessionJson;
+  if (startsWith(head, 0, "\x89PNG\r\n\x1a\n")) return FileFormat::kImage;
+  if (startsWith(head, 0, "\xff\xd8\xff")) return FileFormat::kImage;
+  if (startsWith(head, 4, "ftyp")) return FileFormat::kVideo;
+  if (startsWith(head, 0, "RIFF") && startsWith(head, 8, "AVI ")) return FileFormat::kVideo;
+  if (startsWith(head, 0, "\x1a\x45\xdf\xa3")) return FileFormat::kVideo;
+  if (startsWith(head, 0, "glTF")) return FileFormat::kGltf;  // glTF 2.0 §4.4.3: the .glb magic
+  if (looksLikeTrc(head)) return FileFormat::kTrc;
+  if (looksLikeSession(head)) return FileFormat::kSessionJson;
   const std::string_view t = trim(head);
   if (!t.empty() && t.front() == '{') {
     const std::string first(t.substr(0, t.find('\n')));
     const auto j = nlohmann::json::parse(first, nullptr, /*allow_exceptions=*/false);
     if (j.is_object() && j.contains("t") && j.contains("frame") &&
         (j.contains("pose") || j.contains("left_hand") || j.contains("right_hand")))
-      return FileFormat::LandmarksJsonl;
-    return FileFormat::Unknown;
+      return FileFormat::kLandmarksJsonl;
+    return FileFormat::kUnknown;
   }
-  if (looksLikeSeedTxt(std::string(t))) return FileFormat::SeedTxt;
+  if (looksLikeSeedTxt(std::string(t))) return FileFormat::kSeedTxt;
   const std::string header = firstDataLine(head);
-  if (header.rfind("label,q0,q1,q2,q3,q00,q10,q20,q30", 0) == 0) return FileFormat::PaperTable;
-  if (hasPoseColumnSet(header)) return FileFormat::PoseCsv;
-  if (trim(header) == kPointsCsvHeader) return FileFormat::PoseCsv;  // `capture --points`
-  return FileFormat::Unknown;
+  if (header.rfind("label,q0,q1,q2,q3,q00,q10,q20,q30", 0) == 0) return FileFormat::kPaperTable;
+  if (hasPoseColumnSet(header)) return FileFormat::kPoseCsv;
+  if (trim(header) == kPointsCsvHeader) return FileFormat::kPoseCsv;  // `capture --points`
+  return FileFormat::kUnknown;
 }
 
 FileFormat detectInputFormat(const std::filesystem::path& path) {
@@ -109,17 +109,17 @@ FileFormat detectInputFormat(const std::filesystem::path& path) {
 
 FileFormat outputFormatFromExtension(const std::filesystem::path& path) {
   const std::string e = lower(path.extension().string());
-  if (e == ".csv") return FileFormat::PoseCsv;
-  if (e == ".json") return FileFormat::SessionJson;
-  if (e == ".jsonl") return FileFormat::LandmarksJsonl;
-  if (e == ".txt") return FileFormat::SeedTxt;
-  if (e == ".trc") return FileFormat::Trc;
-  if (e == ".mot" || e == ".sto") return FileFormat::Mot;
-  if (e == ".bvh") return FileFormat::Bvh;
-  if (e == ".glb" || e == ".gltf") return FileFormat::Gltf;
-  if (e == ".mp4" || e == ".avi" || e == ".mov" || e == ".mkv" || e == ".webm") return FileFormat::Video;
-  if (e == ".png" || e == ".jpg" || e == ".jpeg") return FileFormat::Image;
-  return FileFormat::Unknown;
+  if (e == ".csv") return FileFormat::kPoseCsv;
+  if (e == ".json") return FileFormat::kSessionJson;
+  if (e == ".jsonl") return FileFormat::kLandmarksJsonl;
+  if (e == ".txt") return FileFormat::kSeedTxt;
+  if (e == ".trc") return FileFormat::kTrc;
+  if (e == ".mot" || e == ".sto") return FileFormat::kMot;
+  if (e == ".bvh") return FileFormat::kBvh;
+  if (e == ".glb" || e == ".gltf") return FileFormat::kGltf;
+  if (e == ".mp4" || e == ".avi" || e == ".mov" || e == ".mkv" || e == ".webm") return FileFormat::kVideo;
+  if (e == ".png" || e == ".jpg" || e == ".jpeg") return FileFormat::kImage;
+  return FileFormat::kUnknown;
 }
 
 }  // namespace dqm::io

@@ -129,13 +129,13 @@ std::string inputName(const fs::path& path) { return isStdinName(path) ? "<stdin
 
 FileFormat formatFromName(const std::string& name) {
   const std::string n = lower(name);
-  if (n.empty() || n == "auto") return FileFormat::Unknown;
-  if (n == "csv") return FileFormat::PoseCsv;
-  if (n == "paper-table") return FileFormat::PaperTable;
-  if (n == "jsonl") return FileFormat::LandmarksJsonl;
-  if (n == "json") return FileFormat::SessionJson;
-  if (n == "txt") return FileFormat::SeedTxt;
-  if (n == "trc") return FileFormat::Trc;
+  if (n.empty() || n == "auto") return FileFormat::kUnknown;
+  if (n == "csv") return FileFormat::kPoseCsv;
+  if (n == "paper-table") return FileFormat::kPaperTable;
+  if (n == "jsonl") return FileFormat::kLandmarksJsonl;
+  if (n == "json") return FileFormat::kSessionJson;
+  if (n == "txt") return FileFormat::kSeedTxt;
+  if (n == "trc") return FileFormat::kTrc;
   throw std::invalid_argument("unknown format '" + name + "' (one of " + formatNames() + ")");
 }
 
@@ -143,12 +143,12 @@ const char* formatNames() { return "auto, csv, paper-table, jsonl, json, txt, tr
 
 FileFormat inputFormatFromExtension(const fs::path& path) {
   switch (outputFormatFromExtension(path)) {
-    case FileFormat::PoseCsv: return FileFormat::PoseCsv;
-    case FileFormat::SeedTxt: return FileFormat::SeedTxt;
-    case FileFormat::Trc: return FileFormat::Trc;
-    case FileFormat::LandmarksJsonl: return FileFormat::LandmarksJsonl;
-    case FileFormat::SessionJson: return FileFormat::SessionJson;
-    default: return FileFormat::Unknown;
+    case FileFormat::kPoseCsv: return FileFormat::kPoseCsv;
+    case FileFormat::kSeedTxt: return FileFormat::kSeedTxt;
+    case FileFormat::kTrc: return FileFormat::kTrc;
+    case FileFormat::kLandmarksJsonl: return FileFormat::kLandmarksJsonl;
+    case FileFormat::kSessionJson: return FileFormat::kSessionJson;
+    default: return FileFormat::kUnknown;
   }
 }
 
@@ -197,19 +197,19 @@ InputText readInput(const fs::path& path, FileFormat format, const InputLimits& 
   // returns false when reading stops here (content that holds no poses, or is not recognised)
   auto decide = [&]() -> bool {
     decided = true;
-    if (format != FileFormat::Unknown) {
+    if (format != FileFormat::kUnknown) {
       in.format = format;
     } else {
       in.format = detectFormat(in.text.size() > kHeadBytes ? in.text.substr(0, kHeadBytes) : in.text);
-      if (in.format == FileFormat::Unknown) in.format = inputFormatFromExtension(path);
-      if (in.format == FileFormat::Unknown || in.format == FileFormat::Video ||
-          in.format == FileFormat::Image) {
+      if (in.format == FileFormat::kUnknown) in.format = inputFormatFromExtension(path);
+      if (in.format == FileFormat::kUnknown || in.format == FileFormat::kVideo ||
+          in.format == FileFormat::kImage) {
         in.complete = false;
         return false;
       }
     }
     // a session JSON is one JSON document (possibly one line): only the size limit applies
-    checkLines = in.format != FileFormat::SessionJson;
+    checkLines = in.format != FileFormat::kSessionJson;
     return true;
   };
 

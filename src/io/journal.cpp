@@ -62,7 +62,7 @@ constexpr std::size_t kRecordOverhead = kRecordHeaderSize + 4;  // + CRC
 constexpr std::uint32_t kMaxPayload = 16u << 20;  // no record is near this; larger = corrupt length
 constexpr std::size_t kBufferLimit = 1u << 20;     // write out early when the buffer grows past this
 
-enum class Type : std::uint8_t { Meta = 1, Frame = 2, Pose = 3, KeyPosition = 4, Event = 5, End = 6 };
+enum class Type : std::uint8_t { kMeta = 1, kFrame = 2, kPose = 3, kKeyPosition = 4, kEvent = 5, kEnd = 6 };
 
 constexpr std::size_t kPoseValues = 4 * capture::pose::kCount;
 constexpr std::size_t kHandValues = 3 * capture::hand::kCount;
@@ -325,16 +325,16 @@ std::string encodeRecord(const JournalRecord& r, Type& type) {
       [&](const auto& v) {
         using T = std::decay_t<decltype(v)>;
         if constexpr (std::is_same_v<T, capture::LandmarkFrame>) {
-          type = Type::Frame;
+          type = Type::kFrame;
           encodeFrame(e, v);
         } else if constexpr (std::is_same_v<T, JournalKeyPosition>) {
-          type = Type::KeyPosition;
+          type = Type::kKeyPosition;
           encodePose(e, v);
         } else if constexpr (std::is_same_v<T, JournalPose>) {
-          type = Type::Pose;
+          type = Type::kPose;
           encodePose(e, v);
         } else {
-          type = Type::Event;
+          type = Type::kEvent;
           requireFinite(v.t, "event time");
           e.f64(v.t);
           e.bytes(v.text);
@@ -438,7 +438,7 @@ ReplayState replay(Source& src, const std::string& name) {
     if (got == 0) break;
     const std::string at = "record " + std::to_string(index + 1) + " at byte " + std::to_string(offset);
     if (got < kRecordHeaderSize) {
-      fail(JournalTail::Torn, at + ": incomplete record header", got);
+      fail(JournalTail::kTorn, at + ": incomplete record header", got);
       break;
     }
     const std::uint32_t magic = getU32(hdr.data());
@@ -447,14 +447,14 @@ ReplayState replay(Source& src, const std::string& name) {
       std::string rest;
       std::uint64_t dropped = got;
       while (std::size_t k = src.read(rest, 1u << 16)) dropped += k;
-      fail(JournalTail::Corrupt, at + (magic != kRecordMagic ? ": bad record magic" : ": implausible record length"),
+      fail(JournalTail::kCorrupt, at + (magic != kRecordMagic ? ": bad record magic" : ": implausible record length"),
            dropped);
       break;
     }
     const std::size_t want = std::size_t{length} + 4;
     const std::size_t gotBody = src.read(body, want);
     if (gotBody < want) {
-      fail(JournalTail::Torn, at + ": incomplete record (" + std::to_string(kRecordHeaderSize + gotBody) + " of " +
+      fail(JournalTail::kTorn, at + ": incomplete record (" + std::to_string(kRecordHeaderSize + gotBody) + " of " +
                                   std::to_string(kRecordOverhead + length) + " bytes)",
            got + gotBody);
       break;
@@ -465,41 +465,41 @@ ReplayState replay(Source& src, const std::string& name) {
       std::string rest;
       std::uint64_t dropped = got + gotBody;
       while (std::size_t k = src.read(rest, 1u << 16)) dropped += k;
-      fail(JournalTail::Corrupt, at + ": CRC mismatch", dropped);
+      fail(JournalTail::kCorrupt, at + ": CRC mismatch", dropped);
       break;
     }
     // A complete record whose checksum holds: it must decode, or the file is not ours.
     const auto type = static_cast<Type>(static_cast<std::uint8_t>(hdr[8]));
     Decoder d(std::string_view(body).substr(0, length));
     try {
-      if (index == 0 && type != Type::Meta) throw std::runtime_error("the first record is not the meta record");
-      if (index > 0 && type == Type::Meta) throw std::runtime_error("a second meta record");
-      if (type != Type::End) closed = false;
+      if (index == 0 && type != Type::kMeta) throw std::runtime_error("the first record is not the meta record");
+      if (index > 0 && type == Type::kMeta) throw std::runtime_error("a second meta record");
+      if (type != Type::kEnd) closed = false;
       switch (type) {
-        case Type::Meta:
+        case Type::kMeta:
           r.meta = parseMeta(d.rest());
           haveMeta = true;
           break;
-        case Type::Frame:
+        case Type::kFrame:
           r.records.emplace_back(decodeFrame(d));
           break;
-        case Type::Pose:
+        case Type::kPose:
           r.records.emplace_back(decodePose(d));
           break;
-        case Type::KeyPosition: {
+        case Type::kKeyPosition: {
           JournalKeyPosition k;
           static_cast<JournalPose&>(k) = decodePose(d);
           r.records.emplace_back(k);
           break;
         }
-        case Type::Event: {
+        case Type::kEvent: {
           JournalEvent ev;
           ev.t = d.f64();
           ev.text = std::string(d.rest());
           r.records.emplace_back(std::move(ev));
           break;
         }
-        case Type::End:
+        case Type::kEnd:
           if (length != 0) throw std::runtime_error("End record with a payload");
           closed = true;
           st.end_record_offset = offset;
@@ -507,7 +507,7 @@ ReplayState replay(Source& src, const std::string& name) {
         default:
           throw std::runtime_error("unknown record type " + std::to_string(static_cast<int>(type)));
       }
-      if (type == Type::Pose || type == Type::KeyPosition) {
+      if (type == Type::kPose || type == Type::kKeyPosition) {
         const std::uint32_t stream = std::visit(
             [](const auto& v) -> std::uint32_t {
               if constexpr (std::is_base_of_v<JournalPose, std::decay_t<decltype(v)>>) return v.stream;
@@ -530,7 +530,7 @@ ReplayState replay(Source& src, const std::string& name) {
     throw ParseError(name, 0, "meta", "no meta record (the journal was cut off when it was created)" +
                                           (r.problem.empty() ? std::string() : ": " + r.problem));
   r.valid_bytes = offset;
-  if (r.problem.empty()) r.tail = closed ? JournalTail::Closed : JournalTail::Open;
+  if (r.problem.empty()) r.tail = closed ? JournalTail::kClosed : JournalTail::kOpen;
   return st;
 }
 
@@ -545,10 +545,10 @@ ReplayState replayFile(const std::filesystem::path& path) {
 
 const char* toString(JournalTail tail) {
   switch (tail) {
-    case JournalTail::Closed: return "closed";
-    case JournalTail::Open: return "open";
-    case JournalTail::Torn: return "torn";
-    case JournalTail::Corrupt: return "corrupt";
+    case JournalTail::kClosed: return "closed";
+    case JournalTail::kOpen: return "open";
+    case JournalTail::kTorn: return "torn";
+    case JournalTail::kCorrupt: return "corrupt";
   }
   return "?";
 }
@@ -640,7 +640,7 @@ struct JournalWriter::Impl {
     std::lock_guard lock(m);
     open = false;
     try {
-      frameRecord(buffer, Type::End, {});
+      frameRecord(buffer, Type::kEnd, {});
       ++records;
       syncLocked();
     } catch (...) {
@@ -698,7 +698,7 @@ JournalWriter JournalWriter::create(const std::filesystem::path& path, JournalMe
   Encoder e(head);
   e.u32(kVersion);
   e.u32(0);
-  frameRecord(head, Type::Meta, metaJson(meta));
+  frameRecord(head, Type::kMeta, metaJson(meta));
   impl->open = true;
   impl->records = 1;
   try {
@@ -717,7 +717,7 @@ JournalWriter JournalWriter::create(const std::filesystem::path& path, JournalMe
 JournalWriter JournalWriter::resume(const std::filesystem::path& path, JournalOptions options) {
   const ReplayState st = replayFile(path);
   std::uint64_t keep = st.result.valid_bytes;
-  if (st.result.tail == JournalTail::Closed) keep = st.end_record_offset;  // reopen: drop the End mark
+  if (st.result.tail == JournalTail::kClosed) keep = st.end_record_offset;  // reopen: drop the End mark
   auto impl = std::make_unique<Impl>();
   impl->path = path;
   impl->opts = options;
@@ -749,7 +749,7 @@ void JournalWriter::append(const capture::LandmarkFrame& frame) {
   Encoder e(payload);
   encodeFrame(e, frame);
   std::lock_guard lock(impl_->m);
-  impl_->appendLocked(Type::Frame, payload);
+  impl_->appendLocked(Type::kFrame, payload);
 }
 void JournalWriter::append(const JournalPose& pose) { append(JournalRecord(pose)); }
 void JournalWriter::append(const JournalKeyPosition& key) { append(JournalRecord(key)); }

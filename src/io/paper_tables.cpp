@@ -13,11 +13,11 @@ constexpr const char* kHeader = "label,q0,q1,q2,q3,q00,q10,q20,q30";
 
 DualQuaternion toPose(PaperLayout layout, const std::array<double, 8>& c) {
   switch (layout) {
-    case PaperLayout::PlanarHand:  // design §8: scalar-last as printed
+    case PaperLayout::kPlanarHand:  // design §8: scalar-last as printed
       return {{c[0], c[1], c[2], c[3]}, {c[4], c[5], c[6], c[7]}};
-    case PaperLayout::SpatialHand:  // design §8: printed scalar-first (w,x,y,z), both halves
+    case PaperLayout::kSpatialHand:  // design §8: printed scalar-first (w,x,y,z), both halves
       return {{c[1], c[2], c[3], c[0]}, {c[5], c[6], c[7], c[4]}};
-    case PaperLayout::Limb:  // design §8: rotation in columns 5-8, (Q0_1, Q0_2) in columns 3-4
+    case PaperLayout::kLimb:  // design §8: rotation in columns 5-8, (Q0_1, Q0_2) in columns 3-4
       return {{c[4], c[5], c[6], c[7]}, {c[2], c[3], 0.0, 0.0}};
   }
   throw std::invalid_argument("toPose: unknown layout");
@@ -31,9 +31,9 @@ std::vector<DualQuaternion> PaperTable::poses() const {
 }
 
 PaperLayout paperLayoutFromName(const std::string& filename) {
-  if (filename.find("table_3_1") != std::string::npos) return PaperLayout::PlanarHand;
-  if (filename.find("table_3_2") != std::string::npos) return PaperLayout::SpatialHand;
-  if (filename.find("table_4_") != std::string::npos) return PaperLayout::Limb;
+  if (filename.find("table_3_1") != std::string::npos) return PaperLayout::kPlanarHand;
+  if (filename.find("table_3_2") != std::string::npos) return PaperLayout::kSpatialHand;
+  if (filename.find("table_4_") != std::string::npos) return PaperLayout::kLimb;
   throw std::invalid_argument("not a paper table name: " + filename);
 }
 

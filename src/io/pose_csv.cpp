@@ -37,22 +37,22 @@ void checkText(const std::string& s, const char* what) {
 /// The pose as the numbers of a column set.
 std::vector<double> poseCells(const DualQuaternion& pose, PoseColumns c) {
   const DualQuaternion q = safePose(pose, "pose CSV");  // never a NaN or a zero Q written
-  if (c == PoseColumns::DualQuat) {
+  if (c == PoseColumns::kDualQuat) {
     const auto a = q.array();
     return {a.begin(), a.end()};
   }
   const RigidTransform T = rigidFromDualQuat(q);  // math (2.13) / (2.8); DegeneratePose if |Q|~0
   switch (c) {
-    case PoseColumns::Quat: {
+    case PoseColumns::kQuat: {
       Quaternion r = q.real.normalized();
       if (r.w < 0) r = -r;  // same rotation; w >= 0 reads better
       return {r.x, r.y, r.z, r.w, T.d.x(), T.d.y(), T.d.z()};
     }
-    case PoseColumns::Euler: {
+    case PoseColumns::kEuler: {
       const Vec3 e = eulerXYZFromMatrix(T.R) / kDeg;  // R = Rz Ry Rx
       return {e.x(), e.y(), e.z(), T.d.x(), T.d.y(), T.d.z()};
     }
-    case PoseColumns::Matrix: {
+    case PoseColumns::kMatrix: {
       std::vector<double> m;
       for (int i = 0; i < 3; ++i) {
         for (int j = 0; j < 3; ++j) m.push_back(T.R(i, j));
@@ -60,14 +60,14 @@ std::vector<double> poseCells(const DualQuaternion& pose, PoseColumns c) {
       }
       return m;
     }
-    case PoseColumns::DualQuat: break;
+    case PoseColumns::kDualQuat: break;
   }
   return {};
 }
 
 struct Header {
   std::vector<std::string> names;
-  PoseColumns set = PoseColumns::DualQuat;
+  PoseColumns set = PoseColumns::kDualQuat;
   std::vector<std::size_t> poseIdx;  // field index of each pose column
   std::optional<std::size_t> t, frame, u, label, part;
 };
@@ -83,7 +83,7 @@ Header parseHeader(std::string_view line, const std::string& file, std::size_t l
     h.names.push_back(std::move(name));
   }
   bool found = false;
-  for (PoseColumns c : {PoseColumns::DualQuat, PoseColumns::Quat, PoseColumns::Euler, PoseColumns::Matrix}) {
+  for (PoseColumns c : {PoseColumns::kDualQuat, PoseColumns::kQuat, PoseColumns::kEuler, PoseColumns::kMatrix}) {
     const auto& want = poseColumnNames(c);
     std::vector<std::size_t> idx;
     for (const auto& n : want) {
@@ -122,7 +122,7 @@ Header parseHeader(std::string_view line, const std::string& file, std::size_t l
 DualQuaternion poseFromCells(const std::vector<double>& v, PoseColumns c, const std::string& file,
                              std::size_t lineNo) {
   switch (c) {
-    case PoseColumns::DualQuat: {
+    case PoseColumns::kDualQuat: {
       // homogeneous: scaled before anything squares it (pose_values.hpp), so Q = (1e200, 0, 0,
       // 1e200) is a pose and only Q = 0 is degenerate
       const DualQuaternion q{{v[0], v[1], v[2], v[3]}, {v[4], v[5], v[6], v[7]}};
@@ -130,7 +130,7 @@ DualQuaternion poseFromCells(const std::vector<double>& v, PoseColumns c, const 
         throw ParseError(file, lineNo, "q1", "degenerate pose: " + why);
       return safePose(q);
     }
-    case PoseColumns::Quat: {
+    case PoseColumns::kQuat: {
       const DualQuaternion rot = {{v[0], v[1], v[2], v[3]}, Quaternion::zero()};
       if (!poseProblem(rot).empty())
         throw ParseError(file, lineNo, "qx", "the rotation quaternion is zero");
@@ -140,11 +140,11 @@ DualQuaternion poseFromCells(const std::vector<double>& v, PoseColumns c, const 
         throw ParseError(file, lineNo, "x", why);
       return q;
     }
-    case PoseColumns::Euler: {
+    case PoseColumns::kEuler: {
       const Mat3 R = matrixFromEulerXYZ(Vec3(v[0], v[1], v[2]) * kDeg);
       return dualQuatFromRigid(R, Vec3(v[3], v[4], v[5]));
     }
-    case PoseColumns::Matrix: {
+    case PoseColumns::kMatrix: {
       Mat3 R;
       Vec3 d;
       for (int i = 0; i < 3; ++i) {
@@ -163,19 +163,19 @@ DualQuaternion poseFromCells(const std::vector<double>& v, PoseColumns c, const 
 
 const char* toString(PoseColumns c) {
   switch (c) {
-    case PoseColumns::DualQuat: return "dq";
-    case PoseColumns::Quat: return "quat";
-    case PoseColumns::Euler: return "euler";
-    case PoseColumns::Matrix: return "matrix";
+    case PoseColumns::kDualQuat: return "dq";
+    case PoseColumns::kQuat: return "quat";
+    case PoseColumns::kEuler: return "euler";
+    case PoseColumns::kMatrix: return "matrix";
   }
   return "?";
 }
 
 PoseColumns parsePoseColumns(const std::string& s) {
-  if (s == "dq") return PoseColumns::DualQuat;
-  if (s == "quat") return PoseColumns::Quat;
-  if (s == "euler") return PoseColumns::Euler;
-  if (s == "matrix") return PoseColumns::Matrix;
+  if (s == "dq") return PoseColumns::kDualQuat;
+  if (s == "quat") return PoseColumns::kQuat;
+  if (s == "euler") return PoseColumns::kEuler;
+  if (s == "matrix") return PoseColumns::kMatrix;
   throw std::invalid_argument("unknown column set '" + s + "' (expected dq, quat, euler or matrix)");
 }
 
@@ -186,10 +186,10 @@ const std::vector<std::string>& poseColumnNames(PoseColumns c) {
   static const std::vector<std::string> matrix{"m00", "m01", "m02", "m03", "m10", "m11",
                                                "m12", "m13", "m20", "m21", "m22", "m23"};
   switch (c) {
-    case PoseColumns::DualQuat: return dq;
-    case PoseColumns::Quat: return quat;
-    case PoseColumns::Euler: return euler;
-    case PoseColumns::Matrix: return matrix;
+    case PoseColumns::kDualQuat: return dq;
+    case PoseColumns::kQuat: return quat;
+    case PoseColumns::kEuler: return euler;
+    case PoseColumns::kMatrix: return matrix;
   }
   return dq;
 }
@@ -226,7 +226,7 @@ std::string formatPoseCsv(const PoseTable& table, PoseColumns columns) {
   std::string s;
   PoseMetadata md = table.metadata;
   md.set("columns", toString(columns));
-  if (columns == PoseColumns::Euler) md.set("rotation order", kEulerOrder);
+  if (columns == PoseColumns::kEuler) md.set("rotation order", kEulerOrder);
   for (const auto& c : md.comments) {
     if (c.find_first_of("\r\n") != std::string::npos)
       throw std::invalid_argument("pose CSV: a comment holds a line break");
@@ -241,10 +241,10 @@ std::string formatPoseCsv(const PoseTable& table, PoseColumns columns) {
   // A motion's rows may also carry t and frame (a motion sampled at a capture's frames, or a
   // file read with them beside u): written after u so that nothing read is dropped (design §7).
   bool motionT = false, motionFrame = false;
-  if (table.lead == LeadColumns::Motion)
+  if (table.lead == LeadColumns::kMotion)
     for (const auto& r : table.rows) motionT = motionT || r.t.has_value(), motionFrame = motionFrame || r.frame.has_value();
-  if (table.lead == LeadColumns::Capture) head = {"t", "frame"};
-  if (table.lead == LeadColumns::Motion) {
+  if (table.lead == LeadColumns::kCapture) head = {"t", "frame"};
+  if (table.lead == LeadColumns::kMotion) {
     head = {"u"};
     if (motionT) head.emplace_back("t");
     if (motionFrame) head.emplace_back("frame");
@@ -258,11 +258,11 @@ std::string formatPoseCsv(const PoseTable& table, PoseColumns columns) {
   for (const auto& r : table.rows) {
     std::string line;
     std::vector<std::string> cells;
-    if (table.lead == LeadColumns::Capture) {
+    if (table.lead == LeadColumns::kCapture) {
       cells.push_back(r.t ? cell(*r.t) : "");
       cells.push_back(r.frame ? std::to_string(*r.frame) : "");
     }
-    if (table.lead == LeadColumns::Motion) {
+    if (table.lead == LeadColumns::kMotion) {
       cells.push_back(r.u ? cell(*r.u) : "");
       if (motionT) cells.push_back(r.t ? cell(*r.t) : "");
       if (motionFrame) cells.push_back(r.frame ? std::to_string(*r.frame) : "");
@@ -323,10 +323,10 @@ PoseTable parsePoseCsv(std::string_view text, const std::string& file) {
     if (!h) {
       h = parseHeader(line, file, lineNo);
       t.columns = h->set;
-      t.lead = h->u ? LeadColumns::Motion : (h->t || h->frame) ? LeadColumns::Capture : LeadColumns::None;
+      t.lead = h->u ? LeadColumns::kMotion : (h->t || h->frame) ? LeadColumns::kCapture : LeadColumns::kNone;
       t.hasLabel = h->label.has_value();
       t.hasPart = h->part.has_value();
-      if (h->set == PoseColumns::Euler && eulerOrderLine) {
+      if (h->set == PoseColumns::kEuler && eulerOrderLine) {
         const std::string* order = t.metadata.find("rotation order");
         if (order && *order != kEulerOrder)
           throw ParseError(file, eulerOrderLine, "rotation order",
@@ -393,11 +393,11 @@ PoseTable parsePoseCsv(std::string_view text, const std::string& file) {
 }
 
 PoseTable readPoseCsv(const std::filesystem::path& path) {
-  return readPoseCsv(readInput(path, FileFormat::PoseCsv));  // a paper table is still one
+  return readPoseCsv(readInput(path, FileFormat::kPoseCsv));  // a paper table is still one
 }
 
 PoseTable readPoseCsv(const InputText& in) {
-  if (in.format == FileFormat::PaperTable || isPaperTableText(in.text)) {
+  if (in.format == FileFormat::kPaperTable || isPaperTableText(in.text)) {
     // One rule for the paper tables (issue 13 item 3): converted on reading into frame W (pixels
     // of a 640 x 480 image, design §3) by tracksFromPaperTable, as export, render and the studio
     // read them (convert.hpp), and labelled so.
@@ -417,8 +417,8 @@ PoseTable readPoseCsv(const InputText& in) {
     t.metadata.set("units", std::string(set.unit()));
     t.metadata.set("image size", std::to_string(set.width) + "x" + std::to_string(set.height));
     t.metadata.set("source", "seed report table " + pt.name + " (" + in.name + ")");
-    t.metadata.set("layout", pt.layout == PaperLayout::PlanarHand    ? "planar hand (design §8)"
-                             : pt.layout == PaperLayout::SpatialHand ? "spatial hand, homogeneous (design §8)"
+    t.metadata.set("layout", pt.layout == PaperLayout::kPlanarHand    ? "planar hand (design §8)"
+                             : pt.layout == PaperLayout::kSpatialHand ? "spatial hand, homogeneous (design §8)"
                                                                       : "limb (design §8)");
     std::string notes;
     for (const auto& n : set.notes) notes += (notes.empty() ? "" : "; ") + n;
@@ -434,7 +434,7 @@ PoseTable readPoseCsv(const InputText& in) {
   }
   if (!in.complete)
     throw ParseError(in.name, 1, "", "not a pose CSV or paper table (" +
-                                         (in.format == FileFormat::Unknown ? std::string("unrecognised content")
+                                         (in.format == FileFormat::kUnknown ? std::string("unrecognised content")
                                                                            : "a " + toString(in.format)) +
                                          "; name the format with --format)");
   return parsePoseCsv(in.text, in.name);
@@ -472,7 +472,7 @@ TrackSet tracksFromPoseTable(const PoseTable& t, const std::string& source, cons
   if (kind.empty() && meta("what") == "key positions") kind = "key positions";  // capture, before issue 13
   if (!kind.empty()) tr.what = kind;
   tr.key_positions = kind == "key positions";
-  tr.motion = t.lead == LeadColumns::Motion || kind.rfind("motion", 0) == 0;
+  tr.motion = t.lead == LeadColumns::kMotion || kind.rfind("motion", 0) == 0;
   tr.source = meta("source");
   // The frame (issue 12): "frame: C (metres ...)" or "units: m[, degrees]" is the camera frame.
   {
@@ -536,7 +536,7 @@ std::string formatTrackCsv(const PoseTrack& track, const TrackSet& set, const st
     throw std::invalid_argument("track '" + track.name + "': times and poses differ in number");
   if (haveFrame && track.frame.size() != track.poses.size())
     throw std::invalid_argument("track '" + track.name + "': frames and poses differ in number");
-  t.lead = track.motion ? LeadColumns::Motion : (haveT || haveFrame) ? LeadColumns::Capture : LeadColumns::None;
+  t.lead = track.motion ? LeadColumns::kMotion : (haveT || haveFrame) ? LeadColumns::kCapture : LeadColumns::kNone;
   for (std::size_t i = 0; i < track.poses.size(); ++i) {
     PoseRow r;
     // a motion track without `u` keeps its parameter in `t` (as before issue 13; the studio's

@@ -145,10 +145,10 @@ Decomposed decompose(const DualQuaternion& pose) {
 
 std::string seedHeader(SeedKind k) {
   switch (k) {
-    case SeedKind::ContinuousMotion: return "continuous motion";
-    case SeedKind::KeyPositionCapture: return "key position capture";
-    case SeedKind::JointMotion: return "joint motion";
-    case SeedKind::LimbMotion: return "limb motion";
+    case SeedKind::kContinuousMotion: return "continuous motion";
+    case SeedKind::kKeyPositionCapture: return "key position capture";
+    case SeedKind::kJointMotion: return "joint motion";
+    case SeedKind::kLimbMotion: return "limb motion";
   }
   return "continuous motion";
 }
@@ -176,9 +176,9 @@ std::optional<std::pair<SeedKind, bool>> parseHeader(std::string_view line) {
     key = true;
     h = std::string(trim(h.substr(0, h.size() - std::string(kKeySuffix).size())));
   }
-  for (SeedKind k : {SeedKind::ContinuousMotion, SeedKind::KeyPositionCapture,
-                     SeedKind::JointMotion, SeedKind::LimbMotion})
-    if (h == seedHeader(k)) return std::make_pair(k, key || k == SeedKind::KeyPositionCapture);
+  for (SeedKind k : {SeedKind::kContinuousMotion, SeedKind::kKeyPositionCapture,
+                     SeedKind::kJointMotion, SeedKind::kLimbMotion})
+    if (h == seedHeader(k)) return std::make_pair(k, key || k == SeedKind::kKeyPositionCapture);
   return std::nullopt;
 }
 }  // namespace
@@ -206,8 +206,8 @@ SeedFile parseSeedTxt(const std::string& text, const std::string& file, const Se
   out.kind = hdr->first;
   out.key_positions = hdr->second;
   const bool hand =
-      out.kind == SeedKind::ContinuousMotion || out.kind == SeedKind::KeyPositionCapture;
-  const auto& names = out.kind == SeedKind::JointMotion ? seedJointNames() : seedLimbNames();
+      out.kind == SeedKind::kContinuousMotion || out.kind == SeedKind::kKeyPositionCapture;
+  const auto& names = out.kind == SeedKind::kJointMotion ? seedJointNames() : seedLimbNames();
 
   // Lines -> raw parts.
   std::vector<RawPart> parts;
@@ -220,7 +220,7 @@ SeedFile parseSeedTxt(const std::string& text, const std::string& file, const Se
       const std::string n = lower(s);
       if (std::find(names.begin(), names.end(), n) == names.end())
         throw ParseError(file, ln, "name",
-                         "unknown " + std::string(out.kind == SeedKind::JointMotion ? "joint" : "limb") +
+                         "unknown " + std::string(out.kind == SeedKind::kJointMotion ? "joint" : "limb") +
                              " name '" + std::string(s) + "'");
       for (const auto& p : parts)
         if (p.name == n) throw ParseError(file, ln, "name", "body part '" + n + "' appears twice");
@@ -252,11 +252,11 @@ SeedFile parseSeedTxt(const std::string& text, const std::string& file, const Se
   bool allPlanar = true;
   for (const auto& p : parts)
     for (const auto& l : p.lines) {
-      const bool planarLine = out.kind == SeedKind::JointMotion ? l.d.z() == 0 : isPlanarLine(l);
+      const bool planarLine = out.kind == SeedKind::kJointMotion ? l.d.z() == 0 : isPlanarLine(l);
       allPlanar = allPlanar && planarLine;
     }
-  if (opt.mode == SeedMode::Auto) {
-    out.mode = allPlanar ? SeedMode::Planar : SeedMode::Spatial;
+  if (opt.mode == SeedMode::kAuto) {
+    out.mode = allPlanar ? SeedMode::kPlanar : SeedMode::kSpatial;
     out.assumptions.push_back(
         std::string("the seed file does not record planar/spatial: recognised as ") +
         (allPlanar ? "planar (every quaternion is (0,0,s,c) and every z is 0)"
@@ -264,16 +264,16 @@ SeedFile parseSeedTxt(const std::string& text, const std::string& file, const Se
   } else {
     out.mode = opt.mode;
     out.assumptions.push_back(std::string("mode ") +
-                              (opt.mode == SeedMode::Planar ? "planar" : "spatial") +
+                              (opt.mode == SeedMode::kPlanar ? "planar" : "spatial") +
                               " as requested");
-    if (opt.mode == SeedMode::Planar && out.kind != SeedKind::JointMotion)
+    if (opt.mode == SeedMode::kPlanar && out.kind != SeedKind::kJointMotion)
       for (const auto& p : parts)
         for (const auto& l : p.lines)
           if (l.r[0] != 0 || l.r[1] != 0)
             throw ParseError(file, l.number, l.r[0] != 0 ? "r0" : "r1",
                              "not a planar quaternion (0,0,s,c) but planar mode was requested");
   }
-  const bool planar = out.mode == SeedMode::Planar;
+  const bool planar = out.mode == SeedMode::kPlanar;
   out.assumptions.push_back("image size " + sizeText(opt) +
                             " px assumed (the seed file does not record it; the seed app's video "
                             "was 640x480); positions converted from normalised image units into W");
@@ -290,8 +290,8 @@ SeedFile parseSeedTxt(const std::string& text, const std::string& file, const Se
       Quaternion q;
       Vec3 p;
       switch (out.kind) {
-        case SeedKind::ContinuousMotion:
-        case SeedKind::KeyPositionCapture: {
+        case SeedKind::kContinuousMotion:
+        case SeedKind::kKeyPositionCapture: {
           p = toW(-l.d, w, h);  // the app wrote -d (eqn 2.6 as printed)
           if (planar) {
             p.z() = 0;
@@ -304,14 +304,14 @@ SeedFile parseSeedTxt(const std::string& text, const std::string& file, const Se
           }
           break;
         }
-        case SeedKind::JointMotion: {
+        case SeedKind::kJointMotion: {
           if (l.r[0] != 0 || l.r[1] != 0 || l.r[2] != 0 || l.r[3] != 1) ++jointRot;
           q = Quaternion::identity();
           // joints: [x, y, -z] written directly (not negated, z already flipped)
           p = {(l.d.x() - 0.5) * w, (0.5 - l.d.y()) * h, planar ? 0.0 : l.d.z() * w};
           break;
         }
-        case SeedKind::LimbMotion: {
+        case SeedKind::kLimbMotion: {
           p = toW(-l.d, w, h);
           const Quaternion qs = Quaternion{l.r[0], l.r[1], l.r[2], l.r[3]}.normalized();
           const Vec3 vImg = rotate(qs, Vec3(0, 1, 0));
@@ -344,13 +344,13 @@ SeedFile parseSeedTxt(const std::string& text, const std::string& file, const Se
           "unit vectors, so absolute hand positions are not recoverable and are taken as "
           "normalised image coordinates, as the app's own importer did");
   }
-  if (hand || out.kind == SeedKind::LimbMotion)
+  if (hand || out.kind == SeedKind::kLimbMotion)
     out.assumptions.push_back("translations negated back (the app wrote -d: eqn 2.6 as printed)");
-  if (out.kind == SeedKind::LimbMotion)
+  if (out.kind == SeedKind::kLimbMotion)
     out.assumptions.push_back(
         "limb rotations recomputed from the limb direction rescaled to pixels (V_init = (0,-1,0), "
         "design §3)");
-  if (out.kind == SeedKind::JointMotion)
+  if (out.kind == SeedKind::kJointMotion)
     out.assumptions.push_back("joint positions read as written (the app did not negate them)");
   if (jointRot)
     out.assumptions.push_back(std::to_string(jointRot) +
@@ -370,14 +370,14 @@ SeedFile readSeedTxt(const std::filesystem::path& path, const SeedOptions& optio
 std::string formatSeedTxt(const SeedFile& f, const SeedOptions& opt) {
   checkSize(opt);
   const int w = opt.width, h = opt.height;
-  if (f.mode == SeedMode::Auto)
+  if (f.mode == SeedMode::kAuto)
     throw std::invalid_argument("seed .txt export: say planar or spatial (mode Auto)");
-  const bool planar = f.mode == SeedMode::Planar;
-  const bool hand = f.kind == SeedKind::ContinuousMotion || f.kind == SeedKind::KeyPositionCapture;
+  const bool planar = f.mode == SeedMode::kPlanar;
+  const bool hand = f.kind == SeedKind::kContinuousMotion || f.kind == SeedKind::kKeyPositionCapture;
   if (f.parts.empty()) throw std::invalid_argument("seed .txt export: nothing to write");
   if (hand && f.parts.size() != 1)
     throw std::invalid_argument("seed .txt export: a hand file holds exactly one part");
-  const auto& names = f.kind == SeedKind::JointMotion ? seedJointNames() : seedLimbNames();
+  const auto& names = f.kind == SeedKind::kJointMotion ? seedJointNames() : seedLimbNames();
   std::ostringstream o;
   o << seedHeader(f.kind);
   if (f.key_positions) o << kKeySuffix;  // saveKey: alias + "-key positions"
@@ -391,7 +391,7 @@ std::string formatSeedTxt(const SeedFile& f, const SeedOptions& opt) {
       const std::string n = lower(part.name);
       if (std::find(names.begin(), names.end(), n) == names.end())
         throw std::invalid_argument("seed .txt export: '" + part.name + "' is not a seed " +
-                                    (f.kind == SeedKind::JointMotion ? "joint" : "limb") + " name");
+                                    (f.kind == SeedKind::kJointMotion ? "joint" : "limb") + " name");
       o << n << "\n";
     }
     for (std::size_t i = 0; i < part.poses.size(); ++i) {
@@ -404,8 +404,8 @@ std::string formatSeedTxt(const SeedFile& f, const SeedOptions& opt) {
                                      part.name + "' " + what + " (planar export)");
       };
       switch (f.kind) {
-        case SeedKind::ContinuousMotion:
-        case SeedKind::KeyPositionCapture: {
+        case SeedKind::kContinuousMotion:
+        case SeedKind::kKeyPositionCapture: {
           d = -fromW(D.p, w, h);
           if (planar) {
             if (std::abs(q.x) > 1e-9 || std::abs(q.y) > 1e-9) throw notPlanar("rotates out of the image plane");
@@ -420,14 +420,14 @@ std::string formatSeedTxt(const SeedFile& f, const SeedOptions& opt) {
           }
           break;
         }
-        case SeedKind::JointMotion: {
+        case SeedKind::kJointMotion: {
           const Vec3 n = fromW(D.p, w, h);
           if (planar && std::abs(D.p.z()) > 1e-6) throw notPlanar("has z != 0");
           r = {0, 0, 0, 1};
           d = {n.x(), n.y(), planar ? 0.0 : -n.z()};
           break;
         }
-        case SeedKind::LimbMotion: {
+        case SeedKind::kLimbMotion: {
           d = -fromW(D.p, w, h);
           const Vec3 vW = rotate(q, Vec3(0, -1, 0));
           Vec3 vImg(vW.x() / w, -vW.y() / h, -vW.z() / w);

@@ -23,20 +23,20 @@ const char* const kHeaderKeys[] = {"DataRate",   "CameraRate",   "NumFrames",
 /// Metres per unit of the file.
 double unitsPerPx(TrcUnits u, double px_per_m) {
   switch (u) {
-    case TrcUnits::Millimetres: return 1000.0 / px_per_m;
-    case TrcUnits::Metres: return 1.0 / px_per_m;
-    case TrcUnits::Pixels: return 1.0;
+    case TrcUnits::kMillimetres: return 1000.0 / px_per_m;
+    case TrcUnits::kMetres: return 1.0 / px_per_m;
+    case TrcUnits::kPixels: return 1.0;
   }
   return 1.0;
 }
 
 /// W -> file axes (trc.hpp): OpenSim X = W z, Y = W y, Z = -W x.
 Vec3 toAxes(const Vec3& w, TrcAxes a) {
-  if (a == TrcAxes::W) return w;
+  if (a == TrcAxes::kW) return w;
   return {w.z(), w.y(), -w.x()};
 }
 Vec3 fromAxes(const Vec3& f, TrcAxes a) {
-  if (a == TrcAxes::W) return f;
+  if (a == TrcAxes::kW) return f;
   return {-f.z(), f.y(), f.x()};
 }
 
@@ -75,25 +75,25 @@ std::vector<std::string> splitLines(const std::string& text) {
 
 std::string toString(TrcUnits u) {
   switch (u) {
-    case TrcUnits::Millimetres: return "mm";
-    case TrcUnits::Metres: return "m";
-    case TrcUnits::Pixels: return "px";
+    case TrcUnits::kMillimetres: return "mm";
+    case TrcUnits::kMetres: return "m";
+    case TrcUnits::kPixels: return "px";
   }
   return "mm";
 }
 
 TrcUnits trcUnitsFromString(const std::string& s) {
-  if (s == "mm") return TrcUnits::Millimetres;
-  if (s == "m") return TrcUnits::Metres;
-  if (s == "px") return TrcUnits::Pixels;
+  if (s == "mm") return TrcUnits::kMillimetres;
+  if (s == "m") return TrcUnits::kMetres;
+  if (s == "px") return TrcUnits::kPixels;
   throw std::invalid_argument("unknown TRC units '" + s + "' (expected mm, m or px)");
 }
 
-std::string toString(TrcAxes a) { return a == TrcAxes::W ? "W" : "OpenSim"; }
+std::string toString(TrcAxes a) { return a == TrcAxes::kW ? "W" : "OpenSim"; }
 
 TrcAxes trcAxesFromString(const std::string& s) {
-  if (s == "W" || s == "w") return TrcAxes::W;
-  if (s == "OpenSim" || s == "opensim") return TrcAxes::OpenSim;
+  if (s == "W" || s == "w") return TrcAxes::kW;
+  if (s == "OpenSim" || s == "opensim") return TrcAxes::kOpenSim;
   throw std::invalid_argument("unknown TRC axes '" + s + "' (expected W or OpenSim)");
 }
 
@@ -133,7 +133,7 @@ std::string formatTrc(const TrcTrajectories& data, const TrcWriteOptions& opt) {
                    : " frame=W(x right, y up, z toward camera; pixels)")
     // p_file = R p_frame, R row-major (rows /-separated): the axes' rotation (trc.hpp)
     << " rotation_from_frame="
-    << (opt.axes == TrcAxes::OpenSim ? "0,0,1/0,1,0/-1,0,0" : "1,0,0/0,1,0/0,0,1");
+    << (opt.axes == TrcAxes::kOpenSim ? "0,0,1/0,1,0/-1,0,0" : "1,0,0/0,1,0/0,0,1");
   if (!opt.what.empty()) {
     std::string w = opt.what;  // one token: "key positions" -> key_positions
     for (auto& c : w)

@@ -8,17 +8,17 @@ namespace dqm::motion {
 
 const char* toString(Parametrization p) {
   switch (p) {
-    case Parametrization::Uniform: return "uniform";
-    case Parametrization::Chord: return "chord";
-    case Parametrization::Centripetal: return "centripetal";
+    case Parametrization::kUniform: return "uniform";
+    case Parametrization::kChord: return "chord";
+    case Parametrization::kCentripetal: return "centripetal";
   }
   return "?";
 }
 
 Parametrization parseParametrization(const std::string& s) {
-  if (s == "uniform") return Parametrization::Uniform;
-  if (s == "chord") return Parametrization::Chord;
-  if (s == "centripetal") return Parametrization::Centripetal;
+  if (s == "uniform") return Parametrization::kUniform;
+  if (s == "chord") return Parametrization::kChord;
+  if (s == "centripetal") return Parametrization::kCentripetal;
   throw std::invalid_argument("unknown parametrisation '" + s +
                               "' (expected uniform, chord or centripetal)");
 }
@@ -120,7 +120,7 @@ std::vector<double> uniformParameters(std::size_t count) {
 
 std::vector<double> parametersFromDistances(std::span<const double> dist, Parametrization kind) {
   const std::size_t count = dist.size() + 1;
-  if (kind == Parametrization::Uniform) return uniformParameters(count);
+  if (kind == Parametrization::kUniform) return uniformParameters(count);
   std::vector<double> w(dist.size());
   double total = 0.0;
   for (std::size_t k = 0; k < dist.size(); ++k) {
@@ -128,7 +128,7 @@ std::vector<double> parametersFromDistances(std::span<const double> dist, Parame
       throw std::invalid_argument("parametrisation: distance " + std::to_string(k) +
                                   " is negative or not finite");
     // NURBS Book eqn 9.5 (chord) / eqn 9.6 (centripetal)
-    w[k] = kind == Parametrization::Chord ? dist[k] : std::sqrt(dist[k]);
+    w[k] = kind == Parametrization::kChord ? dist[k] : std::sqrt(dist[k]);
     total += w[k];
   }
   if (!(total > 0.0)) return uniformParameters(count);  // all points coincide

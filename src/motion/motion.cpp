@@ -8,21 +8,21 @@ namespace dqm::motion {
 
 const char* toString(Method m) {
   switch (m) {
-    case Method::Screw: return "screw";
-    case Method::Bezier: return "bezier";
-    case Method::BSpline: return "bspline";
-    case Method::Interpolate: return "interpolate";
-    case Method::Fit: return "fit";
+    case Method::kScrew: return "screw";
+    case Method::kBezier: return "bezier";
+    case Method::kBSpline: return "bspline";
+    case Method::kInterpolate: return "interpolate";
+    case Method::kFit: return "fit";
   }
   return "?";
 }
 
 Method parseMethod(const std::string& s) {
-  if (s == "screw") return Method::Screw;
-  if (s == "bezier") return Method::Bezier;
-  if (s == "bspline") return Method::BSpline;
-  if (s == "interpolate") return Method::Interpolate;
-  if (s == "fit") return Method::Fit;
+  if (s == "screw") return Method::kScrew;
+  if (s == "bezier") return Method::kBezier;
+  if (s == "bspline") return Method::kBSpline;
+  if (s == "interpolate") return Method::kInterpolate;
+  if (s == "fit") return Method::kFit;
   throw std::invalid_argument("unknown method '" + s +
                               "' (expected screw, bezier, bspline, interpolate or fit)");
 }

@@ -7,10 +7,10 @@
 namespace dqm::render {
 
 std::optional<View> parseView(std::string_view name) {
-  if (name == "front") return View::Front;
-  if (name == "side") return View::Side;
-  if (name == "top") return View::Top;
-  if (name == "iso") return View::Iso;
+  if (name == "front") return View::kFront;
+  if (name == "side") return View::kSide;
+  if (name == "top") return View::kTop;
+  if (name == "iso") return View::kIso;
   return std::nullopt;
 }
 
@@ -55,10 +55,10 @@ Mat4 OrbitCamera::projectionMatrix(double aspect) const {
 
 void OrbitCamera::frame(const Box3& box, View view, double aspect) {
   switch (view) {
-    case View::Front: yaw = 0; pitch = 0; break;
-    case View::Side: yaw = std::numbers::pi / 2; pitch = 0; break;
-    case View::Top: yaw = 0; pitch = std::numbers::pi / 2; break;
-    case View::Iso: yaw = std::numbers::pi / 4; pitch = std::atan(1 / std::sqrt(2.0)); break;
+    case View::kFront: yaw = 0; pitch = 0; break;
+    case View::kSide: yaw = std::numbers::pi / 2; pitch = 0; break;
+    case View::kTop: yaw = 0; pitch = std::numbers::pi / 2; break;
+    case View::kIso: yaw = std::numbers::pi / 4; pitch = std::atan(1 / std::sqrt(2.0)); break;
   }
   if (box.isEmpty()) {
     target = Vec3::Zero();

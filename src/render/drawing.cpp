@@ -50,8 +50,8 @@ void drawText(cv::Mat& img, const DrawItem& it) {
   const int t = it.bold ? std::max(2, thick(scale * 2)) : thick(scale * 1.4);
   int base = 0;
   const cv::Size sz = cv::getTextSize(it.text, kFont, scale, t, &base);
-  const double shift = it.anchor == Anchor::Middle ? sz.width / 2.0
-                       : it.anchor == Anchor::End  ? sz.width
+  const double shift = it.anchor == Anchor::kMiddle ? sz.width / 2.0
+                       : it.anchor == Anchor::kEnd  ? sz.width
                                                    : 0.0;
   if (!it.vertical) {
     cv::putText(img, it.text, pt({it.points[0][0] - shift, it.points[0][1]}), kFont, scale,
@@ -130,7 +130,7 @@ void Drawing::line(Point2d a, Point2d b, Rgb c, double w, bool dashed) {
 
 void Drawing::polyline(std::vector<Point2d> pts, Rgb c, double w, bool dashed) {
   DrawItem it;
-  it.kind = DrawItem::Kind::Polyline;
+  it.kind = DrawItem::Kind::kPolyline;
   it.points = std::move(pts);
   it.color = c;
   it.width = w;
@@ -140,7 +140,7 @@ void Drawing::polyline(std::vector<Point2d> pts, Rgb c, double w, bool dashed) {
 
 void Drawing::rect(Point2d a, Point2d b, Rgb c, bool filled, double w) {
   DrawItem it;
-  it.kind = DrawItem::Kind::Rect;
+  it.kind = DrawItem::Kind::kRect;
   it.points = {a, b};
   it.color = c;
   it.filled = filled;
@@ -150,7 +150,7 @@ void Drawing::rect(Point2d a, Point2d b, Rgb c, bool filled, double w) {
 
 void Drawing::circle(Point2d c, double r, Rgb col, bool filled) {
   DrawItem it;
-  it.kind = DrawItem::Kind::Circle;
+  it.kind = DrawItem::Kind::kCircle;
   it.points = {c};
   it.width = r;
   it.color = col;
@@ -160,7 +160,7 @@ void Drawing::circle(Point2d c, double r, Rgb col, bool filled) {
 
 void Drawing::polygon(std::vector<Point2d> pts, Rgb c) {
   DrawItem it;
-  it.kind = DrawItem::Kind::Polygon;
+  it.kind = DrawItem::Kind::kPolygon;
   it.points = std::move(pts);
   it.color = c;
   it.filled = true;
@@ -170,7 +170,7 @@ void Drawing::polygon(std::vector<Point2d> pts, Rgb c) {
 void Drawing::text(Point2d at, std::string s, double size, Rgb c, Anchor a, bool bold,
                    bool vertical) {
   DrawItem it;
-  it.kind = DrawItem::Kind::Text;
+  it.kind = DrawItem::Kind::kText;
   it.points = {at};
   it.text = std::move(s);
   it.size = size;
@@ -213,7 +213,7 @@ Image rasterize(const Drawing& d, const Image& base) {
   }
   for (const auto& it : d.items) {
     switch (it.kind) {
-      case DrawItem::Kind::Polyline: {
+      case DrawItem::Kind::kPolyline: {
         if (it.points.size() == 1) {
           cv::circle(img, pt(it.points[0]), thick(it.width / 2), bgr(it.color), cv::FILLED,
                      cv::LINE_AA);
@@ -231,22 +231,22 @@ Image rasterize(const Drawing& d, const Image& base) {
             cv::circle(img, q, thick(it.width / 2), bgr(it.color), cv::FILLED, cv::LINE_AA);
         break;
       }
-      case DrawItem::Kind::Polygon: {
+      case DrawItem::Kind::kPolygon: {
         std::vector<cv::Point> p;
         for (const auto& q : it.points) p.push_back(pt(q));
         if (p.size() >= 3)
           cv::fillPoly(img, std::vector<std::vector<cv::Point>>{p}, bgr(it.color), cv::LINE_AA);
         break;
       }
-      case DrawItem::Kind::Rect:
+      case DrawItem::Kind::kRect:
         cv::rectangle(img, pt(it.points[0]), pt(it.points[1]), bgr(it.color),
                       it.filled ? cv::FILLED : thick(it.width));
         break;
-      case DrawItem::Kind::Circle:
+      case DrawItem::Kind::kCircle:
         cv::circle(img, pt(it.points[0]), std::max(1, static_cast<int>(std::lround(it.width))),
                    bgr(it.color), it.filled ? cv::FILLED : 1, cv::LINE_AA);
         break;
-      case DrawItem::Kind::Text:
+      case DrawItem::Kind::kText:
         drawText(img, it);
         break;
     }
@@ -271,7 +271,7 @@ std::string toSvg(const Drawing& d) {
   s += "<g font-family=\"DejaVu Sans, Helvetica, Arial, sans-serif\">\n";
   for (const auto& it : d.items) {
     switch (it.kind) {
-      case DrawItem::Kind::Polyline:
+      case DrawItem::Kind::kPolyline:
         if (it.points.size() == 1) {
           s += "<circle cx=\"" + num(it.points[0][0]) + "\" cy=\"" + num(it.points[0][1]) +
                "\" r=\"" + num(it.width / 2) + "\" fill=\"" + hex(it.color) + "\"/>\n";
@@ -282,10 +282,10 @@ std::string toSvg(const Drawing& d) {
              (it.roundCaps ? " stroke-linecap=\"round\"" : "") +
              (it.dashed ? " stroke-dasharray=\"10 6\"" : "") + "/>\n";
         break;
-      case DrawItem::Kind::Polygon:
+      case DrawItem::Kind::kPolygon:
         s += "<polygon points=\"" + pointsAttr(it.points) + "\" fill=\"" + hex(it.color) + "\"/>\n";
         break;
-      case DrawItem::Kind::Rect: {
+      case DrawItem::Kind::kRect: {
         const double x0 = std::min(it.points[0][0], it.points[1][0]),
                      y0 = std::min(it.points[0][1], it.points[1][1]);
         const double w = std::abs(it.points[1][0] - it.points[0][0]),
@@ -298,16 +298,16 @@ std::string toSvg(const Drawing& d) {
              "/>\n";
         break;
       }
-      case DrawItem::Kind::Circle:
+      case DrawItem::Kind::kCircle:
         s += "<circle cx=\"" + num(it.points[0][0]) + "\" cy=\"" + num(it.points[0][1]) +
              "\" r=\"" + num(it.width) + "\" " +
              (it.filled ? "fill=\"" + hex(it.color) + "\""
                         : "fill=\"none\" stroke=\"" + hex(it.color) + "\"") +
              "/>\n";
         break;
-      case DrawItem::Kind::Text: {
-        const char* anchor = it.anchor == Anchor::Middle ? "middle"
-                             : it.anchor == Anchor::End  ? "end"
+      case DrawItem::Kind::kText: {
+        const char* anchor = it.anchor == Anchor::kMiddle ? "middle"
+                             : it.anchor == Anchor::kEnd  ? "end"
                                                          : "start";
         s += "<text x=\"" + num(it.points[0][0]) + "\" y=\"" + num(it.points[0][1]) +
              "\" font-size=\"" + num(it.size / kCapPerEm) + "\" fill=\"" + hex(it.color) +
@@ -358,7 +358,7 @@ Drawing legendPanel(const std::vector<LegendEntry>& entries, int height, Rgb for
   const int rows = std::max(1, static_cast<int>((d.height - top - kPad) / kRow));
   double x = kPad;
   if (!title.empty())
-    d.text({kPad, kPad + kText}, title, kText + 1, foreground, Anchor::Start, true);
+    d.text({kPad, kPad + kText}, title, kText + 1, foreground, Anchor::kStart, true);
   for (std::size_t c0 = 0; c0 < entries.size(); c0 += static_cast<std::size_t>(rows)) {
     const std::size_t c1 = std::min(entries.size(), c0 + static_cast<std::size_t>(rows));
     double colWidth = 0;

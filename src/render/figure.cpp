@@ -162,18 +162,18 @@ double addGrid(Scene& scene, View view) {
   // The grid's two in-plane axes and the plane's normal axis (at the box's far / lower side).
   int a0 = 0, a1 = 1, n = 2;
   switch (view) {
-    case View::Front:
+    case View::kFront:
       a0 = 0;
       a1 = 1;
       n = 2;
       break;
-    case View::Side:
+    case View::kSide:
       a0 = 2;
       a1 = 1;
       n = 0;
       break;
-    case View::Top:
-    case View::Iso:
+    case View::kTop:
+    case View::kIso:
       a0 = 0;
       a1 = 2;
       n = 1;
@@ -209,10 +209,10 @@ Box3 drawnBounds(const Scene& scene) {
   Box3 box = scene.bounds();
   const double L = scene.effectiveGlyphLength();
   for (const auto& layer : scene.layers) {
-    if (!layer.glyphs || layer.glyph == Glyph::None) continue;
+    if (!layer.glyphs || layer.glyph == Glyph::kNone) continue;
     const double s = L * layer.glyphScale * 1.25;  // 1.25: the selected pose's glyph is larger
     for (const auto& p : layer.poses) {
-      if (layer.glyph == Glyph::Cylinder) {
+      if (layer.glyph == Glyph::kCylinder) {
         const double len = layer.limbLength > 0 ? layer.limbLength : 4 * L;
         box.extend(p.d + p.R * Vec3(0, -len, 0));
       } else {
@@ -271,7 +271,7 @@ Drawing sceneDrawing(const Scene& scene, const OrbitCamera& camera, int width, i
     double da = 0, db = 0;
     if (!P.px(a, pa, da) || !P.px(b, pb, db)) return;
     DrawItem it;
-    it.kind = DrawItem::Kind::Polyline;
+    it.kind = DrawItem::Kind::kPolyline;
     it.points = {pa, pb};
     it.color = c;
     it.width = w;
@@ -305,7 +305,7 @@ Drawing sceneDrawing(const Scene& scene, const OrbitCamera& camera, int width, i
         }
         if (!ok) continue;
         DrawItem it;
-        it.kind = DrawItem::Kind::Polygon;
+        it.kind = DrawItem::Kind::kPolygon;
         it.points = std::move(poly);
         it.filled = true;
         it.color = shade(color, Rv * (v[1] - v[0]).cross(v[2] - v[0]));
@@ -313,19 +313,19 @@ Drawing sceneDrawing(const Scene& scene, const OrbitCamera& camera, int width, i
       }
     };
     switch (layer.glyph) {
-      case Glyph::None:
+      case Glyph::kNone:
         break;
-      case Glyph::Frame:
+      case Glyph::kFrame:
         frame(s);
         break;
-      case Glyph::Object:
+      case Glyph::kObject:
         object();
         break;
-      case Glyph::FrameAndObject:
+      case Glyph::kFrameAndObject:
         frame(s * 1.2);
         object();
         break;
-      case Glyph::Cylinder: {
+      case Glyph::kCylinder: {
         // A limb: a thick round-capped stroke as wide as the cylinder's projected diameter.
         const double len = layer.limbLength > 0 ? layer.limbLength : 4 * L;
         const Vec3 a = T.d, b = T.d + T.R * Vec3(0, -len, 0);
@@ -334,12 +334,12 @@ Drawing sceneDrawing(const Scene& scene, const OrbitCamera& camera, int width, i
                 std::max(1.5, 2 * 0.08 * s * P.focal / depth), true);
         break;
       }
-      case Glyph::Point: {
+      case Glyph::kPoint: {
         Point2d c;
         double depth = 0;
         if (!P.px(T.d, c, depth)) break;
         DrawItem it;
-        it.kind = DrawItem::Kind::Circle;
+        it.kind = DrawItem::Kind::kCircle;
         it.points = {c};
         it.width = std::max(1.5, 0.2 * s * P.focal / depth);
         it.filled = true;
@@ -362,7 +362,7 @@ Drawing sceneDrawing(const Scene& scene, const OrbitCamera& camera, int width, i
     const PoseLayer& layer = scene.layers[scene.selected->layer];
     if (scene.selected->pose < layer.poses.size()) {
       PoseLayer shown = layer;
-      if (shown.glyph == Glyph::None) shown.glyph = Glyph::Frame;
+      if (shown.glyph == Glyph::kNone) shown.glyph = Glyph::kFrame;
       glyph(shown, layer.poses[scene.selected->pose], colors::kSelected, true);
     }
   }
@@ -392,7 +392,7 @@ Drawing figureOverlay(const Scene& scene, const OrbitCamera& camera, const Figur
   d.fillBackground = false;
   const Rgb f = fg(scene);
   if (!o.title.empty())
-    d.text({layout.viewX + layout.viewW / 2.0, 23.0}, o.title, 14, f, Anchor::Middle, true);
+    d.text({layout.viewX + layout.viewW / 2.0, 23.0}, o.title, 14, f, Anchor::kMiddle, true);
   if (o.legend) {
     const auto e = layerEntries(scene);
     if (!e.empty()) {
@@ -411,7 +411,7 @@ Drawing figureOverlay(const Scene& scene, const OrbitCamera& camera, const Figur
       d.line({x0, y0}, {x0 + px, y0}, f, 2);
       d.line({x0, y0 - 5}, {x0, y0 + 5}, f, 2);
       d.line({x0 + px, y0 - 5}, {x0 + px, y0 + 5}, f, 2);
-      d.text({x0 + px / 2, y0 - 8}, lengthLabel(len, o.unit), 10, f, Anchor::Middle);
+      d.text({x0 + px / 2, y0 - 8}, lengthLabel(len, o.unit), 10, f, Anchor::kMiddle);
     }
   }
   if (o.axes) {
@@ -425,7 +425,7 @@ Drawing figureOverlay(const Scene& scene, const OrbitCamera& camera, const Figur
       const Vec3 v = Rv.col(a);
       const Point2d tip{cx + r * v.x(), cy - r * v.y()};
       d.line({cx, cy}, tip, axis[a], 2);
-      d.text({tip[0] + 4 * v.x(), tip[1] - 4 * v.y() + 4}, name[a], 9, axis[a], Anchor::Middle);
+      d.text({tip[0] + 4 * v.x(), tip[1] - 4 * v.y() + 4}, name[a], 9, axis[a], Anchor::kMiddle);
     }
   }
   return d;

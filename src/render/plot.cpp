@@ -122,22 +122,22 @@ Drawing plotDrawing(const Plot& plot) {
     const double x = px(t);
     d.line({x, double(ay0)}, {x, double(ay1)}, grid);
     d.line({x, double(ay1)}, {x, ay1 + 6.0}, fg);
-    d.text({x, ay1 + 21.0}, tickLabel(t, step_x), kTick, fg, Anchor::Middle);
+    d.text({x, ay1 + 21.0}, tickLabel(t, step_x), kTick, fg, Anchor::kMiddle);
   }
   for (double v : yt) {
     const double y = py(v);
     d.line({double(ax0), y}, {double(ax1), y}, grid);
     d.line({ax0 - 6.0, y}, {double(ax0), y}, fg);
-    d.text({ax0 - 10.0, y + kTick / 2}, tickLabel(v, step_y), kTick, fg, Anchor::End);
+    d.text({ax0 - 10.0, y + kTick / 2}, tickLabel(v, step_y), kTick, fg, Anchor::kEnd);
   }
   d.rect({double(ax0), double(ay0)}, {double(ax1), double(ay1)}, fg, false);
-  d.text({(ax0 + ax1) / 2.0, plot.height - 14.0}, plot.xlabel, kLabel, fg, Anchor::Middle);
-  d.text({(ax0 + ax1) / 2.0, 30.0}, plot.title, kTitle, fg, Anchor::Middle, true);
+  d.text({(ax0 + ax1) / 2.0, plot.height - 14.0}, plot.xlabel, kLabel, fg, Anchor::kMiddle);
+  d.text({(ax0 + ax1) / 2.0, 30.0}, plot.title, kTitle, fg, Anchor::kMiddle, true);
   if (!plot.ylabel.empty()) {
     // Rotated along the data area; smaller (down to 8 px) where the area is shorter than the label.
     const double room = (ay1 - ay0) + 30.0, wide = textWidth(plot.ylabel, kLabel);
     const double size = wide > room ? std::max(8.0, kLabel * room / wide) : kLabel;
-    d.text({22.0, (ay0 + ay1) / 2.0}, plot.ylabel, size, fg, Anchor::Middle, false, true);
+    d.text({22.0, (ay0 + ay1) / 2.0}, plot.ylabel, size, fg, Anchor::kMiddle, false, true);
   }
   // Series: captured data dashed, designed motions solid; sparse data (key positions) marked.
   for (const auto& s : plot.series) {

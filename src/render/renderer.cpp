@@ -269,24 +269,24 @@ RenderStats Renderer::draw(const Scene& scene, const OrbitCamera& camera, int x,
     const double s = L * layer.glyphScale * (selected ? 1.25 : 1.0);
     const float frameMix = selected || layer.tintFrames ? 1.f : 0.f;
     switch (layer.glyph) {
-      case Glyph::None: break;
-      case Glyph::Frame:
+      case Glyph::kNone: break;
+      case Glyph::kFrame:
         m.frames.push_back(makeInstance(T.R, Vec3::Constant(s), T.d, color, frameMix));
         break;
-      case Glyph::Object:
+      case Glyph::kObject:
         m.objects.push_back(makeInstance(T.R, Vec3::Constant(s), T.d, color, 1.f));
         break;
-      case Glyph::FrameAndObject:
+      case Glyph::kFrameAndObject:
         m.frames.push_back(makeInstance(T.R, Vec3::Constant(s * 1.2), T.d, color, frameMix));
         m.objects.push_back(makeInstance(T.R, Vec3::Constant(s), T.d, color, 1.f));
         break;
-      case Glyph::Cylinder: {
+      case Glyph::kCylinder: {
         const double len = layer.limbLength > 0 ? layer.limbLength : 4 * L;
         const double r = 0.08 * s;
         m.cylinders.push_back(makeInstance(T.R, Vec3(r, len, r), T.d, color, 1.f));
         break;
       }
-      case Glyph::Point:
+      case Glyph::kPoint:
         m.spheres.push_back(makeInstance(T.R, Vec3::Constant(0.2 * s), T.d, color, 1.f));
         break;
     }
@@ -307,7 +307,7 @@ RenderStats Renderer::draw(const Scene& scene, const OrbitCamera& camera, int x,
     const PoseLayer& layer = scene.layers[scene.selected->layer];
     if (scene.selected->pose < layer.poses.size()) {
       PoseLayer shown = layer;
-      if (shown.glyph == Glyph::None) shown.glyph = Glyph::Frame;
+      if (shown.glyph == Glyph::kNone) shown.glyph = Glyph::kFrame;
       addGlyph(shown, layer.poses[scene.selected->pose], colors::kSelected, true);
     }
   }

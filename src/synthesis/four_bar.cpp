@@ -35,7 +35,7 @@ double wrapPi(double a) {
 }
 
 int priority(DyadType t) {
-  return t == DyadType::RR ? 0 : t == DyadType::PR ? 1 : t == DyadType::RP ? 2 : 3;
+  return t == DyadType::kRR ? 0 : t == DyadType::kPR ? 1 : t == DyadType::kRP ? 2 : 3;
 }
 
 const Dyad& driverDyad(const FourBar& fb, int driver) {
@@ -46,10 +46,10 @@ const Dyad& otherDyad(const FourBar& fb, int driver) {
 }
 
 bool hasMovingPivot(const Dyad& d) {
-  return d.type == DyadType::RR || d.type == DyadType::PR;
+  return d.type == DyadType::kRR || d.type == DyadType::kPR;
 }
 bool hasFixedPivot(const Dyad& d) {
-  return d.type == DyadType::RR || d.type == DyadType::RP;
+  return d.type == DyadType::kRR || d.type == DyadType::kRP;
 }
 
 /// The closing equation of the other dyad reduces to cos(theta + beta) = c (docs eqn S10):
@@ -65,7 +65,7 @@ std::vector<Vec2> couplerPoints(const FourBar& fb) {
   std::vector<Vec2> pts{Vec2::Zero()};
   for (const Dyad* d : {&fb.a, &fb.b}) {
     if (hasMovingPivot(*d)) pts.push_back(d->moving_pivot);
-    if (d->type == DyadType::RP) pts.push_back(d->line_point);
+    if (d->type == DyadType::kRP) pts.push_back(d->line_point);
   }
   return pts;
 }
@@ -77,7 +77,7 @@ double poseError2(const std::vector<Vec2>& pts, const PlanarPose& a, const Plana
 }
 
 bool singleBranch(const FourBar& fb, int driver) {
-  return driverDyad(fb, driver).type == DyadType::RP || otherDyad(fb, driver).type == DyadType::PP;
+  return driverDyad(fb, driver).type == DyadType::kRP || otherDyad(fb, driver).type == DyadType::kPP;
 }
 
 struct Interval {
@@ -103,7 +103,7 @@ int intervalOf(const std::vector<Interval>& iv, double t, bool angle, double tol
 double linkScale(const FourBar& fb, std::span<const PlanarPose> keys) {
   double s = 0;
   for (const Dyad* d : {&fb.a, &fb.b}) {
-    if (d->type == DyadType::RR) s = std::max(s, d->length);
+    if (d->type == DyadType::kRR) s = std::max(s, d->length);
     if (hasMovingPivot(*d)) s = std::max(s, d->moving_pivot.norm());
     if (hasFixedPivot(*d)) s = std::max(s, d->fixed_pivot.norm());
   }
@@ -272,7 +272,7 @@ Evaluation evaluateWith(const FourBar& fb, int driver, std::span<const PlanarPos
 
   // transmission angle from key 1 to key n on key 1's branch (docs §6.2)
   if (!e.keys.empty() && !e.defects.unreachable && hasMovingPivot(D) &&
-      (O.type == DyadType::RR || O.type == DyadType::PR)) {
+      (O.type == DyadType::kRR || O.type == DyadType::kPR)) {
     double t0 = e.keys.front().t, t1;
     if (full) {
       t1 = t0 + e.direction * wrap2pi(e.direction * (e.keys.back().t - t0));
@@ -289,7 +289,7 @@ Evaluation evaluateWith(const FourBar& fb, int driver, std::span<const PlanarPos
       const Vec2 P1 = p->apply(D.moving_pivot), P2 = p->apply(O.moving_pivot);
       const Vec2 coupler = P2 - P1;
       const Vec2 out =
-          O.type == DyadType::RR ? Vec2(P2 - O.fixed_pivot) : normalOf(O.line_direction);
+          O.type == DyadType::kRR ? Vec2(P2 - O.fixed_pivot) : normalOf(O.line_direction);
       if (coupler.norm() <= 0 || out.norm() <= 0) continue;
       const double mu =
           std::acos(std::clamp(coupler.dot(out) / (coupler.norm() * out.norm()), -1.0, 1.0)) * 180 /
@@ -307,16 +307,16 @@ Evaluation evaluateWith(const FourBar& fb, int driver, std::span<const PlanarPos
   // links, Grashof (docs §6.3)
   if (hasFixedPivot(D) && hasFixedPivot(O))
     e.link_lengths.push_back((D.fixed_pivot - O.fixed_pivot).norm());
-  if (D.type == DyadType::RR) e.link_lengths.push_back(D.length);
+  if (D.type == DyadType::kRR) e.link_lengths.push_back(D.length);
   if (hasMovingPivot(D) && hasMovingPivot(O))
     e.link_lengths.push_back((D.moving_pivot - O.moving_pivot).norm());
-  if (O.type == DyadType::RR) e.link_lengths.push_back(O.length);
+  if (O.type == DyadType::kRR) e.link_lengths.push_back(O.length);
   if (e.link_lengths.size() >= 2) {
     const auto [mn, mx] = std::minmax_element(e.link_lengths.begin(), e.link_lengths.end());
     e.link_ratio = *mn > 1e-12 * *mx ? *mx / *mn : std::numeric_limits<double>::infinity();
     e.defects.link_ratio = e.link_ratio > opt.max_link_ratio;
   }
-  if (D.type == DyadType::RR && O.type == DyadType::RR) {
+  if (D.type == DyadType::kRR && O.type == DyadType::kRR) {
     // Grashof: s + l <= p + q (Norton, "Design of Machinery", §2.13)
     const double g = e.link_lengths[0], a = D.length, b = e.link_lengths[2], c = O.length;
     std::array<double, 4> L{g, a, b, c};
@@ -336,7 +336,7 @@ Evaluation evaluateWith(const FourBar& fb, int driver, std::span<const PlanarPos
       e.grashof_condition = false;
       e.grashof = "non-Grashof (triple rocker)";
     }
-  } else if (D.type == DyadType::RR && O.type == DyadType::PR) {
+  } else if (D.type == DyadType::kRR && O.type == DyadType::kPR) {
     // the crank turns fully iff crank + |offset| <= coupler (Norton §2.13, slider-crank)
     const double offset = std::abs(normalOf(O.line_direction).dot(D.fixed_pivot - O.line_point));
     const double b = (D.moving_pivot - O.moving_pivot).norm();
@@ -382,35 +382,35 @@ std::string FourBar::typeName() const {
   DyadType x = a.type, y = b.type;
   if (priority(x) > priority(y)) std::swap(x, y);
   using T = DyadType;
-  if (x == T::RR && y == T::RR) return "RRRR";
-  if (x == T::RR && y == T::PR) return "RRRP";
-  if (x == T::RR && y == T::RP) return "RRPR";
-  if (x == T::PR && y == T::PR) return "PRRP";
-  if (x == T::PR && y == T::RP) return "PRPR";
-  if (x == T::RP && y == T::RP) return "RPPR";
-  if (x == T::RR && y == T::PP) return "RRPP";
-  if (x == T::PR && y == T::PP) return "PRPP";
+  if (x == T::kRR && y == T::kRR) return "RRRR";
+  if (x == T::kRR && y == T::kPR) return "RRRP";
+  if (x == T::kRR && y == T::kRP) return "RRPR";
+  if (x == T::kPR && y == T::kPR) return "PRRP";
+  if (x == T::kPR && y == T::kRP) return "PRPR";
+  if (x == T::kRP && y == T::kRP) return "RPPR";
+  if (x == T::kRR && y == T::kPP) return "RRPP";
+  if (x == T::kPR && y == T::kPP) return "PRPP";
   return std::string(toString(x)) + toString(y);
 }
 
 bool canDrive(const FourBar& fb, int driver) {
   const Dyad& D = driverDyad(fb, driver);
   const Dyad& O = otherDyad(fb, driver);
-  if (D.type == DyadType::PP) return false;
-  if (D.type == DyadType::RP) return O.type == DyadType::RP;
+  if (D.type == DyadType::kPP) return false;
+  if (D.type == DyadType::kRP) return O.type == DyadType::kRP;
   return true;
 }
 
 bool driverIsAngle(const FourBar& fb, int driver) {
-  return driverDyad(fb, driver).type != DyadType::PR;
+  return driverDyad(fb, driver).type != DyadType::kPR;
 }
 
 double driverParameter(const FourBar& fb, int driver, const PlanarPose& pose) {
   const Dyad& D = driverDyad(fb, driver);
   switch (D.type) {
-    case DyadType::RR:
+    case DyadType::kRR:
       return wrap2pi(angleOf(pose.apply(D.moving_pivot) - D.fixed_pivot));
-    case DyadType::PR:
+    case DyadType::kPR:
       return D.line_direction.dot(pose.apply(D.moving_pivot) - D.line_point);
     default:
       return wrap2pi(pose.theta);
@@ -421,7 +421,7 @@ std::optional<PlanarPose> couplerPose(const FourBar& fb, int driver, double t, i
   if (!canDrive(fb, driver)) return std::nullopt;
   const Dyad& D = driverDyad(fb, driver);
   const Dyad& O = otherDyad(fb, driver);
-  if (D.type == DyadType::RP) {
+  if (D.type == DyadType::kRP) {
     // RP + RP: theta = t; both fixed pivots on their moving lines: two linear equations in d,
     // (R n_k) . d = (R n_k) . f_k - h_k  (eqn S7 with theta known)
     if (sigma < 0) return std::nullopt;
@@ -437,12 +437,12 @@ std::optional<PlanarPose> couplerPose(const FourBar& fb, int driver, double t, i
   }
   // the driving dyad places its moving pivot P1 (eqn S9)
   const Vec2 m1 = D.moving_pivot;
-  const Vec2 P1 = D.type == DyadType::RR
+  const Vec2 P1 = D.type == DyadType::kRR
                       ? Vec2(D.fixed_pivot + D.length * Vec2(std::cos(t), std::sin(t)))
                       : Vec2(D.line_point + t * D.line_direction);
   std::optional<double> theta;
   switch (O.type) {
-    case DyadType::RR: {
+    case DyadType::kRR: {
       // |P1 + R w - f2| = L2, w = m2 - m1: (R w) . e = (|w|^2 + |e|^2 - L2^2)/2, e = f2 - P1 (eqn
       // S10)
       const Vec2 w = O.moving_pivot - m1, e = O.fixed_pivot - P1;
@@ -451,7 +451,7 @@ std::optional<PlanarPose> couplerPose(const FourBar& fb, int driver, double t, i
       theta = solveCos(angleOf(w) - angleOf(e), k / (w.norm() * e.norm()), sigma);
       break;
     }
-    case DyadType::PR: {
+    case DyadType::kPR: {
       // n . (P1 + R w) = h: (R w) . n = h - n . P1 (eqn S10)
       const Vec2 w = O.moving_pivot - m1, n = normalOf(O.line_direction);
       if (w.norm() < 1e-12) return std::nullopt;
@@ -459,7 +459,7 @@ std::optional<PlanarPose> couplerPose(const FourBar& fb, int driver, double t, i
           solveCos(angleOf(w) - angleOf(n), (n.dot(O.line_point) - n.dot(P1)) / w.norm(), sigma);
       break;
     }
-    case DyadType::RP: {
+    case DyadType::kRP: {
       // (R n) . (f2 - d) = h, d = P1 - R m1: (R n) . e = h - n . m1, e = f2 - P1 (eqn S10)
       const Vec2 n = normalOf(O.line_direction), e = O.fixed_pivot - P1;
       if (e.norm() < 1e-12) return std::nullopt;
@@ -467,7 +467,7 @@ std::optional<PlanarPose> couplerPose(const FourBar& fb, int driver, double t, i
           solveCos(angleOf(n) - angleOf(e), (n.dot(O.line_point) - n.dot(m1)) / e.norm(), sigma);
       break;
     }
-    case DyadType::PP:
+    case DyadType::kPP:
       if (sigma < 0) return std::nullopt;
       theta = O.angle;
       break;
@@ -506,13 +506,13 @@ SynthesisResult synthesize(std::span<const PlanarPose> keys, const DyadOptions& 
       FourBar fb{r.dyads[i], r.dyads[j]};
       if (priority(fb.a.type) > priority(fb.b.type)) std::swap(fb.a, fb.b);
       if (!canDrive(fb, 0) && !canDrive(fb, 1)) continue;  // PP + PP, RP + PP
-      if (fb.a.type == DyadType::RP && fb.b.type == DyadType::RP && !canDrive(fb, 0)) continue;
+      if (fb.a.type == DyadType::kRP && fb.b.type == DyadType::kRP && !canDrive(fb, 0)) continue;
       bool excluded = false;
       for (const Dyad* d : {&fb.a, &fb.b}) {
         if (ropt.pivot_region) {
           if (hasFixedPivot(*d) && !insideRegion(d->fixed_pivot, *ropt.pivot_region))
             excluded = true;
-          if (d->type == DyadType::PR &&
+          if (d->type == DyadType::kPR &&
               !lineCrossesRegion(d->line_point, d->line_direction, *ropt.pivot_region))
             excluded = true;
         }

@@ -200,9 +200,9 @@ Dyad denormalize(Dyad d, const Normalization& n) {
   d.fixed_pivot = n.size * d.fixed_pivot + n.centre;
   d.moving_pivot = n.size * d.moving_pivot;
   d.length *= n.size;
-  if (d.type == DyadType::PR)
+  if (d.type == DyadType::kPR)
     d.line_point = n.size * d.line_point + n.centre;  // a line of W
-  else if (d.type == DyadType::RP)
+  else if (d.type == DyadType::kRP)
     d.line_point = n.size * d.line_point;  // a line of M
   return d;
 }
@@ -211,7 +211,7 @@ Dyad denormalize(Dyad d, const Normalization& n) {
 std::optional<Dyad> lineDyad(Coefficients p, DyadType type) {
   Dyad d;
   d.type = type;
-  if (type == DyadType::PR) {
+  if (type == DyadType::kPR) {
     // p = (0, 2nx, 2ny, 0, 0, 2 m x n, -m.n, -h)  (eqn S6)
     const double k = std::hypot(p[1], p[2]) / 2;
     if (!(k > 1e-12)) return std::nullopt;
@@ -223,7 +223,7 @@ std::optional<Dyad> lineDyad(Coefficients p, DyadType type) {
     d.line_direction = Vec2(n.y(), -n.x());
     return d;
   }
-  if (type == DyadType::RP) {
+  if (type == DyadType::kRP) {
     // p = (0, 0, 0, -2nx, -2ny, 2 n x f, -n.f, -h)  (eqn S7)
     const double k = std::hypot(p[3], p[4]) / 2;
     if (!(k > 1e-12)) return std::nullopt;
@@ -302,27 +302,27 @@ std::array<double, 2> quadraticConditions(const Coefficients& p) {
 
 const char* toString(DyadType t) {
   switch (t) {
-    case DyadType::RR:
+    case DyadType::kRR:
       return "RR";
-    case DyadType::PR:
+    case DyadType::kPR:
       return "PR";
-    case DyadType::RP:
+    case DyadType::kRP:
       return "RP";
-    case DyadType::PP:
+    case DyadType::kPP:
       return "PP";
   }
   return "?";
 }
 
 DyadType parseDyadType(const std::string& s) {
-  for (DyadType t : {DyadType::RR, DyadType::PR, DyadType::RP, DyadType::PP})
+  for (DyadType t : {DyadType::kRR, DyadType::kPR, DyadType::kRP, DyadType::kPP})
     if (s == toString(t)) return t;
   throw std::invalid_argument("unknown dyad type '" + s + "' (RR, PR, RP or PP)");
 }
 
 Coefficients dyadCoefficients(const Dyad& d) {
   switch (d.type) {
-    case DyadType::RR: {
+    case DyadType::kRR: {
       // eqn S4
       const Vec2 f = d.fixed_pivot, m = d.moving_pivot;
       return {1,
@@ -334,17 +334,17 @@ Coefficients dyadCoefficients(const Dyad& d) {
               m.dot(f) / 2,
               (m.squaredNorm() + f.squaredNorm() - d.length * d.length) / 4};
     }
-    case DyadType::PR: {
+    case DyadType::kPR: {
       // eqn S6
       const Vec2 n = normalOf(d.line_direction), m = d.moving_pivot;
       return {0, 2 * n.x(), 2 * n.y(), 0, 0, 2 * cross(m, n), -m.dot(n), -n.dot(d.line_point)};
     }
-    case DyadType::RP: {
+    case DyadType::kRP: {
       // eqn S7
       const Vec2 n = normalOf(d.line_direction), f = d.fixed_pivot;
       return {0, 0, 0, -2 * n.x(), -2 * n.y(), 2 * cross(n, f), -n.dot(f), -n.dot(d.line_point)};
     }
-    case DyadType::PP:
+    case DyadType::kPP:
       // eqn S8
       return {0, 0, 0, 0, 0, 2 * std::cos(d.angle), std::sin(d.angle), 0};
   }
@@ -353,15 +353,15 @@ Coefficients dyadCoefficients(const Dyad& d) {
 
 double constraintError(const Dyad& d, const PlanarPose& pose) {
   switch (d.type) {
-    case DyadType::RR:
+    case DyadType::kRR:
       return (pose.apply(d.moving_pivot) - d.fixed_pivot).norm() - d.length;
-    case DyadType::PR:
+    case DyadType::kPR:
       return normalOf(d.line_direction).dot(pose.apply(d.moving_pivot) - d.line_point);
-    case DyadType::RP: {
+    case DyadType::kRP: {
       const Vec2 local = rotate(-pose.theta, d.fixed_pivot - pose.d);  // f in frame M
       return normalOf(d.line_direction).dot(local - d.line_point);
     }
-    case DyadType::PP:
+    case DyadType::kPP:
       return std::sin(pose.theta - d.angle);
   }
   return 0;
@@ -401,7 +401,7 @@ std::vector<Dyad> synthesizeDyads(std::span<const PlanarPose> keys, const DyadOp
   };
   const double sigmaMax = Eigen::JacobiSVD<Eigen::MatrixXd>(A).singularValues()(0);
 
-  if (has(DyadType::RR)) {
+  if (has(DyadType::kRR)) {
     // the pencil: the three least right singular vectors (exactly the null space for 5 keys);
     // p = V lambda, and the two quadratic conditions become two conics in lambda (Ge et al. 2017;
     // docs/synthesis.md §3)
@@ -415,7 +415,7 @@ std::vector<Dyad> synthesizeDyads(std::span<const PlanarPose> keys, const DyadOp
       Coefficients p;
       for (int j = 0; j < 8; ++j) p[std::size_t(j)] = pv(j) / pv(0);
       Dyad d;
-      d.type = DyadType::RR;
+      d.type = DyadType::kRR;
       d.fixed_pivot = Vec2(-p[1], -p[2]);
       d.moving_pivot = Vec2(p[3], p[4]);
       // p8 = (|m|^2 + |f|^2 - L^2)/4  (eqn S4)
@@ -459,9 +459,9 @@ std::vector<Dyad> synthesizeDyads(std::span<const PlanarPose> keys, const DyadOp
       }
     }
   };
-  if (has(DyadType::PR)) fitLine(DyadType::PR, {1, 2, 5, 6, 7});
-  if (has(DyadType::RP)) fitLine(DyadType::RP, {3, 4, 5, 6, 7});
-  if (has(DyadType::PP)) fitLine(DyadType::PP, {5, 6});
+  if (has(DyadType::kPR)) fitLine(DyadType::kPR, {1, 2, 5, 6, 7});
+  if (has(DyadType::kRP)) fitLine(DyadType::kRP, {3, 4, 5, 6, 7});
+  if (has(DyadType::kPP)) fitLine(DyadType::kPP, {5, 6});
   return out;
 }
 

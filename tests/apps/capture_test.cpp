@@ -275,7 +275,7 @@ TEST(CaptureCli, JointPoseCsvPerJoint) {
   // The pose CSV reader of io reads what capture writes (gaps, key positions and all).
   const io::PoseTable t = io::readPoseCsv(workDir() / "jp-left-knee.csv");
   ASSERT_EQ(t.rows.size(), 100u);
-  EXPECT_EQ(t.lead, io::LeadColumns::Capture);
+  EXPECT_EQ(t.lead, io::LeadColumns::kCapture);
   ASSERT_TRUE(t.rows[99].pose);
   const Vec3 knee99 = translation(*t.rows[99].pose);
   EXPECT_NEAR(knee99.x(), std::stod(knee.rows[99][knee.col("x")]), 1e-12);

@@ -94,8 +94,8 @@ TEST(Export, JointsThroughEveryFormatAndBack) {
   const TrackSet s = jointSet();
   const fs::path d = tmpDir();
   // TRC (units mm at 1000 px/m, then m at 250 px/m, OpenSim axes)
-  for (auto [units, scale, axes] : {std::tuple{TrcUnits::Millimetres, 1000.0, TrcAxes::W},
-                                    std::tuple{TrcUnits::Metres, 250.0, TrcAxes::OpenSim}}) {
+  for (auto [units, scale, axes] : {std::tuple{TrcUnits::kMillimetres, 1000.0, TrcAxes::kW},
+                                    std::tuple{TrcUnits::kMetres, 250.0, TrcAxes::kOpenSim}}) {
     ConvertOptions o;
     o.units = units;
     o.px_per_m = scale;

@@ -153,7 +153,7 @@ Scene makeScene() {
     keys.poses.push_back(hand.poses[static_cast<std::size_t>(k)]);
   }
   motion::MotionSpec spec;
-  spec.method = motion::Method::BSpline;
+  spec.method = motion::Method::kBSpline;
   spec.degree = 3;
   const auto td = motion::designTimed<DualQuaternion>(keys.presentPoses(), keys.t, spec);
   s.motion.emplace(td.pieces.front());
@@ -178,7 +178,7 @@ TEST(Gltf, RoundTripHasTheNodesAnimationsAndAxesNote) {
   const std::string glb = formatGltf(sc.set);
   ASSERT_GE(glb.size(), 12u);
   EXPECT_EQ(glb.substr(0, 4), "glTF");  // glTF 2.0 §4.4.3 header magic
-  EXPECT_EQ(detectFormat(glb), FileFormat::Gltf);
+  EXPECT_EQ(detectFormat(glb), FileFormat::kGltf);
   const GltfDocument d = parseGltf(glb, "scene.glb");
   EXPECT_EQ(d.generator, "dqmotion");
   // roots: skeleton, tracks, key positions, motions
@@ -439,7 +439,7 @@ TEST(Gltf, NothingToWriteIsRefusedAndLeavesTheFile) {
   in.path = out;
   in.name = out.string();
   in.text = formatGltf(makeScene().set);
-  in.format = FileFormat::Gltf;
+  in.format = FileFormat::kGltf;
   EXPECT_THROW(tracksFromInput(in), std::invalid_argument);
   // tinygltf's loader refuses a truncated file
   const std::string glb = formatGltf(makeScene().set);

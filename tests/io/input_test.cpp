@@ -85,7 +85,7 @@ TEST(Input, APipeIsReadOnceAndItsFormatDetected) {
   const InputText in = readInput(p.name());
   EXPECT_FALSE(in.regular);
   EXPECT_TRUE(in.complete);
-  EXPECT_EQ(in.format, FileFormat::PoseCsv);
+  EXPECT_EQ(in.format, FileFormat::kPoseCsv);
   EXPECT_EQ(in.text, kKeysCsv);
   const TrackSet set = tracksFromInput(in);
   ASSERT_EQ(set.tracks.size(), 1u);
@@ -109,7 +109,7 @@ TEST(Input, TheFormatAskedForWinsOverDetection) {
   text += std::string(kKeysCsv).substr(std::string(kKeysCsv).find('\n') + 1);
   const fs::path f = writeFile("long-comments.dat", text);
   const InputText detected = readInput(f);
-  EXPECT_EQ(detected.format, FileFormat::Unknown);
+  EXPECT_EQ(detected.format, FileFormat::kUnknown);
   EXPECT_FALSE(detected.complete);
   EXPECT_THROW(tracksFromInput(detected), ParseError);
   ConvertOptions o;
@@ -125,29 +125,29 @@ TEST(Input, TheFormatAskedForWinsOverDetection) {
 TEST(Input, TheExtensionIsTheFallbackForUnrecognisedContent) {
   const fs::path f = writeFile("broken.csv", "not,a,pose,header\n1,2,3,4\n");
   const InputText in = readInput(f);
-  EXPECT_EQ(in.format, FileFormat::PoseCsv);  // the pose CSV reader says what is wrong
+  EXPECT_EQ(in.format, FileFormat::kPoseCsv);  // the pose CSV reader says what is wrong
   EXPECT_TRUE(in.complete);
 }
 
 TEST(Input, FormatNames) {
-  EXPECT_EQ(formatFromName("auto"), FileFormat::Unknown);
-  EXPECT_EQ(formatFromName("CSV"), FileFormat::PoseCsv);
-  EXPECT_EQ(formatFromName("paper-table"), FileFormat::PaperTable);
-  EXPECT_EQ(formatFromName("jsonl"), FileFormat::LandmarksJsonl);
-  EXPECT_EQ(formatFromName("json"), FileFormat::SessionJson);
-  EXPECT_EQ(formatFromName("txt"), FileFormat::SeedTxt);
-  EXPECT_EQ(formatFromName("trc"), FileFormat::Trc);
+  EXPECT_EQ(formatFromName("auto"), FileFormat::kUnknown);
+  EXPECT_EQ(formatFromName("CSV"), FileFormat::kPoseCsv);
+  EXPECT_EQ(formatFromName("paper-table"), FileFormat::kPaperTable);
+  EXPECT_EQ(formatFromName("jsonl"), FileFormat::kLandmarksJsonl);
+  EXPECT_EQ(formatFromName("json"), FileFormat::kSessionJson);
+  EXPECT_EQ(formatFromName("txt"), FileFormat::kSeedTxt);
+  EXPECT_EQ(formatFromName("trc"), FileFormat::kTrc);
   EXPECT_THROW(formatFromName("mp4"), std::invalid_argument);
 }
 
 TEST(Input, DevZeroStopsAtOnceInsteadOfGrowing) {
   const InputText in = readInput("/dev/zero");
   EXPECT_FALSE(in.complete);
-  EXPECT_EQ(in.format, FileFormat::Unknown);
+  EXPECT_EQ(in.format, FileFormat::kUnknown);
   EXPECT_LE(in.text.size(), 1u << 20);
   // asked to read it as a CSV, the line limit stops it
   try {
-    (void)readInput("/dev/zero", FileFormat::PoseCsv, limits(1u << 30, 4096));
+    (void)readInput("/dev/zero", FileFormat::kPoseCsv, limits(1u << 30, 4096));
     ADD_FAILURE() << "no error";
   } catch (const ParseError& e) {
     EXPECT_EQ(e.file(), "/dev/zero");
@@ -161,7 +161,7 @@ TEST(Input, AnOverLongLineNamesTheFileTheLineTheLimitAndTheVariable) {
   text += "0,0,0,1,0,0,0," + std::string(300, '0') + "\n";  // line 6
   const fs::path f = writeFile("long-line.csv", text);
   try {
-    (void)readInput(f, FileFormat::Unknown, limits(1u << 20, 100));
+    (void)readInput(f, FileFormat::kUnknown, limits(1u << 20, 100));
     ADD_FAILURE() << "no error";
   } catch (const ParseError& e) {
     EXPECT_EQ(e.file(), f.string());
@@ -174,7 +174,7 @@ TEST(Input, AnOverLongLineNamesTheFileTheLineTheLimitAndTheVariable) {
   ::signal(SIGPIPE, SIG_IGN);
   Pipe p(text);
   try {
-    (void)readInput(p.name(), FileFormat::Unknown, limits(1u << 20, 100));
+    (void)readInput(p.name(), FileFormat::kUnknown, limits(1u << 20, 100));
     ADD_FAILURE() << "no error";
   } catch (const ParseError& e) {
     EXPECT_EQ(e.line(), 6u) << e.what();
@@ -189,7 +189,7 @@ TEST(Input, AnOverSizeInputNamesTheLimitAndTheVariable) {
     if (pipe) p.emplace(kKeysCsv);
     const fs::path name = pipe ? p->name() : f;
     try {
-      (void)readInput(name, FileFormat::Unknown, limits(64, 1024));
+      (void)readInput(name, FileFormat::kUnknown, limits(64, 1024));
       ADD_FAILURE() << "no error";
     } catch (const ParseError& e) {
       EXPECT_EQ(e.file(), name.string());
@@ -198,7 +198,7 @@ TEST(Input, AnOverSizeInputNamesTheLimitAndTheVariable) {
       EXPECT_NE(w.find("DQMOTION_MAX_INPUT_BYTES"), std::string::npos) << w;
     }
   }
-  EXPECT_NO_THROW((void)readInput(f, FileFormat::Unknown, limits(std::string(kKeysCsv).size(), 1024)));
+  EXPECT_NO_THROW((void)readInput(f, FileFormat::kUnknown, limits(std::string(kKeysCsv).size(), 1024)));
 }
 
 TEST(Input, TheLimitsComeFromTheEnvironment) {
@@ -237,8 +237,8 @@ TEST(Input, ASessionOnOneLineHasOnlyTheSizeLimit) {
   }
   s.captures.push_back(c);
   const fs::path f = writeFile("compact.json", formatSession(s, /*pretty=*/false));
-  const InputText in = readInput(f, FileFormat::Unknown, limits(1u << 20, 256));
-  EXPECT_EQ(in.format, FileFormat::SessionJson);
+  const InputText in = readInput(f, FileFormat::kUnknown, limits(1u << 20, 256));
+  EXPECT_EQ(in.format, FileFormat::kSessionJson);
   EXPECT_EQ(tracksFromInput(in).tracks.at(0).present(), 200u);
 }
 

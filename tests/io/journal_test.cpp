@@ -195,7 +195,7 @@ TEST(Journal, RoundTripIsBitExactAndClosed) {
     w.close();  // idempotent
   }
   const auto rep = replayJournal(dir / "a.dqj");
-  EXPECT_EQ(rep.tail, JournalTail::Closed);
+  EXPECT_EQ(rep.tail, JournalTail::kClosed);
   EXPECT_EQ(rep.dropped_bytes, 0u);
   EXPECT_TRUE(rep.problem.empty());
   EXPECT_EQ(rep.valid_bytes, fs::file_size(dir / "a.dqj"));
@@ -219,7 +219,7 @@ TEST(Journal, RoundTripIsBitExactAndClosed) {
   // The same bytes replayed from memory give the same answer.
   const auto mem = replayJournalBytes(slurp(dir / "a.dqj"));
   EXPECT_EQ(mem.records.size(), records.size());
-  EXPECT_EQ(mem.tail, JournalTail::Closed);
+  EXPECT_EQ(mem.tail, JournalTail::kClosed);
 }
 
 TEST(Journal, OpenJournalOfALiveWriterHasEverythingFlushed) {
@@ -231,7 +231,7 @@ TEST(Journal, OpenJournalOfALiveWriterHasEverythingFlushed) {
   w.flush();
   fs::copy_file(dir / "live.dqj", dir / "copy.dqj");  // what a crash right now would leave
   const auto rep = replayJournal(dir / "copy.dqj");
-  EXPECT_EQ(rep.tail, JournalTail::Open);
+  EXPECT_EQ(rep.tail, JournalTail::kOpen);
   EXPECT_EQ(rep.records.size(), records.size());
   EXPECT_EQ(rep.dropped_bytes, 0u);
 }
@@ -266,11 +266,11 @@ TEST(Journal, EveryTruncationOfTheTailIsDetectedAndDropped) {
     ASSERT_EQ(r.valid_bytes + r.dropped_bytes, cut);
     ASSERT_LE(r.records.size(), records.size());
     for (std::size_t i = 0; i < r.records.size(); ++i) ASSERT_TRUE(sameRecord(r.records[i], records[i])) << cut;
-    if (r.tail == JournalTail::Open) {
+    if (r.tail == JournalTail::kOpen) {
       ASSERT_EQ(r.dropped_bytes, 0u);
       if (!lastBoundary) lastBoundary = cut;
     } else {
-      ASSERT_EQ(r.tail, JournalTail::Torn) << cut << " " << r.problem;
+      ASSERT_EQ(r.tail, JournalTail::kTorn) << cut << " " << r.problem;
       ASSERT_GT(r.dropped_bytes, 0u);
       ASSERT_FALSE(r.problem.empty());
     }
@@ -279,7 +279,7 @@ TEST(Journal, EveryTruncationOfTheTailIsDetectedAndDropped) {
   EXPECT_GT(lastBoundary, metaEnd);
   // A cut one byte short of the end loses exactly the final record.
   const auto r = replayJournalBytes(std::string_view(bytes).substr(0, bytes.size() - 1));
-  EXPECT_EQ(r.tail, JournalTail::Torn);
+  EXPECT_EQ(r.tail, JournalTail::kTorn);
   EXPECT_EQ(r.records.size(), records.size() - 1);
 }
 
@@ -301,8 +301,8 @@ TEST(Journal, EveryCorruptByteOfTheFinalRecordIsDetected) {
     std::string bad = bytes;
     bad[i] = static_cast<char>(bad[i] ^ 0x10);
     const auto r = replayJournalBytes(bad);
-    ASSERT_NE(r.tail, JournalTail::Open) << i;  // never misread as a good record
-    ASSERT_NE(r.tail, JournalTail::Closed) << i;
+    ASSERT_NE(r.tail, JournalTail::kOpen) << i;  // never misread as a good record
+    ASSERT_NE(r.tail, JournalTail::kClosed) << i;
     ASSERT_EQ(r.records.size(), records.size() - 1) << i;
     ASSERT_EQ(r.valid_bytes, lastStart);
   }
@@ -311,7 +311,7 @@ TEST(Journal, EveryCorruptByteOfTheFinalRecordIsDetected) {
   std::string bad = bytes;
   bad[mid + 12] = static_cast<char>(bad[mid + 12] ^ 0x01);
   const auto r = replayJournalBytes(bad);
-  EXPECT_EQ(r.tail, JournalTail::Corrupt);
+  EXPECT_EQ(r.tail, JournalTail::kCorrupt);
   EXPECT_EQ(r.records.size(), records.size() - 2);
   EXPECT_EQ(r.valid_bytes + r.dropped_bytes, bytes.size());
   EXPECT_NE(r.problem.find("CRC"), std::string::npos) << r.problem;
@@ -395,14 +395,14 @@ TEST(Journal, ResumeAfterATornTailContinuesTheRecording) {
   }
   // Tear the final record.
   fs::resize_file(dir / "crashed.dqj", fs::file_size(dir / "crashed.dqj") - 5);
-  ASSERT_EQ(replayJournal(dir / "crashed.dqj").tail, JournalTail::Torn);
+  ASSERT_EQ(replayJournal(dir / "crashed.dqj").tail, JournalTail::kTorn);
   {
     auto w = JournalWriter::resume(dir / "crashed.dqj");
     for (const auto& r : second) w.append(r);
     w.close();
   }
   auto rep = replayJournal(dir / "crashed.dqj");
-  EXPECT_EQ(rep.tail, JournalTail::Closed);
+  EXPECT_EQ(rep.tail, JournalTail::kClosed);
   ASSERT_EQ(rep.records.size(), first.size() - 1 + second.size());
   for (std::size_t i = 0; i + 1 < first.size(); ++i) EXPECT_TRUE(sameRecord(rep.records[i], first[i]));
   for (std::size_t i = 0; i < second.size(); ++i) EXPECT_TRUE(sameRecord(rep.records[first.size() - 1 + i], second[i]));
@@ -412,7 +412,7 @@ TEST(Journal, ResumeAfterATornTailContinuesTheRecording) {
     w.append(JournalEvent{9.0, "resumed"});
   }
   rep = replayJournal(dir / "crashed.dqj");
-  EXPECT_EQ(rep.tail, JournalTail::Closed);
+  EXPECT_EQ(rep.tail, JournalTail::kClosed);
   EXPECT_EQ(rep.events().back().text, "resumed");
   EXPECT_EQ(rep.records.size(), first.size() + second.size());
   EXPECT_THROW(JournalWriter::resume(dir / "nothing.dqj"), ParseError);
@@ -461,7 +461,7 @@ TEST(Journal, BackgroundFlushWritesIdleRecordsWithinTheInterval) {
   ASSERT_GT(fs::file_size(dir / "b.dqj"), before);
   fs::copy_file(dir / "b.dqj", dir / "b2.dqj");
   const auto rep = replayJournal(dir / "b2.dqj");
-  EXPECT_EQ(rep.tail, JournalTail::Open);
+  EXPECT_EQ(rep.tail, JournalTail::kOpen);
   ASSERT_EQ(rep.events().size(), 1u);
   EXPECT_EQ(rep.events()[0].text, "one idle record");
 }

@@ -26,11 +26,11 @@ PoseTable sampleTable(std::mt19937_64& rng, LeadColumns lead, std::size_t n = 12
   t.metadata.comments.push_back("written by pose_csv_test");
   for (std::size_t i = 0; i < n; ++i) {
     PoseRow r;
-    if (lead == LeadColumns::Capture) {
+    if (lead == LeadColumns::kCapture) {
       r.t = 0.1 * double(i) + 1.0 / 3.0;
       r.frame = std::int64_t(i) + 7;
     }
-    if (lead == LeadColumns::Motion) r.u = double(i) / double(n - 1);
+    if (lead == LeadColumns::kMotion) r.u = double(i) / double(n - 1);
     r.label = "C" + std::to_string(i + 1);
     r.part = "right hand";
     r.pose = test::randomPose(rng, 400.0);
@@ -59,13 +59,13 @@ std::string errorOf(const std::string& text) {
 
 TEST(PoseCsv, DualQuaternionColumnsRoundTripExactly) {
   std::mt19937_64 rng(1);
-  PoseTable t = sampleTable(rng, LeadColumns::Capture);
+  PoseTable t = sampleTable(rng, LeadColumns::kCapture);
   t.rows[3].pose = test::randomScale(rng, *t.rows[3].pose);  // homogeneous: kept as given
-  const std::string text = formatPoseCsv(t, PoseColumns::DualQuat);
+  const std::string text = formatPoseCsv(t, PoseColumns::kDualQuat);
   EXPECT_NE(text.find("t,frame,part,label,q1,q2,q3,q4,q0_1,q0_2,q0_3,q0_4\n"), std::string::npos);
   const PoseTable r = parsePoseCsv(text, "mem.csv");
-  EXPECT_EQ(r.columns, PoseColumns::DualQuat);
-  EXPECT_EQ(r.lead, LeadColumns::Capture);
+  EXPECT_EQ(r.columns, PoseColumns::kDualQuat);
+  EXPECT_EQ(r.lead, LeadColumns::kCapture);
   ASSERT_EQ(r.rows.size(), t.rows.size());
   for (std::size_t i = 0; i < t.rows.size(); ++i) {
     EXPECT_EQ(*r.rows[i].t, *t.rows[i].t);  // shortest round-trip decimal: bit exact
@@ -84,19 +84,19 @@ TEST(PoseCsv, DualQuaternionColumnsRoundTripExactly) {
 
 TEST(PoseCsv, QuatEulerMatrixColumnsRoundTripThePose) {
   std::mt19937_64 rng(2);
-  const PoseTable t = sampleTable(rng, LeadColumns::Motion);
-  for (PoseColumns c : {PoseColumns::Quat, PoseColumns::Euler, PoseColumns::Matrix}) {
+  const PoseTable t = sampleTable(rng, LeadColumns::kMotion);
+  for (PoseColumns c : {PoseColumns::kQuat, PoseColumns::kEuler, PoseColumns::kMatrix}) {
     const std::string text = formatPoseCsv(t, c);
     const PoseTable r = parsePoseCsv(text, "mem.csv");
     EXPECT_EQ(r.columns, c) << toString(c);
-    EXPECT_EQ(r.lead, LeadColumns::Motion);
+    EXPECT_EQ(r.lead, LeadColumns::kMotion);
     ASSERT_EQ(r.rows.size(), t.rows.size());
     for (std::size_t i = 0; i < t.rows.size(); ++i) {
       EXPECT_EQ(*r.rows[i].u, *t.rows[i].u);
       // conversions (R <-> q, degrees <-> radians) lose a few ulps; d is ~400 px
       expectSamePose(*r.rows[i].pose, *t.rows[i].pose, 1e-12, 1e-10);
     }
-    if (c == PoseColumns::Euler) {
+    if (c == PoseColumns::kEuler) {
       EXPECT_NE(text.find(std::string("# rotation order: ") + kEulerOrder), std::string::npos);
     }
   }
@@ -123,7 +123,7 @@ TEST(PoseCsv, GapsExtraColumnsAndColumnOrder) {
       "4,9,0.6,,,,,,,,missing hand\n"
       "5,,,0.70710678118654757,0,0,0.70710678118654757,1,2,3,\n";
   const PoseTable r = parsePoseCsv(text, "g.csv");
-  EXPECT_EQ(r.columns, PoseColumns::Quat);
+  EXPECT_EQ(r.columns, PoseColumns::kQuat);
   ASSERT_EQ(r.rows.size(), 3u);
   EXPECT_TRUE(r.rows[0].pose.has_value());
   EXPECT_FALSE(r.rows[1].pose.has_value());
@@ -132,7 +132,7 @@ TEST(PoseCsv, GapsExtraColumnsAndColumnOrder) {
   EXPECT_LT((rigidFromDualQuat(*r.rows[0].pose).d - Vec3(10, 20, 30)).norm(), 1e-12);
   EXPECT_THROW((void)r.poses(), std::invalid_argument);
   // a gap is written back as empty cells
-  const std::string again = formatPoseCsv(r, PoseColumns::DualQuat);
+  const std::string again = formatPoseCsv(r, PoseColumns::kDualQuat);
   EXPECT_NE(again.find("0.6,4,,,,,,,,\n"), std::string::npos) << again;
   EXPECT_FALSE(parsePoseCsv(again, "again.csv").rows[1].pose.has_value());
 }
@@ -141,15 +141,15 @@ TEST(PoseCsv, FrameColumnOfCapturesRoundTripsWithGapsAndLargeNumbers) {
   // design §7: captures lead with t and frame. Frame numbers are integers (64-bit), kept exactly,
   // also where the pose is a gap or the time is missing.
   std::mt19937_64 rng(11);
-  PoseTable t = sampleTable(rng, LeadColumns::Capture, 5);
+  PoseTable t = sampleTable(rng, LeadColumns::kCapture, 5);
   t.rows[1].pose.reset();
   t.rows[2].t.reset();
   t.rows[3].frame = std::int64_t{1} << 40;
   t.rows[4].frame.reset();
-  for (PoseColumns c : {PoseColumns::DualQuat, PoseColumns::Quat, PoseColumns::Euler, PoseColumns::Matrix}) {
+  for (PoseColumns c : {PoseColumns::kDualQuat, PoseColumns::kQuat, PoseColumns::kEuler, PoseColumns::kMatrix}) {
     const std::string text = formatPoseCsv(t, c);
     const PoseTable r = parsePoseCsv(text, "f.csv");
-    EXPECT_EQ(r.lead, LeadColumns::Capture);
+    EXPECT_EQ(r.lead, LeadColumns::kCapture);
     ASSERT_EQ(r.rows.size(), t.rows.size());
     for (std::size_t i = 0; i < t.rows.size(); ++i) {
       EXPECT_EQ(r.rows[i].frame, t.rows[i].frame) << toString(c) << " row " << i;
@@ -163,16 +163,16 @@ TEST(PoseCsv, FrameAndTimeBesideUAreWrittenBack) {
   // A motion sampled at a capture's frames carries u, t and frame: nothing read is dropped when
   // it is written again (the writer used to write only u for motions).
   std::mt19937_64 rng(12);
-  PoseTable t = sampleTable(rng, LeadColumns::Motion, 6);
+  PoseTable t = sampleTable(rng, LeadColumns::kMotion, 6);
   for (std::size_t i = 0; i < t.rows.size(); ++i) {
     t.rows[i].frame = std::int64_t(3 * i) + 100;
     t.rows[i].t = double(3 * i + 100) / 30.0;
   }
   t.rows[2].frame.reset();
-  const std::string text = formatPoseCsv(t, PoseColumns::DualQuat);
+  const std::string text = formatPoseCsv(t, PoseColumns::kDualQuat);
   EXPECT_NE(text.find("\nu,t,frame,part,label,q1,"), std::string::npos) << text;
   const PoseTable r = parsePoseCsv(text, "m.csv");
-  EXPECT_EQ(r.lead, LeadColumns::Motion);
+  EXPECT_EQ(r.lead, LeadColumns::kMotion);
   ASSERT_EQ(r.rows.size(), t.rows.size());
   for (std::size_t i = 0; i < t.rows.size(); ++i) {
     EXPECT_EQ(r.rows[i].u, t.rows[i].u);
@@ -180,13 +180,13 @@ TEST(PoseCsv, FrameAndTimeBesideUAreWrittenBack) {
     EXPECT_EQ(r.rows[i].frame, t.rows[i].frame);
   }
   // Written once more: the same text (a fixed point).
-  EXPECT_EQ(formatPoseCsv(r, PoseColumns::DualQuat), text);
+  EXPECT_EQ(formatPoseCsv(r, PoseColumns::kDualQuat), text);
 
   // Only frames (no times): `u,frame`. A file read with `frame` beside `u` keeps it.
   for (auto& row : t.rows) row.t.reset();
-  EXPECT_NE(formatPoseCsv(t, PoseColumns::Quat).find("\nu,frame,part,label,qx,"), std::string::npos);
+  EXPECT_NE(formatPoseCsv(t, PoseColumns::kQuat).find("\nu,frame,part,label,qx,"), std::string::npos);
   const PoseTable f = parsePoseCsv("u,frame,q1,q2,q3,q4,q0_1,q0_2,q0_3,q0_4\n0,12,0,0,0,1,0,0,0,0\n1,,0,0,0,1,0,0,0,0\n", "uf.csv");
-  const std::string back = formatPoseCsv(f, PoseColumns::DualQuat);
+  const std::string back = formatPoseCsv(f, PoseColumns::kDualQuat);
   EXPECT_NE(back.find("u,frame,q1,q2,q3,q4,q0_1,q0_2,q0_3,q0_4\n0,12,0,0,0,1,0,0,0,0\n1,,0,0,0,1,0,0,0,0\n"),
             std::string::npos)
       << back;
@@ -196,8 +196,8 @@ TEST(PoseCsv, PlainMotionsAndOldFilesWithoutFrameStayAsTheyWere) {
   // A designed motion without t/frame is written with `u` only, as before; files that lack the
   // frame column (captures with t only, motions, key positions) read as before.
   std::mt19937_64 rng(13);
-  const PoseTable m = sampleTable(rng, LeadColumns::Motion, 3);
-  const std::string text = formatPoseCsv(m, PoseColumns::DualQuat);
+  const PoseTable m = sampleTable(rng, LeadColumns::kMotion, 3);
+  const std::string text = formatPoseCsv(m, PoseColumns::kDualQuat);
   EXPECT_NE(text.find("\nu,part,label,q1,"), std::string::npos) << text;
   const PoseTable r = parsePoseCsv(text, "m.csv");
   for (const auto& row : r.rows) {
@@ -205,13 +205,13 @@ TEST(PoseCsv, PlainMotionsAndOldFilesWithoutFrameStayAsTheyWere) {
     EXPECT_FALSE(row.t.has_value());
   }
   const PoseTable old = parsePoseCsv("t,qx,qy,qz,qw,x,y,z\n0.5,0,0,0,1,1,2,3\n", "old.csv");
-  EXPECT_EQ(old.lead, LeadColumns::Capture);
+  EXPECT_EQ(old.lead, LeadColumns::kCapture);
   EXPECT_EQ(old.rows[0].t, 0.5);
   EXPECT_FALSE(old.rows[0].frame.has_value());
   // Written again as a capture: t and frame (empty).
-  EXPECT_NE(formatPoseCsv(old, PoseColumns::Quat).find("t,frame,qx,qy,qz,qw,x,y,z\n0.5,,"), std::string::npos);
+  EXPECT_NE(formatPoseCsv(old, PoseColumns::kQuat).find("t,frame,qx,qy,qz,qw,x,y,z\n0.5,,"), std::string::npos);
   const PoseTable keys = parsePoseCsv("label,q1,q2,q3,q4,q0_1,q0_2,q0_3,q0_4\nK1,0,0,0,1,0,0,0,0\n", "k.csv");
-  EXPECT_EQ(keys.lead, LeadColumns::None);
+  EXPECT_EQ(keys.lead, LeadColumns::kNone);
   EXPECT_FALSE(keys.rows[0].frame.has_value());
   // A frame cell that is not an integer is an error naming the field.
   EXPECT_NE(errorOf("t,frame,q1,q2,q3,q4,q0_1,q0_2,q0_3,q0_4\n0,1.5,0,0,0,1,0,0,0,0\n").find("frame"),
@@ -257,28 +257,28 @@ TEST(PoseCsv, MalformedFilesNameFileLineAndField) {
 
 TEST(PoseCsv, WriterRejectsWhatItCannotWrite) {
   std::mt19937_64 rng(3);
-  PoseTable t = sampleTable(rng, LeadColumns::None, 2);
+  PoseTable t = sampleTable(rng, LeadColumns::kNone, 2);
   t.rows[0].label = "a,b";
-  EXPECT_THROW(formatPoseCsv(t, PoseColumns::DualQuat), std::invalid_argument);
+  EXPECT_THROW(formatPoseCsv(t, PoseColumns::kDualQuat), std::invalid_argument);
   t.rows[0].label = "a";
   t.rows[1].pose->dual.x = NAN;
-  EXPECT_THROW(formatPoseCsv(t, PoseColumns::DualQuat), std::invalid_argument);
+  EXPECT_THROW(formatPoseCsv(t, PoseColumns::kDualQuat), std::invalid_argument);
   t.rows[1].pose = DualQuaternion{Quaternion::zero(), Quaternion::zero()};
-  EXPECT_THROW(formatPoseCsv(t, PoseColumns::Quat), DegeneratePose);
+  EXPECT_THROW(formatPoseCsv(t, PoseColumns::kQuat), DegeneratePose);
   EXPECT_THROW(t.metadata.set("a:b", "c"), std::invalid_argument);
   EXPECT_THROW(t.metadata.set("a", "c\nd"), std::invalid_argument);
   EXPECT_THROW(parsePoseColumns("xyz"), std::invalid_argument);
-  for (PoseColumns c : {PoseColumns::DualQuat, PoseColumns::Quat, PoseColumns::Euler, PoseColumns::Matrix})
+  for (PoseColumns c : {PoseColumns::kDualQuat, PoseColumns::kQuat, PoseColumns::kEuler, PoseColumns::kMatrix})
     EXPECT_EQ(parsePoseColumns(toString(c)), c);
 }
 
 TEST(PoseCsv, FilesAndPaperTables) {
   std::mt19937_64 rng(4);
-  const PoseTable t = sampleTable(rng, LeadColumns::Capture, 5);
+  const PoseTable t = sampleTable(rng, LeadColumns::kCapture, 5);
   const auto path = std::filesystem::path(DQM_BINARY_DIR) / "pose_csv_test_roundtrip.csv";
-  writePoseCsv(path, t, PoseColumns::Matrix);
+  writePoseCsv(path, t, PoseColumns::kMatrix);
   const PoseTable r = readPoseCsv(path);
-  EXPECT_EQ(r.columns, PoseColumns::Matrix);
+  EXPECT_EQ(r.columns, PoseColumns::kMatrix);
   ASSERT_EQ(r.rows.size(), 5u);
   for (std::size_t i = 0; i < 5; ++i) expectSamePose(*r.rows[i].pose, *t.rows[i].pose, 1e-12, 1e-10);
   std::filesystem::remove(path);

@@ -133,7 +133,7 @@ TEST(PoseValues, EveryWriterRefusesAZeroOrNonFinitePoseAndWritesNothing) {
   PoseRow r;
   r.pose = zero;
   t.rows.push_back(r);
-  EXPECT_THROW(formatPoseCsv(t, PoseColumns::DualQuat), DegeneratePose);  // was 0,0,0,0 in the file
+  EXPECT_THROW(formatPoseCsv(t, PoseColumns::kDualQuat), DegeneratePose);  // was 0,0,0,0 in the file
 }
 
 TEST(PoseValues, ReadersRefuseAZeroPoseWithFileAndLine) {

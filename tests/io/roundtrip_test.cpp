@@ -173,8 +173,8 @@ TEST(RoundTrip, TrcEveryUnitAndAxesTakesTheCapturedTracksAndSaysWhatItLeftOut) {
   ASSERT_EQ(left.size(), 2u);
   EXPECT_NE(left[0].find("right knee key positions"), std::string::npos) << left[0];
   EXPECT_NE(left[1].find("a designed motion"), std::string::npos) << left[1];
-  for (const TrcUnits units : {TrcUnits::Millimetres, TrcUnits::Metres, TrcUnits::Pixels})
-    for (const TrcAxes axes : {TrcAxes::W, TrcAxes::OpenSim}) {
+  for (const TrcUnits units : {TrcUnits::kMillimetres, TrcUnits::kMetres, TrcUnits::kPixels})
+    for (const TrcAxes axes : {TrcAxes::kW, TrcAxes::kOpenSim}) {
       ConvertOptions o;
       o.units = units;
       o.axes = axes;

@@ -91,10 +91,10 @@ std::string table(const std::string& name) { return dqm::testing::paperTable(nam
 TEST(SeedTxt, HandPlanarRoundTrip) {
   std::mt19937_64 rng(11);
   std::uniform_real_distribution<double> ang(-kPi, kPi);
-  for (SeedOptions o : {SeedOptions{}, SeedOptions{1280, 720, SeedMode::Auto}}) {
+  for (SeedOptions o : {SeedOptions{}, SeedOptions{1280, 720, SeedMode::kAuto}}) {
     SeedFile f;
-    f.kind = SeedKind::ContinuousMotion;
-    f.mode = SeedMode::Planar;
+    f.kind = SeedKind::kContinuousMotion;
+    f.mode = SeedMode::kPlanar;
     f.parts.push_back({"right hand", {}});
     for (int i = 0; i < 50; ++i)
       f.parts[0].poses.push_back(
@@ -102,9 +102,9 @@ TEST(SeedTxt, HandPlanarRoundTrip) {
     const std::string text = formatSeedTxt(f, o);
     EXPECT_EQ(text.substr(0, text.find('\n')), "continuous motion");
     const SeedFile back = parseSeedTxt(text, "rt.txt", o);
-    EXPECT_EQ(back.kind, SeedKind::ContinuousMotion);
+    EXPECT_EQ(back.kind, SeedKind::kContinuousMotion);
     EXPECT_FALSE(back.key_positions);
-    EXPECT_EQ(back.mode, SeedMode::Planar);
+    EXPECT_EQ(back.mode, SeedMode::kPlanar);
     EXPECT_TRUE(mentions(back, "recognised as planar"));
     // angles pass through atan2 twice and positions through one scale and back: ~1e-13
     expectSameFile(f, back, 1e-12, 1e-9);
@@ -114,9 +114,9 @@ TEST(SeedTxt, HandPlanarRoundTrip) {
 TEST(SeedTxt, HandSpatialRoundTrip) {
   std::mt19937_64 rng(12);
   SeedFile f;
-  f.kind = SeedKind::KeyPositionCapture;
+  f.kind = SeedKind::kKeyPositionCapture;
   f.key_positions = true;
-  f.mode = SeedMode::Spatial;
+  f.mode = SeedMode::kSpatial;
   f.parts.push_back({"right hand", {}});
   for (int i = 0; i < 40; ++i)
     f.parts[0].poses.push_back(
@@ -124,7 +124,7 @@ TEST(SeedTxt, HandSpatialRoundTrip) {
   const std::string text = formatSeedTxt(f);
   EXPECT_EQ(text.substr(0, text.find('\n')), "key position capture-key positions");
   const SeedFile back = parseSeedTxt(text, "rt.txt");
-  EXPECT_EQ(back.mode, SeedMode::Spatial);
+  EXPECT_EQ(back.mode, SeedMode::kSpatial);
   EXPECT_TRUE(back.key_positions);
   EXPECT_TRUE(mentions(back, "scalar-first"));
   expectSameFile(f, back, 1e-12, 1e-9);
@@ -135,7 +135,7 @@ TEST(SeedTxt, SpatialRestPoseIsTheAppsHalfTurn) {
   // its scalar-first quaternion is (0, 0, 0, 1). Table 3.2's first rows are close to it.
   const std::string text = "continuous motion\n0,0,0,1 -0.5,-0.5,-0.1\n";
   const SeedFile f = parseSeedTxt(text, "rest.txt");
-  EXPECT_EQ(f.mode, SeedMode::Spatial);
+  EXPECT_EQ(f.mode, SeedMode::kSpatial);
   const RigidTransform T = rigidFromDualQuat(f.parts[0].poses[0]);
   EXPECT_LE((T.R - Mat3::Identity()).cwiseAbs().maxCoeff(), 1e-15);
   EXPECT_LE((T.d - Vec3(0, 0, -64)).norm(), 1e-12);  // centre of 640x480, z = -0.1*640
@@ -145,8 +145,8 @@ TEST(SeedTxt, JointsRoundTripPlanarAndSpatial) {
   std::mt19937_64 rng(13);
   for (bool planar : {true, false}) {
     SeedFile f;
-    f.kind = SeedKind::JointMotion;
-    f.mode = planar ? SeedMode::Planar : SeedMode::Spatial;
+    f.kind = SeedKind::kJointMotion;
+    f.mode = planar ? SeedMode::kPlanar : SeedMode::kSpatial;
     for (const char* n : {"right wrist", "left knee", "head"}) {
       SeedPart p{n, {}};
       for (int i = 0; i < 20; ++i)
@@ -179,9 +179,9 @@ TEST(SeedTxt, LimbsRoundTripPlanarAndSpatial) {
   std::mt19937_64 rng(14);
   for (bool planar : {true, false}) {
     SeedFile f;
-    f.kind = SeedKind::LimbMotion;
+    f.kind = SeedKind::kLimbMotion;
     f.key_positions = true;
-    f.mode = planar ? SeedMode::Planar : SeedMode::Spatial;
+    f.mode = planar ? SeedMode::kPlanar : SeedMode::kSpatial;
     for (const char* n : {"spine", "right upper arm", "left lower leg"}) {
       SeedPart p{n, {}};
       for (int i = 0; i < 25; ++i)
@@ -220,7 +220,7 @@ TEST(SeedTxt, PaperTable31AsTheAppWroteIt) {
   for (const auto& dq : t.poses())
     text += seedLine(dq.real.array(), translationSeedEqn26AsPrinted(dq)) + "\n";
   const SeedFile f = parseSeedTxt(text, "table31.txt");
-  EXPECT_EQ(f.mode, SeedMode::Planar);
+  EXPECT_EQ(f.mode, SeedMode::kPlanar);
   ASSERT_EQ(f.parts[0].poses.size(), t.rows.size());
   const auto poses = t.poses();
   for (std::size_t i = 0; i < poses.size(); ++i) {
@@ -263,7 +263,7 @@ TEST(SeedTxt, PaperLimbTablesAsTheAppWroteThem) {
     for (const auto& dq : t.poses())
       text += seedLine(dq.real.array(), translationSeedEqn26AsPrinted(dq)) + "\n";
     const SeedFile f = parseSeedTxt(text, name);
-    EXPECT_EQ(f.mode, SeedMode::Planar) << name;
+    EXPECT_EQ(f.mode, SeedMode::kPlanar) << name;
     EXPECT_TRUE(mentions(f, "limb rotations recomputed"));
     const SeedFile g = parseSeedTxt(formatSeedTxt(f), name);
     expectSameFile(f, g, 1e-12, 1e-9);
@@ -287,7 +287,7 @@ TEST(SeedTxt, PaperTable32SpatialAsTheAppWroteIt) {
                      translationSeedEqn26AsPrinted(literal)) + "\n";
   }
   const SeedFile f = parseSeedTxt(text, "table32.txt");
-  EXPECT_EQ(f.mode, SeedMode::Spatial);
+  EXPECT_EQ(f.mode, SeedMode::kSpatial);
   EXPECT_TRUE(mentions(f, "not unit"));
   EXPECT_TRUE(mentions(f, "not recoverable"));
   // near the rest pose the app's quaternion is close to its half turn, so W rotations are small
@@ -302,11 +302,11 @@ TEST(SeedTxt, ImageSizeAndModeAreStatedAndForceable) {
   const SeedFile a = parseSeedTxt(text, "a.txt");
   EXPECT_TRUE(mentions(a, "640x480"));
   SeedOptions o;
-  o.mode = SeedMode::Spatial;
+  o.mode = SeedMode::kSpatial;
   o.width = 100;
   o.height = 50;
   const SeedFile b = parseSeedTxt(text, "a.txt", o);
-  EXPECT_EQ(b.mode, SeedMode::Spatial);
+  EXPECT_EQ(b.mode, SeedMode::kSpatial);
   EXPECT_TRUE(mentions(b, "100x50"));
   EXPECT_TRUE(mentions(b, "as requested"));
   o.width = 0;
@@ -320,10 +320,10 @@ TEST(SeedTxt, HeaderVariants) {
     SeedKind kind;
     bool key;
   };
-  for (const H& h : {H{"continuous motion", SeedKind::ContinuousMotion, false},
-                     H{"continuous motion-key positions", SeedKind::ContinuousMotion, true},
-                     H{"key position capture", SeedKind::KeyPositionCapture, true},
-                     H{"key position capture-key positions", SeedKind::KeyPositionCapture, true}}) {
+  for (const H& h : {H{"continuous motion", SeedKind::kContinuousMotion, false},
+                     H{"continuous motion-key positions", SeedKind::kContinuousMotion, true},
+                     H{"key position capture", SeedKind::kKeyPositionCapture, true},
+                     H{"key position capture-key positions", SeedKind::kKeyPositionCapture, true}}) {
     const SeedFile f = parseSeedTxt(h.header + pose, "h.txt");
     EXPECT_EQ(f.kind, h.kind) << h.header;
     EXPECT_EQ(f.key_positions, h.key) << h.header;
@@ -338,19 +338,19 @@ TEST(SeedTxt, HeaderVariants) {
 
 TEST(SeedTxt, ExportRejectsWhatTheFormatCannotHold) {
   SeedFile f;
-  f.kind = SeedKind::ContinuousMotion;
-  f.mode = SeedMode::Planar;
+  f.kind = SeedKind::kContinuousMotion;
+  f.mode = SeedMode::kPlanar;
   f.parts.push_back({"right hand", {dualQuatFromRotationTranslation(quatFromAxisAngle({1, 0, 0}, 0.3), {0, 0, 0})}});
   EXPECT_THROW(formatSeedTxt(f), std::invalid_argument);  // rotates out of the image plane
-  f.mode = SeedMode::Auto;
+  f.mode = SeedMode::kAuto;
   EXPECT_THROW(formatSeedTxt(f), std::invalid_argument);
-  f.mode = SeedMode::Spatial;
+  f.mode = SeedMode::kSpatial;
   EXPECT_NO_THROW(formatSeedTxt(f));
   f.parts.push_back(f.parts[0]);
   EXPECT_THROW(formatSeedTxt(f), std::invalid_argument);  // two hands
   SeedFile j;
-  j.kind = SeedKind::JointMotion;
-  j.mode = SeedMode::Spatial;
+  j.kind = SeedKind::kJointMotion;
+  j.mode = SeedMode::kSpatial;
   j.parts = {{"right knee", {DualQuaternion::identity()}}, {"left knee", {}}};
   EXPECT_THROW(formatSeedTxt(j), std::invalid_argument);  // empty part
   j.parts[1] = {"left kne", {DualQuaternion::identity()}};
@@ -394,7 +394,7 @@ TEST(SeedTxt, MalformedFilesNameFileLineAndField) {
     EXPECT_EQ(e.field(), c.field) << c.text << " -> " << e.what();
   }
   SeedOptions planar;
-  planar.mode = SeedMode::Planar;
+  planar.mode = SeedMode::kPlanar;
   const ParseError e = errorOf("continuous motion\n0,0.2,0,1 0,0,0\n", planar);
   EXPECT_EQ(e.field(), "r1");
   EXPECT_THROW(readSeedTxt("/nonexistent/x.txt"), ParseError);

@@ -55,9 +55,9 @@ TEST(TrcOpenSim, MissingMarkersAtTheRowEndAreRead) {
     d.times.push_back(f / 30.0);
     d.positions.push_back({Vec3(0.1 * f, 1, -2), f % 3 ? std::nullopt : std::optional<Vec3>(Vec3(0, 1, -2))});
   }
-  for (TrcAxes a : {TrcAxes::W, TrcAxes::OpenSim}) {
+  for (TrcAxes a : {TrcAxes::kW, TrcAxes::kOpenSim}) {
     TrcWriteOptions o;
-    o.units = TrcUnits::Metres;
+    o.units = TrcUnits::kMetres;
     o.metric = true;
     o.axes = a;
     const std::string text = formatTrc(d, o);
@@ -123,7 +123,7 @@ TEST(TrcOpenSim, JointExportIsSnakeCaseWithoutLimbMarkers) {
   const TrackSet set = readTracks(arm(), o);
   EXPECT_FALSE(set.body_landmarks.has_value());
   const fs::path out = dir() / "joints.trc";
-  for (TrcUnits u : {TrcUnits::Metres, TrcUnits::Millimetres}) {
+  for (TrcUnits u : {TrcUnits::kMetres, TrcUnits::kMillimetres}) {
     ConvertOptions w;
     w.units = u;
     writeTracks(out, set, w);
@@ -140,8 +140,8 @@ TEST(TrcOpenSim, JointExportIsSnakeCaseWithoutLimbMarkers) {
   px.camera.frame = "pixels";
   const TrackSet w = readTracks(arm(), px);
   ConvertOptions wo;
-  wo.units = TrcUnits::Pixels;
-  wo.axes = TrcAxes::W;
+  wo.units = TrcUnits::kPixels;
+  wo.axes = TrcAxes::kW;
   writeTracks(out, w, wo);
   const auto t = osim::readTrc(readFile(out.string()));
   ASSERT_TRUE(t.ok()) << t.error;

@@ -66,7 +66,7 @@ std::string smallFile() {
   d.times = {0.0, 0.5};
   d.positions = {{Vec3(1, 2, 3), Vec3(4, 5, 6)}, {Vec3(7, 8, 9), std::nullopt}};
   TrcWriteOptions o;
-  o.units = TrcUnits::Pixels;
+  o.units = TrcUnits::kPixels;
   return formatTrc(d, o);
 }
 
@@ -89,8 +89,8 @@ std::string joinLines(const std::vector<std::string>& l) {
 
 TEST(Trc, RoundTripEveryUnitAndAxes) {
   const auto d = randomTrajectories(7, 40, 13);
-  for (TrcUnits u : {TrcUnits::Millimetres, TrcUnits::Metres, TrcUnits::Pixels})
-    for (TrcAxes a : {TrcAxes::W, TrcAxes::OpenSim})
+  for (TrcUnits u : {TrcUnits::kMillimetres, TrcUnits::kMetres, TrcUnits::kPixels})
+    for (TrcAxes a : {TrcAxes::kW, TrcAxes::kOpenSim})
       for (double scale : {1000.0, 280.0}) {
         TrcWriteOptions o;
         o.units = u;
@@ -114,7 +114,7 @@ TEST(Trc, RoundTripEveryUnitAndAxes) {
 TEST(Trc, PixelsInWAreWrittenExactly) {
   const auto d = randomTrajectories(3, 5, 2);
   TrcWriteOptions o;
-  o.units = TrcUnits::Pixels;
+  o.units = TrcUnits::kPixels;
   expectSame(d, parseTrc(formatTrc(d, o), "px.trc").data, 0.0);
 }
 
@@ -158,8 +158,8 @@ TEST(Trc, OpenSimAxesAreAProperRotationOfW) {
   d.times = {0};
   d.positions = {{Vec3(1, 2, 3)}};
   TrcWriteOptions o;
-  o.units = TrcUnits::Pixels;
-  o.axes = TrcAxes::OpenSim;
+  o.units = TrcUnits::kPixels;
+  o.axes = TrcAxes::kOpenSim;
   const auto l = linesOf(formatTrc(d, o));
   EXPECT_EQ(l[6], "1\t0\t3\t2\t-1");  // X = z (forward), Y = y (up), Z = -x (subject's right)
 }
@@ -173,7 +173,7 @@ TEST(Trc, MillimetresUseTheStatedScale) {
   auto l = linesOf(formatTrc(d, o));
   EXPECT_EQ(l[6], "1\t0\t100\t-50\t25");
   EXPECT_NE(l[0].find("px_per_m=1000"), std::string::npos);
-  o.units = TrcUnits::Metres;
+  o.units = TrcUnits::kMetres;
   o.px_per_m = 500;  // 500 px per metre: 100 px = 0.2 m
   l = linesOf(formatTrc(d, o));
   EXPECT_EQ(l[6], "1\t0\t0.2\t-0.1\t0.05");

@@ -104,20 +104,20 @@ TEST(Parameters, UniformChordCentripetal) {
   const auto u = uniformParameters(5);
   EXPECT_EQ(u, (std::vector<double>{0, 0.25, 0.5, 0.75, 1}));  // math (2.19)
   const std::vector<double> d{1, 4, 4};
-  const auto c = parametersFromDistances(d, Parametrization::Chord);
+  const auto c = parametersFromDistances(d, Parametrization::kChord);
   EXPECT_DOUBLE_EQ(c[1], 1.0 / 9);
   EXPECT_DOUBLE_EQ(c[2], 5.0 / 9);
   EXPECT_EQ(c[3], 1.0);
-  const auto s = parametersFromDistances(d, Parametrization::Centripetal);
+  const auto s = parametersFromDistances(d, Parametrization::kCentripetal);
   EXPECT_DOUBLE_EQ(s[1], 1.0 / 5);
   EXPECT_DOUBLE_EQ(s[2], 3.0 / 5);
   // all points the same: uniform parameters (documented)
   const std::vector<double> z{0, 0, 0};
-  EXPECT_EQ(parametersFromDistances(z, Parametrization::Chord), uniformParameters(4));
+  EXPECT_EQ(parametersFromDistances(z, Parametrization::kChord), uniformParameters(4));
   const std::vector<double> bad{1, -1};
-  EXPECT_THROW(parametersFromDistances(bad, Parametrization::Chord), std::invalid_argument);
+  EXPECT_THROW(parametersFromDistances(bad, Parametrization::kChord), std::invalid_argument);
   const std::vector<double> nan{1, std::nan("")};
-  EXPECT_THROW(parametersFromDistances(nan, Parametrization::Centripetal), std::invalid_argument);
+  EXPECT_THROW(parametersFromDistances(nan, Parametrization::kCentripetal), std::invalid_argument);
 }
 
 TEST(Knots, AveragedAndFitting) {

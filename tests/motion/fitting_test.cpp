@@ -42,7 +42,7 @@ TEST(Interpolation, ControlPointsAgreeWithDenseSolveForSmallN) {
     alignSigns(pts);
     for (std::size_t p = 1; p < n && p <= 5; ++p) {
       const auto params = uniformParameters(n);
-      const auto ip = interpolate<DualQuaternion>(pts, p, params, KnotRule::Averaged);
+      const auto ip = interpolate<DualQuaternion>(pts, p, params, KnotRule::kAveraged);
       // dense: A P = Q with A[k][i] = N_{i,p}(ū_k), solved by Eigen per coordinate
       const auto U = ip.curve.knots();
       Eigen::MatrixXd A = Eigen::MatrixXd::Zero(long(n), long(n));
@@ -69,10 +69,10 @@ TEST(Interpolation, ReproducesEveryKeyForEveryParametrisationAndDegree) {
   for (std::size_t n : {2u, 3u, 5u, 8u, 17u}) {
     std::vector<DualQuaternion> keys(n);
     for (auto& q : keys) q = test::randomScale(rng, test::randomPose(rng, 300.0));
-    for (auto param : {Parametrization::Uniform, Parametrization::Chord, Parametrization::Centripetal}) {
+    for (auto param : {Parametrization::kUniform, Parametrization::kChord, Parametrization::kCentripetal}) {
       for (int p = 1; p < int(n) && p <= 7; ++p) {
         MotionSpec spec;
-        spec.method = Method::Interpolate;
+        spec.method = Method::kInterpolate;
         spec.degree = p;
         spec.param = param;
         const Motion m = designMotion(keys, spec);
@@ -97,9 +97,9 @@ TEST(Interpolation, UniformKnotsFallBackToAveragedForManyKeys) {
   std::vector<DualQuaternion> keys;
   for (int k = 0; k < 600; ++k) keys.push_back(smoothPose(k * 0.01));
   MotionSpec spec;
-  spec.method = Method::Interpolate;
+  spec.method = Method::kInterpolate;
   spec.degree = 3;
-  spec.param = Parametrization::Uniform;
+  spec.param = Parametrization::kUniform;
   const Motion big = designMotion(keys, spec);
   EXPECT_TRUE(big.info().uniform_knots_fallback);
   EXPECT_FALSE(big.info().notes.empty());
@@ -126,9 +126,9 @@ TEST(Fitting, ErrorFallsAsControlsGrowAndIsExactWhenHPlusOneIsN) {
   }
   alignSigns(data);
   MotionSpec spec;
-  spec.method = Method::Fit;
+  spec.method = Method::kFit;
   spec.degree = 3;
-  spec.param = Parametrization::Centripetal;
+  spec.param = Parametrization::kCentripetal;
   double prev = 1e300;
   for (std::size_t h1 : {4u, 6u, 10u, 20u, 40u}) {
     spec.fit_controls = h1;
@@ -175,9 +175,9 @@ TEST(Fitting, ByToleranceMeetsItWithFewControls) {
   std::vector<DualQuaternion> data;
   for (int k = 0; k < 500; ++k) data.push_back(smoothPose(k * 0.005));
   MotionSpec spec;
-  spec.method = Method::Fit;
+  spec.method = Method::kFit;
   spec.degree = 3;
-  spec.param = Parametrization::Chord;
+  spec.param = Parametrization::kChord;
   spec.fit_tolerance = 1e-3;
   spec.distance_radius = 100.0;
   const Motion m = designMotion(data, spec);
@@ -197,9 +197,9 @@ TEST(Fitting, CaptureWithPausesAndConstantCaptureAreDefined) {
   std::vector<DualQuaternion> data(50, smoothPose(0.0));
   for (int k = 1; k < 100; ++k) data.push_back(smoothPose(k * 0.01));
   MotionSpec spec;
-  spec.method = Method::Fit;
+  spec.method = Method::kFit;
   spec.degree = 3;
-  spec.param = Parametrization::Chord;
+  spec.param = Parametrization::kChord;
   spec.fit_controls = 12;
   // chord: the 50 equal poses share parameter 0, so eqn 9.69 puts interior knots on the domain
   // start: a clear error naming the fit (documented), while uniform parameters fit fine
@@ -209,11 +209,11 @@ TEST(Fitting, CaptureWithPausesAndConstantCaptureAreDefined) {
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("least-squares fitting"), std::string::npos) << e.what();
   }
-  spec.param = Parametrization::Uniform;
+  spec.param = Parametrization::kUniform;
   const Motion u = designMotion(data, spec);
   for (const auto& q : u.sample(50)) EXPECT_TRUE(q.finite());
   EXPECT_LE(maxAbsDiff(u.evaluate(0.0), data.front()), 1e-12 * scaleOf(data));
-  spec.param = Parametrization::Centripetal;
+  spec.param = Parametrization::kCentripetal;
   std::vector<DualQuaternion> still(30, smoothPose(1.0));
   const Motion m = designMotion(still, spec);  // all the same: uniform parameters, constant motion
   for (const auto& q : m.sample(10)) EXPECT_LE(maxAbsDiff(q, still[0]), 1e-12 * scaleOf(still));

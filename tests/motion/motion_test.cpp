@@ -31,13 +31,13 @@ struct Case {
 };
 
 std::vector<Case> allCases() {
-  std::vector<Case> c{{Method::Screw, 1, Parametrization::Uniform, 0},
-                      {Method::Bezier, 1, Parametrization::Uniform, 0}};
+  std::vector<Case> c{{Method::kScrew, 1, Parametrization::kUniform, 0},
+                      {Method::kBezier, 1, Parametrization::kUniform, 0}};
   for (int p = 1; p <= 4; ++p) {
-    c.push_back({Method::BSpline, p, Parametrization::Uniform, 0});
-    for (auto par : {Parametrization::Uniform, Parametrization::Chord, Parametrization::Centripetal}) {
-      c.push_back({Method::Interpolate, p, par, 0});
-      c.push_back({Method::Fit, p, par, 6});
+    c.push_back({Method::kBSpline, p, Parametrization::kUniform, 0});
+    for (auto par : {Parametrization::kUniform, Parametrization::kChord, Parametrization::kCentripetal}) {
+      c.push_back({Method::kInterpolate, p, par, 0});
+      c.push_back({Method::kFit, p, par, 6});
     }
   }
   return c;
@@ -71,8 +71,8 @@ TEST(Design, InvariantUnderChangeOfFixedAndMovingFrame) {
     // Chord/centripetal parameters come from the pose distance, which is invariant under
     // rotations of either frame but not under translations (math (3.5) depends on |d|); for
     // uniform parameters every rigid G works.
-    const bool usesDistance = c.param != Parametrization::Uniform &&
-                              (c.method == Method::Interpolate || c.method == Method::Fit);
+    const bool usesDistance = c.param != Parametrization::kUniform &&
+                              (c.method == Method::kInterpolate || c.method == Method::kFit);
     for (int trial = 0; trial < 3; ++trial) {
       DualQuaternion G = usesDistance
                              ? dualQuatFromRotationTranslation(test::randomUnitQuaternion(rng), Vec3::Zero())
@@ -110,7 +110,7 @@ TEST(Design, SignAlignmentMakesFlippedKeysGiveTheSameBlend) {
     const Motion b = designMotion(flipped, spec);
     for (int s = 0; s <= 10; ++s)
       EXPECT_LE(maxAbsDiff(a.evaluate(s / 10.0), b.evaluate(s / 10.0)), 1e-10) << name(c);
-    if (c.method == Method::BSpline && c.degree == 3) {
+    if (c.method == Method::kBSpline && c.degree == 3) {
       // without alignment the blend of the flipped keys is a different (wrong) motion
       auto off = spec;
       off.align_signs = false;
@@ -124,8 +124,8 @@ TEST(Design, RigidSamplesAreRotationsAndMatchTheEightVector) {
   std::mt19937_64 rng(33);
   const auto keys = randomKeys(rng, 6);
   MotionSpec spec;
-  spec.method = Method::Interpolate;
-  spec.param = Parametrization::Centripetal;
+  spec.method = Method::kInterpolate;
+  spec.param = Parametrization::kCentripetal;
   const Motion m = designMotion(keys, spec);
   const auto T = m.sampleRigid(11);
   const auto Q = m.sample(11);
@@ -155,7 +155,7 @@ TEST(Design, DegenerateInputsGiveDefinedResultsOrClearErrors) {
     for (const auto& q : m.sample(5)) EXPECT_EQ(maxAbsDiff(q, keys[0]), 0.0);
   }
   // fewer keys than degree + 1
-  spec.method = Method::BSpline;
+  spec.method = Method::kBSpline;
   spec.degree = 4;
   try {
     (void)designMotion(keys, spec);
@@ -163,7 +163,7 @@ TEST(Design, DegenerateInputsGiveDefinedResultsOrClearErrors) {
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("at least 5"), std::string::npos) << e.what();
   }
-  spec.method = Method::Interpolate;
+  spec.method = Method::kInterpolate;
   EXPECT_THROW(designMotion(keys, spec), std::invalid_argument);
   spec.clamp_degree = true;
   const Motion clamped = designMotion(keys, spec);
@@ -187,15 +187,15 @@ TEST(Design, DegenerateInputsGiveDefinedResultsOrClearErrors) {
   EXPECT_THROW(designMotion(bad, spec), DegeneratePose);
   // repeated key positions: fine for the approximations and uniform interpolation ...
   std::vector<DualQuaternion> rep{keys[0], keys[1], keys[1], keys[2], keys[3]};
-  for (Method meth : {Method::Screw, Method::Bezier, Method::BSpline, Method::Interpolate}) {
+  for (Method meth : {Method::kScrew, Method::kBezier, Method::kBSpline, Method::kInterpolate}) {
     spec.method = meth;
-    spec.param = Parametrization::Uniform;
+    spec.param = Parametrization::kUniform;
     const Motion m = designMotion(rep, spec);
     for (const auto& q : m.sample(30)) EXPECT_TRUE(q.finite());
   }
   // ... and an error naming them for chord / centripetal interpolation
-  for (auto par : {Parametrization::Chord, Parametrization::Centripetal}) {
-    spec.method = Method::Interpolate;
+  for (auto par : {Parametrization::kChord, Parametrization::kCentripetal}) {
+    spec.method = Method::kInterpolate;
     spec.param = par;
     try {
       (void)designMotion(rep, spec);
@@ -206,11 +206,11 @@ TEST(Design, DegenerateInputsGiveDefinedResultsOrClearErrors) {
   }
   // all keys one pose: uniform parameters, constant motion (chord would divide by zero)
   std::vector<DualQuaternion> same(5, keys[0]);
-  spec.param = Parametrization::Chord;
+  spec.param = Parametrization::kChord;
   const Motion cm = designMotion(same, spec);
   for (const auto& q : cm.sample(7)) EXPECT_LE(maxAbsDiff(q, keys[0]), 1e-12 * maxAbs(keys[0]));
   // fit without a count or tolerance; too many controls
-  spec.method = Method::Fit;
+  spec.method = Method::kFit;
   spec.fit_controls = 0;
   spec.fit_tolerance = 0.0;
   EXPECT_THROW(designMotion(keys, spec), std::invalid_argument);
@@ -229,7 +229,7 @@ TEST(Design, DegenerateInputsGiveDefinedResultsOrClearErrors) {
   EXPECT_THROW((void)ok.rigid(std::nan("")), std::invalid_argument);
   // a motion through |Q| = 0 (opposite keys, no alignment): (R, d) is an error, not NaN
   MotionSpec s2;
-  s2.method = Method::Screw;
+  s2.method = Method::kScrew;
   s2.align_signs = false;
   const std::vector<DualQuaternion> opp{keys[0], -keys[0]};
   const Motion through = designMotion(opp, s2);
@@ -239,14 +239,14 @@ TEST(Design, DegenerateInputsGiveDefinedResultsOrClearErrors) {
 TEST(Design, TrajectoriesOfPointsUseTheSameAlgorithms) {
   std::vector<Vec3> pts;
   for (int k = 0; k < 12; ++k) pts.emplace_back(100 * std::cos(0.4 * k), 80 * std::sin(0.4 * k), 5.0 * k);
-  for (auto par : {Parametrization::Uniform, Parametrization::Chord, Parametrization::Centripetal}) {
+  for (auto par : {Parametrization::kUniform, Parametrization::kChord, Parametrization::kCentripetal}) {
     MotionSpec spec;
-    spec.method = Method::Interpolate;
+    spec.method = Method::kInterpolate;
     spec.param = par;
     const Trajectory t = designTrajectory(pts, spec);
     for (std::size_t k = 0; k < pts.size(); ++k)
       EXPECT_LT((t.evaluate(t.keyParameters()[k]) - pts[k]).norm(), 1e-10);
-    if (par == Parametrization::Chord) {
+    if (par == Parametrization::kChord) {
       // chord parameters are proportional to the Euclidean lengths between the points
       const double l01 = (pts[1] - pts[0]).norm(), l12 = (pts[2] - pts[1]).norm();
       const auto u = t.keyParameters();
@@ -254,7 +254,7 @@ TEST(Design, TrajectoriesOfPointsUseTheSameAlgorithms) {
     }
   }
   MotionSpec fit;
-  fit.method = Method::Fit;
+  fit.method = Method::kFit;
   fit.fit_tolerance = 0.5;
   // a fit takes at most max(p+1, n/4) control points: 120 points of the same curve
   std::vector<Vec3> dense;
@@ -267,9 +267,9 @@ TEST(Design, TrajectoriesOfPointsUseTheSameAlgorithms) {
 }
 
 TEST(Design, MethodNamesRoundTrip) {
-  for (Method m : {Method::Screw, Method::Bezier, Method::BSpline, Method::Interpolate, Method::Fit})
+  for (Method m : {Method::kScrew, Method::kBezier, Method::kBSpline, Method::kInterpolate, Method::kFit})
     EXPECT_EQ(parseMethod(toString(m)), m);
-  for (auto p : {Parametrization::Uniform, Parametrization::Chord, Parametrization::Centripetal})
+  for (auto p : {Parametrization::kUniform, Parametrization::kChord, Parametrization::kCentripetal})
     EXPECT_EQ(parseParametrization(toString(p)), p);
   EXPECT_THROW(parseMethod("nurbs"), std::invalid_argument);
   EXPECT_THROW(parseParametrization("foley"), std::invalid_argument);
@@ -285,10 +285,10 @@ TEST(Design, FixedSizeVectorsOfEightDoublesMatchDualQuaternions) {
     const auto a = q.array();
     v.push_back(Eigen::Map<const Vec8>(a.data()));
   }
-  for (Method meth : {Method::BSpline, Method::Interpolate, Method::Bezier, Method::Screw}) {
+  for (Method meth : {Method::kBSpline, Method::kInterpolate, Method::kBezier, Method::kScrew}) {
     MotionSpec spec;
     spec.method = meth;
-    spec.param = Parametrization::Uniform;  // the Euclidean 8-D distance is not the pose distance
+    spec.param = Parametrization::kUniform;  // the Euclidean 8-D distance is not the pose distance
     const Motion m = designMotion(keys, spec);
     const auto m8 = design<Vec8>(std::span<const Vec8>(v), spec);
     for (int s = 0; s <= 10; ++s) {

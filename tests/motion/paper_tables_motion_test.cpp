@@ -34,9 +34,9 @@ TEST(MotionPaperTables, EveryTableThroughEveryMethod) {
     ASSERT_GE(keys.size(), 8u) << name;
     auto aligned = keys;
     alignSigns(aligned);
-    for (Method meth : {Method::Screw, Method::Bezier, Method::BSpline, Method::Interpolate, Method::Fit}) {
+    for (Method meth : {Method::kScrew, Method::kBezier, Method::kBSpline, Method::kInterpolate, Method::kFit}) {
       for (int p : {1, 2, 3, 5}) {
-        for (auto par : {Parametrization::Uniform, Parametrization::Chord, Parametrization::Centripetal}) {
+        for (auto par : {Parametrization::kUniform, Parametrization::kChord, Parametrization::kCentripetal}) {
           MotionSpec spec;
           spec.method = meth;
           spec.degree = p;
@@ -53,7 +53,7 @@ TEST(MotionPaperTables, EveryTableThroughEveryMethod) {
           // both ends are the first and last key position for every method
           EXPECT_LT(maxAbsDiff(m.evaluate(0.0), aligned.front()), 1e-12) << name << " " << toString(meth);
           EXPECT_LT(maxAbsDiff(m.evaluate(1.0), aligned.back()), 1e-12) << name << " " << toString(meth);
-          if (meth == Method::Interpolate || meth == Method::Screw) {
+          if (meth == Method::kInterpolate || meth == Method::kScrew) {
             for (std::size_t k = 0; k < keys.size(); ++k) {
               EXPECT_LT(maxAbsDiff(m.evaluate(m.keyParameters()[k]), aligned[k]), 1e-10)
                   << name << " " << toString(meth) << " p=" << p << " k=" << k;

@@ -69,9 +69,9 @@ TEST(TimedFit, RealTrackedCapturesWithGapsStayInsideTheirBoundingBox) {
     for (double tol : {0.5, 0.05}) {
       for (double lambda : {0.0, 1.0}) {
         MotionSpec spec;
-        spec.method = Method::Fit;
+        spec.method = Method::kFit;
         spec.degree = 3;
-        spec.param = Parametrization::Chord;
+        spec.param = Parametrization::kChord;
         spec.fit_tolerance = tol;
         spec.distance_radius = metres ? 0.1 : 100.0;  // the frame's R (design §3): 0.1 m in C, 100 px in W
         spec.fit_smoothing = lambda;
@@ -96,7 +96,7 @@ TEST(TimedFit, GapsSplitTheFitAndNothingIsFittedAcrossThem) {
   for (int k = 0; k < 40; ++k) p.emplace_back(k, std::sin(0.3 * k), 0), t.push_back(0.1 * k);
   for (int k = 0; k < 40; ++k) p.emplace_back(500 + k, 0, 0), t.push_back(10.0 + 0.1 * k);  // 6 s gap
   MotionSpec spec;
-  spec.method = Method::Fit;
+  spec.method = Method::kFit;
   spec.fit_controls = 8;
   const auto td = designTimed<Vec3>(p, t, spec);
   ASSERT_EQ(td.pieces.size(), 2u);
@@ -116,7 +116,7 @@ TEST(TimedFit, GapsSplitTheFitAndNothingIsFittedAcrossThem) {
   EXPECT_DOUBLE_EQ(defaultMaxGap(slow), 3.0);
   EXPECT_EQ(splitAtGaps(slow, 3.0).size(), 2u);
   // other methods pass through key positions whatever the time between them: one piece
-  spec.method = Method::Interpolate;
+  spec.method = Method::kInterpolate;
   EXPECT_EQ(designTimed<Vec3>(p, t, spec).pieces.size(), 1u);
 }
 
@@ -126,7 +126,7 @@ TEST(TimedFit, ControlsAreCappedAtAQuarterOfTheData) {
   std::vector<Vec3> p;
   for (int k = 0; k < 200; ++k) p.emplace_back(k + noise(rng), noise(rng), noise(rng));
   MotionSpec spec;
-  spec.method = Method::Fit;
+  spec.method = Method::kFit;
   spec.fit_tolerance = 1e-6;  // unreachable on noise
   const Trajectory m = designTrajectory(p, spec);
   EXPECT_EQ(m.controlPoints().size(), 50u);  // max(p+1, 200/4)
@@ -146,7 +146,7 @@ TEST(TimedFit, TheErrorIsMeasuredBetweenTheDataToo) {
   std::vector<Vec3> p;
   for (int k = 0; k < 60; ++k) p.emplace_back(std::cos(0.2 * k) * 50, std::sin(0.31 * k) * 40, 0.5 * k);
   MotionSpec spec;
-  spec.method = Method::Fit;
+  spec.method = Method::kFit;
   spec.fit_controls = 10;
   const Trajectory m = designTrajectory(p, spec);
   const auto u = m.keyParameters();
@@ -239,9 +239,9 @@ TEST(TimeMap, ADesignedCurvePassesThroughItsKeysAtTheirTimes) {
     pts.emplace_back(40.0 * k, 10.0 * k * k, 5.0);
     times.push_back(2.0 + 1.5 * k + 0.1 * k * k);  // seconds, uneven
   }
-  for (auto par : {Parametrization::Uniform, Parametrization::Chord, Parametrization::Centripetal}) {
+  for (auto par : {Parametrization::kUniform, Parametrization::kChord, Parametrization::kCentripetal}) {
     MotionSpec spec;
-    spec.method = Method::Interpolate;
+    spec.method = Method::kInterpolate;
     spec.param = par;
     const auto td = designTimed<DualQuaternion>(keys, times, spec);
     ASSERT_EQ(td.pieces.size(), 1u);

@@ -147,8 +147,8 @@ TEST(CrashSafety, SigkillMidRecordingLosesAtMostTheLastSecond) {
     const fs::path journal = tempPath("paced_" + std::to_string(killAt) + ".dqj");
     const KillReport kill = recordAndKill(journal, "paced", killAt);
     const io::JournalReplay rep = io::replayJournal(journal);
-    EXPECT_NE(rep.tail, io::JournalTail::Closed);  // it was killed, it never closed
-    EXPECT_NE(rep.tail, io::JournalTail::Corrupt) << rep.problem;
+    EXPECT_NE(rep.tail, io::JournalTail::kClosed);  // it was killed, it never closed
+    EXPECT_NE(rep.tail, io::JournalTail::kCorrupt) << rep.problem;
     const std::size_t n = checkRecoveredPrefix(rep);
     ASSERT_GT(n, 0u) << "nothing was recovered";
     ASSERT_EQ(rep.meta.fps, 60.0);
@@ -177,7 +177,7 @@ TEST(CrashSafety, SigkillMidRecordingLosesAtMostTheLastSecond) {
       fs::resize_file(tempPath("torn.dqj"), before + (after - before) / 2);
     }
     const io::JournalReplay torn = io::replayJournal(tempPath("torn.dqj"));
-    EXPECT_EQ(torn.tail, io::JournalTail::Torn);
+    EXPECT_EQ(torn.tail, io::JournalTail::kTorn);
     EXPECT_GT(torn.dropped_bytes, 0u);
     EXPECT_EQ(torn.frames().size(), n) << "the torn record must be dropped, not misread";
     checkRecoveredPrefix(torn, 1);
@@ -188,7 +188,7 @@ TEST(CrashSafety, SigkillMidRecordingLosesAtMostTheLastSecond) {
       w.close();
     }
     const io::JournalReplay resumed = io::replayJournal(tempPath("torn.dqj"));
-    EXPECT_EQ(resumed.tail, io::JournalTail::Closed);
+    EXPECT_EQ(resumed.tail, io::JournalTail::kClosed);
     EXPECT_EQ(checkRecoveredPrefix(resumed, 2), n + 1);
   }
   ::testing::Test::RecordProperty("worst_loss_ms", std::to_string(static_cast<int>(1000 * worst)));
@@ -201,8 +201,8 @@ TEST(CrashSafety, SigkillDuringBurstWritesNeverYieldsAMisreadRecord) {
     const fs::path journal = tempPath("burst_" + std::to_string(killAt) + ".dqj");
     const KillReport kill = recordAndKill(journal, "burst", killAt);
     const io::JournalReplay rep = io::replayJournal(journal);
-    EXPECT_NE(rep.tail, io::JournalTail::Closed);
-    EXPECT_NE(rep.tail, io::JournalTail::Corrupt) << rep.problem;
+    EXPECT_NE(rep.tail, io::JournalTail::kClosed);
+    EXPECT_NE(rep.tail, io::JournalTail::kCorrupt) << rep.problem;
     EXPECT_EQ(rep.valid_bytes + rep.dropped_bytes, fs::file_size(journal));
     const std::size_t n = checkRecoveredPrefix(rep);
     std::cout << "[ crash    ] burst killed after frame " << kill.lastReported << ": " << n << " frames, tail "

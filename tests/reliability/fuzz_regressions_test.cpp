@@ -54,7 +54,7 @@ TEST(FuzzRegressions, PoseCsvThatReadsAlsoWritesBack) {
   for (const auto& [name, text] : in) {
     try {
       const auto t = dqm::io::parsePoseCsv(text, name);
-      EXPECT_NO_THROW((void)dqm::io::formatPoseCsv(t, dqm::io::PoseColumns::DualQuat)) << name;
+      EXPECT_NO_THROW((void)dqm::io::formatPoseCsv(t, dqm::io::PoseColumns::kDualQuat)) << name;
     } catch (const dqm::io::ParseError&) {
     }
   }

@@ -61,10 +61,10 @@ void exerciseMotions(const std::vector<DualQuaternion>& keys, Outcome& o, const 
     Parametrization p;
     int degree;
   };
-  const Case cases[] = {{Method::Screw, Parametrization::Uniform, 1},       {Method::Bezier, Parametrization::Uniform, 1},
-                        {Method::BSpline, Parametrization::Uniform, 3},     {Method::Interpolate, Parametrization::Uniform, 3},
-                        {Method::Interpolate, Parametrization::Chord, 3},   {Method::Interpolate, Parametrization::Centripetal, 2},
-                        {Method::Fit, Parametrization::Chord, 3}};
+  const Case cases[] = {{Method::kScrew, Parametrization::kUniform, 1},       {Method::kBezier, Parametrization::kUniform, 1},
+                        {Method::kBSpline, Parametrization::kUniform, 3},     {Method::kInterpolate, Parametrization::kUniform, 3},
+                        {Method::kInterpolate, Parametrization::kChord, 3},   {Method::kInterpolate, Parametrization::kCentripetal, 2},
+                        {Method::kFit, Parametrization::kChord, 3}};
   for (const auto& c : cases) {
     guarded(o, [&] {
       motion::MotionSpec spec;
@@ -72,7 +72,7 @@ void exerciseMotions(const std::vector<DualQuaternion>& keys, Outcome& o, const 
       spec.param = c.p;
       spec.degree = c.degree;
       spec.clamp_degree = true;
-      if (c.m == Method::Fit) spec.fit_controls = std::max<std::size_t>(2, std::min<std::size_t>(keys.size() / 2, 6));
+      if (c.m == Method::kFit) spec.fit_controls = std::max<std::size_t>(2, std::min<std::size_t>(keys.size() / 2, 6));
       const motion::Motion m = motion::designMotion(keys, spec);
       for (const auto& q : m.controlPoints())
         ASSERT_TRUE(finite(q)) << what << ": non-finite control point, method " << motion::toString(c.m);
@@ -171,7 +171,7 @@ TEST(NumericalRobustness, NearAntipodalQuaternions) {
     // DegeneratePose or finite, never NaN.
     guarded(o, [&] {
       motion::MotionSpec spec;
-      spec.method = motion::Method::Screw;
+      spec.method = motion::Method::kScrew;
       spec.align_signs = false;
       const auto m = motion::designMotion(keys, spec);
       for (int k = 0; k <= 200; ++k) {
@@ -221,8 +221,8 @@ TEST(NumericalRobustness, ExactlyRepeatedAndZeroKeysGiveDocumentedErrors) {
   const DualQuaternion p = test::randomPose(rng);
   // Chord interpolation through two identical successive keys: documented error (motion.hpp).
   motion::MotionSpec spec;
-  spec.method = motion::Method::Interpolate;
-  spec.param = motion::Parametrization::Chord;
+  spec.method = motion::Method::kInterpolate;
+  spec.param = motion::Parametrization::kChord;
   spec.degree = 2;
   const DualQuaternion other = test::randomPose(rng);
   const std::vector<DualQuaternion> repeated{p, other, other, p};

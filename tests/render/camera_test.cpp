@@ -13,7 +13,7 @@ Box3 unitBox() { return Box3(Vec3(-100, -50, -20), Vec3(100, 50, 20)); }
 
 TEST(OrbitCamera, FrontViewMapsWAxesToImageAxes) {
   OrbitCamera cam;
-  cam.frame(unitBox(), View::Front, 4.0 / 3.0);
+  cam.frame(unitBox(), View::kFront, 4.0 / 3.0);
   const auto c = cam.project(Vec3(0, 0, 0), 640, 480);
   ASSERT_TRUE(c);
   EXPECT_NEAR(c->x(), 320, 1e-6);
@@ -31,7 +31,7 @@ TEST(OrbitCamera, FrontViewMapsWAxesToImageAxes) {
 }
 
 TEST(OrbitCamera, FramedBoxFitsInViewport) {
-  for (View v : {View::Front, View::Side, View::Top, View::Iso}) {
+  for (View v : {View::kFront, View::kSide, View::kTop, View::kIso}) {
     OrbitCamera cam;
     cam.frame(unitBox(), v, 640.0 / 480.0);
     for (int i = 0; i < 8; ++i) {
@@ -48,13 +48,13 @@ TEST(OrbitCamera, FramedBoxFitsInViewport) {
 
 TEST(OrbitCamera, SideAndTopViews) {
   OrbitCamera side;
-  side.frame(unitBox(), View::Side, 1);
+  side.frame(unitBox(), View::kSide, 1);
   EXPECT_NEAR(side.eye().y(), 0, 1e-9);
   EXPECT_GT(side.eye().x(), 0);  // looking from +x
   // From +x, +z (toward the video camera) appears on the left.
   EXPECT_LT(side.project(Vec3(0, 0, 10), 100, 100)->x(), 50);
   OrbitCamera top;
-  top.frame(unitBox(), View::Top, 1);
+  top.frame(unitBox(), View::kTop, 1);
   EXPECT_GT(top.eye().y(), 0);
   EXPECT_TRUE(top.viewMatrix().allFinite());
   // From above with up = -z: +z appears at the bottom, +x to the right.
@@ -81,7 +81,7 @@ TEST(OrbitCamera, ViewMatrixIsRigid) {
 
 TEST(OrbitCamera, OrbitPanZoomReset) {
   OrbitCamera cam;
-  cam.frame(unitBox(), View::Front, 1);
+  cam.frame(unitBox(), View::kFront, 1);
   const OrbitCamera home = cam;
   cam.orbit(100, 0, 480);
   EXPECT_NEAR(cam.yaw, -100 * std::numbers::pi / 480, 1e-12);
@@ -107,9 +107,9 @@ TEST(OrbitCamera, OrbitPanZoomReset) {
 
 TEST(OrbitCamera, EmptyBoxAndBehindEye) {
   OrbitCamera cam;
-  cam.frame(Box3(), View::Front, 1);
+  cam.frame(Box3(), View::kFront, 1);
   EXPECT_TRUE(cam.eye().allFinite());
   EXPECT_FALSE(cam.project(cam.eye() + Vec3(0, 0, 5), 100, 100));
-  EXPECT_EQ(parseView("iso"), View::Iso);
+  EXPECT_EQ(parseView("iso"), View::kIso);
   EXPECT_FALSE(parseView("diagonal"));
 }

@@ -71,7 +71,7 @@ TEST(Drawing, SvgIsWellFormedAndEscapesText) {
   d.rect({10, 10}, {40, 30}, colors::kBlack, false);
   d.circle({100, 50}, 4, colors::kBSplineApprox);
   d.polygon({{0, 0}, {10, 0}, {5, 8}}, colors::kScrew);
-  d.text({20, 80}, "a < b & c > \"d\" 'e'", 10, colors::kBlack, Anchor::Middle, true, true);
+  d.text({20, 80}, "a < b & c > \"d\" 'e'", 10, colors::kBlack, Anchor::kMiddle, true, true);
   const auto all = parsed(toSvg(d));
   ASSERT_FALSE(all.empty());
   EXPECT_EQ(all.front().name, "svg");
@@ -111,7 +111,7 @@ TEST(Legend, ListsEveryEntryInsideThePanel) {
     const Drawing panel = legendPanel(e, height, colors::kBlack, colors::kWhite);
     std::set<std::string> seen;
     for (const auto& it : panel.items) {
-      if (it.kind != DrawItem::Kind::Text) continue;
+      if (it.kind != DrawItem::Kind::kText) continue;
       seen.insert(it.text);
       EXPECT_LE(it.points[0][0] + textWidth(it.text, it.size), panel.width + 1e-9)
           << it.text << " h " << height;
@@ -156,8 +156,8 @@ TEST(PlotFigure, ThirteenJointsAllInTheLegendPngAndSvg) {
   }
   // Nothing of the legend leaves the picture; the PNG is the same size with a white background.
   for (const auto& it : plotDrawing(p).items)
-    if (it.kind == DrawItem::Kind::Text) {
-      EXPECT_LE(it.points[0][0] + (it.anchor == Anchor::Start ? textWidth(it.text, it.size) : 0),
+    if (it.kind == DrawItem::Kind::kText) {
+      EXPECT_LE(it.points[0][0] + (it.anchor == Anchor::kStart ? textWidth(it.text, it.size) : 0),
                 p.width)
           << it.text;
     }
@@ -173,7 +173,7 @@ TEST(SceneDrawing, PointsWhereTheCameraProjectsThemFarFirst) {
   PoseLayer near, far;
   near.name = "near";
   far.name = "far";
-  near.glyph = far.glyph = Glyph::Point;
+  near.glyph = far.glyph = Glyph::kPoint;
   near.color = colors::kBezier;
   far.color = colors::kBSplineApprox;
   RigidTransform a, b;
@@ -183,11 +183,11 @@ TEST(SceneDrawing, PointsWhereTheCameraProjectsThemFarFirst) {
   far.poses = {b};
   s.layers = {near, far};  // near listed first: the drawing still puts it last
   OrbitCamera cam;
-  cam.frame(drawnBounds(s), View::Front, 4.0 / 3.0);
+  cam.frame(drawnBounds(s), View::kFront, 4.0 / 3.0);
   const Drawing d = sceneDrawing(s, cam, 400, 300);
   std::vector<const DrawItem*> circles;
   for (const auto& it : d.items)
-    if (it.kind == DrawItem::Kind::Circle) circles.push_back(&it);
+    if (it.kind == DrawItem::Kind::kCircle) circles.push_back(&it);
   ASSERT_EQ(circles.size(), 2u);
   EXPECT_EQ(circles[0]->color, colors::kBSplineApprox);
   EXPECT_EQ(circles[1]->color, colors::kBezier);
@@ -203,14 +203,14 @@ TEST(Figure, FramedOnEverythingDrawnNothingTouchesTheBorder) {
   s.whiteBackground = true;
   PoseLayer limb;
   limb.name = "right upper arm";
-  limb.glyph = Glyph::Cylinder;
+  limb.glyph = Glyph::kCylinder;
   limb.color = bodyPartColor("right upper arm");
   limb.poses = swingingLimb(9);
   s.layers = {limb};
   // The cylinders' far ends are outside the translations' box, inside drawnBounds.
   const Box3 b = drawnBounds(s);
   EXPECT_LT(b.min().y(), s.bounds().min().y() - 1);
-  for (View v : {View::Front, View::Side, View::Top, View::Iso}) {
+  for (View v : {View::kFront, View::kSide, View::kTop, View::kIso}) {
     OrbitCamera cam;
     cam.frame(b, v, 4.0 / 3.0);
     for (int k = 0; k < 8; ++k) {
@@ -224,7 +224,7 @@ TEST(Figure, FramedOnEverythingDrawnNothingTouchesTheBorder) {
     }
   }
   OrbitCamera cam;
-  cam.frame(b, View::Front, 4.0 / 3.0);
+  cam.frame(b, View::kFront, 4.0 / 3.0);
   DQM_REQUIRE_GL(r);
   const Image img = r->render(s, cam, 400, 300);
   EXPECT_TRUE(borderIs(img, colors::kWhite, 3));
@@ -239,7 +239,7 @@ TEST(Figure, LegendColoursAreTheLayersDrawnAndSvgMatchesPng) {
   m2.name = "bspline p=3";
   m1.color = colors::kBezier;
   m2.color = colors::kBSplineInterp;
-  m1.glyph = m2.glyph = Glyph::None;
+  m1.glyph = m2.glyph = Glyph::kNone;
   m1.trajectory = m2.trajectory = true;
   for (int i = 0; i < 30; ++i) {
     RigidTransform T;
@@ -251,12 +251,12 @@ TEST(Figure, LegendColoursAreTheLayersDrawnAndSvgMatchesPng) {
   s.layers = {m1, m2};
   FigureOptions fo;
   fo.title = "two motions";
-  EXPECT_GT(addGrid(s, View::Front), 0);
+  EXPECT_GT(addGrid(s, View::kFront), 0);
   const FigureLayout layout = figureLayout(s, fo, 640, 400);
   EXPECT_LT(layout.viewW, 640);  // the legend panel takes the right
   EXPECT_GT(layout.viewY, 0);    // the title band
   OrbitCamera cam;
-  cam.frame(drawnBounds(s), View::Front, double(layout.viewW) / layout.viewH);
+  cam.frame(drawnBounds(s), View::kFront, double(layout.viewW) / layout.viewH);
   const auto all = parsed(toSvg(figureDrawing(s, cam, layout, fo)));
   const auto t = texts(all);
   EXPECT_EQ(t.count("bezier"), 1u);
@@ -303,5 +303,5 @@ TEST(Figure, BadSizesAndNiceNumbers) {
   EXPECT_EQ(niceBelow(0), 0);
   EXPECT_EQ(niceBelow(std::nan("")), 0);
   Scene empty;
-  EXPECT_EQ(addGrid(empty, View::Iso), 0);
+  EXPECT_EQ(addGrid(empty, View::kIso), 0);
 }

@@ -52,7 +52,7 @@ TEST(Offscreen, EmptySceneIsBackground) {
   for (bool white : {false, true}) {
     Scene s;
     s.whiteBackground = white;
-    const Image img = r->render(s, cameraFor(cube(1), View::Front), kW, kH);
+    const Image img = r->render(s, cameraFor(cube(1), View::kFront), kW, kH);
     ASSERT_EQ(img.width, kW);
     ASSERT_EQ(img.height, kH);
     const Rgb bg = white ? colors::kWhite : colors::kBlack;
@@ -72,7 +72,7 @@ TEST(Offscreen, FrameAxesAreColouredWhereTheyProject) {
   s.layers.push_back(layer);
   // Front view: x to the right (blue), y up (green).
   {
-    const OrbitCamera cam = cameraFor(cube(100), View::Front);
+    const OrbitCamera cam = cameraFor(cube(100), View::kFront);
     const Image img = r->render(s, cam, kW, kH);
     const auto px = cam.project(Vec3(60, 0, 0), kW, kH), py = cam.project(Vec3(0, 60, 0), kW, kH);
     EXPECT_TRUE(colourNear(img, px->x(), px->y(), colors::kAxisX));
@@ -84,7 +84,7 @@ TEST(Offscreen, FrameAxesAreColouredWhereTheyProject) {
   }
   // Side view (from +x): z (purple) toward the video camera shows on the left.
   {
-    const OrbitCamera cam = cameraFor(cube(100), View::Side);
+    const OrbitCamera cam = cameraFor(cube(100), View::kSide);
     const Image img = r->render(s, cam, kW, kH);
     const auto pz = cam.project(Vec3(0, 0, 60), kW, kH);
     EXPECT_LT(pz->x(), kW / 2.0);
@@ -93,7 +93,7 @@ TEST(Offscreen, FrameAxesAreColouredWhereTheyProject) {
   // A rotated pose: 90 degrees about z puts its x axis (blue) on W's +y.
   {
     s.layers[0].poses[0].R = rotationMatrix(quatFromAxisAngle(Vec3(0, 0, 1), std::numbers::pi / 2));
-    const OrbitCamera cam = cameraFor(cube(100), View::Front);
+    const OrbitCamera cam = cameraFor(cube(100), View::kFront);
     const Image img = r->render(s, cam, kW, kH);
     const auto up = cam.project(Vec3(0, 60, 0), kW, kH), left = cam.project(Vec3(-60, 0, 0), kW, kH);
     EXPECT_TRUE(colourNear(img, up->x(), up->y(), colors::kAxisX));
@@ -107,7 +107,7 @@ TEST(Offscreen, OverlaidTrajectoriesInTheirColours) {
   s.layers.push_back(circleLayer(colors::kScrew, 80, 60, 60));
   s.layers.push_back(circleLayer(colors::kBezier, 80, 0, 60));
   s.layers.push_back(circleLayer(colors::kBSplineApprox, 80, -60, 60));
-  const OrbitCamera cam = cameraFor(s.bounds(), View::Front);
+  const OrbitCamera cam = cameraFor(s.bounds(), View::kFront);
   const Image img = r->render(s, cam, kW, kH);
   for (const auto& layer : s.layers) {
     int hits = 0, total = 0;
@@ -135,7 +135,7 @@ TEST(Offscreen, SelectedPoseIsYellow) {
     layer.poses.push_back(T);
   }
   s.layers.push_back(layer);
-  const OrbitCamera cam = cameraFor(Box3(Vec3(-120, -40, -10), Vec3(120, 40, 10)), View::Front);
+  const OrbitCamera cam = cameraFor(Box3(Vec3(-120, -40, -10), Vec3(120, 40, 10)), View::kFront);
   const Image before = r->render(s, cam, kW, kH);
   EXPECT_EQ(countShade(before, colors::kSelected, 0.6), 0);
   s.selected = Scene::Selection{0, 3};
@@ -154,7 +154,7 @@ TEST(Offscreen, LimbCylindersJointPointsAndObjects) {
   s.glyphLength = 40;
   s.objectSize = 1;
   PoseLayer limb;
-  limb.glyph = Glyph::Cylinder;
+  limb.glyph = Glyph::kCylinder;
   limb.color = bodyPartColor("right upper arm");
   limb.limbLength = 100;
   RigidTransform T;
@@ -162,18 +162,18 @@ TEST(Offscreen, LimbCylindersJointPointsAndObjects) {
   limb.poses = {T};  // hangs straight down (V_init = -y)
   s.layers.push_back(limb);
   PoseLayer joint;
-  joint.glyph = Glyph::Point;
+  joint.glyph = Glyph::kPoint;
   joint.color = bodyPartColor("left knee");
   T.d = Vec3(60, 0, 0);
   joint.poses = {T};
   s.layers.push_back(joint);
   PoseLayer hand;
-  hand.glyph = Glyph::Object;
+  hand.glyph = Glyph::kObject;
   hand.color = colors::kBezier;
   T.d = Vec3(0, -50, 0);
   hand.poses = {T};
   s.layers.push_back(hand);
-  const OrbitCamera cam = cameraFor(Box3(Vec3(-100, -100, -20), Vec3(100, 100, 20)), View::Front);
+  const OrbitCamera cam = cameraFor(Box3(Vec3(-100, -100, -20), Vec3(100, 100, 20)), View::kFront);
   const Image img = r->render(s, cam, kW, kH);
   const auto mid = cam.project(Vec3(-80, 0, 0), kW, kH);
   EXPECT_TRUE(colourNear(img, mid->x(), mid->y(), limb.color));
@@ -197,7 +197,7 @@ TEST(Offscreen, TenThousandPosesAreInstanced) {
   }
   layer.trajectory = true;
   s.layers.push_back(layer);
-  const OrbitCamera cam = cameraFor(s.bounds(), View::Iso);
+  const OrbitCamera cam = cameraFor(s.bounds(), View::kIso);
   r->render(s, cam, kW, kH);
   EXPECT_EQ(r->lastStats().instances, 10000u);
   EXPECT_EQ(r->lastStats().drawCalls, 2u);  // one instanced call for the frames, one for lines
@@ -221,7 +221,7 @@ TEST(Offscreen, PaperTable31PlanarHand) {
   layer.color = colors::kContinuous;
   s.layers.push_back(layer);
   s.whiteBackground = true;
-  const OrbitCamera cam = cameraFor(s.bounds(), View::Front);
+  const OrbitCamera cam = cameraFor(s.bounds(), View::kFront);
   const Image img = r->render(s, cam, kW, kH);
   EXPECT_EQ(img.at(0, 0), colors::kWhite);
   // Every key position's origin is covered by its frame (drawn, not background).
@@ -243,7 +243,7 @@ TEST(Offscreen, PngAndMp4Files) {
   DQM_REQUIRE_GL(r);
   Scene s;
   s.layers.push_back(circleLayer(colors::kBezier, 50, 0, 30));
-  const OrbitCamera cam = cameraFor(s.bounds(), View::Front);
+  const OrbitCamera cam = cameraFor(s.bounds(), View::kFront);
   const Image img = r->render(s, cam, kW, kH);
   const auto dir = std::filesystem::temp_directory_path() / "dqm_render_test";
   std::filesystem::create_directories(dir);

@@ -115,7 +115,7 @@ TEST(FourBar, SynthesisRanksTheKnownLinkageFirstForEveryType) {
                        Vec2(9, 20.4), unit(0.1),      1.0};
     std::vector<PlanarPose> keys;
     for (double t : {0.2, 1.1, 2.3, 3.0, 4.1, 5.2}) keys.push_back(*k.at(t, 1));
-    const SynthesisResult r = synthesize(keys, {{DyadType::RR, DyadType::PR}});
+    const SynthesisResult r = synthesize(keys, {{DyadType::kRR, DyadType::kPR}});
     bool found = false;
     for (const auto& c : r.candidates)
       found = found ||
@@ -128,7 +128,7 @@ TEST(FourBar, SynthesisRanksTheKnownLinkageFirstForEveryType) {
     KnownInvertedSliderCrank k{Vec2(0, 0), Vec2(0.4, -0.3), unit(0.4), Vec2(2.5, 0.3), 1.0};
     std::vector<PlanarPose> keys;
     for (double t : {0.1, 0.9, 1.7, 2.8, 3.9, 5.0}) keys.push_back(k.at(t));
-    const SynthesisResult r = synthesize(keys, {{DyadType::RR, DyadType::RP}});
+    const SynthesisResult r = synthesize(keys, {{DyadType::kRR, DyadType::kRP}});
     bool found = false;
     for (const auto& c : r.candidates)
       found = found || (c.linkage.typeName() == "RRPR" && c.max_residual < 1e-6 * 3 &&
@@ -140,7 +140,7 @@ TEST(FourBar, SynthesisRanksTheKnownLinkageFirstForEveryType) {
     const KnownTrammel k{2.0, Vec2(0.3, 0.2)};
     std::vector<PlanarPose> keys;
     for (double phi : {0.2, 0.6, 1.0, 1.5, 2.2, 2.6}) keys.push_back(k.at(phi));
-    const SynthesisResult r = synthesize(keys, {{DyadType::PR}});
+    const SynthesisResult r = synthesize(keys, {{DyadType::kPR}});
     ASSERT_FALSE(r.candidates.empty());
     EXPECT_EQ(r.candidates.front().linkage.typeName(), "PRRP");
     EXPECT_LT(r.candidates.front().max_residual, 1e-6 * 2);
@@ -179,7 +179,7 @@ TEST(FourBar, NoisyKeysOfAFourBarGiveASmallGeometricResidual) {
     p.d += 0.12 * Vec2(nd(rng), nd(rng));
     keys.push_back(p);
   }
-  const SynthesisResult r = synthesize(keys, {{DyadType::RR}});
+  const SynthesisResult r = synthesize(keys, {{DyadType::kRR}});
   ASSERT_FALSE(r.candidates.empty());
   EXPECT_LT(r.candidates.front().max_residual, 2.0);
   EXPECT_TRUE(r.candidates.front().recommended);
@@ -216,10 +216,10 @@ TEST(FourBar, ConstraintsExcludeCandidates) {
   const auto keys = keysAt(k, {0.3, 1.2, 2.0, 3.1, 4.4}, {1, 1, 1, 1, 1});
   RankOptions o;
   o.max_length = 1.0;  // every link of this linkage is longer (120 px .. 365 px)
-  const SynthesisResult r = synthesize(keys, {{DyadType::RR}}, o);
+  const SynthesisResult r = synthesize(keys, {{DyadType::kRR}}, o);
   EXPECT_TRUE(r.candidates.empty());
   EXPECT_GT(r.excluded, 0u);
   RankOptions region;
   region.pivot_region = std::array<double, 4>{-1e4, -1e4, 1e4, 1e4};
-  EXPECT_FALSE(synthesize(keys, {{DyadType::RR}}, region).candidates.empty());
+  EXPECT_FALSE(synthesize(keys, {{DyadType::kRR}}, region).candidates.empty());
 }

@@ -61,7 +61,7 @@ struct Known4R {
   }
   FourBar linkage() const {
     Dyad a, b;
-    a.type = b.type = DyadType::RR;
+    a.type = b.type = DyadType::kRR;
     a.fixed_pivot = f1, a.moving_pivot = m1, a.length = L1;
     b.fixed_pivot = f2, b.moving_pivot = m2, b.length = L2;
     return {a, b};

@@ -25,7 +25,7 @@ PlanarPose randomPose(std::mt19937_64& rng, double size) {
 double nearestRR(const std::vector<Dyad>& ds, const Vec2& f, const Vec2& m, double L) {
   double best = INFINITY;
   for (const auto& d : ds)
-    if (d.type == DyadType::RR)
+    if (d.type == DyadType::kRR)
       best = std::min(best, std::max({(d.fixed_pivot - f).norm(), (d.moving_pivot - m).norm(),
                                       std::abs(d.length - L)}));
   return best;
@@ -81,7 +81,7 @@ TEST(PlanarSynthesis, EveryDyadsLinearConstraintIsItsGeometricConstraint) {
     const auto q = quadraticConditions(dyadCoefficients(rr));
     EXPECT_NEAR(q[0], 0, 1e-12);
     EXPECT_NEAR(q[1], 0, 1e-12);
-    for (DyadType t : {DyadType::PR, DyadType::RP, DyadType::PP}) {
+    for (DyadType t : {DyadType::kPR, DyadType::kRP, DyadType::kPP}) {
       Dyad d;
       d.type = t;
       d.fixed_pivot = rr.fixed_pivot;
@@ -104,7 +104,7 @@ TEST(PlanarSynthesis, FiveKeysOfAFourBarGiveBackItsTwoDyads) {
     std::vector<PlanarPose> keys;
     for (std::size_t i = 0; i < n; ++i)
       keys.push_back(*k.at(0.3 + 4.2 * double(i) / double(n - 1), 1));
-    const auto ds = synthesizeDyads(keys, {{DyadType::RR}});
+    const auto ds = synthesizeDyads(keys, {{DyadType::kRR}});
     EXPECT_LT(nearestRR(ds, k.f1, k.m1, k.L1), 1e-6 * scale) << n << " keys";
     EXPECT_LT(nearestRR(ds, k.f2, k.m2, k.L2), 1e-6 * scale) << n << " keys";
     // five generic positions have at most four Burmester dyads, each exact at every key (more
@@ -127,7 +127,7 @@ TEST(PlanarSynthesis, SliderCrankGivesItsRRAndPRDyads) {
   EXPECT_LT(nearestRR(ds, k.f1, k.m1, k.L1), 1e-6 * 4);
   double best = INFINITY;
   for (const auto& d : ds)
-    if (d.type == DyadType::PR)
+    if (d.type == DyadType::kPR)
       best = std::min(best, std::max((d.moving_pivot - k.m2).norm(),
                                      lineDistance(k.a, k.u, d.line_point, d.line_direction, 4)));
   EXPECT_LT(best, 1e-6 * 4);
@@ -141,7 +141,7 @@ TEST(PlanarSynthesis, InvertedSliderCrankGivesItsRRAndRPDyads) {
   EXPECT_LT(nearestRR(ds, k.f1, k.m1, k.L1), 1e-6 * 3);
   double best = INFINITY;
   for (const auto& d : ds)
-    if (d.type == DyadType::RP)
+    if (d.type == DyadType::kRP)
       best = std::min(best, std::max((d.fixed_pivot - k.f2).norm(),
                                      lineDistance(k.m1, k.uM, d.line_point, d.line_direction, 3)));
   EXPECT_LT(best, 1e-6 * 3);
@@ -151,7 +151,7 @@ TEST(PlanarSynthesis, EllipticTrammelKeysLieOnPRDyadsOfTheCardanFamily) {
   const KnownTrammel k{2.0, Vec2(0.3, 0.2)};
   std::vector<PlanarPose> keys;
   for (double phi : {0.2, 0.6, 1.0, 1.5, 2.2, 2.6}) keys.push_back(k.at(phi));
-  const auto ds = synthesizeDyads(keys, {{DyadType::PR}});
+  const auto ds = synthesizeDyads(keys, {{DyadType::kPR}});
   ASSERT_GE(ds.size(), 2u);
   // every point of the Cardan circle runs on a line: each PR dyad found holds at every key
   for (const auto& d : ds)
@@ -169,7 +169,7 @@ TEST(PlanarSynthesis, BurmesterDyadsAgreeWithMultiStartNewton) {
   for (int trial = 0; trial < 5; ++trial) {
     std::vector<PlanarPose> keys;
     for (int i = 0; i < 5; ++i) keys.push_back(randomPose(rng, 1.0));
-    const auto ds = synthesizeDyads(keys, {{DyadType::RR}});
+    const auto ds = synthesizeDyads(keys, {{DyadType::kRR}});
     auto g = [&](const Eigen::Vector4d& x) {
       const Vec2 f(x(0), x(1)), m(x(2), x(3));
       Eigen::Vector4d r;
@@ -223,7 +223,7 @@ TEST(PlanarSynthesis, NoisyKeysGivePivotsNearTheTrueOnes) {
     p.d += 0.12 * Vec2(nd(rng), nd(rng));
     keys.push_back(p);
   }
-  const auto ds = synthesizeDyads(keys, {{DyadType::RR}});
+  const auto ds = synthesizeDyads(keys, {{DyadType::kRR}});
   EXPECT_LT(nearestRR(ds, k.f1, k.m1, k.L1), 0.02 * 120);
   EXPECT_LT(nearestRR(ds, k.f2, k.m2, k.L2), 0.02 * 120);
 }

@@ -120,11 +120,11 @@ struct TrackSet {
 
 struct ConvertOptions {
   int width = 640, height = 480;  ///< image size for seed .txt and paper tables (not recorded there)
-  SeedMode seed_mode = SeedMode::Auto;
+  SeedMode seed_mode = SeedMode::kAuto;
   /// TRC: metres in OpenSim's axes (Y up) by default (issue 14); for poses in W, mm/m need px_per_m.
-  TrcUnits units = TrcUnits::Metres;
+  TrcUnits units = TrcUnits::kMetres;
   double px_per_m = kDefaultPxPerM;
-  TrcAxes axes = TrcAxes::OpenSim;
+  TrcAxes axes = TrcAxes::kOpenSim;
   std::string columns = "dq";  ///< pose CSV column set: dq | quat | euler | matrix
   /// Landmark input: capture space, and the parts to capture (slugs/names; empty = every joint,
   /// every limb and the right hand).
@@ -135,7 +135,7 @@ struct ConvertOptions {
   CameraSettings camera;
   capture::SegmentChoice segment;
   /// The input's format (`--format`); Unknown = from the content, then the extension (input.hpp).
-  FileFormat format = FileFormat::Unknown;
+  FileFormat format = FileFormat::kUnknown;
   /// .mot/.sto output: the joint angles to write (column names; empty = every angle).
   std::vector<std::string> angles;
 };

@@ -26,18 +26,18 @@
 namespace dqm::io {
 
 enum class FileFormat {
-  Unknown,
-  PoseCsv,
-  PaperTable,
-  LandmarksJsonl,
-  SessionJson,
-  SeedTxt,
-  Trc,
-  Video,
-  Image,
-  Mot,  ///< OpenSim .mot / .sto (joint angles): an output only (io/mot.hpp)
-  Bvh,  ///< Biovision .bvh (the body skeleton): an output only (io/bvh.hpp)
-  Gltf,  ///< glTF 2.0 .glb (binary) / .gltf (JSON): an output only (io/gltf.hpp)
+  kUnknown,
+  kPoseCsv,
+  kPaperTable,
+  kLandmarksJsonl,
+  kSessionJson,
+  kSeedTxt,
+  kTrc,
+  kVideo,
+  kImage,
+  kMot,  ///< OpenSim .mot / .sto (joint angles): an output only (io/mot.hpp)
+  kBvh,  ///< Biovision .bvh (the body skeleton): an output only (io/bvh.hpp)
+  kGltf,  ///< glTF 2.0 .glb (binary) / .gltf (JSON): an output only (io/gltf.hpp)
 };
 
 /// "pose CSV", "paper table", "landmark JSONL", "session JSON", "seed .txt", "OpenSim TRC",

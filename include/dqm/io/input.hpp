@@ -78,7 +78,7 @@ struct InputText {
   std::string name;  ///< inputName(path): names the input in errors
   std::filesystem::path path;  ///< as given
   std::string text;  ///< the content (only its first bytes when !complete)
-  FileFormat format = FileFormat::Unknown;
+  FileFormat format = FileFormat::kUnknown;
   bool complete = true;   ///< false: reading stopped after the first bytes (see the file comment)
   bool regular = false;   ///< a regular file (it could be opened again by name)
 };
@@ -86,7 +86,7 @@ struct InputText {
 /// Read `path` ("-" = standard input) once, within `limits`; `format` Unknown = decide (see the
 /// file comment). Throws ParseError(name, 0, "", "cannot open file (...)") when it cannot be
 /// opened, "is a folder", and the limit errors above.
-InputText readInput(const std::filesystem::path& path, FileFormat format = FileFormat::Unknown,
+InputText readInput(const std::filesystem::path& path, FileFormat format = FileFormat::kUnknown,
                     const InputLimits& limits = InputLimits::fromEnvironment());
 
 }  // namespace dqm::io

@@ -134,17 +134,17 @@ class JournalWriter {
 
 /// How a journal ended.
 enum class JournalTail {
-  Closed,   ///< an End record: the writer closed it cleanly
-  Open,     ///< every byte is a complete record but there is no End record (process stopped)
-  Torn,     ///< the final record is incomplete (the writer died mid-write): it was dropped
-  Corrupt,  ///< a record failed its magic/CRC check: it and everything after it were dropped
+  kClosed,   ///< an End record: the writer closed it cleanly
+  kOpen,     ///< every byte is a complete record but there is no End record (process stopped)
+  kTorn,     ///< the final record is incomplete (the writer died mid-write): it was dropped
+  kCorrupt,  ///< a record failed its magic/CRC check: it and everything after it were dropped
 };
 const char* toString(JournalTail tail);
 
 struct JournalReplay {
   JournalMeta meta;
   std::vector<JournalRecord> records;  ///< in file order, the meta and End records excluded
-  JournalTail tail = JournalTail::Open;
+  JournalTail tail = JournalTail::kOpen;
   std::uint64_t valid_bytes = 0;    ///< length of the good prefix (header + complete records)
   std::uint64_t dropped_bytes = 0;  ///< bytes after it that were dropped
   std::string problem;              ///< what was wrong with the dropped tail (empty if nothing)

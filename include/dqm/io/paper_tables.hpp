@@ -18,13 +18,13 @@ namespace dqm::io {
 
 enum class PaperLayout {
   /// Table 3.1 (planar hand): (Q; Q0) scalar-last, unit, Plücker holds; d in normalised image units.
-  PlanarHand,
+  kPlanarHand,
   /// Table 3.2 (spatial hand): both halves printed scalar-FIRST (w,x,y,z), Q not unit (0.75-1.0);
   /// homogeneous data, |d| ~ 1 (the seed normalised positions).
-  SpatialHand,
+  kSpatialHand,
   /// Tables 4.1/4.2 (femur, spine): columns 5-8 are the unit rotation (0,0,sin,cos), columns 3-4
   /// are (Q0_1, Q0_2), columns 1-2 are zero.
-  Limb,
+  kLimb,
 };
 
 struct PaperRow {
@@ -34,7 +34,7 @@ struct PaperRow {
 
 struct PaperTable {
   std::string name;  ///< e.g. "table_3_1_planar"
-  PaperLayout layout = PaperLayout::PlanarHand;
+  PaperLayout layout = PaperLayout::kPlanarHand;
   std::vector<PaperRow> rows;
   /// The rows as dual quaternions (storage order fixed by the layout).
   std::vector<DualQuaternion> poses() const;

@@ -38,7 +38,7 @@
 
 namespace dqm::io {
 
-enum class PoseColumns { DualQuat, Quat, Euler, Matrix };
+enum class PoseColumns { kDualQuat, kQuat, kEuler, kMatrix };
 /// "dq" | "quat" | "euler" | "matrix"
 const char* toString(PoseColumns c);
 /// Parses the names above; throws std::invalid_argument otherwise.
@@ -50,9 +50,9 @@ const std::vector<std::string>& poseColumnNames(PoseColumns c);
 inline constexpr const char* kEulerOrder = "R = Rz*Ry*Rx (rx, ry, rz in degrees about the fixed x, y, z axes)";
 
 enum class LeadColumns {
-  None,     ///< no parameter columns (e.g. key positions, control points)
-  Capture,  ///< t (seconds), frame
-  Motion,   ///< u in [0,1], plus t / frame when any row has one
+  kNone,     ///< no parameter columns (e.g. key positions, control points)
+  kCapture,  ///< t (seconds), frame
+  kMotion,   ///< u in [0,1], plus t / frame when any row has one
 };
 
 struct PoseRow {
@@ -76,8 +76,8 @@ struct PoseMetadata {
 
 struct PoseTable {
   PoseMetadata metadata;
-  PoseColumns columns = PoseColumns::DualQuat;  ///< read: the set found; write: see writePoseCsv
-  LeadColumns lead = LeadColumns::None;
+  PoseColumns columns = PoseColumns::kDualQuat;  ///< read: the set found; write: see writePoseCsv
+  LeadColumns lead = LeadColumns::kNone;
   bool hasLabel = false;  ///< a `label` column
   bool hasPart = false;   ///< a `part` column
   std::vector<PoseRow> rows;
@@ -100,7 +100,7 @@ PoseTable parsePoseCsv(std::string_view text, const std::string& file);
 /// The file is read once (io::readInput: a pipe, a FIFO or "-" = stdin work too).
 PoseTable readPoseCsv(const std::filesystem::path& path);
 /// The same from an input already read: a paper table when its header is the printed one (or its
-/// format is FileFormat::PaperTable), else a pose CSV (ParseError when reading stopped at content that is neither, input.hpp).
+/// format is FileFormat::kPaperTable), else a pose CSV (ParseError when reading stopped at content that is neither, input.hpp).
 PoseTable readPoseCsv(const InputText& input);
 
 // Bridges to the track model of convert.hpp (readTracks / writeTracks use them).

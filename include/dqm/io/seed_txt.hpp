@@ -47,9 +47,9 @@
 namespace dqm::io {
 
 /// What the header line says was captured.
-enum class SeedKind { ContinuousMotion, KeyPositionCapture, JointMotion, LimbMotion };
+enum class SeedKind { kContinuousMotion, kKeyPositionCapture, kJointMotion, kLimbMotion };
 /// Planar or spatial; Auto = recognise from the numbers (import only).
-enum class SeedMode { Auto, Planar, Spatial };
+enum class SeedMode { kAuto, kPlanar, kSpatial };
 
 /// The header word of a kind: "continuous motion", "key position capture", ...
 std::string seedHeader(SeedKind k);
@@ -60,16 +60,16 @@ struct SeedPart {
 };
 
 struct SeedFile {
-  SeedKind kind = SeedKind::ContinuousMotion;
+  SeedKind kind = SeedKind::kContinuousMotion;
   bool key_positions = false;  ///< `-key positions` header, or `key position capture`
-  SeedMode mode = SeedMode::Planar;  ///< planar or spatial (as recognised or assumed)
+  SeedMode mode = SeedMode::kPlanar;  ///< planar or spatial (as recognised or assumed)
   std::vector<SeedPart> parts;        ///< hand files: one part, "right hand"
   std::vector<std::string> assumptions;  ///< what the import assumed, one sentence each
 };
 
 struct SeedOptions {
   int width = 640, height = 480;  ///< source image size in pixels (the seed's 640 x 480)
-  SeedMode mode = SeedMode::Auto;
+  SeedMode mode = SeedMode::kAuto;
 };
 
 /// Parse seed text; `filename` names the file in errors. Throws ParseError (file, line, field

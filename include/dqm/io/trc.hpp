@@ -36,8 +36,8 @@
 
 namespace dqm::io {
 
-enum class TrcUnits { Millimetres, Metres, Pixels };
-enum class TrcAxes { W, OpenSim };
+enum class TrcUnits { kMillimetres, kMetres, kPixels };
+enum class TrcAxes { kW, kOpenSim };
 
 /// "mm", "m", "px".
 std::string toString(TrcUnits u);
@@ -59,9 +59,9 @@ struct TrcTrajectories {
 };
 
 struct TrcWriteOptions {
-  TrcUnits units = TrcUnits::Millimetres;
+  TrcUnits units = TrcUnits::kMillimetres;
   double px_per_m = kDefaultPxPerM;  ///< used for mm and m; must be > 0
-  TrcAxes axes = TrcAxes::W;
+  TrcAxes axes = TrcAxes::kW;
   std::string file_name;  ///< the name field of line 1 (default: "dqmotion.trc")
   std::string source;     ///< free text in the dqmotion note (no tabs/newlines)
   /// What the markers hold, in the note as what=<words joined by _>: "captured", "key positions"
@@ -83,14 +83,14 @@ struct TrcReadOptions {
   /// Scale used when the file is in mm/m and has no dqmotion note stating its own.
   double px_per_m = kDefaultPxPerM;
   /// Axes assumed when the file has no dqmotion note.
-  TrcAxes axes = TrcAxes::W;
+  TrcAxes axes = TrcAxes::kW;
 };
 
 struct TrcFile {
   TrcTrajectories data;  ///< converted back into W pixels
-  TrcUnits units = TrcUnits::Millimetres;  ///< as stated in the file
+  TrcUnits units = TrcUnits::kMillimetres;  ///< as stated in the file
   double px_per_m = kDefaultPxPerM;        ///< the scale used for the conversion
-  TrcAxes axes = TrcAxes::W;               ///< the axes the file was in
+  TrcAxes axes = TrcAxes::kW;               ///< the axes the file was in
   bool metric = false;  ///< the note says frame=C: data are metres in the camera frame
   double camera_rate = 0, orig_data_rate = 0;
   long orig_data_start_frame = 1, orig_num_frames = 0;

@@ -16,9 +16,9 @@ namespace dqm::motion {
 
 /// How the parameter values ū_k of the key positions are chosen (design §4.4).
 enum class Parametrization {
-  Uniform,      ///< ū_k = k/n (math (2.19))
-  Chord,        ///< ū_k from cumulative pose distances (NURBS Book eqn 9.5)
-  Centripetal,  ///< ū_k from cumulative square roots of pose distances (NURBS Book eqn 9.6)
+  kUniform,      ///< ū_k = k/n (math (2.19))
+  kChord,        ///< ū_k from cumulative pose distances (NURBS Book eqn 9.5)
+  kCentripetal,  ///< ū_k from cumulative square roots of pose distances (NURBS Book eqn 9.6)
 };
 
 const char* toString(Parametrization p);

@@ -34,7 +34,7 @@ concept ControlPoint = std::copyable<P> && std::default_initializable<P> &&
                          { s * a } -> std::convertible_to<P>;
                        };
 
-enum class CurveKind { Screw, Bezier, BSpline };
+enum class CurveKind { kScrew, kBezier, kBSpline };
 
 /// Highest degree for which the sequential evaluator uses the span's power (Taylor) form and
 /// Horner's rule; above it, A2.2 on the cached span (the power form loses accuracy ~2^p eps).
@@ -98,24 +98,24 @@ class SequentialEvaluator;
 template <ControlPoint P>
 class Curve {
  public:
-  Curve() : kind_(CurveKind::Bezier), cps_(1) {}
+  Curve() : kind_(CurveKind::kBezier), cps_(1) {}
 
   /// Piecewise screw motion through the keys (math (2.14)). At least one key.
-  static Curve screw(std::vector<P> keys) { return Curve(CurveKind::Screw, std::move(keys), 1, {}); }
+  static Curve screw(std::vector<P> keys) { return Curve(CurveKind::kScrew, std::move(keys), 1, {}); }
   /// Bézier of degree n-1 (math (2.15)). At least one control point.
   static Curve bezier(std::vector<P> cps) {
     const std::size_t p = cps.empty() ? 0 : cps.size() - 1;
-    return Curve(CurveKind::Bezier, std::move(cps), p, {});
+    return Curve(CurveKind::kBezier, std::move(cps), p, {});
   }
   /// B-spline of degree p with a clamped knot vector on [0,1] (validated: see
   /// validateClampedKnots). Throws std::invalid_argument.
   static Curve bspline(std::vector<P> cps, std::size_t p, std::vector<double> knots) {
-    return Curve(CurveKind::BSpline, std::move(cps), p, std::move(knots));
+    return Curve(CurveKind::kBSpline, std::move(cps), p, std::move(knots));
   }
   /// B-spline of degree p with clamped uniform knots (math §2.3.3); needs cps.size() >= p+1.
   static Curve clampedBSpline(std::vector<P> cps, std::size_t p) {
     auto U = clampedUniformKnots(cps.size(), p);
-    return Curve(CurveKind::BSpline, std::move(cps), p, std::move(U));
+    return Curve(CurveKind::kBSpline, std::move(cps), p, std::move(U));
   }
 
   CurveKind kind() const { return kind_; }
@@ -133,13 +133,13 @@ class Curve {
     const std::size_t n = cps_.size();
     if (n == 1) return cps_[0];
     switch (kind_) {
-      case CurveKind::Screw: {
+      case CurveKind::kScrew: {
         const double x = u * static_cast<double>(n - 1);
         const std::size_t i = std::min(static_cast<std::size_t>(x), n - 2);
         const double t = x - static_cast<double>(i);
         return (1.0 - t) * cps_[i] + t * cps_[i + 1];  // math (2.14)
       }
-      case CurveKind::Bezier: {
+      case CurveKind::kBezier: {
         if (n <= kDeCasteljauMaxPoints) {
           P w[kDeCasteljauMaxPoints];
           std::copy(cps_.begin(), cps_.end(), w);
@@ -147,7 +147,7 @@ class Curve {
         }
         return detail::bezierHorner(cps_.data(), n, u);
       }
-      case CurveKind::BSpline: {
+      case CurveKind::kBSpline: {
         const std::size_t p = degree_;
         const std::size_t span = findSpan(n - 1, p, u, knots_);  // NURBS Book A2.1
         constexpr std::size_t kStack = 32;
@@ -183,7 +183,7 @@ class Curve {
   Curve(CurveKind kind, std::vector<P> cps, std::size_t p, std::vector<double> knots)
       : kind_(kind), degree_(p), cps_(std::move(cps)), knots_(std::move(knots)) {
     if (cps_.empty()) throw std::invalid_argument("a motion needs at least one control point");
-    if (kind_ == CurveKind::BSpline) {
+    if (kind_ == CurveKind::kBSpline) {
       if (p < 1 && cps_.size() > 1) throw std::invalid_argument("B-spline degree must be >= 1");
       if (cps_.size() < p + 1)
         throw std::invalid_argument("B-spline of degree " + std::to_string(p) + " needs at least " +
@@ -210,10 +210,10 @@ class SequentialEvaluator {
  public:
   explicit SequentialEvaluator(const Curve<P>& c) : c_(c) {
     const std::size_t p = c_.degree_;
-    if (c_.kind_ == CurveKind::BSpline) {
+    if (c_.kind_ == CurveKind::kBSpline) {
       coef_.resize(p + 1);
       M_.resize((p + 1) * (p + 1));
-    } else if (c_.kind_ == CurveKind::Bezier && c_.cps_.size() <= kDeCasteljauMaxPoints) {
+    } else if (c_.kind_ == CurveKind::kBezier && c_.cps_.size() <= kDeCasteljauMaxPoints) {
       coef_.resize(c_.cps_.size());
     }
   }
@@ -228,17 +228,17 @@ class SequentialEvaluator {
     const std::size_t n = c_.cps_.size();
     if (n == 1) return c_.cps_[0];
     switch (c_.kind_) {
-      case CurveKind::Screw: {
+      case CurveKind::kScrew: {
         const double x = u * static_cast<double>(n - 1);
         const std::size_t i = std::min(static_cast<std::size_t>(x), n - 2);
         const double t = x - static_cast<double>(i);
         return (1.0 - t) * c_.cps_[i] + t * c_.cps_[i + 1];  // math (2.14)
       }
-      case CurveKind::Bezier:
+      case CurveKind::kBezier:
         if (n > kDeCasteljauMaxPoints) return detail::bezierHorner(c_.cps_.data(), n, u);
         std::copy(c_.cps_.begin(), c_.cps_.end(), coef_.begin());
         return detail::deCasteljau(coef_.data(), n, u);
-      case CurveKind::BSpline: {
+      case CurveKind::kBSpline: {
         if (!(u >= lo_ && (u < hi_ || (u == hi_ && hi_ == 1.0)))) load(u);
         const std::size_t p = c_.degree_;
         if (p <= kHornerMaxDegree) {

@@ -21,8 +21,8 @@ namespace dqm::motion {
 
 /// Knot placement for global interpolation.
 enum class KnotRule {
-  SeedUniform,  ///< clamped uniform knots, math (2.20) (ill-conditioned for many points)
-  Averaged,     ///< averaging of the parameters, NURBS Book eqn 9.8
+  kSeedUniform,  ///< clamped uniform knots, math (2.20) (ill-conditioned for many points)
+  kAveraged,     ///< averaging of the parameters, NURBS Book eqn 9.8
 };
 
 /// Above this growth (BandedLU::inverseNormEstimate: how much the solve can amplify the data) the
@@ -75,7 +75,7 @@ Interpolant<P> interpolate(std::span<const P> points, std::size_t p, std::vector
     if (!(params[k] > params[k - 1]))
       throw std::invalid_argument("interpolation: parameters of points " + std::to_string(k - 1) +
                                   " and " + std::to_string(k) + " are not increasing");
-  std::vector<double> U = rule == KnotRule::SeedUniform ? clampedUniformKnots(count, p)  // eqn 2.20
+  std::vector<double> U = rule == KnotRule::kSeedUniform ? clampedUniformKnots(count, p)  // eqn 2.20
                                                         : averagedKnots(params, p);      // eqn 9.8
   BandedLU lu = collocationLU(params, U, p);
   std::vector<P> cps(points.begin(), points.end());
@@ -115,7 +115,7 @@ Curve<P> fitLeastSquares(std::span<const P> data, std::size_t p, std::size_t con
     if (!increasing)
       throw std::invalid_argument("least-squares fitting: as many control points as data needs "
                                   "distinct parameters (the data repeat a pose)");
-    return interpolate<P>(data, p, std::move(u), KnotRule::Averaged).curve;
+    return interpolate<P>(data, p, std::move(u), KnotRule::kAveraged).curve;
   }
   std::vector<double> U = fittingKnots(params, controls, p);
   try {

@@ -1,7 +1,7 @@
 // dqmotion motion: the top-level design API used by the CLI, the capture engine and the studio.
 //
 //   MotionSpec spec;                          // method, degree, parametrisation, ...
-//   spec.method = Method::Interpolate; spec.param = Parametrization::Centripetal;
+//   spec.method = Method::kInterpolate; spec.param = Parametrization::kCentripetal;
 //   Motion m = designMotion(keys, spec);      // keys: dual quaternions (storage Q1..Q4, Q0_1..Q0_4)
 //   DualQuaternion q = m.evaluate(0.5);       // homogeneous dual quaternion at u in [0,1]
 //   RigidTransform T = m.rigid(0.5);          // (R, d) (math (2.13) / (2.8)); m.matrix(u): 4x4
@@ -49,15 +49,15 @@
 
 namespace dqm::motion {
 
-enum class Method { Screw, Bezier, BSpline, Interpolate, Fit };
+enum class Method { kScrew, kBezier, kBSpline, kInterpolate, kFit };
 const char* toString(Method m);
 /// "screw" | "bezier" | "bspline" | "interpolate" | "fit"; throws std::invalid_argument.
 Method parseMethod(const std::string& s);
 
 struct MotionSpec {
-  Method method = Method::BSpline;
+  Method method = Method::kBSpline;
   int degree = 3;  ///< B-spline, interpolation, fit (screw: 1, Bézier: n-1 regardless)
-  Parametrization param = Parametrization::Uniform;  ///< interpolation and fit
+  Parametrization param = Parametrization::kUniform;  ///< interpolation and fit
   std::size_t samples = 100;        ///< default N for MotionT::sample()
   /// fit: h+1 control poses (0: chosen by fit_tolerance). Either way at most
   /// maxFitControls(n, p) = max(p+1, n/4): a larger count is lowered to it (a note says so).
@@ -72,9 +72,9 @@ struct MotionSpec {
 };
 
 struct DesignInfo {
-  Method method = Method::BSpline;
+  Method method = Method::kBSpline;
   std::size_t degree = 0;  ///< the degree actually used
-  Parametrization param = Parametrization::Uniform;
+  Parametrization param = Parametrization::kUniform;
   std::size_t keys = 0;      ///< number of key positions (data points for fit)
   std::size_t controls = 0;  ///< number of control points of the result
   bool degree_clamped = false;
@@ -222,7 +222,7 @@ std::vector<double> grevilleAbscissae(std::span<const double> U, std::size_t cou
 template <ControlPoint P>
 std::vector<double> parametersFor(std::span<const P> pts, Parametrization kind, double radius,
                                   bool forInterpolation) {
-  if (kind == Parametrization::Uniform || pts.size() < 2) return uniformParameters(pts.size());
+  if (kind == Parametrization::kUniform || pts.size() < 2) return uniformParameters(pts.size());
   const std::vector<double> dist = PointTraits<P>::successiveDistances(pts, radius);
   double total = 0.0;
   for (std::size_t k = 0; k < dist.size(); ++k) {
@@ -270,19 +270,19 @@ MotionT<P> design(std::span<const P> keysIn, const MotionSpec& spec) {
     return MotionT<P>(Curve<P>::bezier(owned()), {0.0}, std::move(info));
   }
   switch (spec.method) {
-    case Method::Screw: {
+    case Method::kScrew: {
       info.degree = 1;
       info.controls = n;
       auto up = uniformParameters(n);
       return MotionT<P>(Curve<P>::screw(owned()), std::move(up), std::move(info));
     }
-    case Method::Bezier: {
+    case Method::kBezier: {
       info.degree = n - 1;
       info.controls = n;
       auto up = uniformParameters(n);  // Greville abscissae of a Bézier: i/(n-1)
       return MotionT<P>(Curve<P>::bezier(owned()), std::move(up), std::move(info));
     }
-    case Method::BSpline: {
+    case Method::kBSpline: {
       const std::size_t p = detail::checkedDegree(spec.degree, n - 1, spec.clamp_degree,
                                                   "B-spline approximation", info);
       info.controls = n;
@@ -290,16 +290,16 @@ MotionT<P> design(std::span<const P> keysIn, const MotionSpec& spec) {
       auto g = detail::grevilleAbscissae(c.knots(), n, p);
       return MotionT<P>(std::move(c), std::move(g), std::move(info));
     }
-    case Method::Interpolate: {
+    case Method::kInterpolate: {
       const std::size_t p = detail::checkedDegree(spec.degree, n - 1, spec.clamp_degree,
                                                   "interpolation", info);
       info.controls = n;
       auto params = parametersFor<P>(keys, spec.param, spec.distance_radius, true);
-      const bool uniform = spec.param == Parametrization::Uniform;
-      auto ip = uniform ? interpolate<P>(keys, p, params, KnotRule::SeedUniform)
-                        : interpolate<P>(keys, p, std::move(params), KnotRule::Averaged);
+      const bool uniform = spec.param == Parametrization::kUniform;
+      auto ip = uniform ? interpolate<P>(keys, p, params, KnotRule::kSeedUniform)
+                        : interpolate<P>(keys, p, std::move(params), KnotRule::kAveraged);
       if (uniform && !(ip.growth <= kUniformKnotsMaxGrowth)) {
-        auto avg = interpolate<P>(keys, p, std::move(params), KnotRule::Averaged);
+        auto avg = interpolate<P>(keys, p, std::move(params), KnotRule::kAveraged);
         if (avg.growth < ip.growth) {
           char buf[64];
           std::snprintf(buf, sizeof buf, "%.3g", ip.growth);
@@ -314,7 +314,7 @@ MotionT<P> design(std::span<const P> keysIn, const MotionSpec& spec) {
       info.growth = ip.growth;
       return MotionT<P>(std::move(ip.curve), std::move(ip.params), std::move(info));
     }
-    case Method::Fit: {
+    case Method::kFit: {
       auto params = parametersFor<P>(keys, spec.param, spec.distance_radius, false);
       std::size_t p = 0;
       // The dense error (DesignInfo::fit_max_error): at the data and inside every span,
@@ -428,7 +428,7 @@ inline constexpr double kMinGapSeconds = 0.5;
 double defaultMaxGap(std::span<const double> times);
 
 /// A design of timed inputs: one motion per piece, each with its TimeMap through its keys' (or
-/// data's) times. Only Method::Fit is split at gaps (a trajectory filter of a capture); the other
+/// data's) times. Only Method::kFit is split at gaps (a trajectory filter of a capture); the other
 /// methods pass through key positions whatever lies between them: one piece.
 template <ControlPoint P>
 struct TimedDesign {
@@ -455,7 +455,7 @@ TimedDesign<P> designTimed(std::span<const P> points, std::span<const double> ti
     throw std::invalid_argument("timed design: one time per pose (" + std::to_string(points.size()) +
                                 "), got " + std::to_string(times.size()));
   TimedDesign<P> out;
-  if (spec.method == Method::Fit && points.size() > 1) {
+  if (spec.method == Method::kFit && points.size() > 1) {
     out.max_gap = maxGap > 0.0 ? maxGap : defaultMaxGap(times);
     out.ranges = splitAtGaps(times, out.max_gap);
   } else {

@@ -18,7 +18,7 @@ namespace dqm::render {
 
 using Box3 = Eigen::AlignedBox3d;
 
-enum class View { Front, Side, Top, Iso };
+enum class View { kFront, kSide, kTop, kIso };
 /// "front", "side", "top", "iso"; std::nullopt otherwise.
 std::optional<View> parseView(std::string_view name);
 

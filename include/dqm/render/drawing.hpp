@@ -16,11 +16,11 @@ namespace dqm::render {
 
 using Point2d = std::array<double, 2>;
 
-enum class Anchor { Start, Middle, End };  ///< text alignment about its x (SVG text-anchor)
+enum class Anchor { kStart, kMiddle, kEnd };  ///< text alignment about its x (SVG text-anchor)
 
 struct DrawItem {
-  enum class Kind { Polyline, Polygon, Rect, Circle, Text };
-  Kind kind = Kind::Polyline;
+  enum class Kind { kPolyline, kPolygon, kRect, kCircle, kText };
+  Kind kind = Kind::kPolyline;
   std::vector<Point2d>
       points;  ///< Polyline / Polygon vertices; Rect: two corners; Circle/Text: one
   Rgb color = colors::kBlack;
@@ -31,7 +31,7 @@ struct DrawItem {
   // Text
   std::string text;
   double size = 12;  ///< text height (px, of a capital letter)
-  Anchor anchor = Anchor::Start;
+  Anchor anchor = Anchor::kStart;
   bool vertical = false;  ///< rotated 90 degrees counter-clockwise (reads bottom to top)
   bool bold = false;
 };
@@ -47,7 +47,7 @@ struct Drawing {
   void rect(Point2d a, Point2d b, Rgb c, bool filled, double w = 1);
   void circle(Point2d c, double r, Rgb col, bool filled = true);
   void polygon(std::vector<Point2d> pts, Rgb c);
-  void text(Point2d at, std::string s, double size, Rgb c, Anchor a = Anchor::Start,
+  void text(Point2d at, std::string s, double size, Rgb c, Anchor a = Anchor::kStart,
             bool bold = false, bool vertical = false);
   /// Append `other` translated by (dx, dy).
   void place(const Drawing& other, double dx, double dy);

@@ -17,19 +17,19 @@
 namespace dqm::render {
 
 enum class Glyph {
-  None,      ///< trajectory only
-  Frame,     ///< coordinate frame (x blue, y green, z purple); hand poses
-  Object,    ///< the hand object mesh, tinted with the layer colour
-  FrameAndObject,
-  Cylinder,  ///< a limb: cylinder from d along R*(0,-1,0), length limbLength
-  Point,     ///< a joint: sphere at d
+  kNone,      ///< trajectory only
+  kFrame,     ///< coordinate frame (x blue, y green, z purple); hand poses
+  kObject,    ///< the hand object mesh, tinted with the layer colour
+  kFrameAndObject,
+  kCylinder,  ///< a limb: cylinder from d along R*(0,-1,0), length limbLength
+  kPoint,     ///< a joint: sphere at d
 };
 
 struct PoseLayer {
   std::string name;
   std::vector<RigidTransform> poses;
   Rgb color = colors::kContinuous;
-  Glyph glyph = Glyph::Frame;
+  Glyph glyph = Glyph::kFrame;
   bool trajectory = false;  ///< polyline through the translations
   bool glyphs = true;       ///< draw the glyphs (false: trajectory only)
   double limbLength = 0;    ///< cylinder length in W units; 0 = 4 glyph lengths

@@ -61,13 +61,13 @@ Coefficients constraintBasis(const ImageSpacePoint& z);
 /// p1 p6 - p3 p4 + p2 p5 = 0 and 2 p1 p7 + p2 p4 + p3 p5 = 0 (1-based as in the docs).
 std::array<double, 2> quadraticConditions(const Coefficients& p);
 
-enum class DyadType { RR, PR, RP, PP };
+enum class DyadType { kRR, kPR, kRP, kPP };
 const char* toString(DyadType t);
 /// "RR" | "PR" | "RP" | "PP"; throws std::invalid_argument otherwise.
 DyadType parseDyadType(const std::string& s);
 
 struct Dyad {
-  DyadType type = DyadType::RR;
+  DyadType type = DyadType::kRR;
   Vec2 fixed_pivot = Vec2::Zero();   ///< RR, RP (frame W)
   Vec2 moving_pivot = Vec2::Zero();  ///< RR, PR (frame M)
   double length = 0;                 ///< RR: |moving pivot in W - fixed pivot|
@@ -87,7 +87,7 @@ Coefficients dyadCoefficients(const Dyad& d);
 double constraintError(const Dyad& d, const PlanarPose& pose);
 
 struct DyadOptions {
-  std::vector<DyadType> types = {DyadType::RR, DyadType::PR, DyadType::RP, DyadType::PP};
+  std::vector<DyadType> types = {DyadType::kRR, DyadType::kPR, DyadType::kRP, DyadType::kPP};
 };
 
 /// Every real dyad of the given types that the key positions (n >= 5) determine: exact for 5 keys

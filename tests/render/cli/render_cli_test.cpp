@@ -77,7 +77,7 @@ TEST(RenderCli, TrajectoryOfTable31WhereItProjects) {
   Scene s;
   s.layers.push_back({"", poses});
   OrbitCamera cam;
-  frameTightly(cam, drawnBounds(s), View::Front, 400, 300);
+  frameTightly(cam, drawnBounds(s), View::kFront, 400, 300);
   int hits = 0;
   for (std::size_t i = 0; i + 1 < poses.size(); ++i) {
     const auto p = cam.project(0.5 * (poses[i].d + poses[i + 1].d), 400, 300);
@@ -121,7 +121,7 @@ TEST(RenderCli, OverlaidMotionsInSeedColours) {
   Scene s;
   s.layers.push_back({"keys", tablePoses()});
   std::vector<std::vector<RigidTransform>> motions;
-  for (auto method : {motion::Method::Bezier, motion::Method::BSpline}) {
+  for (auto method : {motion::Method::kBezier, motion::Method::kBSpline}) {
     motion::MotionSpec spec;
     spec.method = method;
     spec.degree = 3;
@@ -131,7 +131,7 @@ TEST(RenderCli, OverlaidMotionsInSeedColours) {
     s.layers.push_back({"m", motions.back()});
   }
   OrbitCamera cam;
-  frameTightly(cam, drawnBounds(s), View::Front, 480, 360);
+  frameTightly(cam, drawnBounds(s), View::kFront, 480, 360);
   const Rgb want[2] = {colors::kBezier, colors::kBSplineApprox};
   for (int m = 0; m < 2; ++m) {
     int hits = 0, total = 0;

@@ -54,7 +54,7 @@ TEST(Controller, StartRecordingNeedsTypeSpaceAndParts) {
   EXPECT_FALSE(c.canStartRecording());
   EXPECT_EQ(c.whyCannotRecord(), "choose a type of capture");
   EXPECT_THROW(c.setSpace(capture::Space::kPlanar), std::invalid_argument);
-  c.setCaptureType(CaptureType::Joint);
+  c.setCaptureType(CaptureType::kJoint);
   EXPECT_EQ(c.whyCannotRecord(), "choose planar or spatial");
   c.setSpace(capture::Space::kSpatial);
   EXPECT_EQ(c.whyCannotRecord(), "select at least one joint");
@@ -63,7 +63,7 @@ TEST(Controller, StartRecordingNeedsTypeSpaceAndParts) {
   EXPECT_TRUE(c.canStartRecording());
   c.toggleJoint(capture::Joint::kRightKnee);
   EXPECT_FALSE(c.canStartRecording());
-  c.setCaptureType(CaptureType::Continuous);
+  c.setCaptureType(CaptureType::kContinuous);
   EXPECT_TRUE(c.canStartRecording());
 }
 
@@ -95,7 +95,7 @@ TEST(Controller, KeyPositionCaptureFindsThePauses) {
 TEST(Controller, EditingRowSelectDeleteUndoSelectPositions) {
   Controller c;
   c.loadLandmarks(landmarkFile());
-  c.setCaptureType(CaptureType::Continuous);
+  c.setCaptureType(CaptureType::kContinuous);
   c.setSpace(capture::Space::kPlanar);
   c.recordAll();
   const std::size_t n = c.poseCount();
@@ -157,13 +157,13 @@ TEST(Controller, MotionsFollowKeyPositionsAndParameters) {
   const auto scene = c.motionScene();
   int found = 0;
   for (const auto& l : scene.layers)
-    for (auto t : {MotionType::Screw, MotionType::Bezier, MotionType::BSplineApprox, MotionType::BSplineInterp})
+    for (auto t : {MotionType::kScrew, MotionType::kBezier, MotionType::kBSplineApprox, MotionType::kBSplineInterp})
       if (l.color == motionColor(t) && l.trajectory) ++found;
   EXPECT_EQ(found, 4);
   // Parameters change the motion; so do the key positions.
   auto bspline = [&] {
     for (const auto& m : c.motions())
-      if (m.type == MotionType::BSplineApprox) return m;
+      if (m.type == MotionType::kBSplineApprox) return m;
     return DesignedMotion{};
   };
   const auto before = bspline().samples.at(50);
@@ -203,7 +203,7 @@ TEST(Controller, ExportsEveryKindInSessionAndTrcAndSeedText) {
   EXPECT_THROW(c.runAction("export-motion bezier " + (dir / "x.json").string()), std::invalid_argument);
   // Pose CSV, when this build's io has the CSV writer.
   try {
-    c.exportMotion(MotionType::BSplineApprox, dir / "motion.csv");
+    c.exportMotion(MotionType::kBSplineApprox, dir / "motion.csv");
   } catch (const std::invalid_argument& e) {
     if (std::string(e.what()).find("not built") == std::string::npos) throw;
     return;
@@ -225,7 +225,7 @@ TEST(Controller, ADegreeTheKeysCannotCarryIsRefusedAndSamplesAreAControl) {
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("8 key positions carry degrees 1 ... 7"), std::string::npos) << e.what();
   }
-  EXPECT_FALSE(c.motionChoice(MotionType::BSplineApprox).enabled);  // refused: nothing changed
+  EXPECT_FALSE(c.motionChoice(MotionType::kBSplineApprox).enabled);  // refused: nothing changed
   c.runAction("motion bspline 7");
   ASSERT_EQ(c.motions().size(), 1u);
   EXPECT_TRUE(c.motions()[0].error.empty()) << c.motions()[0].error;
@@ -279,7 +279,7 @@ TEST(Controller, MotionExportsCarryUAndTimeInSeconds) {
   const fs::path dir = tmpDir();
   for (const char* name : {"timed.csv", "timed.json"}) {
     try {
-      c.exportMotion(MotionType::BSplineApprox, dir / name);
+      c.exportMotion(MotionType::kBSplineApprox, dir / name);
     } catch (const std::invalid_argument& e) {
       if (std::string(e.what()).find("not built") != std::string::npos) continue;
       throw;
@@ -346,7 +346,7 @@ TEST(Controller, JointAndLimbCaptureWithTheSelectionFigure) {
   const auto scene = c.motionScene();
   bool wristPoints = false;
   for (const auto& l : scene.layers)
-    wristPoints = wristPoints || (l.glyph == render::Glyph::Point && l.color == render::bodyPartColor("right wrist"));
+    wristPoints = wristPoints || (l.glyph == render::Glyph::kPoint && l.color == render::bodyPartColor("right wrist"));
   EXPECT_TRUE(wristPoints);
   // One file per joint, and the message names them all.
   c.runAction("export-captured " + (tmpDir() / "joints.csv").string());
@@ -364,7 +364,7 @@ TEST(Controller, JointAndLimbCaptureWithTheSelectionFigure) {
   ASSERT_EQ(limbs.trackCount(), 1u);
   const auto ls = limbs.motionScene();
   ASSERT_FALSE(ls.layers.empty());
-  EXPECT_EQ(ls.layers[0].glyph, render::Glyph::Cylinder);
+  EXPECT_EQ(ls.layers[0].glyph, render::Glyph::kCylinder);
   EXPECT_NEAR(ls.layers[0].limbLength, 180, 1e-6);  // mid-shoulder (0,100) to mid-hip (0,-80)
 }
 
@@ -389,8 +389,8 @@ TEST(Controller, SessionRoundTrip) {
   EXPECT_TRUE(b.view.white);
   EXPECT_EQ(b.view.density, 40);
   EXPECT_EQ(b.selectedPose(), 12);
-  EXPECT_TRUE(b.motionChoice(MotionType::Bezier).enabled);
-  EXPECT_EQ(b.motionChoice(MotionType::BSplineInterp).param, motion::Parametrization::Chord);
+  EXPECT_TRUE(b.motionChoice(MotionType::kBezier).enabled);
+  EXPECT_EQ(b.motionChoice(MotionType::kBSplineInterp).param, motion::Parametrization::kChord);
   ASSERT_EQ(b.motions().size(), a.motions().size());
   for (std::size_t m = 0; m < a.motions().size(); ++m)
     EXPECT_LT(poseDistance(a.motions()[m].samples[33], b.motions()[m].samples[33], 100), 1e-6);
@@ -553,7 +553,7 @@ TEST(ControllerJournal, RecoversAKeyPositionRecordingAfterTheControllerIsDropped
     ASSERT_TRUE(again.pendingRecovery());
     EXPECT_EQ(again.pendingRecovery()->frames, crashAt);
   }
-  EXPECT_EQ(c.captureType(), CaptureType::KeyPosition);  // the journaled settings are back
+  EXPECT_EQ(c.captureType(), CaptureType::kKeyPosition);  // the journaled settings are back
   EXPECT_EQ(c.space(), capture::Space::kSpatial);
   ASSERT_NE(c.capture(), nullptr);
   expectSamePoses(*c.capture(), *truth.capture());
@@ -731,7 +731,7 @@ TEST(ControllerJournal, RecoversACrashImageWithATornTail) {
     EXPECT_EQ(after.pendingRecovery()->tail, "torn");
     EXPECT_EQ(after.pendingRecovery()->frames, frames);
       after.recover();
-    EXPECT_EQ(after.captureType(), CaptureType::Joint);
+    EXPECT_EQ(after.captureType(), CaptureType::kJoint);
     EXPECT_TRUE(after.jointSelected(capture::Joint::kRightWrist));
     EXPECT_TRUE(after.jointSelected(capture::Joint::kLeftKnee));
     expectSamePoses(*after.capture(), *truth.capture());
@@ -892,12 +892,12 @@ void writeText(const fs::path& p, const std::string& text) { std::ofstream(p) <<
 
 TEST(ControllerCameraFrame, FrameFovAndCalibrationCommands) {
   Controller c;
-  EXPECT_EQ(c.frameSetting(), FrameSetting::Auto);
+  EXPECT_EQ(c.frameSetting(), FrameSetting::kAuto);
   EXPECT_DOUBLE_EQ(c.fov(), capture::kDefaultHorizontalFovDeg);
   c.runAction("frame camera");
-  EXPECT_EQ(c.frameSetting(), FrameSetting::Camera);
+  EXPECT_EQ(c.frameSetting(), FrameSetting::kCamera);
   c.runAction("frame pixels");
-  EXPECT_EQ(c.frameSetting(), FrameSetting::Pixels);
+  EXPECT_EQ(c.frameSetting(), FrameSetting::kPixels);
   c.runAction("frame auto");
   EXPECT_THROW(c.runAction("frame metres"), std::invalid_argument);
   EXPECT_THROW(c.runAction("fov 0"), std::invalid_argument);

@@ -131,7 +131,7 @@ TEST(ControllerExportBody, ARecordingFromALiveSourceKeepsItsLandmarkFramesForThe
   const auto frames = io::readLandmarksJsonl(kArm.string());
   Controller c;
   c.setLiveSource(kArm.string(), 4);
-  c.setCaptureType(CaptureType::KeyPosition);
+  c.setCaptureType(CaptureType::kKeyPosition);
   c.setSpace(capture::Space::kSpatial);
   c.pushFrame(frames.front());  // before the recording: not part of it
   c.startRecording(false);
@@ -203,7 +203,7 @@ TEST(ControllerExportBody, TheSegmentShownIsTheSegmentExported) {
   io::writeLandmarksJsonl(two.string(), frames);
   Controller c;
   c.loadLandmarks(two);
-  c.setCaptureType(CaptureType::Joint);
+  c.setCaptureType(CaptureType::kJoint);
   c.setSpace(capture::Space::kSpatial);
   c.toggleJoint(capture::Joint::kRightWrist);
   c.recordAll();
@@ -225,7 +225,7 @@ TEST(ControllerExportBody, TheSegmentShownIsTheSegmentExported) {
 TEST(ControllerExportBody, RecordAllOfTheLandmarkFileIsTheFileItself) {
   Controller c;
   c.loadLandmarks(kArm);
-  c.setCaptureType(CaptureType::Joint);
+  c.setCaptureType(CaptureType::kJoint);
   c.setSpace(capture::Space::kSpatial);
   c.toggleJoint(capture::Joint::kRightWrist);
   c.recordAll();
@@ -264,7 +264,7 @@ TEST(ControllerExportBody, WhatTheDataCannotFillIsRefusedNamingItAndNothingIsWri
     ASSERT_TRUE(hands[10].right_hand.has_value());
     Controller c;
     c.setLandmarks(hands, "hands.jsonl");
-    c.setCaptureType(CaptureType::KeyPosition);
+    c.setCaptureType(CaptureType::kKeyPosition);
     c.setSpace(capture::Space::kSpatial);
     c.recordAll();
     for (const char* f : {"keep.bvh", "hands.trc", "hands.mot"}) {

@@ -105,7 +105,7 @@ TEST(LiveSource, PlaysAVideoFileInTimeOrder) {
   EXPECT_EQ(st.trackerProblem, "tracking off");
   EXPECT_NE(st.line().find("video vtest.avi"), std::string::npos) << st.line();
   s.close();
-  EXPECT_EQ(s.status().state, LiveState::Closed);
+  EXPECT_EQ(s.status().state, LiveState::kClosed);
   EXPECT_FALSE(s.active());
 }
 
@@ -119,7 +119,7 @@ TEST(LiveSource, PauseAndStepDeliverExactlyTheFramesAskedFor) {
   const long before = s.status().delivered;
   std::this_thread::sleep_for(100ms);
   EXPECT_TRUE(s.take().empty());
-  EXPECT_EQ(s.status().state, LiveState::Paused);
+  EXPECT_EQ(s.status().state, LiveState::kPaused);
   for (int k = 0; k < 3; ++k) s.step();
   const auto stepped = collect(s, 3);
   ASSERT_EQ(stepped.size(), 3u);
@@ -129,7 +129,7 @@ TEST(LiveSource, PauseAndStepDeliverExactlyTheFramesAskedFor) {
   EXPECT_EQ(stepped[1].landmarks.frame, stepped[0].landmarks.frame + 1);
   EXPECT_NE(s.status().line().find("paused"), std::string::npos);
   s.setPaused(false);
-  EXPECT_TRUE(waitFor(s, LiveState::Ended));
+  EXPECT_TRUE(waitFor(s, LiveState::kEnded));
   EXPECT_EQ(s.status().delivered, 40);
   EXPECT_NE(s.status().line().find("40/40 ended"), std::string::npos) << s.status().line();
 }
@@ -150,7 +150,7 @@ TEST(LiveSource, LoopStartsAgainWithTheClockRunningOn) {
   EXPECT_GT(cv::mean(frames[static_cast<std::size_t>(n - 1)].bgr)[0], 100);
   EXPECT_NEAR(frames[static_cast<std::size_t>(n)].landmarks.t - frames[static_cast<std::size_t>(n - 1)].landmarks.t, 0.1, 1e-9);
   s.setLoop(false);
-  EXPECT_TRUE(waitFor(s, LiveState::Ended));
+  EXPECT_TRUE(waitFor(s, LiveState::kEnded));
   // Turning loop on at the end plays it again.
   s.setLoop(true);
   EXPECT_GE(collect(s, 2).size(), 2u);
@@ -162,8 +162,8 @@ TEST(LiveSource, ATruncatedVideoIsReportedLostAndAnotherSourceOpens) {
   ASSERT_EQ(std::system(("head -c 2000000 " + kVtest + " > " + cut.string()).c_str()), 0);
   LiveSource s(fast());
   s.open(cut.string());
-  const auto frames = collect(s, 100000, LiveState::Lost);
-  ASSERT_EQ(s.status().state, LiveState::Lost) << s.status().line();
+  const auto frames = collect(s, 100000, LiveState::kLost);
+  ASSERT_EQ(s.status().state, LiveState::kLost) << s.status().line();
   EXPECT_GT(frames.size(), 10u);
   EXPECT_LT(frames.size(), 795u);
   const LiveStatus st = s.status();
@@ -178,16 +178,16 @@ TEST(LiveSource, ATruncatedVideoIsReportedLostAndAnotherSourceOpens) {
   // ... and another source opens as usual.
   s.open(shortVideo(5).string());
   EXPECT_EQ(collect(s, 5).size(), 5u);
-  EXPECT_TRUE(waitFor(s, LiveState::Ended));
+  EXPECT_TRUE(waitFor(s, LiveState::kEnded));
 }
 
 TEST(LiveSource, MissingInputsAreLostNotThrown) {
   LiveSource s(fast());
   s.open((tmpDir() / "no-such-video.avi").string());
-  EXPECT_TRUE(waitFor(s, LiveState::Lost));
+  EXPECT_TRUE(waitFor(s, LiveState::kLost));
   EXPECT_NE(s.status().error.find("cannot open it"), std::string::npos) << s.status().error;
   s.open("/dev/video99");
-  EXPECT_TRUE(waitFor(s, LiveState::Lost));
+  EXPECT_TRUE(waitFor(s, LiveState::kLost));
   EXPECT_NE(s.status().error.find("cannot open"), std::string::npos) << s.status().error;
   LiveSource never(fast());
   EXPECT_THROW(never.reconnect(), std::invalid_argument);

@@ -323,7 +323,7 @@ TEST(StudioApp, SigkillMidRecordingIsRecoveredAtTheNextStart) {
   ASSERT_GE(lastFrame, 74);
   ASSERT_TRUE(fs::exists(journal));
   const io::JournalReplay rep = io::replayJournal(journal);
-  EXPECT_NE(rep.tail, io::JournalTail::Closed);
+  EXPECT_NE(rep.tail, io::JournalTail::kClosed);
   const auto frames = rep.frames();
   ASSERT_FALSE(frames.empty());
   for (std::size_t k = 0; k < frames.size(); ++k) EXPECT_EQ(frames[k].frame, frames[0].frame + static_cast<std::int64_t>(k));
