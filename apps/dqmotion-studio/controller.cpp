@@ -13,6 +13,7 @@
 
 #include "dqm/io/calibration_file.hpp"
 #include "dqm/io/convert.hpp"
+#include "dqm/io/design.hpp"
 #include "dqm/io/error.hpp"
 #include "dqm/io/formats.hpp"
 #include "dqm/io/journal.hpp"
@@ -96,29 +97,9 @@ std::string degreeRefusal(int degree, std::size_t keys) {
          " key positions carry degrees 1 ... " + std::to_string(keys - 1);
 }
 
-/// The samples' u = k/(N-1) and, when the poses' times increase, t = the motion's map u -> t
-/// through them (TimeMap, motion.hpp; issue 13 item 2 as the CLI's design does).
-template <class M>
-void withTimes(M& m, const std::vector<capture::PoseSample>& src, std::size_t samples, bool timedSource,
-               DesignedMotion& d) {
-  std::vector<double> times;
-  bool increasing = timedSource;
-  for (const auto& s : src) {
-    increasing = increasing && std::isfinite(s.t) && (times.empty() || s.t >= times.back());
-    times.push_back(s.t);
-  }
-  increasing = increasing && times.size() >= 2 && times.back() > times.front();
-  if (increasing) {
-    try {
-      m.setTimes(times);
-    } catch (const std::invalid_argument&) {  // a design without one parameter per pose: no t
-    }
-  }
-  for (std::size_t k = 0; k < samples; ++k) {
-    const double u = k == 0 ? 0.0 : double(k) / double(samples - 1);  // as MotionT::sample
-    d.u.push_back(u);
-    if (!m.time().empty()) d.t.push_back(m.time().t(u));
-  }
+/// A part's kind as io's tracks name it ("hand", "joint", "limb").
+std::string kindName(PartKind k) {
+  return k == PartKind::kHand ? "hand" : k == PartKind::kLimb ? "limb" : "joint";
 }
 
 motion::Method methodOf(MotionType t) {
@@ -1289,29 +1270,26 @@ void Controller::recompute() const {
         if ((type == MotionType::kBSplineApprox || type == MotionType::kBSplineInterp) &&
             static_cast<std::size_t>(std::max(1, choice.degree)) + 1 > src.size())
           throw std::invalid_argument(degreeRefusal(choice.degree, src.size()));
-        if (track.part.kind == PartKind::kJoint) {
-          std::vector<Vec3> pts;
-          for (const auto& s : src) pts.push_back(translation(s.pose));
-          auto m = motion::designTrajectory(pts, spec);
-          withTimes(m, src, spec.samples, timed, d);
-          if (type != MotionType::kScrew && type != MotionType::kBezier)
-            d.label += " p=" + std::to_string(m.info().degree);
-          for (const auto& p : m.sample(spec.samples)) {
-            RigidTransform T;
-            T.d = p;
-            d.poses.push_back(T);
-            d.samples.push_back(dualQuatFromRigid(T));
-          }
-        } else {
-          std::vector<DualQuaternion> keys;
-          for (const auto& s : src) keys.push_back(s.pose);
-          auto m = motion::designMotion(keys, spec);
-          withTimes(m, src, spec.samples, timed, d);
-          if (type != MotionType::kScrew && type != MotionType::kBezier)
-            d.label += " p=" + std::to_string(m.info().degree);
-          d.samples = m.sample(spec.samples);
-          d.poses = render::toRigid(d.samples);
+        // the one design step (io/design.hpp): joints on their points, the rest on their poses,
+        // sampled at u = k/(N-1) with t through the keys' (a fit: its data's) times
+        io::PoseTrack in;
+        in.name = capture::name(track.part);
+        in.kind = kindName(track.part.kind);
+        for (const auto& s : src) {
+          in.poses.emplace_back(s.pose);
+          in.t.push_back(s.t);
         }
+        io::DesignRequest request;
+        request.spec = spec;
+        request.samples = spec.samples;
+        request.sampling = io::Sampling::kEvenInU;
+        request.timed = timed;
+        io::TrackDesign designed = io::designTrack(in, request);
+        d.label = in.name + " " + io::motionLegend(spec.method, designed.info.degree);
+        for (const auto& q : designed.track.poses) d.samples.push_back(*q);
+        d.poses = render::toRigid(d.samples);
+        d.u = std::move(designed.track.u);
+        d.t = std::move(designed.track.t);
       } catch (const std::exception& e) {
         d.error = e.what();
         d.poses.clear();
@@ -1664,7 +1642,7 @@ io::PoseTrack Controller::motionTrack(const DesignedMotion& m) const {
   io::PoseTrack pt;
   pt.name = m.label;
   pt.part = capture::slug(track.part);
-  pt.kind = track.part.kind == PartKind::kHand ? "hand" : track.part.kind == PartKind::kLimb ? "limb" : "joint";
+  pt.kind = kindName(track.part.kind);
   pt.space = std::string(capture::toString(capture_->mode.space));
   pt.what = std::string("motion: ") + toString(m.type) +
             (m.type == MotionType::kScrew || m.type == MotionType::kBezier ? "" : " degree " + std::to_string(choice.degree)) +

@@ -27,6 +27,7 @@
 #include "dqm/render/renderer.hpp"
 #include "dqm/render/scene.hpp"
 #if DQM_HAVE_MOTION
+#include "dqm/io/design.hpp"
 #include "dqm/motion/motion.hpp"
 #endif
 #if DQM_HAVE_CAPTURE
@@ -336,21 +337,24 @@ Built build(const Options& o) {
       } else if (r.param != "uniform") {
         throw std::invalid_argument("--motion: unknown parametrisation '" + r.param + "'");
       }
+      // The one design step (io/design.hpp): joints on their points, the rest on their poses.
       // Timed input (seconds, non-decreasing): the motion carries its map u <-> t and is sampled
       // evenly over the input's time span, so captured and designed curves share the t axis (a
-      // fit is split at gaps: a NaN time between pieces breaks the plotted line).
-      bool timed = !part.t.empty();
-      for (std::size_t k = 1; timed && k < part.t.size(); ++k) timed = part.t[k] >= part.t[k - 1];
-      timed = timed && part.t.size() > 1 && part.t.back() > part.t.front();
-      motion::TimedDesign<DualQuaternion> td;
-      if (timed) {
-        td = motion::designTimed<DualQuaternion>(part.poses, part.t, spec);
-      } else {
-        td.pieces.push_back(motion::designMotion(part.poses, spec));
-        td.info = td.pieces.front().info();
-      }
-      const motion::Motion& m = td.pieces.front();
-      for (const auto& note : td.info.notes)
+      // fit is split at gaps: a NaN time between pieces breaks the plotted line). Untimed: at
+      // u = k/(N-1), and t holds u.
+      io::PoseTrack in;
+      in.name = part.label;
+      in.kind = part.kind == PartKind::kJoint ? "joint" : part.kind == PartKind::kLimb ? "limb" : "hand";
+      for (const auto& q : part.poses) in.poses.emplace_back(q);
+      in.t = part.t;
+      const bool timed = !io::poseTimes(in).empty() && part.t.size() > 1;
+      io::DesignRequest request;
+      request.spec = spec;
+      request.samples = static_cast<std::size_t>(o.samples);
+      request.sampling = timed ? io::Sampling::kEvenInTime : io::Sampling::kEvenInU;
+      request.timed = timed;
+      const io::TrackDesign des = io::designTrack(in, request);
+      for (const auto& note : des.info.notes)
         spdlog::info(text("dqmotion render: ", part.label, " ", r.method, ": ", note));
       InputPart designed;
       // "right knee bezier" (not "right knee key positions bezier")
@@ -358,32 +362,30 @@ Built build(const Options& o) {
       std::string base = part.label;
       if (base.size() > keysSuffix.size() && lower(base).compare(base.size() - keysSuffix.size(), keysSuffix.size(), keysSuffix) == 0)
         base.resize(base.size() - keysSuffix.size());
-      designed.label = base + " " + r.method +
-                       (spec.method == motion::Method::kScrew || spec.method == motion::Method::kBezier
-                            ? ""
-                            : " p=" + std::to_string(m.info().degree));
+      designed.label = base + " " + io::motionLegend(spec.method, des.info.degree);
       designed.kind = part.kind;
       designed.isMotion = true;
       designed.color = colorOfMethod(r.method);
       if (timed) {
-        const double t0 = td.start(), t1 = td.end();
-        const motion::Motion* last = nullptr;
-        for (int k = 0; k < o.samples; ++k) {
-          const double t = o.samples > 1 ? (k + 1 == o.samples ? t1 : t0 + (t1 - t0) * k / (o.samples - 1)) : t0;
-          const motion::Motion* piece = td.at(t);
-          if (!piece) continue;
-          if (last && piece != last) {  // a gap between pieces: break the plotted line
+        bool gap = false;  // a gap between a fit's pieces: a repeated pose at NaN t breaks the line
+        for (std::size_t k = 0; k < des.track.poses.size(); ++k) {
+          const auto& q = des.track.poses[k];
+          if (!q) {
+            gap = true;
+            continue;
+          }
+          const bool newPiece = k > 0 && des.track.u[k] < des.track.u[k - 1];
+          if ((gap || newPiece) && !designed.poses.empty()) {
             designed.poses.push_back(designed.poses.back());
             designed.t.push_back(std::nan(""));
           }
-          last = piece;
-          designed.poses.push_back(piece->evaluate(piece->time().u(t)));
-          designed.t.push_back(t);
+          gap = false;
+          designed.poses.push_back(*q);
+          designed.t.push_back(des.track.t[k]);
         }
       } else {
-        designed.poses = m.sample(static_cast<std::size_t>(o.samples));
-        for (int k = 0; k < o.samples; ++k)
-          designed.t.push_back(o.samples > 1 ? double(k) / (o.samples - 1) : 0.0);
+        for (const auto& q : des.track.poses) designed.poses.push_back(*q);
+        designed.t = des.track.u;
         designed.untimed = true;
       }
       render::PoseLayer ml = layer;

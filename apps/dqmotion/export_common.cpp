@@ -19,6 +19,7 @@
 #include "interrupt.hpp"
 
 #if DQM_HAVE_MOTION
+#include "dqm/io/design.hpp"
 #include "dqm/motion/motion.hpp"
 #endif
 
@@ -92,119 +93,16 @@ motion::MotionSpec specOf(const std::string& method, int degree, const std::stri
   return s;
 }
 
-/// The times of a track's present poses (seconds), or empty where any is missing or they decrease.
-std::vector<double> timesOf(const io::PoseTrack& in) {
-  std::vector<double> t;
-  if (in.motion || in.t.size() != in.poses.size()) return t;
-  for (std::size_t i = 0; i < in.poses.size(); ++i) {
-    if (!in.poses[i]) continue;
-    if (!std::isfinite(in.t[i]) || (!t.empty() && in.t[i] < t.back())) return {};
-    t.push_back(in.t[i]);
-  }
-  if (t.size() > 1 && !(t.back() > t.front())) return {};  // one instant: no duration to keep
-  return t;
-}
-
-template <class P>
-void sampleDesign(const motion::TimedDesign<P>& td, bool timed, std::size_t N, double rate,
-                  io::PoseTrack& out, const std::function<DualQuaternion(const P&)>& pose) {
-  if (!timed) {  // no times: u = k/(N-1) on the one motion
-    const auto& m = td.pieces.front();
-    for (std::size_t k = 0; k < N; ++k) {
-      const double u = N > 1 ? static_cast<double>(k) / static_cast<double>(N - 1) : 0.0;
-      out.u.push_back(u);
-      out.poses.emplace_back(pose(m.evaluate(u)));
-    }
-    return;
-  }
-  // evenly in time over the poses' own span: t0 + k/rate, or N samples (both ends included)
-  const double t0 = td.start(), t1 = td.end(), span = t1 - t0;
-  if (rate > 0) N = static_cast<std::size_t>(std::floor(span * rate + 1e-9)) + 1;
-  for (std::size_t k = 0; k < N; ++k) {
-    const double t = rate > 0 ? t0 + static_cast<double>(k) / rate
-                   : N > 1   ? (k + 1 == N ? t1 : t0 + span * static_cast<double>(k) / static_cast<double>(N - 1))
-                             : t0;
-    out.t.push_back(t);
-    if (const auto* m = td.at(t)) {
-      const double u = m->time().u(t);
-      out.u.push_back(u);
-      out.poses.emplace_back(pose(m->evaluate(u)));
-    } else {  // a gap of a fit: nothing is fitted across it
-      out.u.push_back(std::nan(""));
-      out.poses.emplace_back(std::nullopt);
-    }
-  }
-  out.fps = rate > 0 ? rate : (N > 1 && span > 0 ? static_cast<double>(N - 1) / span : 0.0);
-}
-
-/// Design through a track's poses (joints: on their points, design §3) and sample N times (or at
-/// `rate` Hz) over the poses' time span; the motion's t is seconds, u its parameter.
+/// The one design step (io/design.hpp), its notes added to `notes`.
 io::PoseTrack designTrack(const io::PoseTrack& in, const motion::MotionSpec& spec, std::size_t N,
-                          std::vector<std::string>& notes, const std::string& label, double rate = 0) {
-  const auto keys = in.presentPoses();
-  if (keys.empty()) throw std::invalid_argument("track '" + in.name + "' has no poses");
-  io::PoseTrack out;
-  out.name = in.name + " " + label;
-  out.part = in.part;
-  out.kind = in.kind;
-  out.space = in.space;
-  out.source = in.source;
-  out.motion = true;
-  out.what = "motion: " + label + " from " + std::to_string(keys.size()) + " " +
-             (in.key_positions ? "key positions" : "poses") + " of " + in.name;
-  const std::vector<double> times = timesOf(in);
-  const bool timed = !times.empty();
-  motion::DesignInfo info;
-  std::size_t pieces = 1;
-  if (in.kind == "joint") {
-    std::vector<Vec3> pts;
-    for (const auto& q : keys) pts.push_back(translation(q));
-    motion::TimedDesign<Vec3> td;
-    if (timed) {
-      td = motion::designTimed<Vec3>(pts, times, spec);
-    } else {
-      td.pieces.push_back(motion::designTrajectory(pts, spec));
-      td.info = td.pieces.front().info();
-    }
-    info = td.info;
-    pieces = td.pieces.size();
-    sampleDesign<Vec3>(td, timed, N, rate, out, [](const Vec3& p) {
-      return dualQuatFromRotationTranslation(Quaternion::identity(), p);
-    });
-  } else {
-    motion::TimedDesign<DualQuaternion> td;
-    if (timed) {
-      td = motion::designTimed<DualQuaternion>(keys, times, spec);
-    } else {
-      td.pieces.push_back(motion::designMotion(keys, spec));
-      td.info = td.pieces.front().info();
-    }
-    info = td.info;
-    pieces = td.pieces.size();
-    sampleDesign<DualQuaternion>(td, timed, N, rate, out, [](const DualQuaternion& q) { return q; });
-  }
-  if (spec.method == motion::Method::kFit) {  // the dense error (DesignInfo::fit_max_error), stated
-    char buf[160];
-    std::snprintf(buf, sizeof buf, "; %zu control poses in %zu piece(s), fit max distance %.4g (dense)",
-                  info.controls, pieces, info.fit_max_error);
-    out.what += buf;
-  }
-  if (!timed) notes.push_back(in.name + " " + label + ": the poses have no times: written on u in [0,1] only");
-  for (const auto& n : info.notes) notes.push_back(in.name + " " + label + ": " + n);
-  if (info.degree_clamped && info.notes.empty())
-    notes.push_back(in.name + " " + label + ": degree lowered to " + std::to_string(info.degree) +
-                    " for " + std::to_string(keys.size()) + " poses");
-  return out;
-}
-
-std::string labelOf(const motion::MotionSpec& s) {
-  std::string l = motion::toString(s.method);
-  if (s.method == motion::Method::kBSpline || s.method == motion::Method::kInterpolate ||
-      s.method == motion::Method::kFit)
-    l += "-p" + std::to_string(s.degree);
-  if (s.method == motion::Method::kInterpolate || s.method == motion::Method::kFit)
-    l += std::string("-") + motion::toString(s.param);
-  return l;
+                          std::vector<std::string>& notes, double rate = 0) {
+  io::DesignRequest r;
+  r.spec = spec;
+  r.samples = N;
+  r.rate = rate;
+  io::TrackDesign d = io::designTrack(in, r);
+  notes.insert(notes.end(), d.notes.begin(), d.notes.end());
+  return std::move(d.track);
 }
 
 }  // namespace
@@ -215,7 +113,7 @@ std::vector<std::string> resampleTracks(io::TrackSet& set, const ResampleArgs& a
   const auto spec = specOf(a.method, a.degree, a.param, a.controls, a.tolerance,
                            a.radius > 0 ? a.radius : set.distanceRadius(), a.smoothing);
   const std::size_t N = a.samples > 0 ? a.samples : 100;
-  for (auto& t : set.tracks) t = designTrack(t, spec, N, notes, labelOf(spec), a.rate);
+  for (auto& t : set.tracks) t = designTrack(t, spec, N, notes, a.rate);
   return notes;
 }
 
@@ -234,7 +132,7 @@ std::vector<std::string> addKeyPositionMotions(io::TrackSet& set, const Resample
       continue;
     }
     try {
-      designed.push_back(designTrack(t, spec, N, notes, labelOf(spec), a.rate));
+      designed.push_back(designTrack(t, spec, N, notes, a.rate));
     } catch (const std::exception& e) {
       notes.push_back(t.name + ": no motion (" + e.what() + ")");
     }
@@ -258,9 +156,9 @@ std::vector<DesignedMotion> designEveryMotion(const io::PoseTrack& keys, const i
   auto run = [&](const Job& j, const io::PoseTrack& data, std::size_t controls) {
     DesignedMotion d;
     const auto spec = specOf(j.method, j.degree, j.param, controls, 0.05, radius);
-    const std::string label = labelOf(spec);
+    const std::string label = io::motionLabel(spec);
     try {
-      d.samples = designTrack(data, spec, samples, d.notes, label);
+      d.samples = designTrack(data, spec, samples, d.notes);
     } catch (const std::exception& e) {
       failures.push_back(data.name + " " + label + ": " + e.what());
       return;

@@ -1,0 +1,163 @@
+// One design step: a track's poses -> the sampled motion through them (design.hpp).
+#include "dqm/io/design.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <functional>
+#include <stdexcept>
+
+#include "dqm/geometry/dual_quaternion.hpp"
+
+namespace dqm::io {
+
+namespace {
+
+DualQuaternion atPoint(const Vec3& p) {
+  return dualQuatFromRotationTranslation(Quaternion::identity(), p);
+}
+
+/// kEvenInTime on a timed design: evenly in time over the poses' own span, t0 + k/rate or N
+/// samples (both ends included); a gap between a fit's pieces is an empty pose and u NaN.
+template <class P>
+void sampleInTime(const motion::TimedDesign<P>& td, std::size_t N, double rate, PoseTrack& out,
+                  const std::function<DualQuaternion(const P&)>& pose) {
+  const double t0 = td.start(), t1 = td.end(), span = t1 - t0;
+  if (rate > 0) N = static_cast<std::size_t>(std::floor(span * rate + 1e-9)) + 1;
+  for (std::size_t k = 0; k < N; ++k) {
+    const double t =
+        rate > 0 ? t0 + static_cast<double>(k) / rate
+        : N > 1  ? (k + 1 == N ? t1 : t0 + span * static_cast<double>(k) / static_cast<double>(N - 1))
+                 : t0;
+    out.t.push_back(t);
+    if (const auto* m = td.at(t)) {
+      const double u = m->time().u(t);
+      out.u.push_back(u);
+      out.poses.emplace_back(pose(m->evaluate(u)));
+    } else {  // a gap of a fit: nothing is fitted across it
+      out.u.push_back(std::nan(""));
+      out.poses.emplace_back(std::nullopt);
+    }
+  }
+  out.fps = rate > 0 ? rate : (N > 1 && span > 0 ? static_cast<double>(N - 1) / span : 0.0);
+}
+
+/// One motion at u = k/(N-1) (as MotionT::sample), t through its time map when it has one.
+template <class P>
+void sampleInU(const motion::MotionT<P>& m, std::size_t N, PoseTrack& out,
+               const std::function<DualQuaternion(const P&)>& pose) {
+  for (const P& p : m.sample(N)) out.poses.emplace_back(pose(p));
+  for (std::size_t k = 0; k < N; ++k) {
+    const double u = k == 0 ? 0.0 : static_cast<double>(k) / static_cast<double>(N - 1);
+    out.u.push_back(u);
+    if (!m.time().empty()) out.t.push_back(m.time().t(u));
+  }
+}
+
+template <class P>
+void design(const std::vector<P>& data, const std::vector<double>& times, const DesignRequest& r,
+            const std::function<motion::MotionT<P>(const std::vector<P>&)>& one,
+            const std::function<DualQuaternion(const P&)>& pose, TrackDesign& d) {
+  const std::size_t N = r.samples;
+  if (r.sampling == Sampling::kEvenInU) {
+    motion::MotionT<P> m = one(data);
+    if (times.size() >= 2) {
+      try {
+        m.setTimes(times);
+      } catch (const std::invalid_argument&) {  // a design without one parameter per pose: no t
+      }
+    }
+    d.info = m.info();
+    sampleInU<P>(m, N, d.track, pose);
+    return;
+  }
+  if (times.empty()) {  // no times: u = k/(N-1) on the one motion
+    const motion::MotionT<P> m = one(data);
+    d.info = m.info();
+    for (std::size_t k = 0; k < N; ++k) {
+      const double u = N > 1 ? static_cast<double>(k) / static_cast<double>(N - 1) : 0.0;
+      d.track.u.push_back(u);
+      d.track.poses.emplace_back(pose(m.evaluate(u)));
+    }
+    return;
+  }
+  const motion::TimedDesign<P> td = motion::designTimed<P>(data, times, r.spec);
+  d.info = td.info;
+  d.pieces = td.pieces.size();
+  sampleInTime<P>(td, N, r.rate, d.track, pose);
+}
+
+}  // namespace
+
+std::string motionLabel(const motion::MotionSpec& s) {
+  std::string l = motion::toString(s.method);
+  if (s.method == motion::Method::kBSpline || s.method == motion::Method::kInterpolate ||
+      s.method == motion::Method::kFit)
+    l += "-p" + std::to_string(s.degree);
+  if (s.method == motion::Method::kInterpolate || s.method == motion::Method::kFit)
+    l += std::string("-") + motion::toString(s.param);
+  return l;
+}
+
+std::string motionLegend(motion::Method method, std::size_t degree_used) {
+  std::string l = motion::toString(method);
+  if (method != motion::Method::kScrew && method != motion::Method::kBezier)
+    l += " p=" + std::to_string(degree_used);
+  return l;
+}
+
+std::vector<double> poseTimes(const PoseTrack& in) {
+  std::vector<double> t;
+  if (in.motion || in.t.size() != in.poses.size()) return t;
+  for (std::size_t i = 0; i < in.poses.size(); ++i) {
+    if (!in.poses[i]) continue;
+    if (!std::isfinite(in.t[i]) || (!t.empty() && in.t[i] < t.back())) return {};
+    t.push_back(in.t[i]);
+  }
+  if (t.size() > 1 && !(t.back() > t.front())) return {};  // one instant: no duration to keep
+  return t;
+}
+
+TrackDesign designTrack(const PoseTrack& in, const DesignRequest& r) {
+  const auto keys = in.presentPoses();
+  if (keys.empty()) throw std::invalid_argument("track '" + in.name + "' has no poses");
+  if (r.samples < 1) throw std::invalid_argument("designTrack: at least one sample");
+  TrackDesign d;
+  d.label = motionLabel(r.spec);
+  PoseTrack& out = d.track;
+  out.name = in.name + " " + d.label;
+  out.part = in.part;
+  out.kind = in.kind;
+  out.space = in.space;
+  out.source = in.source;
+  out.motion = true;
+  out.what = "motion: " + d.label + " from " + std::to_string(keys.size()) + " " +
+             (in.key_positions ? "key positions" : "poses") + " of " + in.name;
+  const std::vector<double> times = r.timed ? poseTimes(in) : std::vector<double>{};
+  if (in.kind == "joint") {  // a joint is a point: its trajectory (design §3)
+    std::vector<Vec3> pts;
+    for (const auto& q : keys) pts.push_back(translation(q));
+    design<Vec3>(
+        pts, times, r, [&](const std::vector<Vec3>& p) { return motion::designTrajectory(p, r.spec); },
+        atPoint, d);
+  } else {
+    design<DualQuaternion>(
+        keys, times, r,
+        [&](const std::vector<DualQuaternion>& k) { return motion::designMotion(k, r.spec); },
+        [](const DualQuaternion& q) { return q; }, d);
+  }
+  if (r.spec.method == motion::Method::kFit) {  // the dense error (DesignInfo::fit_max_error), stated
+    char buf[160];
+    std::snprintf(buf, sizeof buf, "; %zu control poses in %zu piece(s), fit max distance %.4g (dense)",
+                  d.info.controls, d.pieces, d.info.fit_max_error);
+    out.what += buf;
+  }
+  const std::string who = in.name + " " + d.label + ": ";
+  if (times.empty()) d.notes.push_back(who + "the poses have no times: written on u in [0,1] only");
+  for (const auto& n : d.info.notes) d.notes.push_back(who + n);
+  if (d.info.degree_clamped && d.info.notes.empty())
+    d.notes.push_back(who + "degree lowered to " + std::to_string(d.info.degree) + " for " +
+                      std::to_string(keys.size()) + " poses");
+  return d;
+}
+
+}  // namespace dqm::io
