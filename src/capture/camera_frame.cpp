@@ -63,18 +63,30 @@ double weight(const Problem& pb, double e) {
   return 1.0;
 }
 
-Vec2 residual(const Problem& pb, const Vec3& pc, std::size_t i) {
-  // Pinhole projection x = X/Z, y = Y/Z on normalised coordinates (H&Z eqn 6.1), in pixels.
-  return {pb.fx * (pc.x() / pc.z() - pb.m[i].x()), pb.fy * (pc.y() / pc.z() - pb.m[i].y())};
+// p_c = R p + t, written out: the sums of the matrix product in its order ((r0 p0 + r1 p1) + r2 p2)
+// then + t, kept in registers (cost() and refine() run it for every point of every trial, most of
+// a sanitized `dqmotion run` when it was an Eigen expression).
+struct Point3 {
+  double x, y, z;
+};
+Point3 apply(const Pose& T, const Vec3& p) {
+  const Mat3& R = T.R;
+  const double px = p.x(), py = p.y(), pz = p.z();
+  return {R(0, 0) * px + R(0, 1) * py + R(0, 2) * pz + T.t.x(),
+          R(1, 0) * px + R(1, 1) * py + R(1, 2) * pz + T.t.y(),
+          R(2, 0) * px + R(2, 1) * py + R(2, 2) * pz + T.t.z()};
 }
 
 // Total robust cost; +inf when a point is at or behind the camera or anything is non-finite.
 double cost(const Problem& pb, const Pose& T) {
   double c = 0;
   for (std::size_t i = 0; i < pb.P.size(); ++i) {
-    const Vec3 pc = T.R * pb.P[i] + T.t;
-    if (!(pc.z() > kMinDepth)) return kInf;
-    c += rho(pb, residual(pb, pc, i).norm());
+    const Point3 pc = apply(T, pb.P[i]);
+    if (!(pc.z > kMinDepth)) return kInf;
+    // the reprojection residual in pixels: pinhole x = X/Z, y = Y/Z on normalised coordinates
+    // (H&Z eqn 6.1)
+    const double rx = pb.fx * (pc.x / pc.z - pb.m[i].x()), ry = pb.fy * (pc.y / pc.z - pb.m[i].y());
+    c += rho(pb, std::sqrt(rx * rx + ry * ry));
   }
   return std::isfinite(c) ? c : kInf;
 }
@@ -129,11 +141,11 @@ Refined refine(const Problem& pb, const Pose& start, int max_iterations) {
     std::array<double, 36> A{};
     std::array<double, 6> g{};
     for (std::size_t i = 0; i < pb.P.size(); ++i) {
-      const Vec3 pc = out.T.R * pb.P[i] + out.T.t;
-      const Vec2 r = residual(pb, pc, i);
-      const double w = weight(pb, r.norm());
-      const double iz = 1.0 / pc.z();
-      const double x = pc.x(), y = pc.y(), z = pc.z();
+      const Point3 pc = apply(out.T, pb.P[i]);
+      const double x = pc.x, y = pc.y, z = pc.z;
+      const double rx = pb.fx * (x / z - pb.m[i].x()), ry = pb.fy * (y / z - pb.m[i].y());
+      const double w = weight(pb, std::sqrt(rx * rx + ry * ry));
+      const double iz = 1.0 / z;
       const double a = pb.fx * iz, b = -pb.fx * x * iz * iz;  // Jp row 0: (a, 0, b)
       const double c = pb.fy * iz, d = -pb.fy * y * iz * iz;  // Jp row 1: (0, c, d)
       // Jt rows: (0, z, -y | 1 0 0), (-z, 0, x | 0 1 0), (y, -x, 0 | 0 0 1)
@@ -142,7 +154,7 @@ Refined refine(const Problem& pb, const Pose& start, int max_iterations) {
       for (std::size_t p = 0; p < 6; ++p) {
         const double u0 = w * j0[p], u1 = w * j1[p];
         for (std::size_t q = 0; q < 6; ++q) A[6 * p + q] += u0 * j0[q] + u1 * j1[q];
-        g[p] += u0 * r.x() + u1 * r.y();
+        g[p] += u0 * rx + u1 * ry;
       }
     }
     double gmax = 0;
