@@ -82,6 +82,15 @@ void expectSameAsCliOn(const std::vector<capture::LandmarkFrame>& frames, const 
   }
 }
 
+// Opens a landmark file and records all of it: the right wrist, spatial joint capture.
+void recordRightWristOf(Controller& c, const fs::path& landmarks) {
+  c.loadLandmarks(landmarks);
+  c.setCaptureType(CaptureType::kJoint);
+  c.setSpace(capture::Space::kSpatial);
+  c.toggleJoint(capture::Joint::kRightWrist);
+  c.recordAll();
+}
+
 std::string refusal(Controller& c, const std::string& action) {
   try {
     c.runAction(action);
@@ -202,11 +211,7 @@ TEST(ControllerExportBody, TheSegmentShownIsTheSegmentExported) {
   const fs::path two = tmpDir() / "two-people.jsonl";
   io::writeLandmarksJsonl(two.string(), frames);
   Controller c;
-  c.loadLandmarks(two);
-  c.setCaptureType(CaptureType::kJoint);
-  c.setSpace(capture::Space::kSpatial);
-  c.toggleJoint(capture::Joint::kRightWrist);
-  c.recordAll();
+  recordRightWristOf(c, two);
   ASSERT_EQ(c.segments().size(), 2u);
   for (const std::string seg : {"1", "2"}) {
     c.runAction("segment " + seg);
@@ -224,11 +229,7 @@ TEST(ControllerExportBody, TheSegmentShownIsTheSegmentExported) {
 
 TEST(ControllerExportBody, RecordAllOfTheLandmarkFileIsTheFileItself) {
   Controller c;
-  c.loadLandmarks(kArm);
-  c.setCaptureType(CaptureType::kJoint);
-  c.setSpace(capture::Space::kSpatial);
-  c.toggleJoint(capture::Joint::kRightWrist);
-  c.recordAll();
+  recordRightWristOf(c, kArm);
   EXPECT_EQ(c.bodyFramesSource(), "the last recording (77 frames)");
   const fs::path dir = tmpDir() / "all";
   exportAll(c, dir);
