@@ -47,8 +47,8 @@ int main(int argc, char** argv) {
   dqm::io::SessionCapture c;
   c.name = "right-hand";
   c.part = "right-hand";
-  c.kind = "hand";
-  c.space = "planar";
+  c.kind = dqm::capture::PartKind::kHand;
+  c.space = dqm::capture::Space::kPlanar;
   c.mode = "key-positions";
   c.fps = 60;
   c.metadata["from"] = "table_3_1_planar";
@@ -62,9 +62,9 @@ int main(int argc, char** argv) {
   dqm::io::MotionDefinition m;
   m.name = "interp";
   m.capture = "right-hand";
-  m.method = "interpolate";
-  m.degree = 2;
-  m.parametrisation = "chord";
+  m.spec.method = dqm::motion::Method::kInterpolate;
+  m.spec.degree = 2;
+  m.spec.param = dqm::motion::Parametrization::kChord;
   s.motions.push_back(m);
   try {
     put(root / "session" / "session.json", dqm::io::formatSession(s, true));

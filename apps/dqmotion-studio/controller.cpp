@@ -97,11 +97,6 @@ std::string degreeRefusal(int degree, std::size_t keys) {
          " key positions carry degrees 1 ... " + std::to_string(keys - 1);
 }
 
-/// A part's kind as io's tracks name it ("hand", "joint", "limb").
-std::string kindName(PartKind k) {
-  return k == PartKind::kHand ? "hand" : k == PartKind::kLimb ? "limb" : "joint";
-}
-
 motion::Method methodOf(MotionType t) {
   switch (t) {
     case MotionType::kScrew: return motion::Method::kScrew;
@@ -204,70 +199,18 @@ double segmentDistance(double u, double v, const std::array<double, 4>& s) {
   return std::hypot(u - (s[0] + k * dx), v - (s[1] + k * dy));
 }
 
-/// `timed` (when given): per track of the capture, whether its poses came with times (a paper
-/// table's do not: their t is the row number, which is no time of the motion's).
-capture::Capture captureFromTracks(const io::TrackSet& set, std::vector<bool>* timed = nullptr) {
-  capture::Capture c;
-  c.width = set.width;
-  c.height = set.height;
-  c.frame = set.frame;
-  c.camera = set.camera;
-  for (const auto& pt : set.tracks) {
-    BodyPart part = BodyPart::of(capture::Hand::kRight);
-    if (!pt.part.empty()) {
-      if (pt.part == "left-hand") part = BodyPart::of(capture::Hand::kLeft);
-      else if (auto p = capture::parseBodyPart(pt.part)) part = *p;
-    } else if (pt.kind != "hand") {
-      if (auto p = capture::parseBodyPart(pt.name)) part = *p;
-    }
-    std::vector<capture::PoseSample> samples;
-    for (std::size_t i = 0; i < pt.poses.size(); ++i) {
-      if (!pt.poses[i]) continue;
-      capture::PoseSample s;
-      s.t = i < pt.t.size() ? pt.t[i] : static_cast<double>(i);
-      s.frame = i < pt.frame.size() ? pt.frame[i] : static_cast<std::int64_t>(i);
-      s.pose = *pt.poses[i];
-      samples.push_back(s);
-    }
-    if (pt.motion) continue;  // designed motions are recomputed from their definitions
-    capture::Track* target = nullptr;
-    if (pt.key_positions)
-      for (auto& t : c.tracks)
-        if (t.part == part && t.key_positions.empty()) target = &t;
-    if (!target) {
-      c.tracks.push_back({});
-      target = &c.tracks.back();
-      target->part = part;
-      c.mode.parts.push_back(part);
-    }
-    if (timed) {
-      timed->resize(c.tracks.size(), false);
-      (*timed)[static_cast<std::size_t>(target - c.tracks.data())] =
-          (*timed)[static_cast<std::size_t>(target - c.tracks.data())] || !pt.t.empty();
-    }
-    if (pt.key_positions) {
-      target->key_positions = std::move(samples);
-    } else {
-      target->poses = samples;
-      target->recorded = std::move(samples);
-    }
-    c.mode.space = pt.space == "planar" ? capture::Space::kPlanar : capture::Space::kSpatial;
-    c.mode.kind = pt.kind == "joint" ? capture::CaptureKind::kJoints
-                  : pt.kind == "limb" ? capture::CaptureKind::kLimbs
-                                      : capture::CaptureKind::kHand;
-  }
-  for (const auto& t : c.tracks) {
-    const auto& v = t.poses.empty() ? t.key_positions : t.poses;
-    if (v.empty()) continue;
-    c.t_start = std::min(c.t_start, v.front().t);
-    c.t_stop = std::max(c.t_stop, v.back().t);
-    c.frames = std::max(c.frames, v.size());
-  }
-  return c;
-}
 }  // namespace
 
-Controller::Controller() { camera.frame(render::Box3(Vec3(-320, -240, -100), Vec3(320, 240, 100)), render::View::kFront, 4.0 / 3.0); }
+Controller::Controller() {
+  for (int i = 0; i < kMotionTypes; ++i) {
+    motion::MotionSpec& s = choices_[static_cast<std::size_t>(i)].spec;
+    s.method = methodOf(static_cast<MotionType>(i));
+    if (s.method == motion::Method::kFit) {
+      s.fit_controls = 8;
+      s.fit_tolerance = 0.05;
+    }
+  }
+  camera.frame(render::Box3(Vec3(-320, -240, -100), Vec3(320, 240, 100)), render::View::kFront, 4.0 / 3.0); }
 Controller::~Controller() = default;
 
 // ---- inputs ---------------------------------------------------------------------------------
@@ -401,7 +344,7 @@ void Controller::importFile(const fs::path& path) {
   }
   io::TrackSet set = io::readTracks(path);
   std::vector<bool> timed;
-  capture::Capture c = captureFromTracks(set, &timed);
+  capture::Capture c = io::captureFromTracks(set, &timed);
   if (c.tracks.empty()) throw std::invalid_argument(path.string() + ": no poses to import");
   source_ = path.string();
   newCapture(std::move(c), std::move(timed));
@@ -1215,8 +1158,8 @@ bool Controller::canUndo() const { return editor_ && editor_->canUndo(); }
 void Controller::setMotion(MotionType t, bool enabled, int degree, motion::Parametrization p) {
   auto& c = choices_[static_cast<int>(t)];
   c.enabled = enabled;
-  c.degree = degree;
-  c.param = p;
+  c.spec.degree = degree;
+  c.spec.param = p;
   dirty_ = true;
 }
 
@@ -1246,10 +1189,7 @@ void Controller::recompute() const {
       d.type = type;
       d.track = ti;
       const auto& src = type == MotionType::kFit ? track.poses : track.key_positions;
-      motion::MotionSpec spec;
-      spec.method = methodOf(type);
-      spec.degree = choice.degree;
-      spec.param = choice.param;
+      motion::MotionSpec spec = choice.spec;
       // a degree the key positions cannot carry is refused with its reason, never lowered
       // silently (issue 13 item 8; the seed offered degrees 1 ... n-1 for n key positions)
       spec.clamp_degree = false;
@@ -1257,24 +1197,19 @@ void Controller::recompute() const {
       // R of the pose distance in the capture's units: 100 px in W, 0.1 m in C (issue 12)
       if (c->frame == capture::PoseFrame::kCamera)
         spec.distance_radius = capture::KeyPositionOptions::metricDefaults().radius;
-      if (type == MotionType::kFit) {
-        spec.fit_controls = choice.fitControls > 0
-                                ? std::min<std::size_t>(static_cast<std::size_t>(choice.fitControls), src.size())
-                                : 0;
-        spec.fit_tolerance = choice.fitTolerance;
-      }
+      if (type == MotionType::kFit) spec.fit_controls = std::min(spec.fit_controls, src.size());
       d.label = capture::name(track.part) + " " + toString(type);
       try {
         if (src.empty())
           throw std::invalid_argument(type == MotionType::kFit ? "no captured poses" : "no key positions");
         if ((type == MotionType::kBSplineApprox || type == MotionType::kBSplineInterp) &&
-            static_cast<std::size_t>(std::max(1, choice.degree)) + 1 > src.size())
-          throw std::invalid_argument(degreeRefusal(choice.degree, src.size()));
+            static_cast<std::size_t>(std::max(1, spec.degree)) + 1 > src.size())
+          throw std::invalid_argument(degreeRefusal(spec.degree, src.size()));
         // the one design step (io/design.hpp): joints on their points, the rest on their poses,
         // sampled at u = k/(N-1) with t through the keys' (a fit: its data's) times
         io::PoseTrack in;
         in.name = capture::name(track.part);
-        in.kind = kindName(track.part.kind);
+        in.kind = track.part.kind;
         for (const auto& s : src) {
           in.poses.emplace_back(s.pose);
           in.t.push_back(s.t);
@@ -1641,12 +1576,12 @@ io::PoseTrack Controller::motionTrack(const DesignedMotion& m) const {
   const auto& choice = motionChoice(m.type);
   io::PoseTrack pt;
   pt.name = m.label;
-  pt.part = capture::slug(track.part);
-  pt.kind = kindName(track.part.kind);
-  pt.space = std::string(capture::toString(capture_->mode.space));
+  pt.part = track.part;
+  pt.kind = track.part.kind;
+  pt.space = capture_->mode.space;
   pt.what = std::string("motion: ") + toString(m.type) +
-            (m.type == MotionType::kScrew || m.type == MotionType::kBezier ? "" : " degree " + std::to_string(choice.degree)) +
-            (m.type == MotionType::kBSplineInterp ? std::string(" ") + motion::toString(choice.param) : "");
+            (m.type == MotionType::kScrew || m.type == MotionType::kBezier ? "" : " degree " + std::to_string(choice.spec.degree)) +
+            (m.type == MotionType::kBSplineInterp ? std::string(" ") + motion::toString(choice.spec.param) : "");
   pt.motion = true;
   pt.source = source_;
   // u per sample, and t in seconds through the motion's map u <-> t when its keys are timed
@@ -1742,11 +1677,13 @@ void Controller::saveSession(const fs::path& path) {
       io::MotionDefinition d;
       d.name = toString(static_cast<MotionType>(i));
       d.capture = base;
-      d.method = motion::toString(methodOf(static_cast<MotionType>(i)));
-      d.degree = c.degree;
-      d.parametrisation = motion::toString(c.param);
-      d.control_points = static_cast<MotionType>(i) == MotionType::kFit ? c.fitControls : 0;
-      d.tolerance = static_cast<MotionType>(i) == MotionType::kFit && c.fitControls == 0 ? c.fitTolerance : 0;
+      d.spec.method = c.spec.method;
+      d.spec.degree = c.spec.degree;
+      d.spec.param = c.spec.param;
+      if (c.spec.method == motion::Method::kFit) {  // the fit's settings only where they apply
+        d.spec.fit_controls = c.spec.fit_controls;
+        if (c.spec.fit_controls == 0) d.spec.fit_tolerance = c.spec.fit_tolerance;
+      }
       d.samples = samplesPerMotion;
       s.motions.push_back(d);
     }
@@ -1785,7 +1722,7 @@ void Controller::openSession(const fs::path& path) {
   resetDepth();
   source_ = s.source.path.empty() ? path.string() : s.source.path;
   std::vector<bool> timed;
-  capture::Capture c = captureFromTracks(io::tracksFromSession(s), &timed);
+  capture::Capture c = io::captureFromTracks(io::tracksFromSession(s), &timed);
   if (!c.tracks.empty()) newCapture(std::move(c), std::move(timed));
   else {
     capture_.reset();
@@ -1795,15 +1732,15 @@ void Controller::openSession(const fs::path& path) {
   for (const auto& d : s.motions) {
     std::optional<MotionType> t;
     for (int i = 0; i < kMotionTypes; ++i)
-      if (d.method == motion::toString(methodOf(static_cast<MotionType>(i)))) t = static_cast<MotionType>(i);
+      if (d.spec.method == methodOf(static_cast<MotionType>(i))) t = static_cast<MotionType>(i);
     if (!t) continue;
     auto& ch = choices_[static_cast<int>(*t)];
     ch.enabled = true;
-    ch.degree = d.degree;
-    ch.param = motion::parseParametrization(d.parametrisation);
+    ch.spec.degree = d.spec.degree;
+    ch.spec.param = d.spec.param;
     if (*t == MotionType::kFit) {
-      ch.fitControls = d.control_points;
-      ch.fitTolerance = d.tolerance > 0 ? d.tolerance : ch.fitTolerance;
+      ch.spec.fit_controls = d.spec.fit_controls;
+      if (d.spec.fit_tolerance > 0) ch.spec.fit_tolerance = d.spec.fit_tolerance;
     }
     samplesPerMotion = d.samples > 1 ? d.samples : samplesPerMotion;
   }
@@ -1988,12 +1925,17 @@ void Controller::runAction(const std::string& rawLine) {
       if ((*t == MotionType::kBSplineApprox || *t == MotionType::kBSplineInterp) && keys > 0 &&
           static_cast<std::size_t>(degree) + 1 > keys)
         throw std::invalid_argument("motion " + w[1] + " " + w[2] + ": " + degreeRefusal(degree, keys));
-      c.degree = degree;
+      c.spec.degree = degree;
     }
     c.enabled = a == "motion";
     if (a == "motion" && w.size() > 3) {
-      if (*t == MotionType::kFit) c.fitControls = toInt(w[3], "fit controls");
-      else c.param = motion::parseParametrization(w[3]);
+      if (*t == MotionType::kFit) {
+        const int controls = toInt(w[3], "fit controls");
+        if (controls < 0) throw std::invalid_argument("fit controls must be 0 (by tolerance) or more, got " + w[3]);
+        c.spec.fit_controls = static_cast<std::size_t>(controls);
+      } else {
+        c.spec.param = motion::parseParametrization(w[3]);
+      }
     }
   }
   else if (a == "show") {

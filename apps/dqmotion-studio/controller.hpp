@@ -79,12 +79,13 @@ const char* toString(MotionType t);  ///< "screw", "bezier", "bspline", "interpo
 std::optional<MotionType> parseMotionType(const std::string& s);
 render::Rgb motionColor(MotionType t);
 
+/// One type of motion in the Motions section: shown or not, and its specification (the motion
+/// library's one type: its method is the type's; degree for the B-splines and the fit, param for
+/// interpolation and the fit, fit_controls (0 = by fit_tolerance) for the fit). R, the samples and
+/// the degree rule are the capture's and the section's, set when designed (Controller::recompute).
 struct MotionChoice {
   bool enabled = false;
-  int degree = 3;  ///< B-spline approximation / interpolation / fit (clamped to what keys allow)
-  motion::Parametrization param = motion::Parametrization::kUniform;  ///< interpolation, fit
-  int fitControls = 8;       ///< fit: control poses (0 = by tolerance)
-  double fitTolerance = 0.05;  ///< fit: pose-distance tolerance when fitControls == 0
+  motion::MotionSpec spec;
   friend bool operator==(const MotionChoice&, const MotionChoice&) = default;
 };
 

@@ -59,19 +59,20 @@ std::vector<fs::path> Controller::exportBody(const fs::path& out,
         " has no body landmarks (no pose in any frame: nobody tracked, or only hands); BVH, TRC "
         "and .mot need the 33 body landmarks; nothing written");
   // The studio's frame settings are the CLI's --frame, --calibration and --fov.
+  io::CaptureSettings cs;
+  cs.camera.frame = frame_setting_ == FrameSetting::kCamera   ? "camera"
+                    : frame_setting_ == FrameSetting::kPixels ? "pixels"
+                                                             : "";
+  cs.camera.calibration = calibration_path_.string();
+  if (fov_given_ && !calibration_) cs.camera.fov = fov_;
   io::ConvertOptions o;
-  o.camera.frame = frame_setting_ == FrameSetting::kCamera   ? "camera"
-                   : frame_setting_ == FrameSetting::kPixels ? "pixels"
-                                                            : "";
-  o.camera.calibration = calibration_path_.string();
-  if (fov_given_ && !calibration_) o.camera.fov = fov_;
   o.angles = angles;
   // The segment shown where the tracker switched people (segments.cpp): the same frames as the
   // capture, chosen by the same rule (capture::selectSegment) as the CLI's --segment.
-  if (!capture_body_.empty() && !segments().empty()) o.segment = segmentChoice();
+  if (!capture_body_.empty() && !segments().empty()) cs.segment = segmentChoice();
   // The source named in the files: the recording's (a landmark file opened since is another).
   io::TrackSet set =
-      io::tracksFromLandmarks(frames, capture_body_.empty() ? source_ : capture_body_source_, o);
+      io::tracksFromLandmarks(frames, capture_body_.empty() ? source_ : capture_body_source_, cs);
   if (!set.body_landmarks || std::none_of(set.body_landmarks->points.begin(),
                                           set.body_landmarks->points.end(), [](const auto& row) {
                                             return std::any_of(

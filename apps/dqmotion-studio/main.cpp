@@ -761,23 +761,24 @@ struct App {
           ImGui::SameLine(230);
           ImGui::SetNextItemWidth(70);
           const int maxDeg = std::max(1, (t == MotionType::kFit ? static_cast<int>(c.poseCount()) : keys) - 1);
-          ImGui::SliderInt("degree", &ch.degree, 1, std::max(1, std::min(maxDeg, 10)));
+          ImGui::SliderInt("degree", &ch.spec.degree, 1, std::max(1, std::min(maxDeg, 10)));
           tooltip("degrees 1 ... N-1 for N key positions");
         }
         if (t == MotionType::kBSplineInterp || t == MotionType::kFit) {
           ImGui::SameLine();
-          int p = static_cast<int>(ch.param);
+          int p = static_cast<int>(ch.spec.param);
           const char* ps[] = {"uniform", "chord", "centripetal"};
           ImGui::SetNextItemWidth(100);
-          if (ImGui::Combo("##param", &p, ps, 3)) ch.param = static_cast<motion::Parametrization>(p);
+          if (ImGui::Combo("##param", &p, ps, 3)) ch.spec.param = static_cast<motion::Parametrization>(p);
         }
         if (t == MotionType::kFit) {
           ImGui::SetNextItemWidth(100);
-          ImGui::InputInt("controls (0 = tolerance)", &ch.fitControls);
-          ch.fitControls = std::max(0, ch.fitControls);
-          if (ch.fitControls == 0) {
+          int controls = static_cast<int>(std::min<std::size_t>(ch.spec.fit_controls, 1u << 24));
+          if (ImGui::InputInt("controls (0 = tolerance)", &controls))
+            ch.spec.fit_controls = static_cast<std::size_t>(std::max(0, controls));
+          if (ch.spec.fit_controls == 0) {
             ImGui::SetNextItemWidth(100);
-            ImGui::InputDouble("tolerance", &ch.fitTolerance, 0.01, 0.1, "%.3f");
+            ImGui::InputDouble("tolerance", &ch.spec.fit_tolerance, 0.01, 0.1, "%.3f");
           }
         }
         ImGui::PopID();

@@ -125,21 +125,15 @@ int runDemo(DemoArgs a) {
       w.files.push_back(printed);
 #if DQM_HAVE_RENDER
       if (a.pictures) {
-        const fs::path log = dir / "render.log";
-        const fs::path png = dir / "motions.png";
+        // `dqmotion render` in this process, on the table's key positions in memory
         const bool hand = std::string(name).find("table_3") == 0;
-        std::vector<std::string> args = {"render", printed.string(),
-                                         "--keys", "--trajectory", "--view", hand ? "iso" : "front",
-                                         "--motion", "screw", "--motion", "bezier", "--motion", "bspline:3",
-                                         "--motion", "interpolate:3:chord", "-o", png.string(), "--svg"};
-        if (hand) args.insert(args.begin() + 2, "--frames");
-        const int rc = runSelf(args, log);
-        if (rc == 0 && fs::exists(png)) {
-          w.files.push_back(png);
-          if (fs::exists(dir / "motions.svg")) w.files.push_back(dir / "motions.svg");
-        } else
-          w.skipped.push_back("picture of " + std::string(name) + ": dqmotion render exited " +
-                              std::to_string(rc) + " (see " + log.string() + ")");
+        RenderOptions o;
+        o.sets = {{std::string(name) + "-as-printed", set}};
+        o.keys = o.trajectory = true;
+        o.frames = hand;
+        o.view = hand ? "iso" : "front";
+        o.motions = {"screw", "bezier", "bspline:3", "interpolate:3:chord"};
+        renderPicture(o, dir / "motions.png", dir / "render.log", "picture of " + std::string(name), w);
       }
 #endif
       addViewer(dir, w);
@@ -193,16 +187,16 @@ int runDemo(DemoArgs a) {
       label = std::string("camera move over ") + kSamplePhoto;
     }
     const fs::path lm = dir / "landmarks.jsonl";
-    std::vector<std::string> args = {"track", a.video, "-o", lm.string(), "--overlay",
-                                     (dir / "overlay.mp4").string()};
-    if (a.frames > 0) {
-      args.push_back("--frames");
-      args.push_back(std::to_string(a.frames));
-    }
-    const int rc = runSelf(args, dir / "track.log");
+    // `dqmotion track` in this process (track_command.hpp), what it says into track.log
+    TrackArgs ta;
+    ta.input = a.video;
+    ta.output = lm.string();
+    ta.overlay = (dir / "overlay.mp4").string();
+    ta.maxFrames = a.frames > 0 ? a.frames : 0;
+    const int rc = trackInto(ta, dir / "track.log");
     if (!tmpFrames.empty()) fs::remove_all(tmpFrames);
     if (rc != 0) {
-      skipped.push_back("tracking " + a.video + ": dqmotion track exited " + std::to_string(rc) +
+      skipped.push_back("tracking " + a.video + ": dqmotion track returned " + std::to_string(rc) +
                         " (models missing? run scripts/fetch-models; see " + (dir / "track.log").string() + ")");
     } else {
       PipelineOptions po;

@@ -86,10 +86,11 @@ int runExport(const ExportArgs& a) {
   o.seed_mode = a.seed_mode == "planar"    ? io::SeedMode::kPlanar
                 : a.seed_mode == "spatial" ? io::SeedMode::kSpatial
                                            : io::SeedMode::kAuto;
-  o.space = a.space;
-  o.parts = a.parts;
-  o.camera = settingsOf(a.camera);
-  o.segment = *capture::SegmentChoice::parse(a.segment);
+  io::CaptureSettings cs;  // landmark input: what to capture; other input: the parts to keep
+  cs.space = capture::spaceFromString(a.space).value();  // CLI11 checked the word
+  cs.parts = a.parts;
+  cs.camera = settingsOf(a.camera);
+  cs.segment = *capture::SegmentChoice::parse(a.segment);
   o.format = io::formatFromName(a.format);
   o.angles = a.angles;
   const auto outFmt = io::outputFormatFromExtension(a.output);
@@ -105,7 +106,7 @@ int runExport(const ExportArgs& a) {
   const std::string inName = in.name;
   const auto inFmt = in.format;
   if (outFmt == io::FileFormat::kBvh) in = bvhLandmarkInput(std::move(in));
-  io::TrackSet set = io::tracksFromInput(std::move(in), o);
+  io::TrackSet set = io::captureTracks(io::tracksFromInput(std::move(in), o), cs);
   spdlog::info("dqmotion export: read {} ({}): {} track(s)", inName, io::toString(inFmt), set.tracks.size());
   for (const auto& n : set.notes) spdlog::info("  note: " + n);
   if ((a.resample.samples > 0 || a.resample.rate > 0) && outFmt == io::FileFormat::kGltf) {

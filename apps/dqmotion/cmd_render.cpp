@@ -18,6 +18,7 @@
 #include "dqm/io/convert.hpp"
 #include "dqm/io/input.hpp"
 #include "paths.hpp"
+#include "render_command.hpp"
 
 #if DQM_HAVE_RENDER
 #include "dqm/render/color.hpp"
@@ -57,6 +58,12 @@ struct InputPart {
   std::string unit = "px";   ///< of the translations: px (frame W) or m (camera frame C)
 };
 
+/// What a chain of << into a temporary std::ostringstream made.
+template <class Stream>
+std::string streamed(Stream&& s) {
+  return static_cast<std::ostringstream&>(s).str();
+}
+
 std::string lower(std::string s) {
   for (auto& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
   return s;
@@ -73,19 +80,13 @@ std::string partName(const std::string& label) {
   return name;
 }
 
-std::vector<InputPart> readParts(const fs::path& path, io::FileFormat format) {
-  if (!io::isStdinName(path) && !fs::exists(path)) throw std::invalid_argument("no such file: " + path.string());
-  // Every format io reads (pose CSV, paper table, seed .txt, TRC, session, landmark JSONL),
-  // converted into W (design §3, §7); read once, so a pipe, a FIFO or - (stdin) works too.
-  io::ConvertOptions co;
-  co.format = format;
-  const io::TrackSet set = io::readTracks(path, co);
-  for (const auto& n : set.notes) spdlog::info(text("dqmotion render: ", io::inputName(path), ": ", n));
+/// The parts of one input's tracks; `name` labels a track without a name (a file's stem).
+std::vector<InputPart> partsOf(const io::TrackSet& set, const std::string& name) {
   std::vector<InputPart> parts;
   for (const auto& track : set.tracks) {
     InputPart part;
-    part.label = track.name.empty() ? (io::isStdinName(path) ? std::string("stdin") : path.stem().string()) : track.name;
-    part.kind = track.kind == "joint" ? PartKind::kJoint : track.kind == "limb" ? PartKind::kLimb : PartKind::kHand;
+    part.label = track.name.empty() ? name : track.name;
+    part.kind = track.kind;
     for (std::size_t i = 0; i < track.poses.size(); ++i) {
       if (!track.poses[i]) continue;  // a gap: no pose at that frame
       part.poses.push_back(*track.poses[i]);
@@ -107,6 +108,18 @@ std::vector<InputPart> readParts(const fs::path& path, io::FileFormat format) {
     }
     if (!part.poses.empty()) parts.push_back(std::move(part));
   }
+  return parts;
+}
+
+std::vector<InputPart> readParts(const fs::path& path, io::FileFormat format, const CommandLog& log) {
+  if (!io::isStdinName(path) && !fs::exists(path)) throw std::invalid_argument("no such file: " + path.string());
+  // Every format io reads (pose CSV, paper table, seed .txt, TRC, session, landmark JSONL),
+  // converted into W (design §3, §7); read once, so a pipe, a FIFO or - (stdin) works too.
+  io::ConvertOptions co;
+  co.format = format;
+  const io::TrackSet set = io::captureTracks(io::readTracks(path, co));
+  for (const auto& n : set.notes) log.note(text("dqmotion render: ", io::inputName(path), ": ", n));
+  auto parts = partsOf(set, io::isStdinName(path) ? std::string("stdin") : path.stem().string());
   if (parts.empty()) throw std::invalid_argument(io::inputName(path) + ": no poses");
   return parts;
 }
@@ -151,24 +164,6 @@ Rgb colorOfMethod(const std::string& m) {
   return render::motionColor(m);
 }
 
-struct Options {
-  std::vector<std::string> inputs;
-  std::string format = "auto";  ///< of every input (--format)
-  std::string output;
-  std::string view = "front";
-  std::string size = "640x480";
-  bool frames = false, object = false, trajectory = false, white = true, plot = false;
-  std::string background = "white";
-  std::string title;    ///< empty: from the inputs' names
-  bool svg = false;     ///< with -o OUT.png: OUT.svg beside it
-  bool noGrid = false;
-  bool bare = false;    ///< only the 3D view (no title, legend, grid, scale bar, axes)
-  bool keys = false, angles = false;
-  double density = 100, objectSize = 70;
-  std::vector<std::string> motions;
-  int samples = 100;
-  double fps = 30;
-};
 
 std::pair<int, int> parseSize(const std::string& s) {
   const auto x = s.find('x');
@@ -274,11 +269,16 @@ struct Built {
   std::vector<InputPart> parts;  // including designed motions, as plotted
 };
 
-Built build(const Options& o) {
+Built build(const RenderOptions& o, const CommandLog& log) {
   Built b;
   std::vector<InputPart> inputs;
   for (const auto& in : o.inputs)
-    for (auto& p : readParts(in, io::formatFromName(o.format))) inputs.push_back(std::move(p));
+    for (auto& p : readParts(in, io::formatFromName(o.format), log)) inputs.push_back(std::move(p));
+  for (const auto& [name, set] : o.sets) {
+    auto parts = partsOf(set, name);
+    if (parts.empty()) throw std::invalid_argument(name + ": no poses");
+    for (auto& p : parts) inputs.push_back(std::move(p));
+  }
   if (inputs.empty()) throw std::invalid_argument("no poses in the inputs");
   std::vector<MotionRequest> requests;
   for (const auto& m : o.motions) requests.push_back(parseMotionRequest(m));
@@ -344,7 +344,7 @@ Built build(const Options& o) {
       // u = k/(N-1), and t holds u.
       io::PoseTrack in;
       in.name = part.label;
-      in.kind = part.kind == PartKind::kJoint ? "joint" : part.kind == PartKind::kLimb ? "limb" : "hand";
+      in.kind = part.kind;
       for (const auto& q : part.poses) in.poses.emplace_back(q);
       in.t = part.t;
       const bool timed = !io::poseTimes(in).empty() && part.t.size() > 1;
@@ -355,7 +355,7 @@ Built build(const Options& o) {
       request.timed = timed;
       const io::TrackDesign des = io::designTrack(in, request);
       for (const auto& note : des.info.notes)
-        spdlog::info(text("dqmotion render: ", part.label, " ", r.method, ": ", note));
+        log.note(text("dqmotion render: ", part.label, " ", r.method, ": ", note));
       InputPart designed;
       // "right knee bezier" (not "right knee key positions bezier")
       const std::string keysSuffix = " key positions";
@@ -418,7 +418,7 @@ Built build(const Options& o) {
 }
 
 /// The picture's title: --title, or the inputs' names.
-std::string figureTitle(const Options& o) {
+std::string figureTitle(const RenderOptions& o) {
   if (!o.title.empty()) return o.title;
   std::string t;
   for (const auto& in : o.inputs)
@@ -427,6 +427,7 @@ std::string figureTitle(const Options& o) {
     const fs::path dir = fs::absolute(o.inputs.front()).parent_path();
     t = dir.filename().string() + " (" + std::to_string(o.inputs.size()) + " inputs)";
   }
+  for (const auto& s : o.sets) t += (t.empty() ? "" : ", ") + s.first;
   return t;
 }
 
@@ -448,7 +449,7 @@ void writeFigure(const fs::path& out, bool svg, const std::function<render::Imag
   }
 }
 
-int renderPlotFile(const Options& o, const Built& b, int w, int h) {
+int renderPlotFile(const RenderOptions& o, const Built& b, int w, int h, const CommandLog& log) {
   // One panel per coordinate (x, y, z; or the rotation angle), one line per input / motion in its
   // colour: captured data and key positions dashed, designed motions solid; one legend panel at
   // the right listing every series (in columns when many).
@@ -463,7 +464,7 @@ int renderPlotFile(const Options& o, const Built& b, int w, int h) {
     anyTimed = anyTimed || (!part.t.empty() && !part.untimed);
   }
   const bool byRow = !anyMotion && !anyTimed;
-  const bool white = o.background == "white";
+  const bool white = o.white;
   std::vector<render::Plot> plots(static_cast<std::size_t>(panels));
   const std::string unit = b.parts.empty() ? "px" : b.parts.front().unit;
   for (int k = 0; k < panels; ++k) {
@@ -517,12 +518,14 @@ int renderPlotFile(const Options& o, const Built& b, int w, int h) {
   }
   const render::Drawing figure = render::besideDrawings(render::stackDrawings(drawings), legendDrawing);
   writeFigure(o.output, o.svg, [&] { return render::rasterize(figure); }, [&] { return figure; });
-  std::cout << "wrote " << o.output << (o.svg ? " and its .svg" : "") << " (" << panels << " panels, "
-            << b.parts.size() << " series each, " << figure.width << "x" << figure.height << ")\n";
+  log.said(streamed(std::ostringstream() << "wrote " << o.output << (o.svg ? " and its .svg" : "") << " (" << panels << " panels, "
+            << b.parts.size() << " series each, " << figure.width << "x" << figure.height << ")"));
   return kOk;
 }
 
-int run(const Options& o) {
+}  // namespace
+
+int renderFigure(const RenderOptions& o, const CommandLog& log) {
   const auto [w, h] = parseSize(o.size);
   const auto view = render::parseView(o.view);
   if (!view) throw std::invalid_argument("--view '" + o.view + "': use front, side, top or iso");
@@ -536,8 +539,8 @@ int run(const Options& o) {
   std::vector<NamedPath> outputs = {{"-o", o.output}};
   if (o.svg) outputs.push_back({"--svg", fs::path(o.output).replace_extension(".svg").string()});
   if (int rc = checkPaths("render", inputs, outputs)) return rc;
-  Built b = build(o);
-  if (o.plot) return renderPlotFile(o, b, w, h);
+  Built b = build(o, log);
+  if (o.plot) return renderPlotFile(o, b, w, h, log);
 
   // A figure: grid behind the scene, title, legend, scale bar and axes around the 3D view; the
   // camera framed on everything drawn (glyphs included), so nothing is clipped at the edge.
@@ -555,7 +558,7 @@ int run(const Options& o) {
   render::frameTightly(camera, render::drawnBounds(b.scene), *view, layout.viewW, layout.viewH);
   if (ext == ".svg") {  // vector only: no GL needed
     writeFigure(o.output, false, {}, [&] { return render::figureDrawing(b.scene, camera, layout, fo); });
-    std::cout << "wrote " << o.output << " (" << w << "x" << h << ", " << b.scene.layers.size() << " layers)\n";
+    log.said(streamed(std::ostringstream() << "wrote " << o.output << " (" << w << "x" << h << ", " << b.scene.layers.size() << " layers)"));
     return kOk;
   }
   render::OffscreenRenderer renderer;
@@ -567,8 +570,8 @@ int run(const Options& o) {
                                              b.scene, camera, layout, fo);
                 },
                 [&] { return render::figureDrawing(b.scene, camera, layout, fo); });
-    std::cout << "wrote " << o.output << (o.svg ? " and its .svg" : "") << " (" << w << "x" << h << ", "
-              << renderer.lastStats().instances << " glyphs, " << b.scene.layers.size() << " layers)\n";
+    log.said(streamed(std::ostringstream() << "wrote " << o.output << (o.svg ? " and its .svg" : "") << " (" << w << "x" << h << ", "
+              << renderer.lastStats().instances << " glyphs, " << b.scene.layers.size() << " layers)"));
     return kOk;
   }
   // Video: the motions grow pose by pose; the current pose is highlighted.
@@ -582,7 +585,7 @@ int run(const Options& o) {
   // H.264 (render::VideoWriter), written to a temporary renamed over OUT by close(); the codec
   // fallback and odd-size padding are said on stderr.
   render::VideoWriterOptions vo;
-  vo.onNote = [](const std::string& s) { spdlog::warn("dqmotion render: warning: " + s); };
+  vo.onNote = [&log](const std::string& s) { log.warn("dqmotion render: warning: " + s); };
   render::VideoFile video(o.output, w, h, o.fps, std::move(vo));
   Progress progress("render", static_cast<long>(steps.size()));
   for (std::size_t s = 0; s < steps.size(); ++s) {
@@ -599,10 +602,12 @@ int run(const Options& o) {
   }
   progress.finish();
   const render::VideoResult written = video.close();
-  std::cout << "wrote " << o.output << " (" << written.frames << " frames, " << w << "x" << h
-            << ", " << o.fps << " fps, " << render::toString(written.codec) << ")\n";
+  log.said(streamed(std::ostringstream() << "wrote " << o.output << " (" << written.frames << " frames, " << w << "x" << h
+            << ", " << o.fps << " fps, " << render::toString(written.codec) << ")"));
   return kOk;
 }
+
+namespace {
 
 Registrar reg(
     "render",
@@ -610,7 +615,8 @@ Registrar reg(
     "  example: dqmotion render table_3_1_planar.csv --motion bspline:3 --motion bezier "
     "--trajectory -o fig.png",
     60, [](CLI::App& app) -> Handler {
-      auto o = std::make_shared<Options>();
+      auto o = std::make_shared<RenderOptions>();
+      auto background = std::make_shared<std::string>("white");
       app.add_option("inputs", o->inputs,
                      "pose files: pose CSV (captures, key positions, motions), paper tables, "
                      "seed .txt, TRC, sessions, landmark JSONL; - = standard input (read once)")
@@ -624,7 +630,7 @@ Registrar reg(
       app.add_flag("--frames", o->frames, "draw coordinate frames (x blue, y green, z purple)");
       app.add_flag("--object", o->object, "draw the hand object at the hand poses");
       app.add_flag("--trajectory", o->trajectory, "draw trajectories through the translations");
-      app.add_option("--background", o->background, "white | black")
+      app.add_option("--background", *background, "white | black")
           ->check(CLI::IsMember({"white", "black"}))
           ->capture_default_str();
       app.add_flag("--white", o->white, "white background (the default; kept for old scripts)");
@@ -650,9 +656,9 @@ Registrar reg(
       app.add_option("--fps", o->fps, "video frame rate")->check(CLI::Range(1.0, 240.0))->capture_default_str();
       app.add_flag("--plot", o->plot, "write a plot of coordinates over time instead of a 3D view");
       app.add_flag("--angles", o->angles, "with --plot: plot rotation angles (limb angles)");
-      return [o] {
-        o->white = o->background == "white";
-        return run(*o);
+      return [o, background] {
+        o->white = *background == "white";
+        return renderFigure(*o, CommandLog::console());
       };
     });
 

@@ -152,34 +152,28 @@ Outcome runOne(const std::string& input, const fs::path& dir, const RunArgs& a) 
 #if DQM_HAVE_VISION
       landmarks = dir / "landmarks.jsonl";
       reference = "landmarks.jsonl";
-      std::vector<std::string> args = {"track", input, "-o", landmarks.string()};
-      if (a.overlay && !camera && fmt == io::FileFormat::kVideo) {
-        args.push_back("--overlay");
-        args.push_back((dir / "overlay.mp4").string());
-      }
-      if (a.frames > 0) {
-        args.push_back("--frames");
-        args.push_back(std::to_string(a.frames));
-      }
-      if (!a.models.empty()) {
-        args.push_back("--models");
-        args.push_back(a.models);
-      }
+      // `dqmotion track` in this process (track_command.hpp), what it says into track.log
+      TrackArgs ta;
+      ta.input = input;
+      ta.output = landmarks.string();
+      if (a.overlay && !camera && fmt == io::FileFormat::kVideo) ta.overlay = (dir / "overlay.mp4").string();
+      ta.maxFrames = a.frames > 0 ? a.frames : 0;
+      ta.models = a.models;
       const fs::path log = dir / "track.log";
-      const int rc = runSelf(args, log);
-      if (interrupt::requested()) {  // the signal went on to track, which kept what it had
+      const int rc = trackInto(ta, log);
+      if (interrupt::requested()) {  // track saw the signal too and kept what it had
         out.code = interrupt::exitCode();
         const std::size_t n = fs::exists(landmarks) ? lineCount(landmarks) : 0;
         out.kept = std::to_string(n) + " frames in " + landmarks.string();
         if (fs::exists(dir / "overlay.mp4")) out.kept += " and " + (dir / "overlay.mp4").string();
-        r << "  interrupted while tracking (dqmotion track exited " << rc << "): kept " << out.kept
+        r << "  interrupted while tracking (dqmotion track returned " << rc << "): kept " << out.kept
           << "; nothing designed\n";
         out.report = r.str();
         return out;
       }
       if (rc != 0) {
         out.code = rc == kBadInput ? kBadInput : kRuntime;
-        r << "  tracking failed (dqmotion track exited " << rc << "); see " << log.string() << "\n";
+        r << "  tracking failed (dqmotion track returned " << rc << "); see " << log.string() << "\n";
         out.report = r.str();
         return out;
       }
@@ -195,7 +189,7 @@ Outcome runOne(const std::string& input, const fs::path& dir, const RunArgs& a) 
                                   " is not a video, camera or landmark file");
     }
     PipelineOptions po;
-    po.space = a.space;
+    po.space = capture::spaceFromString(a.space).value();  // CLI11 checked the word
     po.parts = a.parts;
     po.columns = a.columns;
     po.samples = a.samples;

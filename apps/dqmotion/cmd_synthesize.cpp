@@ -91,7 +91,7 @@ Keys readKeys(const SynthArgs& a) {
     // (a paper table is read into W px, its metadata says so: io/pose_csv.hpp)
     return k;
   }
-  const io::TrackSet set = io::tracksFromInput(std::move(text));
+  const io::TrackSet set = io::captureTracks(io::tracksFromInput(std::move(text)));
   const io::PoseTrack* pick = nullptr;
   std::string names;
   for (const auto& tr : set.tracks) {

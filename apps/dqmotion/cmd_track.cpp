@@ -22,6 +22,7 @@
 #include "paths.hpp"
 #include "stdout_output.hpp"
 #include "interrupt.hpp"
+#include "track_command.hpp"
 
 #if DQM_HAVE_VISION
 #include "dqm/render/video_writer.hpp"
@@ -35,22 +36,12 @@
 
 namespace dqm::cli {
 #if DQM_HAVE_VISION
-namespace {
-
-struct TrackArgs {
-  std::string input, output, overlay, models;
-  int complexity = 1;
-  bool noHands = false;
-  long maxFrames = 0;
-  vision::SourceOptions source;  ///< --fps, --width, --height (source_options.hpp)
-};
-
 using Writer = io::LandmarkJsonlWriter;  // design §7 landmark lines
 
-int runTrack(const TrackArgs& a) {
+int trackToFile(const TrackArgs& a, const CommandLog& log) {
   // The overlay is an H.264 MP4 (render::VideoWriter): another name would lie about its content.
   if (!a.overlay.empty() && !render::isMp4Path(a.overlay)) {
-    spdlog::error(text("dqmotion track: --overlay ", a.overlay,
+    log.error(text("dqmotion track: --overlay ", a.overlay,
                        ": the overlay is an H.264 video; its name must end in .mp4"));
     return kUsage;
   }
@@ -69,7 +60,7 @@ int runTrack(const TrackArgs& a) {
     render::VideoWriterOptions vo;
     vo.fps = source->fps();
     vo.mismatch = render::VideoWriterOptions::Mismatch::kFit;
-    vo.onNote = [](const std::string& s) { spdlog::warn("dqmotion track: warning: --overlay: " + s); };
+    vo.onNote = [&log](const std::string& s) { log.warn("dqmotion track: warning: --overlay: " + s); };
     video.emplace(a.overlay, std::move(vo));
   }
   const bool still = source->kind() == vision::SourceKind::kImage;
@@ -85,7 +76,8 @@ int runTrack(const TrackArgs& a) {
   Writer writer(a.output);
   long total = source->count().value_or(0);
   if (a.maxFrames > 0 && (total == 0 || a.maxFrames < total)) total = a.maxFrames;
-  Progress progress("track", total, "frames");
+  std::optional<Progress> progress;
+  if (a.progress) progress.emplace("track", total, "frames");
 
   long frames = 0, withPose = 0;
   auto emit = [&](const capture::LandmarkFrame& f, cv::Mat img) {
@@ -97,7 +89,7 @@ int runTrack(const TrackArgs& a) {
       video->write(canvas);
     }
     ++frames;
-    progress.update(frames);
+    if (progress) progress->update(frames);
   };
 
   // Frames in flight in the pipelined tracker keep their images for the overlay.
@@ -132,38 +124,38 @@ int runTrack(const TrackArgs& a) {
   std::optional<render::VideoResult> overlay;
   if (video && video->frames() > 0) overlay = video->finish();  // the MP4's index, renamed over --overlay
   if (overlay && overlay->fitted > 0)
-    spdlog::warn(text("dqmotion track: warning: --overlay: ", overlay->fitted, " of ", overlay->frames,
+    log.warn(text("dqmotion track: warning: --overlay: ", overlay->fitted, " of ", overlay->frames,
                       " frames had another size than the first (", overlay->frameWidth, "x", overlay->frameHeight,
                       ") and were scaled to fit, letterboxed"));
-  progress.finish();
+  if (progress) progress->finish();
   const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   if (interrupt::requested()) {
     std::string msg = text("dqmotion track: interrupted (", interrupt::signalName(), "): kept ", frames,
                          " frames in ", shownOutput(a.output));
     if (overlay) msg += text(" and the overlay video ", a.overlay, " (", overlay->frames, " frames, whole)");
-    spdlog::error(msg);
+    log.error(msg);
     return interrupt::exitCode();
   }
   // Frames that could not be read: a cut or damaged video, undecodable images of a folder.
   for (const auto& m : source->missing())
-    spdlog::warn(text("dqmotion track: warning: ", m, ": cannot decode the image; its frame is missing"));
+    log.warn(text("dqmotion track: warning: ", m, ": cannot decode the image; its frame is missing"));
   if (lost.empty() && source->kind() == vision::SourceKind::kVideo && source->count() &&
       (a.maxFrames <= 0 || read < a.maxFrames) && read < *source->count())
-    spdlog::warn(text("dqmotion track: warning: the video ended after ", read, " of ", *source->count(),
+    log.warn(text("dqmotion track: warning: the video ended after ", read, " of ", *source->count(),
                       " frames: truncated or damaged (", a.input, ")"));
   if (!lost.empty()) {  // one error line; the landmark file holds every frame read before
-    spdlog::error(text("dqmotion track: error: ", lost, "; ", frames, " frames tracked and written to ",
+    log.error(text("dqmotion track: error: ", lost, "; ", frames, " frames tracked and written to ",
                        shownOutput(a.output)));
     return kRuntime;
   }
   if (frames == 0) throw vision::MediaError(a.input, "no frames could be read");
-  std::printf("track: %ld frames, pose detected in %ld (%.1f%%), %.1f fps -> %s\n", frames, withPose,
-              100.0 * static_cast<double>(withPose) / static_cast<double>(frames), static_cast<double>(frames) / s,
-              a.output.c_str());
+  char summary[512];
+  std::snprintf(summary, sizeof summary, "track: %ld frames, pose detected in %ld (%.1f%%), %.1f fps -> %s", frames,
+                withPose, 100.0 * static_cast<double>(withPose) / static_cast<double>(frames),
+                static_cast<double>(frames) / s, a.output.c_str());
+  log.said(summary);
   return kOk;
 }
-
-}  // namespace
 
 static Registrar reg("track", "Track body and hand landmarks in a camera, video, image or image folder", 10,
                      [](CLI::App& app) -> Handler {
@@ -196,7 +188,7 @@ static Registrar reg("track", "Track body and hand landmarks in a camera, video,
                            "DQM_VIDEO_H264=require makes it an error instead).\n\n"
                            "Example: dqmotion track /usr/share/doc/opencv-doc/examples/data/vtest.avi "
                            "-o vtest.jsonl --overlay vtest_overlay.mp4");
-                       return [a] { return runTrack(*a); };
+                       return [a] { return trackToFile(*a, CommandLog::console()); };
                      });
 #else
 static Registrar reg("track", "Track landmarks (not built: needs the vision library)", 10, [](CLI::App& app) -> Handler {

@@ -96,7 +96,7 @@ ViewerWritten writeViewer(const std::vector<std::string>& paths, const fs::path&
   assets.three = readWhole(dir / kThreeModule);
   assets.orbit_controls = readWhole(dir / kOrbitControls);
 
-  io::ConvertOptions o;
+  io::CaptureSettings o;
   o.camera = camera;
   std::vector<io::ViewerInput> inputs;
   std::map<std::string, int> names;
@@ -108,15 +108,15 @@ ViewerWritten writeViewer(const std::vector<std::string>& paths, const fs::path&
     io::ViewerInput in;
     in.name = io::isStdinName(path) ? "stdin" : fs::path(path).filename().string();
     if (++names[in.name] > 1) in.name = fs::path(path).parent_path().filename().string() + "/" + in.name;
-    in.set = io::tracksFromInput(std::move(text), o);
+    in.set = io::captureTracks(io::tracksFromInput(std::move(text)), o);
     if (session && !in.set.body_landmarks) {
       // the skeleton: the session's landmark file, captured in the session's frame
       const fs::path lm = landmarkFileOf(*session, path);
       if (!lm.empty() && fs::is_regular_file(lm)) {
-        io::ConvertOptions lo = o;
+        io::CaptureSettings lo = o;
         lo.camera.frame = std::string(capture::toString(in.set.frame));
         try {
-          io::TrackSet l = io::readTracks(lm, lo);
+          io::TrackSet l = io::captureTracks(io::readTracks(lm), lo);
           if (l.frame == in.set.frame && l.body_landmarks) in.set.body_landmarks = std::move(l.body_landmarks);
         } catch (const std::exception& e) {
           in.set.notes.push_back("skeleton not shown: the landmark file " + lm.string() + ": " + e.what());

@@ -5,18 +5,19 @@
 #include <cmath>
 #include <cstdio>
 #include <functional>
+#include <fstream>
 #include <map>
+#include <mutex>
 #include <stdexcept>
 
-#include <fcntl.h>
-#include <spawn.h>
-#include <sys/wait.h>
 #include <spdlog/spdlog.h>
-#include <unistd.h>
 
 #include "dqm/io/bvh.hpp"
+#include "command.hpp"
+#include "dqm/io/error.hpp"
 #include "dqm/io/formats.hpp"
 #include "interrupt.hpp"
+#include "render_command.hpp"
 
 #if DQM_HAVE_MOTION
 #include "dqm/io/design.hpp"
@@ -165,12 +166,9 @@ std::vector<DesignedMotion> designEveryMotion(const io::PoseTrack& keys, const i
     }
     d.definition.name = io::fileSlug(data.name) + "-" + label;
     d.definition.capture = data.name;
-    d.definition.method = motion::toString(spec.method);
-    d.definition.degree = j.degree;
-    d.definition.parametrisation = j.param;
-    d.definition.control_points = static_cast<int>(controls);
-    d.definition.tolerance = controls == 0 && j.method == "fit" ? 0.05 : 0.0;
-    d.definition.distance_radius = radius;
+    d.definition.spec = spec;
+    // the tolerance is the fit's rule only when no control count is given
+    if (spec.method != motion::Method::kFit || controls > 0) d.definition.spec.fit_tolerance = 0;
     d.definition.samples = static_cast<int>(samples);
     out.push_back(std::move(d));
   };
@@ -260,7 +258,7 @@ Written writeResults(const fs::path& dir, const io::TrackSet& captured,
     io::TrackSet joints = single(io::PoseTrack{});
     joints.tracks.clear();
     for (const auto& t : captured.tracks)
-      if (t.kind == "joint" && !t.key_positions) joints.tracks.push_back(t);
+      if (t.kind == capture::PartKind::kJoint && !t.key_positions) joints.tracks.push_back(t);
     joints.body_landmarks = captured.body_landmarks;
     if (f.trc && (!joints.tracks.empty() || joints.body_landmarks)) {
       try {
@@ -316,10 +314,10 @@ Written writeResults(const fs::path& dir, const io::TrackSet& captured,
   } else if (f.txt) {
     std::map<std::string, io::TrackSet> byKind;
     for (const auto& t : captured.tracks) {
-      const std::string key = t.kind + (t.key_positions ? "-key-positions" : "");
+      const std::string key = std::string(capture::toString(t.kind)) + (t.key_positions ? "-key-positions" : "");
       auto& s = byKind[key];
       if (s.tracks.empty()) s = captured.emptyLike();
-      if (t.kind != "hand" || s.tracks.empty()) s.tracks.push_back(t);
+      if (t.kind != capture::PartKind::kHand || s.tracks.empty()) s.tracks.push_back(t);
     }
     for (auto& [key, s] : byKind) {
       // the seed format needs one pose per part and frame: key positions of parts that paused a
@@ -381,86 +379,106 @@ Written writeResults(const fs::path& dir, const io::TrackSet& captured,
 
 // ------------------------------------------------------------------ pipeline
 
-extern char** environ;
-
 namespace dqm::cli {
 
-int runSelf(const std::vector<std::string>& args, const fs::path& log) {
-  std::string line;
-  for (const auto& a : args) line += " " + a;
-  spdlog::debug("dqmotion: running dqmotion{} (output in {})", line, log.string());
-  std::vector<std::string> argv = {"/proc/self/exe"};
-  argv.insert(argv.end(), args.begin(), args.end());
-  std::vector<char*> cargs;
-  for (auto& a : argv) cargs.push_back(a.data());
-  cargs.push_back(nullptr);
-  posix_spawn_file_actions_t fa;
-  posix_spawn_file_actions_init(&fa);
-  posix_spawn_file_actions_addopen(&fa, STDOUT_FILENO, log.c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
-  posix_spawn_file_actions_adddup2(&fa, STDOUT_FILENO, STDERR_FILENO);
-  posix_spawn_file_actions_addopen(&fa, STDIN_FILENO, "/dev/null", O_RDONLY, 0);
-  pid_t pid = 0;
-  const int rc = posix_spawn(&pid, "/proc/self/exe", &fa, nullptr, cargs.data(), environ);
-  posix_spawn_file_actions_destroy(&fa);
-  if (rc != 0) return 127;
-  const int status = interrupt::waitChild(pid);  // forwards SIGINT/SIGTERM to the child (issue 19)
-  if (status < 0) return 127;
-  return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + (WIFSIGNALED(status) ? WTERMSIG(status) : 0);
+
+#if DQM_HAVE_VISION
+int trackInto(TrackArgs a, const fs::path& log) {
+  a.progress = false;
+  std::ofstream logFile(log, std::ios::app);
+  const CommandLog into = CommandLog::into(logFile);
+  try {
+    return trackToFile(a, into);
+  } catch (const io::ParseError& e) {
+    into.error("dqmotion track: " + std::string(e.what()));
+    return kBadInput;
+  } catch (const std::invalid_argument& e) {  // vision::MediaError: a source that cannot be read
+    into.error("dqmotion track: bad input: " + std::string(e.what()));
+    return kBadInput;
+  } catch (const std::exception& e) {  // vision::ModelError, ...
+    into.error("dqmotion track: error: " + std::string(e.what()));
+    return kRuntime;
+  }
 }
+#endif
+
+#if DQM_HAVE_RENDER
+void renderPicture(RenderOptions o, const fs::path& out, const fs::path& log, const std::string& what,
+                   Written& w) {
+  // One figure at a time in the process (`run --jobs N` shares the one GL driver).
+  static std::mutex oneFigure;
+  o.output = out.string();
+  o.svg = true;  // the same figure as vector graphics beside the PNG (issue 15)
+  std::string error;
+  {
+    std::ofstream logFile(log, std::ios::app);
+    const CommandLog into = CommandLog::into(logFile);
+    try {
+      const std::lock_guard<std::mutex> lock(oneFigure);
+      if (const int rc = renderFigure(o, into); rc != kOk) error = "render returned " + std::to_string(rc);
+    } catch (const std::exception& e) {
+      error = e.what();
+      into.warn("dqmotion render: error: " + error);
+    }
+  }
+  fs::path svg = out;
+  svg.replace_extension(".svg");
+  if (error.empty() && fs::exists(out)) {
+    w.files.push_back(out);
+    if (fs::exists(svg)) w.files.push_back(svg);
+  } else {
+    w.skipped.push_back(what + " (" + out.filename().string() + "): " +
+                        (error.empty() ? std::string("not written") : error) + ", see " + log.string());
+  }
+}
+#endif
 
 void renderPictures(const fs::path& dir, const io::TrackSet& captured, Written& w) {
 #if DQM_HAVE_RENDER
-  const fs::path log = dir / "render.log";
-  auto render = [&](const std::vector<std::string>& args, const fs::path& out, const std::string& what) {
-    std::vector<std::string> a = {"render"};
-    a.insert(a.end(), args.begin(), args.end());
-    a.push_back("-o");
-    a.push_back(out.string());
-    a.push_back("--svg");  // the same figure as vector graphics beside the PNG (issue 15)
-    const int rc = runSelf(a, log);
-    fs::path svg = out;
-    svg.replace_extension(".svg");
-    if (rc == 0 && fs::exists(out)) {
-      w.files.push_back(out);
-      if (fs::exists(svg)) w.files.push_back(svg);
-    } else
-      w.skipped.push_back(what + " (" + out.filename().string() + "): dqmotion render exited " +
-                          std::to_string(rc) + ", see " + log.string());
+  // `dqmotion render` in this process on the tracks in memory: the same poses, gaps and times as
+  // the CSVs beside the pictures; what it says goes to render.log.
+  auto render = [&](const RenderOptions& o, const fs::path& out, const std::string& what) {
+    renderPicture(o, out, dir / "render.log", what, w);
   };
-  const std::vector<std::string> motions = {"--motion", "screw",         "--motion", "bezier",
-                                            "--motion", "bspline:3",     "--motion", "interpolate:3:chord"};
-  // From the CSVs written (the exact poses with their gaps and times), one picture set per kind
-  // of part (the first hand only, as the seed's hand captures).
-  for (const char* kind : {"hand", "limb", "joint"}) {
-    std::vector<std::string> keys, cont;
+  // One picture set per kind of part (the first hand only, as the seed's hand captures), each
+  // track an input of its own, named as its CSV.
+  for (const capture::PartKind partKind : {capture::PartKind::kHand, capture::PartKind::kLimb, capture::PartKind::kJoint}) {
+    const std::string kind(capture::toString(partKind));
+    std::vector<std::pair<std::string, io::TrackSet>> keys, cont;
     for (const auto& t : captured.tracks) {
-      if (t.kind != kind) continue;
-      const fs::path csv = dir / (io::fileSlug(t.name) + ".csv");
-      if (!fs::exists(csv)) continue;
+      if (t.kind != partKind || t.motion) continue;
       auto& list = t.key_positions ? keys : cont;
-      if (std::string(kind) != "hand" || list.empty()) list.push_back(csv.string());
+      if (partKind != capture::PartKind::kHand || list.empty()) {
+        io::TrackSet one = captured.emptyLike();
+        one.tracks.push_back(t);
+        list.emplace_back(io::fileSlug(t.name), std::move(one));
+      }
     }
     if (!keys.empty()) {
-      std::vector<std::string> a = keys;
-      for (const char* x : {"--keys", "--trajectory", "--view", "iso"}) a.push_back(x);
-      if (std::string(kind) == "hand") a.push_back("--frames");
-      a.insert(a.end(), motions.begin(), motions.end());
-      a.insert(a.end(), {"--title", std::string(kind) + " key positions and motions"});
-      render(a, dir / (std::string(kind) + "-motions.png"), std::string(kind) + " motions picture");
+      RenderOptions o;
+      o.sets = keys;
+      o.keys = o.trajectory = true;
+      o.view = "iso";
+      o.frames = partKind == capture::PartKind::kHand;
+      o.motions = {"screw", "bezier", "bspline:3", "interpolate:3:chord"};
+      o.title = kind + " key positions and motions";
+      render(o, dir / (kind + "-motions.png"), kind + " motions picture");
     }
     if (!cont.empty()) {
-      auto with = [&](std::initializer_list<const char*> extra) {
-        std::vector<std::string> a = cont;
-        for (const char* x : extra) a.push_back(x);
-        return a;
-      };
-      const std::string captureTitle = std::string(kind) + " capture";
-      render(with({"--trajectory", "--view", "front", "--title", captureTitle.c_str()}),
-             dir / (std::string(kind) + "-capture.png"),
-             std::string(kind) + " capture picture");
-      render(with({"--plot"}), dir / (std::string(kind) + "-coordinates-plot.png"), std::string(kind) + " coordinate plot");
-      if (std::string(kind) == "limb")
-        render(with({"--plot", "--angles"}), dir / "limb-angles-plot.png", "limb angle plot");
+      RenderOptions o;
+      o.sets = cont;
+      o.trajectory = true;
+      o.view = "front";
+      o.title = kind + " capture";
+      render(o, dir / (kind + "-capture.png"), kind + " capture picture");
+      RenderOptions plot;
+      plot.sets = cont;
+      plot.plot = true;
+      render(plot, dir / (kind + "-coordinates-plot.png"), kind + " coordinate plot");
+      if (partKind == capture::PartKind::kLimb) {
+        plot.angles = true;
+        render(plot, dir / "limb-angles-plot.png", "limb angle plot");
+      }
     }
   }
 #else
@@ -472,12 +490,12 @@ void renderPictures(const fs::path& dir, const io::TrackSet& captured, Written& 
 
 PipelineResult processLandmarks(const fs::path& jsonl, const fs::path& dir, const PipelineOptions& o) {
   PipelineResult r;
-  io::ConvertOptions co;
-  co.space = o.space;
-  co.parts = o.parts;
-  co.camera = o.camera;
-  co.segment = o.segment;
-  io::TrackSet set = io::readTracks(jsonl, co);
+  io::CaptureSettings cs;
+  cs.space = o.space;
+  cs.parts = o.parts;
+  cs.camera = o.camera;
+  cs.segment = o.segment;
+  io::TrackSet set = io::captureTracks(io::readTracks(jsonl), cs);
   r.notes = set.notes;
   r.tracks = set.tracks.size();
   std::vector<DesignedMotion> motions;
@@ -485,9 +503,7 @@ PipelineResult processLandmarks(const fs::path& jsonl, const fs::path& dir, cons
   const double radius = set.distanceRadius();  // the pose distance's R in the set's units
   for (const auto& keys : set.tracks) {
     if (!keys.key_positions) continue;
-    const io::PoseTrack* cont = nullptr;
-    for (const auto& t : set.tracks)
-      if (!t.key_positions && t.name + " key positions" == keys.name) cont = &t;
+    const io::PoseTrack* cont = io::continuousOf(set, keys);  // the same part's capture
     if (keys.present() < 2) {
       r.notes.push_back(keys.name + ": " + std::to_string(keys.present()) +
                         " key position(s), motions need 2 or more; only the fit of the capture");
@@ -505,10 +521,7 @@ PipelineResult processLandmarks(const fs::path& jsonl, const fs::path& dir, cons
   // a continuous track without key positions (nobody paused): its fit all the same (issue 13 item 4)
   for (const auto& cont : set.tracks) {
     if (cont.key_positions || cont.motion) continue;
-    const bool hasKeys = std::any_of(set.tracks.begin(), set.tracks.end(), [&](const io::PoseTrack& k) {
-      return k.key_positions && k.name == cont.name + " key positions";
-    });
-    if (hasKeys) continue;
+    if (io::keyPositionsOf(set, cont)) continue;
     r.notes.push_back(cont.name + ": no key positions (no pause); only the fit of the capture");
     for (auto& x : designEveryMotion(cont, &cont, o.samples, failures, true, radius)) {
       for (const auto& n : x.notes) r.notes.push_back(n);

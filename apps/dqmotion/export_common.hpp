@@ -11,6 +11,8 @@
 #include <CLI/CLI.hpp>
 
 #include "dqm/io/convert.hpp"
+#include "render_command.hpp"
+#include "track_command.hpp"
 
 namespace dqm::cli {
 
@@ -90,13 +92,24 @@ Written writeResults(const std::filesystem::path& dir, const io::TrackSet& captu
                      const std::vector<DesignedMotion>& motions, const std::string& columns,
                      const io::Session* sessionBase = nullptr, const ResultFormats& f = {});
 
-/// Run this dqmotion binary with `args` (a subcommand and its options), stdout and stderr into
-/// `log` (appended). Returns its exit status (127 when it could not be started).
-int runSelf(const std::vector<std::string>& args, const std::filesystem::path& log);
+#if DQM_HAVE_VISION
+/// `dqmotion track` in this process (track_command.hpp) with no progress lines, what it says
+/// appended to `log`; its exit code, an exception mapped as the command's would be (bad input 2,
+/// any other failure 3) and its message logged.
+int trackInto(TrackArgs a, const std::filesystem::path& log);
+#endif
+
+#if DQM_HAVE_RENDER
+/// One picture by `dqmotion render` in this process (render_command.hpp), to `out` and its .svg,
+/// what it says appended to `log`; the files go to w.files, or why not to w.skipped ("<what>
+/// (<file>): <why>, see <log>"). One figure at a time in the process.
+void renderPicture(RenderOptions o, const std::filesystem::path& out, const std::filesystem::path& log,
+                   const std::string& what, Written& w);
+#endif
 
 /// Options of the landmarks -> capture -> key positions -> motions -> files (+ pictures) pipeline.
 struct PipelineOptions {
-  std::string space = "spatial";   ///< capture space
+  capture::Space space = capture::Space::kSpatial;  ///< capture space
   std::vector<std::string> parts;  ///< empty: every joint, every limb, the right hand
   std::string columns = "dq";      ///< CSV column set
   std::size_t samples = 101;       ///< samples per designed motion

@@ -55,19 +55,5 @@ int exitCode() {
   return g_signal ? 128 + static_cast<int>(g_signal) : 0;
 }
 
-int waitChild(pid_t pid) {
-  bool forwarded = false;
-  for (;;) {
-    int status = 0;
-    const pid_t r = waitpid(pid, &status, WNOHANG);
-    if (r == pid) return status;
-    if (r < 0 && errno != EINTR) return -1;
-    if (!forwarded && requested()) {
-      kill(pid, signal());
-      forwarded = true;
-    }
-    std::this_thread::sleep_for(std::chrono::milliseconds(20));  // a poll, not a deadline
-  }
-}
 
 }  // namespace dqm::cli::interrupt

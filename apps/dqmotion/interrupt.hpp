@@ -24,9 +24,4 @@ std::string signalName();
 /// 128 + signal(): 130 (SIGINT), 143 (SIGTERM); 0 when none arrived.
 int exitCode();
 
-/// Waits for the child `pid` (waitpid, polled), forwarding the signal that interrupts this process
-/// to it once, so a child dqmotion finishes its frame and closes its outputs too. Returns the wait
-/// status as waitpid gives it, or -1 when waitpid fails.
-int waitChild(pid_t pid);
-
 }  // namespace dqm::cli::interrupt

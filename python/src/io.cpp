@@ -46,9 +46,9 @@ capture::CameraIntrinsics cameraOf(const py::dict& d) {
 py::dict trackDict(const io::PoseTrack& t) {
   py::dict d;
   d["name"] = t.name;
-  d["part"] = t.part;
-  d["kind"] = t.kind;
-  d["space"] = t.space;
+  d["part"] = t.partSlug();
+  d["kind"] = std::string(capture::toString(t.kind));
+  d["space"] = std::string(capture::toString(t.space));
   d["what"] = t.what;
   d["key_positions"] = t.key_positions;
   d["motion"] = t.motion;
@@ -68,18 +68,28 @@ io::PoseTrack trackOf(const py::dict& d, std::size_t index) {
   if (!d.contains("poses")) throw std::invalid_argument(what + ": no 'poses' array");
   io::PoseTrack t;
   t.name = get(d, "name", "track " + std::to_string(index + 1));
-  t.part = get(d, "part", std::string());
-  t.kind = get(d, "kind", std::string("hand"));
-  t.space = get(d, "space", std::string("spatial"));
+  const std::string part = get(d, "part", std::string());
+  const std::string kind = get(d, "kind", std::string("hand"));
+  const std::string space = get(d, "space", std::string("spatial"));
   t.what = get(d, "what", std::string("captured"));
   t.key_positions = get(d, "key_positions", false);
   t.motion = get(d, "motion", false);
   t.fps = get(d, "fps", 0.0);
   t.source = get(d, "source", std::string());
-  if (t.kind != "hand" && t.kind != "joint" && t.kind != "limb")
-    throw std::invalid_argument(what + ": kind must be hand, joint or limb, not '" + t.kind + "'");
-  if (t.space != "planar" && t.space != "spatial")
-    throw std::invalid_argument(what + ": space must be planar or spatial, not '" + t.space + "'");
+  if (kind != "hand" && kind != "joint" && kind != "limb")
+    throw std::invalid_argument(what + ": kind must be hand, joint or limb, not '" + kind + "'");
+  t.kind = *capture::partKindFromString(kind);
+  const auto sp = capture::spaceFromString(space);
+  if (!sp) throw std::invalid_argument(what + ": space must be planar or spatial, not '" + space + "'");
+  t.space = *sp;
+  if (!part.empty()) {
+    t.part = io::partFromText(part);
+    if (!t.part)
+      throw std::invalid_argument(what + ": part '" + part + "' is not a body part (a slug such as right-hand, left-knee, spine)");
+    if (t.part->kind != t.kind)
+      throw std::invalid_argument(what + ": part '" + part + "' is a " + std::string(capture::toString(t.part->kind)) +
+                                  ", not a " + kind);
+  }
   t.poses = optionalPosesOf(py::cast<DArray>(d["poses"]), what + "['poses']");
   const std::size_t n = t.poses.size();
   auto column = [&](const char* key) {
@@ -192,6 +202,21 @@ struct Opts {
   std::vector<std::string> parts, angles;
 };
 
+io::CaptureSettings captureSettings(const Opts& o) {
+  io::CaptureSettings c;
+  const auto space = capture::spaceFromString(o.space);
+  if (!space) throw std::invalid_argument("space must be planar or spatial");
+  c.space = *space;
+  c.parts = o.parts;
+  c.camera.frame = o.frame;
+  c.camera.calibration = o.calibration;
+  c.camera.fov = o.fov;
+  const auto seg = capture::SegmentChoice::parse(o.segment);
+  if (!seg) throw std::invalid_argument("segment " + o.segment + ": longest, first, all or a number >= 1");
+  c.segment = *seg;
+  return c;
+}
+
 io::ConvertOptions convertOptions(const Opts& o) {
   io::ConvertOptions c;
   c.width = o.width;
@@ -208,18 +233,17 @@ io::ConvertOptions convertOptions(const Opts& o) {
   if (o.columns != "dq" && o.columns != "quat" && o.columns != "euler" && o.columns != "matrix")
     throw std::invalid_argument("columns must be dq, quat, euler or matrix, not '" + o.columns + "'");
   c.columns = o.columns;
-  if (o.space != "planar" && o.space != "spatial") throw std::invalid_argument("space must be planar or spatial");
-  c.space = o.space;
-  c.parts = o.parts;
-  c.camera.frame = o.frame;
-  c.camera.calibration = o.calibration;
-  c.camera.fov = o.fov;
-  const auto seg = capture::SegmentChoice::parse(o.segment);
-  if (!seg) throw std::invalid_argument("segment " + o.segment + ": longest, first, all or a number >= 1");
-  c.segment = *seg;
   c.format = io::formatFromName(o.format);
   c.angles = o.angles;
+  captureSettings(o);  // every option is checked, whether this call uses it or not
   return c;
+}
+
+/// Read, then capture a landmark file's frames (or keep the parts asked for), as the CLI does.
+io::TrackSet readAndCapture(const std::string& path, const Opts& o) {
+  const auto co = convertOptions(o);  // the options checked before anything is read
+  const auto cs = captureSettings(o);
+  return io::captureTracks(io::readTracks(path, co), cs);
 }
 
 std::vector<std::string> strings(const std::vector<std::filesystem::path>& p) {
@@ -274,7 +298,7 @@ void bindIo(py::module_& m) {
       "read",
       [](const std::string& path, DQM_IO_PARAMS) {
         requireInput(path);
-        return setDict(io::readTracks(path, convertOptions(DQM_IO_OPTS)));
+        return setDict(readAndCapture(path, DQM_IO_OPTS));
       },
       py::arg("path"), DQM_IO_ARGS);
   m.def(
@@ -291,8 +315,8 @@ void bindIo(py::module_& m) {
         std::error_code ec;
         if (input != "-" && std::filesystem::equivalent(input, output, ec))
           throw std::invalid_argument("convert: the output " + output + " is the input");
-        const auto opts = convertOptions(DQM_IO_OPTS);
-        return writeAny(output, io::readTracks(input, opts), opts);
+        const Opts opts = DQM_IO_OPTS;
+        return writeAny(output, readAndCapture(input, opts), convertOptions(opts));
       },
       py::arg("input"), py::arg("output"), DQM_IO_ARGS);
   m.def("left_out_by", [](const std::string& path, const py::dict& tracks) {

@@ -107,3 +107,18 @@ def test_io_errors(tmp_path, table):
         dq.write(blocker / "x.csv", table)
     with pytest.raises(dq.InputError):
         dq.convert(bad, bad)
+
+
+def test_track_parts_are_body_parts(tmp_path):
+    poses = dq.dq_from_quat_translation([0, 0, 0, 1], [[1.0, 2, 3], [4, 5, 6]])
+    ok = {"tracks": [{"name": "knee", "part": "Left Knee", "kind": "joint", "poses": poses}]}
+    dq.write(tmp_path / "k.csv", ok)
+    back = dq.read(tmp_path / "k.csv")["tracks"][0]
+    assert back["part"] == "left-knee" and back["kind"] == "joint" and back["space"] == "spatial"
+    for part, kind in (("left tail", "joint"), ("right-hand", "joint"), ("spine", "hand")):
+        bad = {"tracks": [{"name": "x", "part": part, "kind": kind, "poses": poses}]}
+        with pytest.raises(dq.InputError) as e:
+            dq.write(tmp_path / "x.csv", bad)
+        assert part in str(e.value)
+    with pytest.raises(dq.InputError):
+        dq.write(tmp_path / "x.csv", ok, space="flat")

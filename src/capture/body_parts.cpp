@@ -93,6 +93,22 @@ const std::array<LimbInfo, kLimbCount>& allLimbs() { return kLimbs; }
 std::string_view name(Hand h) { return h == Hand::kRight ? "right hand" : "left hand"; }
 std::string_view slug(Hand h) { return h == Hand::kRight ? "right" : "left"; }
 
+std::string_view toString(PartKind k) {
+  switch (k) {
+    case PartKind::kHand: return "hand";
+    case PartKind::kJoint: return "joint";
+    case PartKind::kLimb: return "limb";
+  }
+  return "hand";
+}
+
+std::optional<PartKind> partKindFromString(std::string_view s) {
+  if (s == "hand" || s == "hands") return PartKind::kHand;
+  if (s == "joint" || s == "joints") return PartKind::kJoint;
+  if (s == "limb" || s == "limbs") return PartKind::kLimb;
+  return std::nullopt;
+}
+
 std::string name(const BodyPart& p) {
   switch (p.kind) {
     case PartKind::kHand: return std::string(name(p.hand()));

@@ -20,6 +20,12 @@ std::optional<FrameStatus> frameStatusFromString(std::string_view s) {
 
 std::string_view toString(Space s) { return s == Space::kPlanar ? "planar" : "spatial"; }
 
+std::optional<Space> spaceFromString(std::string_view s) {
+  if (s == "planar") return Space::kPlanar;
+  if (s == "spatial") return Space::kSpatial;
+  return std::nullopt;
+}
+
 std::string_view toString(PoseFrame f) { return f == PoseFrame::kCamera ? "camera" : "pixels"; }
 
 std::optional<PoseFrame> poseFrameFromString(std::string_view s) {

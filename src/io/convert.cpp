@@ -45,23 +45,6 @@ std::string canon(std::string_view s) {
   return o;
 }
 
-std::string kindOf(capture::PartKind k) {
-  switch (k) {
-    case capture::PartKind::kHand: return "hand";
-    case capture::PartKind::kJoint: return "joint";
-    case capture::PartKind::kLimb: return "limb";
-  }
-  return "hand";
-}
-
-/// The body part of a seed/track name, if dqmotion knows it.
-std::optional<capture::BodyPart> partOf(const std::string& name) {
-  const std::string c = canon(name);
-  if (c == "right-hand" || c == "right") return capture::BodyPart::of(capture::Hand::kRight);
-  if (c == "left-hand" || c == "left") return capture::BodyPart::of(capture::Hand::kLeft);
-  return capture::parseBodyPart(name);
-}
-
 /// True when the first line of `text` that is neither blank nor a `#` comment is `header`.
 bool firstDataLineIs(std::string_view text, std::string_view header) {
   std::size_t at = 0;
@@ -76,18 +59,6 @@ bool firstDataLineIs(std::string_view text, std::string_view header) {
 }
 
 }  // namespace
-
-std::size_t PoseTrack::present() const {
-  return static_cast<std::size_t>(std::count_if(poses.begin(), poses.end(),
-                                                [](const auto& p) { return p.has_value(); }));
-}
-
-std::vector<DualQuaternion> PoseTrack::presentPoses() const {
-  std::vector<DualQuaternion> out;
-  for (const auto& p : poses)
-    if (p) out.push_back(*p);
-  return out;
-}
 
 std::string fileSlug(const std::string& name) {
   std::string o;
@@ -111,9 +82,10 @@ void selectParts(TrackSet& set, const std::vector<std::string>& parts) {
     bool any = false;
     for (std::size_t i = 0; i < set.tracks.size(); ++i) {
       const auto& t = set.tracks[i];
-      const bool all = (w == "all-joints" && t.kind == "joint") || (w == "all-limbs" && t.kind == "limb") ||
-                       (w == "all-hands" && t.kind == "hand");
-      if (all || canon(t.name) == w || canon(t.part) == w || fileSlug(t.name) == w) {
+      const bool all = (w == "all-joints" && t.kind == capture::PartKind::kJoint) ||
+                       (w == "all-limbs" && t.kind == capture::PartKind::kLimb) ||
+                       (w == "all-hands" && t.kind == capture::PartKind::kHand);
+      if (all || canon(t.name) == w || (t.part && canon(t.partSlug()) == w) || fileSlug(t.name) == w) {
         any = true;
         if (used.insert(i).second) kept.push_back(t);
       }
@@ -134,16 +106,15 @@ TrackSet tracksFromSeed(const SeedFile& f, int width, int height) {
   set.width = width;
   set.height = height;
   set.notes = f.assumptions;
-  const std::string kind = f.kind == SeedKind::kJointMotion  ? "joint"
-                           : f.kind == SeedKind::kLimbMotion ? "limb"
-                                                            : "hand";
+  const capture::PartKind kind = f.kind == SeedKind::kJointMotion  ? capture::PartKind::kJoint
+                                 : f.kind == SeedKind::kLimbMotion ? capture::PartKind::kLimb
+                                                                  : capture::PartKind::kHand;
   for (const auto& p : f.parts) {
     PoseTrack t;
     t.name = p.name;
-    const auto bp = partOf(p.name);
-    t.part = bp ? capture::slug(*bp) : "";
+    t.part = partFromText(p.name);
     t.kind = kind;
-    t.space = f.mode == SeedMode::kPlanar ? "planar" : "spatial";
+    t.space = f.mode == SeedMode::kPlanar ? capture::Space::kPlanar : capture::Space::kSpatial;
     t.key_positions = f.key_positions;
     t.what = f.key_positions ? "key positions" : "captured";
     for (const auto& q : p.poses) t.poses.emplace_back(q);
@@ -185,7 +156,8 @@ TrackSet tracksFromPaperTable(const PaperTable& table, int width, int height) {
     t.name = table.name;
     t.source = "seed report " + table.name;
     // Table 4.2 is the spine; Table 4.1 does not say which femur (left or right upper leg)
-    if (table.layout == PaperLayout::kLimb) t.part = partName == "spine" ? "spine" : "";
+    if (table.layout == PaperLayout::kLimb)
+      t.part = partName == "spine" ? std::optional(capture::BodyPart::of(capture::Limb::kSpine)) : std::nullopt;
   }
   set.notes.insert(set.notes.begin(), "paper table " + table.name +
                                           " converted into W as the seed app would have exported "
@@ -227,7 +199,7 @@ TrackSet tracksFromPointsCsv(std::string_view text, const std::string& name) {
     const auto fr = parseFinite(f[1]);
     if (!fr || *fr != std::floor(*fr)) throw ParseError(name, lineNo, "frame", "not a whole number: '" + excerpt(f[1]) + "'");
     const std::string part(trim(f[2]));
-    const auto bp = partOf(part);
+    const auto bp = partFromText(part);
     if (!bp || bp->kind != capture::PartKind::kJoint)
       throw ParseError(name, lineNo, "part", "not a joint: '" + excerpt(part) + "'");
     std::optional<Vec3> p;
@@ -247,8 +219,8 @@ TrackSet tracksFromPointsCsv(std::string_view text, const std::string& name) {
     if (fresh) {
       order.push_back(part);
       tr.name = capture::name(*bp);
-      tr.part = capture::slug(*bp);
-      tr.kind = "joint";
+      tr.part = *bp;
+      tr.kind = capture::PartKind::kJoint;
     }
     if (!tr.t.empty() && *t < tr.t.back()) throw ParseError(name, lineNo, "t", "time goes back for " + part);
     tr.t.push_back(*t);
@@ -271,7 +243,7 @@ TrackSet tracksFromPointsCsv(std::string_view text, const std::string& name) {
   if (const auto v = parseFinite(meta["fps"].substr(0, meta["fps"].find(' ')))) fps = *v;
   for (const auto& part : order) {
     PoseTrack& tr = by[part];
-    tr.space = meta.count("mode") ? meta["mode"] : "spatial";
+    tr.space = capture::spaceFromString(meta["mode"]).value_or(capture::Space::kSpatial);
     tr.key_positions = keys;
     tr.what = keys ? "key positions" : "captured";
     tr.fps = fps;
@@ -295,10 +267,10 @@ TrackSet tracksFromTrc(const TrcFile& f) {
       t.key_positions = true;
       t.what = f.what;
     }
-    const auto bp = partOf(t.name);
-    t.part = bp ? capture::slug(*bp) : "";
-    t.kind = "joint";
-    t.space = "spatial";
+    // a marker named as a joint follows that joint; other markers (heels, toes) no known part
+    if (const auto bp = partFromText(t.name); bp && bp->kind == capture::PartKind::kJoint) t.part = bp;
+    t.kind = capture::PartKind::kJoint;
+    t.space = capture::Space::kSpatial;
     t.fps = f.data.data_rate;
     t.source = set.source;
     for (std::size_t k = 0; k < f.data.times.size(); ++k) {
@@ -331,7 +303,7 @@ TrackSet tracksFromSession(const Session& s) {
     auto base = [&] {
       PoseTrack t;
       t.name = c.name;
-      t.part = c.part;
+      t.part = partFromText(c.part);
       t.kind = c.kind;
       t.space = c.space;
       t.fps = c.fps;
@@ -399,11 +371,9 @@ LandmarkTable bodyLandmarks(const std::vector<capture::LandmarkFrame>& frames, c
 }  // namespace
 
 TrackSet tracksFromLandmarks(const std::vector<capture::LandmarkFrame>& frames,
-                             const std::string& source, const ConvertOptions& o) {
+                             const std::string& source, const CaptureSettings& o) {
   if (frames.empty()) throw std::invalid_argument(source + ": no landmark frames");
-  const capture::Space space = o.space == "planar" ? capture::Space::kPlanar : capture::Space::kSpatial;
-  if (o.space != "planar" && o.space != "spatial")
-    throw std::invalid_argument("capture space must be planar or spatial, not '" + o.space + "'");
+  const capture::Space space = o.space;
   std::vector<capture::Joint> joints;
   std::vector<capture::Limb> limbs;
   std::vector<capture::Hand> hands;
@@ -414,7 +384,7 @@ TrackSet tracksFromLandmarks(const std::vector<capture::LandmarkFrame>& frames,
   } else {
     for (const auto& p : o.parts) {
       std::vector<capture::BodyPart> bps;
-      if (const auto h = partOf(p); h && h->kind == capture::PartKind::kHand)
+      if (const auto h = partFromText(p); h && h->kind == capture::PartKind::kHand)
         bps.push_back(*h);
       else
         bps = capture::parseBodyParts(p);  // also all-joints / all-limbs; throws naming p
@@ -473,19 +443,65 @@ TrackSet tracksFromLandmarks(const std::vector<capture::LandmarkFrame>& frames,
   return set;
 }
 
-TrackSet TrackSet::emptyLike() const {
-  TrackSet s;
-  s.width = width;
-  s.height = height;
-  s.source = source;
-  s.frame = frame;
-  s.camera = camera;
-  return s;
-}
-
-double TrackSet::distanceRadius() const {
-  return frame == capture::PoseFrame::kCamera ? capture::KeyPositionOptions::metricDefaults().radius
-                                              : capture::KeyPositionOptions{}.radius;
+// `timed` (when given): per track of the capture, whether its poses came with times (a paper
+// table's do not: their t is the row number, which is no time of the motion's).
+capture::Capture captureFromTracks(const TrackSet& set, std::vector<bool>* timed) {
+  capture::Capture c;
+  c.width = set.width;
+  c.height = set.height;
+  c.frame = set.frame;
+  c.camera = set.camera;
+  for (const auto& pt : set.tracks) {
+    // the track's part; else its name's (a joint or limb), else the right hand
+    capture::BodyPart part = capture::BodyPart::of(capture::Hand::kRight);
+    if (pt.part)
+      part = *pt.part;
+    else if (pt.kind != capture::PartKind::kHand)
+      if (auto p = capture::parseBodyPart(pt.name)) part = *p;
+    std::vector<capture::PoseSample> samples;
+    for (std::size_t i = 0; i < pt.poses.size(); ++i) {
+      if (!pt.poses[i]) continue;
+      capture::PoseSample s;
+      s.t = i < pt.t.size() ? pt.t[i] : static_cast<double>(i);
+      s.frame = i < pt.frame.size() ? pt.frame[i] : static_cast<std::int64_t>(i);
+      s.pose = *pt.poses[i];
+      samples.push_back(s);
+    }
+    if (pt.motion) continue;  // designed motions are recomputed from their definitions
+    capture::Track* target = nullptr;
+    if (pt.key_positions)
+      for (auto& t : c.tracks)
+        if (t.part == part && t.key_positions.empty()) target = &t;
+    if (!target) {
+      c.tracks.push_back({});
+      target = &c.tracks.back();
+      target->part = part;
+      c.mode.parts.push_back(part);
+    }
+    if (timed) {
+      timed->resize(c.tracks.size(), false);
+      (*timed)[static_cast<std::size_t>(target - c.tracks.data())] =
+          (*timed)[static_cast<std::size_t>(target - c.tracks.data())] || !pt.t.empty();
+    }
+    if (pt.key_positions) {
+      target->key_positions = std::move(samples);
+    } else {
+      target->poses = samples;
+      target->recorded = std::move(samples);
+    }
+    c.mode.space = pt.space;
+    c.mode.kind = pt.kind == capture::PartKind::kJoint  ? capture::CaptureKind::kJoints
+                  : pt.kind == capture::PartKind::kLimb ? capture::CaptureKind::kLimbs
+                                                        : capture::CaptureKind::kHand;
+  }
+  for (const auto& t : c.tracks) {
+    const auto& v = t.poses.empty() ? t.key_positions : t.poses;
+    if (v.empty()) continue;
+    c.t_start = std::min(c.t_start, v.front().t);
+    c.t_stop = std::max(c.t_stop, v.back().t);
+    c.frames = std::max(c.frames, v.size());
+  }
+  return c;
 }
 
 TrackSet tracksFromCapture(const capture::Capture& c, const std::string& source, double fps) {
@@ -495,13 +511,12 @@ TrackSet tracksFromCapture(const capture::Capture& c, const std::string& source,
   set.source = source;
   set.frame = c.frame;
   set.camera = c.camera;
-  const std::string space(capture::toString(c.mode.space));
   for (const auto& tr : c.tracks) {
     PoseTrack t;
     t.name = capture::name(tr.part);
-    t.part = capture::slug(tr.part);
-    t.kind = kindOf(tr.part.kind);
-    t.space = space;
+    t.part = tr.part;
+    t.kind = tr.part.kind;
+    t.space = c.mode.space;
     t.fps = fps;
     t.source = source;
     // merge poses and marked frames into one time-ordered sequence with gaps
@@ -540,6 +555,16 @@ TrackSet tracksFromCapture(const capture::Capture& c, const std::string& source,
       set.tracks.push_back(std::move(k));
     }
   }
+  return set;
+}
+
+TrackSet captureTracks(TrackSet read, const CaptureSettings& settings) {
+  if (read.landmark_frames.empty()) {  // tracks already: the parts asked for, selected
+    selectParts(read, settings.parts);
+    return read;
+  }
+  TrackSet set = tracksFromLandmarks(read.landmark_frames, read.source, settings);
+  set.notes.insert(set.notes.begin(), read.notes.begin(), read.notes.end());
   return set;
 }
 
@@ -588,9 +613,13 @@ TrackSet tracksFromInput(InputText in, const ConvertOptions& o) {
       break;
     }
     case FileFormat::kLandmarksJsonl: {
-      std::vector<capture::LandmarkFrame> frames = parseLandmarksJsonl(in.text, p);
+      set.landmark_frames = parseLandmarksJsonl(in.text, p);
       release();
-      return tracksFromLandmarks(frames, p, o);
+      if (set.landmark_frames.empty()) throw std::invalid_argument(p + ": no landmark frames");
+      set.width = set.landmark_frames.front().width;
+      set.height = set.landmark_frames.front().height;
+      set.source = p;
+      return set;
     }
     case FileFormat::kPoseCsv: {
       if (firstDataLineIs(in.text, kPointsCsvHeader)) {  // `capture --points`
@@ -619,7 +648,6 @@ TrackSet tracksFromInput(InputText in, const ConvertOptions& o) {
                                  "landmark JSONL, session JSON, seed .txt or TRC file; "
                                  "name it with --format)");
   }
-  if (fmt != FileFormat::kLandmarksJsonl) selectParts(set, o.parts);
   return set;
 }
 
@@ -636,7 +664,7 @@ Session sessionFromTracks(const TrackSet& set) {
     SessionCapture c;
     c.name = t.name;
     for (int k = 2; !names.insert(c.name).second; ++k) c.name = t.name + " (" + std::to_string(k) + ")";
-    c.part = t.part;
+    c.part = t.partSlug();
     c.kind = t.kind;
     c.space = t.space;
     c.mode = t.key_positions ? "key-positions" : "continuous";
@@ -705,7 +733,7 @@ TrackSet continuousOnly(const TrackSet& in, std::vector<std::string>* left = nul
 TrackSet trcTracks(const TrackSet& all, std::vector<std::string>* left = nullptr) {
   TrackSet set = continuousOnly(all, left);
   std::erase_if(set.tracks, [&](const PoseTrack& t) {
-    if (t.kind != "limb") return false;
+    if (t.kind != capture::PartKind::kLimb) return false;
     if (left) left->push_back("'" + t.name + "' (a limb: its ends are the joint markers)");
     return true;
   });
@@ -729,13 +757,14 @@ TrackSet trcTracks(const TrackSet& all, std::vector<std::string>* left = nullptr
 TrackSet seedTracks(const TrackSet& all, std::vector<std::string>* left = nullptr) {
   TrackSet set = continuousOnly(all, left);
   if (set.tracks.empty()) return set;
-  const std::string kind = set.tracks.front().kind;
-  const std::string firstName = set.tracks.front().name;
+  const capture::PartKind kind = set.tracks.front().kind;
+  const std::string firstName = set.tracks.front().name, kindName(capture::toString(kind));
   bool first = true;
   std::erase_if(set.tracks, [&](const PoseTrack& t) {
-    const bool keep = t.kind == kind && (kind != "hand" || std::exchange(first, false));
+    const bool keep = t.kind == kind && (kind != capture::PartKind::kHand || std::exchange(first, false));
     if (!keep && left)
-      left->push_back("'" + t.name + "' (" + (t.kind != kind ? "a " + t.kind + ": the file holds " + kind + "s"
+      left->push_back("'" + t.name + "' (" + (t.kind != kind ? "a " + std::string(capture::toString(t.kind)) +
+                                                                   ": the file holds " + kindName + "s"
                                                               : std::string("a second hand: the file holds '") + firstName + "'") + ")");
     return !keep;
   });
@@ -831,31 +860,32 @@ SeedFile seedFileFromTracks(const TrackSet& all) {
         "seed .txt holds the seed app's pixel frame W; these poses are metres in the camera frame C "
         "(capture with --frame pixels for a seed .txt)");
   SeedFile f;
-  const std::string kind = set.tracks.front().kind;
+  const capture::PartKind kind = set.tracks.front().kind;
   for (const auto& t : set.tracks)
     if (t.kind != kind)
-      throw std::invalid_argument("seed .txt holds one kind of part; the input mixes " + kind +
-                                  " and " + t.kind + " tracks: pick parts with --parts");
+      throw std::invalid_argument("seed .txt holds one kind of part; the input mixes " +
+                                  std::string(capture::toString(kind)) + " and " +
+                                  std::string(capture::toString(t.kind)) + " tracks: pick parts with --parts");
   bool planar = true, key = true;
   for (const auto& t : set.tracks) {
-    planar = planar && t.space == "planar";
+    planar = planar && t.space == capture::Space::kPlanar;
     key = key && t.key_positions;
   }
   f.mode = planar ? SeedMode::kPlanar : SeedMode::kSpatial;
   f.key_positions = key;
-  if (kind == "hand") {
+  if (kind == capture::PartKind::kHand) {
     if (set.tracks.size() != 1)
       throw std::invalid_argument("seed .txt holds one hand; the input has " +
                                   std::to_string(set.tracks.size()) + " tracks: pick one with --parts");
     f.kind = key ? SeedKind::kKeyPositionCapture : SeedKind::kContinuousMotion;
   } else {
-    f.kind = kind == "joint" ? SeedKind::kJointMotion : SeedKind::kLimbMotion;
+    f.kind = kind == capture::PartKind::kJoint ? SeedKind::kJointMotion : SeedKind::kLimbMotion;
   }
   for (const auto& t : set.tracks) {
     SeedPart p;
     std::string n = t.name;
-    if (kind != "hand") {
-      const auto bp = partOf(!t.part.empty() ? t.part : t.name);
+    if (kind != capture::PartKind::kHand) {
+      const auto bp = t.part ? t.part : partFromText(t.name);
       if (!bp)
         throw std::invalid_argument("seed .txt needs the seed app's body-part names; '" + t.name +
                                     "' is not one");
@@ -885,8 +915,8 @@ LandmarkTable landmarksFromTracks(const TrackSet& all) {
     const std::string snake = snakeCase(t.name);
     for (int i = 0; i < capture::pose::kCount; ++i)
       if (capture::pose::name(i) == snake) index = i;
-    if (index < 0 && t.kind == "joint")
-      if (const auto bp = partOf(!t.part.empty() ? t.part : t.name); bp && bp->kind == capture::PartKind::kJoint)
+    if (index < 0 && t.kind == capture::PartKind::kJoint)
+      if (const auto bp = t.part ? t.part : partFromText(t.name); bp && bp->kind == capture::PartKind::kJoint)
         index = capture::info(bp->joint()).landmark;
     if (index < 0) continue;
     if (t.poses.size() != n)

@@ -133,7 +133,7 @@ TrackDesign designTrack(const PoseTrack& in, const DesignRequest& r) {
   out.what = "motion: " + d.label + " from " + std::to_string(keys.size()) + " " +
              (in.key_positions ? "key positions" : "poses") + " of " + in.name;
   const std::vector<double> times = r.timed ? poseTimes(in) : std::vector<double>{};
-  if (in.kind == "joint") {  // a joint is a point: its trajectory (design §3)
+  if (in.kind == capture::PartKind::kJoint) {  // a joint is a point: its trajectory (design §3)
     std::vector<Vec3> pts;
     for (const auto& q : keys) pts.push_back(translation(q));
     design<Vec3>(

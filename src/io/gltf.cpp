@@ -378,7 +378,7 @@ std::string formatGltf(const TrackSet& set, const GltfOptions& o) {
       motions.push_back(&t);
     else if (t.key_positions)
       keys.push_back(&t);
-    else if (t.kind == "joint")
+    else if (t.kind == capture::PartKind::kJoint)
       joints.push_back(&t);
     else
       tracks.push_back(&t);
@@ -463,7 +463,7 @@ std::string formatGltf(const TrackSet& set, const GltfOptions& o) {
       for (std::size_t k = 0; k < x.size(); ++k) x[k] = xfOf(t->poses[k], s);
       const int n = b.node(snake(t->name), root, mesh.triad);
       tinygltf::Value::Object ex{
-          {"track", str(t->name)}, {"kind", str(t->kind)}, {"what", str(t->what)}};
+          {"track", str(t->name)}, {"kind", str(std::string(capture::toString(t->kind)))}, {"what", str(t->what)}};
       b.at(n).extras = tinygltf::Value(std::move(ex));
       addSampled(capture, n, sample(tt, rows, x, true, false));
     }
@@ -474,7 +474,7 @@ std::string formatGltf(const TrackSet& set, const GltfOptions& o) {
     for (const PoseTrack* t : keys) {
       const int group = b.node(snake(t->name), root);
       const std::string prefix =
-          keys.size() == 1 ? "key_" : snake(t->part.empty() ? t->name : t->part) + "_key_";
+          keys.size() == 1 ? "key_" : snake(t->part ? t->partSlug() : t->name) + "_key_";
       int i = 0;
       for (std::size_t k = 0; k < t->poses.size(); ++k) {
         const auto x = xfOf(t->poses[k], s);

@@ -410,9 +410,9 @@ PoseTable readPoseCsv(const InputText& in) {
     PoseTable t;
     t.metadata.set("kind", "key positions");
     t.metadata.set("body part", tr.name);
-    if (!tr.part.empty()) t.metadata.set("part", tr.part);
-    t.metadata.set("part kind", tr.kind);
-    t.metadata.set("mode", tr.space);
+    if (tr.part) t.metadata.set("part", tr.partSlug());
+    t.metadata.set("part kind", std::string(capture::toString(tr.kind)));
+    t.metadata.set("mode", std::string(capture::toString(tr.space)));
     t.metadata.set("frame", "W (pixels of the source image, origin at the image centre, x right, y up, z toward the camera)");
     t.metadata.set("units", std::string(set.unit()));
     t.metadata.set("image size", std::to_string(set.width) + "x" + std::to_string(set.height));
@@ -457,17 +457,19 @@ TrackSet tracksFromPoseTable(const PoseTable& t, const std::string& source, cons
   tr.name = meta("body part");
   if (tr.name.empty()) tr.name = meta("name");
   if (tr.name.empty()) tr.name = stem;
-  tr.part = meta("part");
+  std::string part = meta("part");
   // capture CSVs before issue 13 named a part "right wrist (right-wrist)": one name, its slug apart
   if (const auto open = tr.name.rfind(" ("); open != std::string::npos && tr.name.back() == ')') {
     const std::string inner = tr.name.substr(open + 2, tr.name.size() - open - 3);
-    if (tr.part.empty() || tr.part == inner) {
-      tr.part = inner;
+    if (part.empty() || part == inner) {
+      part = inner;
       tr.name.resize(open);
     }
   }
-  if (!meta("part kind").empty()) tr.kind = meta("part kind");
-  if (!meta("mode").empty()) tr.space = meta("mode");
+  if (!part.empty() && !tr.setPart(part))
+    set.notes.push_back("part '" + part + "' is not a body part dqmotion knows: read without one");
+  if (const auto k = capture::partKindFromString(meta("part kind"))) tr.kind = *k;
+  if (const auto s = capture::spaceFromString(meta("mode"))) tr.space = *s;
   std::string kind = meta("kind");
   if (kind.empty() && meta("what") == "key positions") kind = "key positions";  // capture, before issue 13
   if (!kind.empty()) tr.what = kind;
@@ -515,9 +517,9 @@ std::string formatTrackCsv(const PoseTrack& track, const TrackSet& set, const st
   PoseTable t;
   t.metadata.set("kind", track.what.empty() ? (track.motion ? "motion" : "captured") : track.what);
   if (!track.name.empty()) t.metadata.set("body part", track.name);
-  if (!track.part.empty()) t.metadata.set("part", track.part);
-  t.metadata.set("part kind", track.kind);
-  t.metadata.set("mode", track.space);
+  if (track.part) t.metadata.set("part", track.partSlug());
+  t.metadata.set("part kind", std::string(capture::toString(track.kind)));
+  t.metadata.set("mode", std::string(capture::toString(track.space)));
   if (set.frame == capture::PoseFrame::kCamera) {
     t.metadata.set("frame", "C (metres, origin at the camera's optical centre, x right, y up, z toward the viewer: the subject has z < 0)");
     if (set.camera) t.metadata.set("camera", capture::describe(*set.camera));

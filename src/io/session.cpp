@@ -222,8 +222,8 @@ void writeCapture(JsonWriter& w, const SessionCapture& c) {
   w.beginObject();
   w.key("name").text(c.name);
   w.key("part").text(c.part);
-  w.key("kind").text(c.kind);
-  w.key("space").text(c.space);
+  w.key("kind").text(capture::toString(c.kind));
+  w.key("space").text(capture::toString(c.space));
   w.key("mode").text(c.mode);
   w.key("fps").number(c.fps);
   w.key("source").text(c.source);
@@ -298,12 +298,12 @@ void writeJson(std::ostream& out, const Session& s, bool pretty) {
     w.beginObject();
     w.key("name").text(m.name);
     w.key("capture").text(m.capture);
-    w.key("method").text(m.method);
-    w.key("degree").integer(m.degree);
-    w.key("parametrisation").text(m.parametrisation);
-    w.key("control_points").integer(m.control_points);
-    w.key("tolerance").number(m.tolerance);
-    w.key("distance_radius").number(m.distance_radius);
+    w.key("method").text(motion::toString(m.spec.method));
+    w.key("degree").integer(m.spec.degree);
+    w.key("parametrisation").text(motion::toString(m.spec.param));
+    w.key("control_points").integer(static_cast<std::int64_t>(m.spec.fit_controls));
+    w.key("tolerance").number(m.spec.fit_tolerance);
+    w.key("distance_radius").number(m.spec.distance_radius);
     w.key("samples").integer(m.samples);
     w.endObject();
   }
@@ -583,8 +583,8 @@ class Reader {
     c.name = string(req(j, "name", p), p + "/name");
     if (c.name.empty()) fail(p + "/name", "empty name");
     if (const Json* x = opt(j, "part")) c.part = string(*x, p + "/part");
-    if (const Json* x = opt(j, "kind")) c.kind = word(*x, p + "/kind", kKinds);
-    if (const Json* x = opt(j, "space")) c.space = word(*x, p + "/space", kSpaces);
+    if (const Json* x = opt(j, "kind")) c.kind = *capture::partKindFromString(word(*x, p + "/kind", kKinds));
+    if (const Json* x = opt(j, "space")) c.space = *capture::spaceFromString(word(*x, p + "/space", kSpaces));
     if (const Json* x = opt(j, "mode")) c.mode = word(*x, p + "/mode", kModes);
     if (const Json* x = opt(j, "fps")) {
       c.fps = number(*x, p + "/fps");
@@ -640,17 +640,20 @@ class Reader {
     m.name = string(req(j, "name", p), p + "/name");
     if (m.name.empty()) fail(p + "/name", "empty name");
     m.capture = string(req(j, "capture", p), p + "/capture");
-    m.method = word(req(j, "method", p), p + "/method", kMethods);
-    if (const Json* x = opt(j, "degree")) m.degree = int32(*x, p + "/degree", 1, 64);
-    if (const Json* x = opt(j, "parametrisation")) m.parametrisation = word(*x, p + "/parametrisation", kParams);
-    if (const Json* x = opt(j, "control_points")) m.control_points = int32(*x, p + "/control_points", 0, 1 << 24);
+    motion::MotionSpec& s = m.spec;
+    s.method = motion::parseMethod(word(req(j, "method", p), p + "/method", kMethods));
+    if (const Json* x = opt(j, "degree")) s.degree = int32(*x, p + "/degree", 1, 64);
+    if (const Json* x = opt(j, "parametrisation"))
+      s.param = motion::parseParametrization(word(*x, p + "/parametrisation", kParams));
+    if (const Json* x = opt(j, "control_points"))
+      s.fit_controls = static_cast<std::size_t>(int32(*x, p + "/control_points", 0, 1 << 24));
     if (const Json* x = opt(j, "tolerance")) {
-      m.tolerance = number(*x, p + "/tolerance");
-      if (m.tolerance < 0) fail(p + "/tolerance", "must be >= 0");
+      s.fit_tolerance = number(*x, p + "/tolerance");
+      if (s.fit_tolerance < 0) fail(p + "/tolerance", "must be >= 0");
     }
     if (const Json* x = opt(j, "distance_radius")) {
-      m.distance_radius = number(*x, p + "/distance_radius");
-      if (!(m.distance_radius > 0)) fail(p + "/distance_radius", "must be > 0");
+      s.distance_radius = number(*x, p + "/distance_radius");
+      if (!(s.distance_radius > 0)) fail(p + "/distance_radius", "must be > 0");
     }
     if (const Json* x = opt(j, "samples")) m.samples = int32(*x, p + "/samples", 2, 1 << 24);
     return m;
@@ -728,8 +731,6 @@ void validateSession(const Session& s) {
   for (const auto& c : s.captures) {
     if (c.name.empty()) bad("a capture without a name");
     if (!names.insert(c.name).second) bad("two captures named '" + c.name + "'");
-    if (!kKinds.count(c.kind)) bad("capture '" + c.name + "': unknown kind '" + c.kind + "'");
-    if (!kSpaces.count(c.space)) bad("capture '" + c.name + "': unknown space '" + c.space + "'");
     if (!kModes.count(c.mode)) bad("capture '" + c.name + "': unknown mode '" + c.mode + "'");
     for (const auto& sm : c.samples) {
       if (!kStatuses.count(sm.status)) bad("capture '" + c.name + "': unknown status '" + sm.status + "'");
@@ -742,12 +743,11 @@ void validateSession(const Session& s) {
     if (m.name.empty()) bad("a motion without a name");
     if (!mnames.insert(m.name).second) bad("two motions named '" + m.name + "'");
     if (!names.count(m.capture)) bad("motion '" + m.name + "' refers to unknown capture '" + m.capture + "'");
-    if (!kMethods.count(m.method)) bad("motion '" + m.name + "': unknown method '" + m.method + "'");
-    if (!kParams.count(m.parametrisation))
-      bad("motion '" + m.name + "': unknown parametrisation '" + m.parametrisation + "'");
-    if (m.degree < 1) bad("motion '" + m.name + "': degree must be >= 1");
+    if (m.spec.degree < 1) bad("motion '" + m.name + "': degree must be >= 1");
     if (m.samples < 2) bad("motion '" + m.name + "': samples must be >= 2");
-    if (!(m.distance_radius > 0)) bad("motion '" + m.name + "': distance_radius must be > 0");
+    if (!(m.spec.distance_radius > 0)) bad("motion '" + m.name + "': distance_radius must be > 0");
+    if (!(m.spec.fit_tolerance >= 0)) bad("motion '" + m.name + "': tolerance must be >= 0");
+    if (m.spec.fit_controls > (1u << 24)) bad("motion '" + m.name + "': control_points must be <= 2^24");
   }
   for (const auto& n : s.view.shown_motions)
     if (!mnames.count(n)) bad("view shows unknown motion '" + n + "'");

@@ -74,11 +74,11 @@ void track(std::string& o, const TrackSet& set, const PoseTrack& t) {
   o += "{\"name\":";
   str(o, t.name);
   o += ",\"part\":";
-  str(o, t.part);
+  str(o, t.partSlug());
   o += ",\"kind\":";
-  str(o, t.kind);
+  str(o, std::string(capture::toString(t.kind)));
   o += ",\"space\":";
-  str(o, t.space);
+  str(o, std::string(capture::toString(t.space)));
   o += ",\"what\":";
   str(o, t.what);
   o += t.key_positions ? ",\"key_positions\":true" : ",\"key_positions\":false";
@@ -186,7 +186,7 @@ std::array<int, 3> viewerColour(const PoseTrack& t) {
     if (contains(w, "bspline") || contains(w, "B-spline")) return {0, 160, 0};
     return {0, 0, 255};
   }
-  if (const auto part = capture::parseBodyPart(t.part.empty() ? t.name : t.part)) {
+  if (const auto part = t.part ? t.part : partFromText(t.name)) {
     const capture::Rgb c = capture::colour(*part);
     return {c.r, c.g, c.b};
   }
@@ -194,8 +194,8 @@ std::array<int, 3> viewerColour(const PoseTrack& t) {
 }
 
 double limbLength(const TrackSet& set, const PoseTrack& t) {
-  if (t.kind != "limb" || !set.body_landmarks) return 0;
-  const auto part = capture::parseBodyPart(t.part.empty() ? t.name : t.part);
+  if (t.kind != capture::PartKind::kLimb || !set.body_landmarks) return 0;
+  const auto part = t.part ? t.part : partFromText(t.name);
   if (!part || part->kind != capture::PartKind::kLimb) return 0;
   const capture::LimbInfo& li = capture::info(part->limb());
   std::vector<double> lengths;

@@ -24,7 +24,7 @@ int main(int argc, char** argv) {
   }
   try {
     const dqm::io::Bvh bvh = dqm::io::readBvh(argv[1]);
-    const dqm::io::TrackSet set = dqm::io::readTracks(argv[2]);
+    const dqm::io::TrackSet set = dqm::io::captureTracks(dqm::io::readTracks(argv[2]));
     if (!set.body_landmarks)
       throw std::invalid_argument("no body landmarks in " + std::string(argv[2]));
     const auto& tab = *set.body_landmarks;

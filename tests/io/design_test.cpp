@@ -22,8 +22,8 @@ const PoseTrack& named(const TrackSet& s, const std::string& name) {
 }
 
 TrackSet armRaise() {
-  ConvertOptions o;  // the built-in recording: joints, limbs and the right hand, in C, with times
-  return readTracks(std::string(DQM_DATA_DIR) + "/landmarks/arm_raise.jsonl", o);
+  // the built-in recording: joints, limbs and the right hand, in C, with times
+  return captureTracks(readTracks(std::string(DQM_DATA_DIR) + "/landmarks/arm_raise.jsonl"));
 }
 
 motion::MotionSpec bspline(int degree) {
@@ -71,7 +71,7 @@ TEST(DesignTrack, AJointIsDesignedOnItsPointsAndAHandOnItsPoses) {
   const TrackSet set = armRaise();
   const PoseTrack& wrist = named(set, "right wrist");
   const PoseTrack& hand = named(set, "right hand");
-  ASSERT_EQ(wrist.kind, "joint");
+  ASSERT_EQ(wrist.kind, capture::PartKind::kJoint);
   DesignRequest r;
   r.spec = bspline(3);
   r.samples = 25;
@@ -183,7 +183,7 @@ TEST(DesignTrack, ALoweredDegreeIsSaid) {
 TEST(DesignTrack, BadInputIsRefusedWithItsReason) {
   PoseTrack none;
   none.name = "left knee";
-  none.kind = "joint";
+  none.kind = capture::PartKind::kJoint;
   none.poses.assign(5, std::nullopt);
   DesignRequest r;
   r.spec = bspline(3);

@@ -50,8 +50,8 @@ TrackSet jointSet() {
   for (const char* n : {"right wrist", "left knee", "head"}) {
     PoseTrack t;
     t.name = n;
-    t.kind = "joint";
-    t.space = "spatial";
+    t.kind = capture::PartKind::kJoint;
+    t.space = capture::Space::kSpatial;
     t.fps = 30;
     for (int k = 0; k < 12; ++k) {
       t.t.push_back(k / 30.0);
@@ -73,7 +73,7 @@ TEST(Export, PaperTablesReadIntoW) {
   ASSERT_EQ(s.tracks.size(), 1u);
   const PoseTrack& t = s.tracks[0];
   EXPECT_TRUE(t.key_positions);
-  EXPECT_EQ(t.space, "planar");
+  EXPECT_EQ(t.space, capture::Space::kPlanar);
   EXPECT_EQ(t.name, "table_3_1_planar");
   // Table 3.1's d is in normalised image units; in W it lies inside the 640x480 image
   for (const auto& q : t.presentPoses()) {
@@ -124,7 +124,7 @@ TEST(Export, JointsThroughEveryFormatAndBack) {
   writeTracks(d / "j.txt", noGap);
   const TrackSet t = readTracks(d / "j.txt");
   ASSERT_EQ(t.tracks.size(), 2u);
-  EXPECT_EQ(t.tracks[0].part, "right-wrist");
+  EXPECT_EQ(t.tracks[0].partSlug(), "right-wrist");
   for (std::size_t i = 0; i < 2; ++i) expectSameTrackPoses(noGap.tracks[i], t.tracks[i], 0.0, 1e-9);
   // CSV: one file per track
   const auto files = writeTracks(d / "j.csv", s, {});
@@ -142,7 +142,7 @@ TEST(Export, HandPosesThroughCsvColumnSets) {
   TrackSet s;
   PoseTrack t;
   t.name = "right hand";
-  t.kind = "hand";
+  t.kind = capture::PartKind::kHand;
   for (int k = 0; k < 20; ++k) {
     t.t.push_back(k * 0.1);
     t.frame.push_back(k);
@@ -166,9 +166,13 @@ TEST(Export, HandPosesThroughCsvColumnSets) {
 
 TEST(Export, BuiltInLandmarkRecordingCaptures) {
   const std::string path = std::string(DQM_DATA_DIR) + "/landmarks/arm_raise.jsonl";
-  ConvertOptions o;
+  CaptureSettings o;
   o.parts = {"right-upper-arm", "right-wrist", "right-hand"};
-  const TrackSet s = readTracks(path, o);
+  const TrackSet read = readTracks(path);  // the frames, not captured: readers only read
+  EXPECT_TRUE(read.tracks.empty());
+  EXPECT_EQ(read.landmark_frames.size(), 77u);
+  const TrackSet s = captureTracks(read, o);
+  EXPECT_TRUE(s.landmark_frames.empty());
   const PoseTrack* arm = nullptr;
   const PoseTrack* armKeys = nullptr;
   for (const auto& t : s.tracks) {
@@ -189,9 +193,9 @@ TEST(Export, BuiltInLandmarkRecordingCaptures) {
   }
   EXPECT_THROW(
       [&] {
-        ConvertOptions bad;
+        CaptureSettings bad;
         bad.parts = {"right-tail"};
-        readTracks(path, bad);
+        captureTracks(readTracks(path), bad);
       }(),
       std::invalid_argument);
 }
@@ -220,11 +224,11 @@ TEST(Export, FormatsRefuseWhatTheyCannotHold) {
   writeTracks(d / "x.trc", s);
   EXPECT_EQ(readTracks(d / "x.trc").tracks.size(), 2u);
   TrackSet mixed = jointSet();
-  mixed.tracks[0].kind = "limb";
+  mixed.tracks[0].kind = capture::PartKind::kLimb;
   EXPECT_THROW(writeTracks(d / "x.txt", mixed), std::invalid_argument);  // mixed kinds
   // the seed file holds one hand: the first, the others said
   TrackSet hands = jointSet();
-  for (auto& t : hands.tracks) t.kind = "hand";
+  for (auto& t : hands.tracks) t.kind = capture::PartKind::kHand;
   EXPECT_EQ(leftOutBy(d / "x.txt", hands).size(), 2u);
   writeTracks(d / "x.txt", hands);
   EXPECT_EQ(readTracks(d / "x.txt").tracks.size(), 1u);

@@ -124,8 +124,8 @@ Scene makeScene() {
   LandmarkTable lt;
   PoseTrack hand;
   hand.name = "right hand";
-  hand.part = "right-hand";
-  hand.kind = "hand";
+  hand.setPart("right-hand");
+  hand.kind = capture::PartKind::kHand;
   hand.fps = 10;
   for (int k = 0; k < 20; ++k) {
     const double t = 0.1 * k;
@@ -159,7 +159,7 @@ Scene makeScene() {
   s.motion.emplace(td.pieces.front());
   PoseTrack& m = s.motionTrack;
   m.name = "right hand key positions bspline-p3";
-  m.kind = "hand";
+  m.kind = capture::PartKind::kHand;
   m.motion = true;
   m.what = "motion: bspline-p3";
   for (int k = 0; k < 40; ++k) {
@@ -317,8 +317,8 @@ TEST(Gltf, FrameWIsScaledToMetresAndSeveralKeyTracksArePrefixed) {
   for (const char* part : {"right wrist", "left wrist"}) {
     PoseTrack k;
     k.name = std::string(part) + " key positions";
-    k.part = part;
-    k.kind = "joint";
+    k.setPart(part);
+    k.kind = capture::PartKind::kJoint;
     k.key_positions = true;
     for (int i = 0; i < 3; ++i) {
       k.t.push_back(i);
@@ -348,7 +348,7 @@ TEST(Gltf, ADegeneratePoseIsAGapAndDuplicateNamesStayApart) {
   for (int copy = 0; copy < 2; ++copy) {
     PoseTrack t;
     t.name = "right hand";  // twice: the second node becomes right_hand_2
-    t.kind = "hand";
+    t.kind = capture::PartKind::kHand;
     for (int k = 0; k < 3; ++k) {
       t.t.push_back(k);
       t.poses.emplace_back(handAt(k));
@@ -387,7 +387,7 @@ TEST(Gltf, TheJsonFormLoadsTheSame) {
 
 TEST(Gltf, RealLandmarksThroughWriteTracks) {
   const fs::path in = fs::path(DQM_DATA_DIR) / "landmarks" / "arm_raise.jsonl";
-  const TrackSet set = readTracks(in);
+  const TrackSet set = captureTracks(readTracks(in));
   ASSERT_TRUE(set.body_landmarks);
   const fs::path out = testing::scratchDir("gltf") / "arm.glb";
   ASSERT_EQ(writeTracks(out, set), std::vector<fs::path>{out});

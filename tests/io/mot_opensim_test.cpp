@@ -29,7 +29,7 @@ std::size_t col(const osim::Table& t, const std::string& name) {
 }  // namespace
 
 TEST(MotOpenSim, LandmarkExportIsReadByOpenSimsRules) {
-  const TrackSet set = readTracks(arm());
+  const TrackSet set = captureTracks(readTracks(arm()));
   ASSERT_TRUE(set.body_landmarks);
   for (const char* ext : {".mot", ".sto"}) {
     const fs::path out = dir() / (std::string("angles") + ext);
@@ -58,10 +58,10 @@ TEST(MotOpenSim, LandmarkExportIsReadByOpenSimsRules) {
 
 TEST(MotOpenSim, AnInputWithoutTheLandmarksSaysWhichAndWritesNothing) {
   // a TRC of the 13 joints: no heels, no toes -> the ankle and hip-rotation angles cannot be filled
-  ConvertOptions o;
+  CaptureSettings o;
   o.parts = {"all-joints"};
   const fs::path trc = dir() / "joints.trc", mot = dir() / "joints.mot";
-  writeTracks(trc, readTracks(arm(), o));
+  writeTracks(trc, captureTracks(readTracks(arm()), o));
   const TrackSet joints = readTracks(trc);
   EXPECT_FALSE(joints.body_landmarks);
   fs::remove(mot);

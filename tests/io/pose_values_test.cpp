@@ -48,7 +48,7 @@ TrackSet oneTrack(std::vector<std::optional<DualQuaternion>> poses) {
   s.height = 480;
   PoseTrack t;
   t.name = "right hand";
-  t.kind = "hand";
+  t.kind = capture::PartKind::kHand;
   t.poses = std::move(poses);
   s.tracks.push_back(t);
   return s;

@@ -67,9 +67,9 @@ TrackSet sampleSet() {
   auto base = [&](const std::string& name, const std::string& part, const std::string& kind) {
     PoseTrack t;
     t.name = name;
-    t.part = part;
-    t.kind = kind;
-    t.space = "spatial";
+    EXPECT_TRUE(t.setPart(part)) << part;
+    t.kind = capture::partKindFromString(kind).value();
+    t.space = capture::Space::kSpatial;
     t.fps = 25;
     for (std::size_t k = 0; k < n; ++k) {
       t.t.push_back(0.04 * static_cast<double>(k) + 1.0 / 3.0);  // not short decimals
@@ -295,7 +295,7 @@ TEST(RoundTrip, MotReadsBackUnderOpenSimsRules) {
   for (int i = 0; i < capture::pose::kCount; ++i) {
     PoseTrack t;
     t.name = std::string(capture::pose::name(i));
-    t.kind = "joint";
+    t.kind = capture::PartKind::kJoint;
     for (int k = 0; k < 5; ++k) {
       t.t.push_back(k / 7.0);
       t.poses.emplace_back(dualQuatFromRotationTranslation(Quaternion::identity(), dqm::test::randomVec(rng, 300)));

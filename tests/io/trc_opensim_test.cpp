@@ -79,7 +79,7 @@ TEST(TrcOpenSim, MissingMarkersAtTheRowEndAreRead) {
 }
 
 TEST(TrcOpenSim, LandmarkExportHoldsThe33LandmarksInMetresInOpenSimAxes) {
-  const TrackSet set = readTracks(arm());
+  const TrackSet set = captureTracks(readTracks(arm()));
   ASSERT_TRUE(set.body_landmarks.has_value());
   ASSERT_EQ(set.frame, capture::PoseFrame::kCamera);
   const fs::path out = dir() / "landmarks.trc";
@@ -118,9 +118,9 @@ TEST(TrcOpenSim, LandmarkExportHoldsThe33LandmarksInMetresInOpenSimAxes) {
 }
 
 TEST(TrcOpenSim, JointExportIsSnakeCaseWithoutLimbMarkers) {
-  ConvertOptions o;
+  CaptureSettings o;
   o.parts = {"all-joints", "all-limbs"};
-  const TrackSet set = readTracks(arm(), o);
+  const TrackSet set = captureTracks(readTracks(arm()), o);
   EXPECT_FALSE(set.body_landmarks.has_value());
   const fs::path out = dir() / "joints.trc";
   for (TrcUnits u : {TrcUnits::kMetres, TrcUnits::kMillimetres}) {
@@ -136,9 +136,9 @@ TEST(TrcOpenSim, JointExportIsSnakeCaseWithoutLimbMarkers) {
     EXPECT_EQ(t.rows.size(), 77u);
   }
   // pixels, when asked (frame W)
-  ConvertOptions px = o;
+  CaptureSettings px = o;
   px.camera.frame = "pixels";
-  const TrackSet w = readTracks(arm(), px);
+  const TrackSet w = captureTracks(readTracks(arm()), px);
   ConvertOptions wo;
   wo.units = TrcUnits::kPixels;
   wo.axes = TrcAxes::kW;
@@ -148,7 +148,7 @@ TEST(TrcOpenSim, JointExportIsSnakeCaseWithoutLimbMarkers) {
   EXPECT_EQ(t.meta.at("Units"), "px");
   EXPECT_EQ(t.rows.size(), 77u);
   // limbs only: no markers, said so
-  ConvertOptions limbs;
+  CaptureSettings limbs;
   limbs.parts = {"all-limbs"};
-  EXPECT_THROW(writeTracks(out, readTracks(arm(), limbs)), std::invalid_argument);
+  EXPECT_THROW(writeTracks(out, captureTracks(readTracks(arm()), limbs)), std::invalid_argument);
 }

@@ -30,7 +30,7 @@ namespace {
 PoseTrack randomTrack(std::mt19937_64& rng, const std::string& name, std::size_t n, bool withTimes) {
   PoseTrack t;
   t.name = name;
-  t.part = "right-hand";
+  t.setPart("right-hand");
   for (std::size_t k = 0; k < n; ++k) {
     if (withTimes) t.t.push_back(0.1 * static_cast<double>(k) + 1.0 / 3.0);
     t.frame.push_back(static_cast<std::int64_t>(k));
@@ -120,7 +120,7 @@ TEST(Viewer, StringsCannotEndTheScriptElement) {
 }
 
 TEST(Viewer, BuiltInRecordingCarriesItsSkeletonAndMetres) {
-  const TrackSet set = readTracks(fs::path(DQM_DATA_DIR) / "landmarks" / "arm_raise.jsonl");
+  const TrackSet set = captureTracks(readTracks(fs::path(DQM_DATA_DIR) / "landmarks" / "arm_raise.jsonl"));
   ASSERT_TRUE(set.body_landmarks);
   ViewerInput in{"arm_raise.jsonl", set};
   const json j = json::parse(viewerJson({in}, "arm raise"));
@@ -139,7 +139,7 @@ TEST(Viewer, BuiltInRecordingCarriesItsSkeletonAndMetres) {
   // every limb track gets the median length of its landmarks: positive and body-sized
   int limbs = 0;
   for (std::size_t i = 0; i < set.tracks.size(); ++i) {
-    if (set.tracks[i].kind != "limb") continue;
+    if (set.tracks[i].kind != capture::PartKind::kLimb) continue;
     ++limbs;
     ASSERT_TRUE(ji["tracks"][i]["length"].is_number()) << set.tracks[i].name;
     const double L = ji["tracks"][i]["length"].get<double>();
@@ -163,12 +163,12 @@ TEST(Viewer, LimbLengthIsTheMedianOfItsLandmarks) {
   set.body_landmarks = b;
   PoseTrack t;
   t.name = "right upper arm";
-  t.part = "right-upper-arm";
-  t.kind = "limb";
+  t.setPart("right-upper-arm");
+  t.kind = capture::PartKind::kLimb;
   EXPECT_DOUBLE_EQ(limbLength(set, t), 20.0);
-  t.kind = "joint";
+  t.kind = capture::PartKind::kJoint;
   EXPECT_EQ(limbLength(set, t), 0.0);  // not a limb
-  t.kind = "limb";
+  t.kind = capture::PartKind::kLimb;
   set.body_landmarks.reset();
   EXPECT_EQ(limbLength(set, t), 0.0);  // no landmarks
 }
@@ -210,7 +210,7 @@ TEST(Viewer, ColoursFollowTheSeedsMotionColours) {
   t.what = "motion: interpolate degree 3 chord";
   EXPECT_NE(viewerColour(t), (std::array<int, 3>{153, 76, 0}));  // told apart from uniform
   t.motion = false;
-  t.part = "left-knee";
+  t.setPart("left-knee");
   const capture::Rgb c = capture::colour(capture::BodyPart::of(capture::Joint::kLeftKnee));
   EXPECT_EQ(viewerColour(t), (std::array<int, 3>{c.r, c.g, c.b}));
 }

@@ -64,6 +64,9 @@ std::string_view slug(Hand h);  ///< "right" / "left"
 
 /// What a capture track follows.
 enum class PartKind : std::uint8_t { kHand, kJoint, kLimb };
+std::string_view toString(PartKind k);  ///< "hand" / "joint" / "limb" (the files' and users' word)
+/// "hand", "joint" or "limb" (the plurals too); nullopt otherwise.
+std::optional<PartKind> partKindFromString(std::string_view s);
 struct BodyPart {
   PartKind kind = PartKind::kHand;
   int id = 0;  ///< the Hand, Joint or Limb enum value

@@ -40,6 +40,7 @@ struct PoseResult {
 /// Capture geometry: planar (image plane, z = 0) or spatial.
 enum class Space : std::uint8_t { kPlanar, kSpatial };
 std::string_view toString(Space s);  ///< "planar" / "spatial"
+std::optional<Space> spaceFromString(std::string_view s);  ///< "planar" / "spatial", else nullopt
 
 /// The frame a spatial capture's poses are in (issue 12 item 2, docs/camera_frame.md):
 /// - kPixels: design §3's W (pixels of the source image, origin at the image centre, x right, y up,

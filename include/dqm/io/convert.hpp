@@ -15,7 +15,9 @@
 //   seed .txt      one track per body part (seed_txt.hpp), its assumptions in notes
 //   OpenSim TRC    one joint track per marker (identity rotation, d = the marker), trc.hpp
 //   session JSON   per capture: its samples (if any) and its key positions (a second track)
-//   landmark JSONL captured with the capture engine (captureSequence): the parts asked for
+//   landmark JSONL read into its frames (TrackSet::landmark_frames), no tracks. Then
+//                  captureTracks / tracksFromLandmarks capture them with the capture engine
+//                  (captureSequence, CaptureSettings): the parts asked for
 //                  (default: every joint, every limb and the right hand), in the space asked for,
 //                  key positions detected too (one extra track per part that has any); spatial
 //                  poses in the camera frame C when the landmarks carry world landmarks
@@ -60,6 +62,7 @@
 #include "dqm/io/paper_tables.hpp"
 #include "dqm/io/seed_txt.hpp"
 #include "dqm/io/session.hpp"
+#include "dqm/io/track.hpp"
 #include "dqm/io/trc.hpp"
 
 namespace dqm::capture {
@@ -67,56 +70,6 @@ struct Capture;
 }
 
 namespace dqm::io {
-
-struct PoseTrack {
-  std::string name;             ///< "right hand", "left knee", "table_3_1_planar"
-  std::string part;             ///< body-part slug when known ("right-knee"), else ""
-  std::string kind = "hand";    ///< hand | joint | limb
-  std::string space = "spatial";  ///< planar | spatial
-  std::string what = "captured";  ///< "captured", "key positions", "motion: bspline degree 3", ...
-  bool key_positions = false;
-  bool motion = false;          ///< a designed motion: `u` holds its parameter in [0,1]
-  std::vector<double> t;        ///< seconds (motions: through their map u <-> t); empty = unknown
-  /// Motions: the parameter u per row (NaN in a gap); else empty. A motion track with t but no u
-  /// holds its parameter in t (as before issue 13) and is written with a u column only.
-  std::vector<double> u;
-  std::vector<std::int64_t> frame;  ///< source frame numbers; empty = unknown
-  std::vector<std::optional<DualQuaternion>> poses;
-  double fps = 0;      ///< 0 = unknown
-  std::string source;  ///< where the data came from
-  /// Number of poses present (not gaps).
-  std::size_t present() const;
-  /// The poses present, in order (gaps skipped).
-  std::vector<DualQuaternion> presentPoses() const;
-};
-
-/// The 33 body landmarks frame by frame, in the set's frame (W px or C m): what a TRC exported
-/// from landmarks holds (issue 14). points[k][i] is landmark i (capture::pose::Index) of frame k,
-/// std::nullopt where that frame did not place it (no pose, or no placement in C).
-struct LandmarkTable {
-  std::vector<double> t;
-  std::vector<std::int64_t> frame;
-  std::vector<std::array<std::optional<Vec3>, capture::pose::kCount>> points;
-};
-
-struct TrackSet {
-  std::vector<PoseTrack> tracks;
-  /// Landmark input without --parts: the 33 body landmarks of the captured segment.
-  std::optional<LandmarkTable> body_landmarks;
-  int width = 640, height = 480;  ///< the image size of frame W
-  std::string source;
-  std::vector<std::string> notes;  ///< what reading assumed or converted (the CLI prints them)
-  /// The frame of every pose: W (px) or the metric camera frame C (m) (capture/status.hpp).
-  capture::PoseFrame frame = capture::PoseFrame::kPixels;
-  /// kCamera: the intrinsics the poses were placed with (for width x height), when known.
-  std::optional<capture::CameraIntrinsics> camera;
-  /// The unit of the translations: "px" or "m".
-  std::string_view unit() const { return capture::unitOf(frame); }
-  /// A set with the same image size, source, frame and camera, and no tracks or notes.
-  TrackSet emptyLike() const;
-  /// The pose-distance radius R for this frame: 100 px in W, 0.1 m in C (design §3, issue 12).
-  double distanceRadius() const;
-};
 
 struct ConvertOptions {
   int width = 640, height = 480;  ///< image size for seed .txt and paper tables (not recorded there)
@@ -126,27 +79,38 @@ struct ConvertOptions {
   double px_per_m = kDefaultPxPerM;
   TrcAxes axes = TrcAxes::kOpenSim;
   std::string columns = "dq";  ///< pose CSV column set: dq | quat | euler | matrix
-  /// Landmark input: capture space, and the parts to capture (slugs/names; empty = every joint,
-  /// every limb and the right hand).
-  std::string space = "spatial";
-  std::vector<std::string> parts;
-  /// Landmark input: the frame and camera of spatial capture (io/camera_settings.hpp), and which
-  /// person's segment to keep where the tracker switched people (capture/identity.hpp).
-  CameraSettings camera;
-  capture::SegmentChoice segment;
   /// The input's format (`--format`); Unknown = from the content, then the extension (input.hpp).
   FileFormat format = FileFormat::kUnknown;
   /// .mot/.sto output: the joint angles to write (column names; empty = every angle).
   std::vector<std::string> angles;
 };
 
-/// Landmark frames (already read) captured as a landmark JSONL input is (see the top): what
-/// tracksFromInput does with them, `source` naming them in the notes and the files written. The
-/// studio exports its recordings' frames through it (issue 14 item 6), as the CLI does.
+/// What the capture engine is asked for when landmark frames become tracks (captureTracks).
+struct CaptureSettings {
+  /// The capture space, and the parts to capture (slugs/names, all-joints/all-limbs; empty =
+  /// every joint, every limb and the right hand).
+  capture::Space space = capture::Space::kSpatial;
+  std::vector<std::string> parts;
+  /// The frame and camera of spatial capture (io/camera_settings.hpp), and which person's
+  /// segment to keep where the tracker switched people (capture/identity.hpp).
+  CameraSettings camera;
+  capture::SegmentChoice segment;
+};
+
+/// Landmark frames captured (see the top): the parts asked for, their key positions, the body
+/// landmarks, the quality report and the identity splits in the notes; `source` names them in
+/// the notes and the files written. The studio exports its recordings' frames through it (issue
+/// 14 item 6), as the CLI does.
 TrackSet tracksFromLandmarks(const std::vector<capture::LandmarkFrame>& frames, const std::string& source,
-                             const ConvertOptions& options = {});
+                             const CaptureSettings& settings = {});
+/// The tracks of what readTracks read: a landmark file's frames (TrackSet::landmark_frames)
+/// captured with `settings` (tracksFromLandmarks; the reader's notes first); any other set's
+/// tracks, those of settings.parts when given (selectParts; the capture space, camera and
+/// segment do not apply). Reading and capturing are two steps: readers only read.
+TrackSet captureTracks(TrackSet read, const CaptureSettings& settings = {});
 /// Read any supported input once (readInput: a file, a pipe, a FIFO, "-" = stdin; format as in
-/// options.format) and convert it. Throws ParseError for bad files (and the input limits) and
+/// options.format) and convert it into tracks; a landmark JSONL is read into its frames
+/// (TrackSet::landmark_frames, no tracks): captureTracks captures them. Throws ParseError for bad files (and the input limits) and
 /// std::invalid_argument for an unsupported format.
 TrackSet readTracks(const std::filesystem::path& path, const ConvertOptions& options = {});
 /// The same from an input already read (readInput); its text is released once parsed, so pass
@@ -186,6 +150,12 @@ TrackSet tracksFromSession(const Session& session);
 /// Every track of a capture (gaps where a frame gave no pose), plus one key-position track per
 /// track that has key positions ("<part> key positions").
 TrackSet tracksFromCapture(const capture::Capture& capture, const std::string& source, double fps);
+/// The way back: a capture holding every track that is not a designed motion (motions are
+/// recomputed from their definitions), each key-position track joined to the track of its part.
+/// A track without a part follows its name's joint or limb, else the right hand. `timed` (when
+/// given): per track of the capture, whether its poses came with times (a paper table's do not:
+/// their t is the row number, which is no time of the motion's).
+capture::Capture captureFromTracks(const TrackSet& set, std::vector<bool>* timed = nullptr);
 Session sessionFromTracks(const TrackSet& set);
 TrcTrajectories trajectoriesFromTracks(const TrackSet& set);
 SeedFile seedFileFromTracks(const TrackSet& set);

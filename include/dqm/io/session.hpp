@@ -38,8 +38,11 @@
 #include <string>
 #include <vector>
 
+#include "dqm/capture/body_parts.hpp"
 #include "dqm/capture/landmarks.hpp"
+#include "dqm/capture/status.hpp"
 #include "dqm/geometry/dual_quaternion.hpp"
+#include "dqm/motion/motion.hpp"
 
 namespace dqm::io {
 
@@ -73,8 +76,8 @@ struct SessionKeyPosition {
 struct SessionCapture {
   std::string name;   ///< unique within the session, e.g. "right-hand", "table_3_1_planar"
   std::string part;   ///< body part slug ("right-hand", "left-knee", "spine") or "" if unknown
-  std::string kind = "hand";        ///< hand | joint | limb
-  std::string space = "spatial";    ///< planar | spatial
+  capture::PartKind kind = capture::PartKind::kHand;  ///< "hand" | "joint" | "limb" in the file
+  capture::Space space = capture::Space::kSpatial;    ///< "planar" | "spatial" in the file
   std::string mode = "continuous";  ///< continuous | key-positions
   double fps = 0;
   std::string source;
@@ -83,16 +86,17 @@ struct SessionCapture {
   std::vector<SessionKeyPosition> key_positions;
 };
 
+/// A named motion of one capture: the motion library's one specification (motion::MotionSpec)
+/// and how many poses are drawn along it. The file holds the spec's fields under the keys
+/// "method" (motion::toString(Method)), "degree", "parametrisation" (uniform | chord |
+/// centripetal), "control_points" (fit_controls), "tolerance" (fit_tolerance) and
+/// "distance_radius"; align_signs, clamp_degree, fit_smoothing and spec.samples are not stored
+/// (they keep their defaults when read).
 struct MotionDefinition {
   std::string name;     ///< unique within the session
   std::string capture;  ///< the capture whose key positions (fit: samples) it is designed from
-  std::string method = "bspline";  ///< screw | bezier | bspline | interpolate | fit (motion::toString(Method))
-  int degree = 3;                  ///< B-spline degree (bspline, interpolate, fit)
-  std::string parametrisation = "uniform";  ///< uniform | chord | centripetal (interpolate, fit)
-  int control_points = 0;  ///< fit: number of control poses (0 = chosen by tolerance)
-  double tolerance = 0;    ///< fit: pose-distance tolerance (0 = use control_points)
-  double distance_radius = 100;  ///< R of the pose distance (design §3)
-  int samples = 101;             ///< poses drawn/exported along the motion
+  motion::MotionSpec spec;
+  int samples = 101;  ///< poses drawn/exported along the motion
   friend bool operator==(const MotionDefinition&, const MotionDefinition&) = default;
 };
 

@@ -69,6 +69,7 @@ struct MotionSpec {
   double distance_radius = kBodyDistanceRadius;  ///< R of the pose distance (math (3.5))
   bool align_signs = true;          ///< design §3 sign consistency before blending
   bool clamp_degree = false;        ///< lower a too-high degree instead of throwing
+  friend bool operator==(const MotionSpec&, const MotionSpec&) = default;
 };
 
 struct DesignInfo {

@@ -390,7 +390,7 @@ TEST(Controller, SessionRoundTrip) {
   EXPECT_EQ(b.view.density, 40);
   EXPECT_EQ(b.selectedPose(), 12);
   EXPECT_TRUE(b.motionChoice(MotionType::kBezier).enabled);
-  EXPECT_EQ(b.motionChoice(MotionType::kBSplineInterp).param, motion::Parametrization::kChord);
+  EXPECT_EQ(b.motionChoice(MotionType::kBSplineInterp).spec.param, motion::Parametrization::kChord);
   ASSERT_EQ(b.motions().size(), a.motions().size());
   for (std::size_t m = 0; m < a.motions().size(); ++m)
     EXPECT_LT(poseDistance(a.motions()[m].samples[33], b.motions()[m].samples[33], 100), 1e-6);
