@@ -11,6 +11,7 @@
 #include <cstring>
 #include <fstream>
 #include <map>
+#include <optional>
 #include <set>
 
 namespace dqm::vision {
@@ -230,16 +231,10 @@ Model parseTfliteModel(std::span<const std::uint8_t> bytes, const std::string& f
 }
 
 namespace {
-Model parseChecked(std::span<const std::uint8_t> bytes, const std::string& file) {
-  Reader r(bytes, file);
-  Model model;
-  model.file = file;
-  const fb::Table* root = r.root();
-  r.begin(root, "Model");
-  const auto version = r.scalar<std::uint32_t>(root, 0, 0, "Model.version");
-  if (version != 3) r.fail("unsupported TFLite schema version " + std::to_string(version));
 
-  // Operator codes: max(deprecated_builtin_code, builtin_code); custom ops are not supported.
+/// Model.operator_codes: max(deprecated_builtin_code, builtin_code) per code; custom ops are not
+/// supported.
+std::vector<int> operatorCodes(Reader& r, const fb::Table* root) {
   std::vector<int> codes;
   if (const auto* ocs = r.vec<fb::Offset<fb::Table>>(root, 1, "Model.operator_codes")) {
     for (fb::uoffset_t i = 0; i < ocs->size(); ++i) {
@@ -253,12 +248,16 @@ Model parseChecked(std::span<const std::uint8_t> bytes, const std::string& file)
       codes.push_back(std::max(dep, code));
     }
   }
+  return codes;
+}
 
-  // Buffers: data only (offset/size are for > 2 GB models, not these).
-  struct BufferView {
-    const std::uint8_t* data = nullptr;
-    std::size_t size = 0;
-  };
+struct BufferView {
+  const std::uint8_t* data = nullptr;
+  std::size_t size = 0;
+};
+
+/// Model.buffers: data only (offset/size are for > 2 GB models, not these).
+std::vector<BufferView> buffersOf(Reader& r, const fb::Table* root) {
   std::vector<BufferView> buffers;
   if (const auto* bs = r.vec<fb::Offset<fb::Table>>(root, 4, "Model.buffers")) {
     for (fb::uoffset_t i = 0; i < bs->size(); ++i) {
@@ -272,240 +271,281 @@ Model parseChecked(std::span<const std::uint8_t> bytes, const std::string& file)
       buffers.push_back(view);
     }
   }
+  return buffers;
+}
 
-  const auto* subgraphs = r.vec<fb::Offset<fb::Table>>(root, 2, "Model.subgraphs");
-  if (!subgraphs || subgraphs->size() != 1)
-    r.fail("expected exactly one subgraph, found " + std::to_string(subgraphs ? subgraphs->size() : 0));
-  const fb::Table* sg = subgraphs->Get(0);
-  r.begin(sg, "SubGraph");
-
-  std::map<int, Sparsity> sparsity;
-  const auto* tensors = r.vec<fb::Offset<fb::Table>>(sg, 0, "SubGraph.tensors");
-  if (!tensors) r.fail("subgraph without tensors");
-  for (fb::uoffset_t i = 0; i < tensors->size(); ++i) {
-    const fb::Table* t = tensors->Get(i);
-    r.begin(t, "Tensor");
-    TensorInfo info;
-    info.shape = r.ints(t, 0, "Tensor.shape");
-    const int type = r.scalar<std::int8_t>(t, 1, 0, "Tensor.type");
-    const auto buffer = r.scalar<std::uint32_t>(t, 2, 0, "Tensor.buffer");
-    info.name = r.str(t, 3, "Tensor.name");
-    const fb::Table* sp = r.table(t, 6, "Tensor.sparsity");
-    if (sp) {
-      r.begin(sp, "SparsityParameters");
-      Sparsity s;
-      s.traversal_order = r.ints(sp, 0, "SparsityParameters.traversal_order");
-      if (!r.ints(sp, 1, "SparsityParameters.block_map").empty()) r.fail("block-sparse constants are not supported");
-      if (const auto* dms = r.vec<fb::Offset<fb::Table>>(sp, 2, "SparsityParameters.dim_metadata")) {
-        for (fb::uoffset_t k = 0; k < dms->size(); ++k) {
-          const fb::Table* dm = dms->Get(k);
-          r.begin(dm, "DimensionMetadata");
-          Sparsity::Dim d;
-          d.sparse = r.scalar<std::int8_t>(dm, 0, 0, "DimensionMetadata.format") == 1;
-          d.dense_size = r.scalar<std::int32_t>(dm, 1, 0, "DimensionMetadata.dense_size");
-          if (d.sparse) {
-            d.segments = r.indexVector(dm, 2, 3);
-            d.indices = r.indexVector(dm, 4, 5);
-          }
-          r.end();
-          s.dims.push_back(std::move(d));
-        }
+/// A Tensor's SparsityParameters (block maps are not supported).
+Sparsity sparsityOf(Reader& r, const fb::Table* sp) {
+  r.begin(sp, "SparsityParameters");
+  Sparsity s;
+  s.traversal_order = r.ints(sp, 0, "SparsityParameters.traversal_order");
+  if (!r.ints(sp, 1, "SparsityParameters.block_map").empty()) r.fail("block-sparse constants are not supported");
+  if (const auto* dms = r.vec<fb::Offset<fb::Table>>(sp, 2, "SparsityParameters.dim_metadata")) {
+    for (fb::uoffset_t k = 0; k < dms->size(); ++k) {
+      const fb::Table* dm = dms->Get(k);
+      r.begin(dm, "DimensionMetadata");
+      Sparsity::Dim d;
+      d.sparse = r.scalar<std::int8_t>(dm, 0, 0, "DimensionMetadata.format") == 1;
+      d.dense_size = r.scalar<std::int32_t>(dm, 1, 0, "DimensionMetadata.dense_size");
+      if (d.sparse) {
+        d.segments = r.indexVector(dm, 2, 3);
+        d.indices = r.indexVector(dm, 4, 5);
       }
       r.end();
-      sparsity[static_cast<int>(i)] = std::move(s);
+      s.dims.push_back(std::move(d));
     }
-    r.end();
-    for (int d : info.shape)
-      if (d <= 0) r.fail("tensor '" + info.name + "' has dynamic or empty shape " + shapeText(info.shape));
-    switch (type) {
-      case 0: info.type = TensorType::kFloat32; break;
-      case 1: info.type = TensorType::kFloat16; break;
-      case 2: info.type = TensorType::kInt32; break;
-      default: r.fail("tensor '" + info.name + "' has unsupported type " + std::to_string(type));
-    }
-    if (buffer >= buffers.size() && buffer != 0) r.fail("tensor '" + info.name + "' names a missing buffer");
-    if (buffer != 0 && buffers[buffer].size > 0) {
-      const BufferView& b = buffers[buffer];
-      const std::size_t width = info.type == TensorType::kFloat16 ? 2 : 4;
-      const std::size_t count = b.size / width;
-      if (b.size % width != 0 || (!sp && count != info.elements()))
-        r.fail("tensor '" + info.name + "' buffer holds " + std::to_string(b.size) + " bytes for shape " +
-               shapeText(info.shape));
-      info.constant = true;
-      if (info.type == TensorType::kInt32) {
-        info.ints.resize(count);
-        std::memcpy(info.ints.data(), b.data, b.size);
-      } else if (info.type == TensorType::kFloat16) {
-        info.values.resize(count);
-        for (std::size_t k = 0; k < count; ++k) {
-          std::uint16_t h;
-          std::memcpy(&h, b.data + 2 * k, 2);
-          info.values[k] = halfToFloat(h);
-        }
-      } else {
-        info.values.resize(count);
-        std::memcpy(info.values.data(), b.data, b.size);
-      }
-    }
-    model.tensors.push_back(std::move(info));
   }
-  const auto nt = static_cast<int>(model.tensors.size());
+  r.end();
+  return s;
+}
+
+/// One Tensor: shape, type, name, and its constant data (float16 widened to float); its sparsity
+/// parameters, when it has them, into `sparsity`.
+TensorInfo tensorOf(Reader& r, const fb::Table* t, const std::vector<BufferView>& buffers,
+                    std::optional<Sparsity>& sparsity) {
+  r.begin(t, "Tensor");
+  TensorInfo info;
+  info.shape = r.ints(t, 0, "Tensor.shape");
+  const int type = r.scalar<std::int8_t>(t, 1, 0, "Tensor.type");
+  const auto buffer = r.scalar<std::uint32_t>(t, 2, 0, "Tensor.buffer");
+  info.name = r.str(t, 3, "Tensor.name");
+  if (const fb::Table* sp = r.table(t, 6, "Tensor.sparsity")) sparsity = sparsityOf(r, sp);
+  r.end();
+  for (int d : info.shape)
+    if (d <= 0) r.fail("tensor '" + info.name + "' has dynamic or empty shape " + shapeText(info.shape));
+  switch (type) {
+    case 0: info.type = TensorType::kFloat32; break;
+    case 1: info.type = TensorType::kFloat16; break;
+    case 2: info.type = TensorType::kInt32; break;
+    default: r.fail("tensor '" + info.name + "' has unsupported type " + std::to_string(type));
+  }
+  if (buffer >= buffers.size() && buffer != 0) r.fail("tensor '" + info.name + "' names a missing buffer");
+  if (buffer != 0 && buffers[buffer].size > 0) {
+    const BufferView& b = buffers[buffer];
+    const std::size_t width = info.type == TensorType::kFloat16 ? 2 : 4;
+    const std::size_t count = b.size / width;
+    if (b.size % width != 0 || (!sparsity && count != info.elements()))
+      r.fail("tensor '" + info.name + "' buffer holds " + std::to_string(b.size) + " bytes for shape " +
+             shapeText(info.shape));
+    info.constant = true;
+    if (info.type == TensorType::kInt32) {
+      info.ints.resize(count);
+      std::memcpy(info.ints.data(), b.data, b.size);
+    } else if (info.type == TensorType::kFloat16) {
+      info.values.resize(count);
+      for (std::size_t k = 0; k < count; ++k) {
+        std::uint16_t h;
+        std::memcpy(&h, b.data + 2 * k, 2);
+        info.values[k] = halfToFloat(h);
+      }
+    } else {
+      info.values.resize(count);
+      std::memcpy(info.values.data(), b.data, b.size);
+    }
+  }
+  return info;
+}
+
+/// An Operator's builtin options, for the operators that have options dqmotion reads.
+void readOptions(Reader& r, const fb::Table* opt, OpInfo& op) {
+  r.begin(opt, "builtin options");
+  switch (op.code) {
+    case OpCode::kConv2D:
+      op.padding = static_cast<Padding>(r.scalar<std::int8_t>(opt, 0, 0, "Conv2DOptions.padding"));
+      op.stride_w = r.scalar<std::int32_t>(opt, 1, 0, "stride_w");
+      op.stride_h = r.scalar<std::int32_t>(opt, 2, 0, "stride_h");
+      op.activation = static_cast<Activation>(r.scalar<std::int8_t>(opt, 3, 0, "activation"));
+      op.dilation_w = r.scalar<std::int32_t>(opt, 4, 1, "dilation_w");
+      op.dilation_h = r.scalar<std::int32_t>(opt, 5, 1, "dilation_h");
+      break;
+    case OpCode::kDepthwiseConv2D:
+      op.padding = static_cast<Padding>(r.scalar<std::int8_t>(opt, 0, 0, "padding"));
+      op.stride_w = r.scalar<std::int32_t>(opt, 1, 0, "stride_w");
+      op.stride_h = r.scalar<std::int32_t>(opt, 2, 0, "stride_h");
+      op.depth_multiplier = r.scalar<std::int32_t>(opt, 3, 0, "depth_multiplier");
+      op.activation = static_cast<Activation>(r.scalar<std::int8_t>(opt, 4, 0, "activation"));
+      op.dilation_w = r.scalar<std::int32_t>(opt, 5, 1, "dilation_w");
+      op.dilation_h = r.scalar<std::int32_t>(opt, 6, 1, "dilation_h");
+      break;
+    case OpCode::kMaxPool2D:
+      op.padding = static_cast<Padding>(r.scalar<std::int8_t>(opt, 0, 0, "padding"));
+      op.stride_w = r.scalar<std::int32_t>(opt, 1, 0, "stride_w");
+      op.stride_h = r.scalar<std::int32_t>(opt, 2, 0, "stride_h");
+      op.filter_w = r.scalar<std::int32_t>(opt, 3, 0, "filter_width");
+      op.filter_h = r.scalar<std::int32_t>(opt, 4, 0, "filter_height");
+      op.activation = static_cast<Activation>(r.scalar<std::int8_t>(opt, 5, 0, "activation"));
+      break;
+    case OpCode::kAdd:
+    case OpCode::kMul:
+      op.activation = static_cast<Activation>(r.scalar<std::int8_t>(opt, 0, 0, "activation"));
+      break;
+    case OpCode::kConcatenation:
+      op.axis = r.scalar<std::int32_t>(opt, 0, 0, "axis");
+      op.activation = static_cast<Activation>(r.scalar<std::int8_t>(opt, 1, 0, "activation"));
+      break;
+    case OpCode::kDepthToSpace: op.block_size = r.scalar<std::int32_t>(opt, 0, 0, "block_size"); break;
+    case OpCode::kFullyConnected:
+      op.activation = static_cast<Activation>(r.scalar<std::int8_t>(opt, 0, 0, "activation"));
+      if (r.scalar<std::int8_t>(opt, 1, 0, "weights_format") != 0) r.fail("shuffled FC weights not supported");
+      op.keep_num_dims = r.scalar<std::uint8_t>(opt, 2, 0, "keep_num_dims") != 0;
+      break;
+    case OpCode::kMean: op.keep_dims = r.scalar<std::uint8_t>(opt, 0, 0, "keep_dims") != 0; break;
+    case OpCode::kStridedSlice:
+      op.begin_mask = r.scalar<std::int32_t>(opt, 0, 0, "begin_mask");
+      op.end_mask = r.scalar<std::int32_t>(opt, 1, 0, "end_mask");
+      op.ellipsis_mask = r.scalar<std::int32_t>(opt, 2, 0, "ellipsis_mask");
+      op.new_axis_mask = r.scalar<std::int32_t>(opt, 3, 0, "new_axis_mask");
+      op.shrink_axis_mask = r.scalar<std::int32_t>(opt, 4, 0, "shrink_axis_mask");
+      break;
+    case OpCode::kReshape: op.new_shape = r.ints(opt, 0, "ReshapeOptions.new_shape"); break;
+    case OpCode::kResizeBilinear:
+      op.align_corners = r.scalar<std::uint8_t>(opt, 2, 0, "align_corners") != 0;
+      op.half_pixel_centers = r.scalar<std::uint8_t>(opt, 3, 0, "half_pixel_centers") != 0;
+      break;
+    default: break;
+  }
+  r.end();
+}
+
+/// Operator `i`: its builtin code (one dqmotion runs), its tensors (checked against the model's
+/// `nt` tensors) and its options.
+OpInfo operatorOf(Reader& r, const fb::Table* o, fb::uoffset_t i, const std::vector<int>& codes, int nt) {
+  static const std::set<int> known = {0, 2, 3, 4, 5, 6, 9, 14, 17, 18, 22, 23, 34, 40, 45, 54, 124};
   auto checkIndex = [&](int idx, bool optional, const char* what) {
     if ((idx == -1 && optional) || (idx >= 0 && idx < nt)) return;
     r.fail(std::string(what) + " refers to tensor " + std::to_string(idx) + " of " + std::to_string(nt));
   };
-  model.inputs = r.ints(sg, 1, "SubGraph.inputs");
-  model.outputs = r.ints(sg, 2, "SubGraph.outputs");
-  for (int i : model.inputs) checkIndex(i, false, "subgraph input");
-  for (int i : model.outputs) checkIndex(i, false, "subgraph output");
+  r.begin(o, "Operator");
+  OpInfo op;
+  const auto opcodeIndex = r.scalar<std::uint32_t>(o, 0, 0, "Operator.opcode_index");
+  if (opcodeIndex >= codes.size()) r.fail("operator " + std::to_string(i) + " has a bad opcode index");
+  const int code = codes[opcodeIndex];
+  if (!known.count(code))
+    r.fail("operator " + std::to_string(i) + ": builtin operator " + std::to_string(code) + " is not supported");
+  op.code = static_cast<OpCode>(code);
+  op.inputs = r.ints(o, 1, "Operator.inputs");
+  op.outputs = r.ints(o, 2, "Operator.outputs");
+  for (int t : op.inputs) checkIndex(t, true, "operator input");
+  for (int t : op.outputs) checkIndex(t, false, "operator output");
+  if (const fb::Table* opt = r.table(o, 4, "Operator.builtin_options")) readOptions(r, opt, op);
+  r.end();
+  if (op.activation != Activation::kNone && op.activation != Activation::kRelu &&
+      op.activation != Activation::kRelu6 && op.activation != Activation::kReluN1To1)
+    r.fail(std::string(opName(op.code)) + ": unsupported fused activation");
+  return op;
+}
 
-  const auto* ops = r.vec<fb::Offset<fb::Table>>(sg, 3, "SubGraph.operators");
-  if (!ops) r.fail("subgraph without operators");
-  static const std::set<int> known = {0, 2, 3, 4, 5, 6, 9, 14, 17, 18, 22, 23, 34, 40, 45, 54, 124};
-  for (fb::uoffset_t i = 0; i < ops->size(); ++i) {
-    const fb::Table* o = ops->Get(i);
-    r.begin(o, "Operator");
-    OpInfo op;
-    const auto opcodeIndex = r.scalar<std::uint32_t>(o, 0, 0, "Operator.opcode_index");
-    if (opcodeIndex >= codes.size()) r.fail("operator " + std::to_string(i) + " has a bad opcode index");
-    const int code = codes[opcodeIndex];
-    if (!known.count(code))
-      r.fail("operator " + std::to_string(i) + ": builtin operator " + std::to_string(code) + " is not supported");
-    op.code = static_cast<OpCode>(code);
-    op.inputs = r.ints(o, 1, "Operator.inputs");
-    op.outputs = r.ints(o, 2, "Operator.outputs");
-    for (int t : op.inputs) checkIndex(t, true, "operator input");
-    for (int t : op.outputs) checkIndex(t, false, "operator output");
-    const fb::Table* opt = r.table(o, 4, "Operator.builtin_options");
-    if (opt) {
-      r.begin(opt, "builtin options");
-      switch (op.code) {
-        case OpCode::kConv2D:
-          op.padding = static_cast<Padding>(r.scalar<std::int8_t>(opt, 0, 0, "Conv2DOptions.padding"));
-          op.stride_w = r.scalar<std::int32_t>(opt, 1, 0, "stride_w");
-          op.stride_h = r.scalar<std::int32_t>(opt, 2, 0, "stride_h");
-          op.activation = static_cast<Activation>(r.scalar<std::int8_t>(opt, 3, 0, "activation"));
-          op.dilation_w = r.scalar<std::int32_t>(opt, 4, 1, "dilation_w");
-          op.dilation_h = r.scalar<std::int32_t>(opt, 5, 1, "dilation_h");
-          break;
-        case OpCode::kDepthwiseConv2D:
-          op.padding = static_cast<Padding>(r.scalar<std::int8_t>(opt, 0, 0, "padding"));
-          op.stride_w = r.scalar<std::int32_t>(opt, 1, 0, "stride_w");
-          op.stride_h = r.scalar<std::int32_t>(opt, 2, 0, "stride_h");
-          op.depth_multiplier = r.scalar<std::int32_t>(opt, 3, 0, "depth_multiplier");
-          op.activation = static_cast<Activation>(r.scalar<std::int8_t>(opt, 4, 0, "activation"));
-          op.dilation_w = r.scalar<std::int32_t>(opt, 5, 1, "dilation_w");
-          op.dilation_h = r.scalar<std::int32_t>(opt, 6, 1, "dilation_h");
-          break;
-        case OpCode::kMaxPool2D:
-          op.padding = static_cast<Padding>(r.scalar<std::int8_t>(opt, 0, 0, "padding"));
-          op.stride_w = r.scalar<std::int32_t>(opt, 1, 0, "stride_w");
-          op.stride_h = r.scalar<std::int32_t>(opt, 2, 0, "stride_h");
-          op.filter_w = r.scalar<std::int32_t>(opt, 3, 0, "filter_width");
-          op.filter_h = r.scalar<std::int32_t>(opt, 4, 0, "filter_height");
-          op.activation = static_cast<Activation>(r.scalar<std::int8_t>(opt, 5, 0, "activation"));
-          break;
-        case OpCode::kAdd:
-        case OpCode::kMul:
-          op.activation = static_cast<Activation>(r.scalar<std::int8_t>(opt, 0, 0, "activation"));
-          break;
-        case OpCode::kConcatenation:
-          op.axis = r.scalar<std::int32_t>(opt, 0, 0, "axis");
-          op.activation = static_cast<Activation>(r.scalar<std::int8_t>(opt, 1, 0, "activation"));
-          break;
-        case OpCode::kDepthToSpace: op.block_size = r.scalar<std::int32_t>(opt, 0, 0, "block_size"); break;
-        case OpCode::kFullyConnected:
-          op.activation = static_cast<Activation>(r.scalar<std::int8_t>(opt, 0, 0, "activation"));
-          if (r.scalar<std::int8_t>(opt, 1, 0, "weights_format") != 0) r.fail("shuffled FC weights not supported");
-          op.keep_num_dims = r.scalar<std::uint8_t>(opt, 2, 0, "keep_num_dims") != 0;
-          break;
-        case OpCode::kMean: op.keep_dims = r.scalar<std::uint8_t>(opt, 0, 0, "keep_dims") != 0; break;
-        case OpCode::kStridedSlice:
-          op.begin_mask = r.scalar<std::int32_t>(opt, 0, 0, "begin_mask");
-          op.end_mask = r.scalar<std::int32_t>(opt, 1, 0, "end_mask");
-          op.ellipsis_mask = r.scalar<std::int32_t>(opt, 2, 0, "ellipsis_mask");
-          op.new_axis_mask = r.scalar<std::int32_t>(opt, 3, 0, "new_axis_mask");
-          op.shrink_axis_mask = r.scalar<std::int32_t>(opt, 4, 0, "shrink_axis_mask");
-          break;
-        case OpCode::kReshape: op.new_shape = r.ints(opt, 0, "ReshapeOptions.new_shape"); break;
-        case OpCode::kResizeBilinear:
-          op.align_corners = r.scalar<std::uint8_t>(opt, 2, 0, "align_corners") != 0;
-          op.half_pixel_centers = r.scalar<std::uint8_t>(opt, 3, 0, "half_pixel_centers") != 0;
-          break;
-        default: break;
-      }
-      r.end();
-    }
-    r.end();
-    if (op.activation != Activation::kNone && op.activation != Activation::kRelu &&
-        op.activation != Activation::kRelu6 && op.activation != Activation::kReluN1To1)
-      r.fail(std::string(opName(op.code)) + ": unsupported fused activation");
+/// DENSIFY and DEQUANTIZE of a constant, folded at load (docs/tflite.md "Constants folded at
+/// load"): the output tensor becomes the constant.
+void foldConstant(Reader& r, const OpInfo& op, Model& model, const std::map<int, Sparsity>& sparsity) {
+  if (op.inputs.size() != 1 || op.outputs.size() != 1 || op.inputs[0] < 0) r.fail("malformed DENSIFY/DEQUANTIZE");
+  TensorInfo& in = model.tensors[static_cast<std::size_t>(op.inputs[0])];
+  TensorInfo& out = model.tensors[static_cast<std::size_t>(op.outputs[0])];
+  if (!in.constant) r.fail(std::string(opName(op.code)) + " of a non-constant tensor is not supported");
+  if (op.code == OpCode::kDensify) {
+    auto it = sparsity.find(op.inputs[0]);
+    if (it == sparsity.end()) r.fail("DENSIFY of a tensor without sparsity parameters");
+    out.values = densify(in.values, it->second, out.shape, r);
+  } else {
+    if (in.elements() != out.elements() || in.values.size() != out.elements())
+      r.fail("DEQUANTIZE of a constant with mismatching size");
+    out.values = in.values;
+  }
+  out.constant = true;
+}
 
-    // Fold DENSIFY and DEQUANTIZE of constants at load (docs/tflite.md "Constants folded at load").
-    if (op.code == OpCode::kDensify || op.code == OpCode::kDequantize) {
-      if (op.inputs.size() != 1 || op.outputs.size() != 1 || op.inputs[0] < 0) r.fail("malformed DENSIFY/DEQUANTIZE");
-      TensorInfo& in = model.tensors[static_cast<std::size_t>(op.inputs[0])];
-      TensorInfo& out = model.tensors[static_cast<std::size_t>(op.outputs[0])];
-      if (!in.constant) r.fail(std::string(opName(op.code)) + " of a non-constant tensor is not supported");
-      if (op.code == OpCode::kDensify) {
-        auto it = sparsity.find(op.inputs[0]);
-        if (it == sparsity.end()) r.fail("DENSIFY of a tensor without sparsity parameters");
-        out.values = densify(in.values, it->second, out.shape, r);
-      } else {
-        if (in.elements() != out.elements() || in.values.size() != out.elements())
-          r.fail("DEQUANTIZE of a constant with mismatching size");
-        out.values = in.values;
-      }
-      out.constant = true;
-      continue;
+/// Dataflow: operators come in execution order (the TFLite schema's rule). Every non-constant
+/// input is a graph input or written by an earlier operator; every output is written once, by one
+/// operator, and is neither a constant nor a graph input; every graph output is written. XNNPACK
+/// asserts (aborts) on a value with two producers, so this must hold before a graph is built.
+void checkDataflow(Reader& r, const Model& model) {
+  std::vector<char> written(model.tensors.size(), 0);
+  for (int i : model.inputs) written[static_cast<std::size_t>(i)] = 1;
+  for (std::size_t k = 0; k < model.ops.size(); ++k) {
+    const auto& op = model.ops[k];
+    const std::string where = std::string(opName(op.code)) + " (operator " + std::to_string(k) + ")";
+    for (int t : op.inputs) {
+      if (t < 0) continue;
+      const auto& ti = model.tensors[static_cast<std::size_t>(t)];
+      if (!ti.constant && !written[static_cast<std::size_t>(t)])
+        r.fail(where + " reads tensor '" + ti.name + "' before any operator writes it");
     }
-    model.ops.push_back(std::move(op));
-  }
-  r.end();  // SubGraph
-  r.end();  // Model
-  // Dataflow: operators come in execution order (the TFLite schema's rule). Every non-constant
-  // input is a graph input or written by an earlier operator; every output is written once, by one
-  // operator, and is neither a constant nor a graph input; every graph output is written. XNNPACK
-  // asserts (aborts) on a value with two producers, so this must hold before a graph is built.
-  {
-    std::vector<char> written(static_cast<std::size_t>(nt), 0);
-    for (int i : model.inputs) written[static_cast<std::size_t>(i)] = 1;
-    for (std::size_t k = 0; k < model.ops.size(); ++k) {
-      const auto& op = model.ops[k];
-      const std::string where = std::string(opName(op.code)) + " (operator " + std::to_string(k) + ")";
-      for (int t : op.inputs) {
-        if (t < 0) continue;
-        const auto& ti = model.tensors[static_cast<std::size_t>(t)];
-        if (!ti.constant && !written[static_cast<std::size_t>(t)])
-          r.fail(where + " reads tensor '" + ti.name + "' before any operator writes it");
-      }
-      for (int t : op.outputs) {
-        const auto& ti = model.tensors[static_cast<std::size_t>(t)];
-        if (ti.constant) r.fail(where + " writes the constant tensor '" + ti.name + "'");
-        if (written[static_cast<std::size_t>(t)])
-          r.fail(where + " writes tensor '" + ti.name + "', already a graph input or written by another operator");
-        written[static_cast<std::size_t>(t)] = 1;
-      }
+    for (int t : op.outputs) {
+      const auto& ti = model.tensors[static_cast<std::size_t>(t)];
+      if (ti.constant) r.fail(where + " writes the constant tensor '" + ti.name + "'");
+      if (written[static_cast<std::size_t>(t)])
+        r.fail(where + " writes tensor '" + ti.name + "', already a graph input or written by another operator");
+      written[static_cast<std::size_t>(t)] = 1;
     }
-    for (int i : model.outputs)
-      if (!written[static_cast<std::size_t>(i)] && !model.tensors[static_cast<std::size_t>(i)].constant)
-        r.fail("graph output '" + model.tensors[static_cast<std::size_t>(i)].name + "' is never written");
   }
-  // A constant still sparse but never densified would be read wrongly: refuse it.
+  for (int i : model.outputs)
+    if (!written[static_cast<std::size_t>(i)] && !model.tensors[static_cast<std::size_t>(i)].constant)
+      r.fail("graph output '" + model.tensors[static_cast<std::size_t>(i)].name + "' is never written");
+}
+
+/// The constants as the network will read them: a constant still sparse but never densified
+/// would be read wrongly, and weights that are NaN or inf (float32 as stored, or after fp16 /
+/// sparse folding) would turn every output into NaN: both are refused, naming the tensor
+/// (design §6: bad input, clear error).
+void checkConstants(Reader& r, const Model& model, const std::map<int, Sparsity>& sparsity) {
   for (const auto& [idx, sp] : sparsity) {
     (void)sp;
     for (const auto& op : model.ops)
       for (int t : op.inputs)
         if (t == idx) r.fail("sparse tensor '" + model.tensors[static_cast<std::size_t>(idx)].name + "' used without DENSIFY");
   }
-  // Weights that are NaN or inf (float32 as stored, or after fp16 / sparse folding) would turn
-  // every output into NaN: refuse them here, naming the tensor (design §6: bad input, clear error).
   for (const auto& t : model.tensors) {
     const auto bad = std::find_if(t.values.begin(), t.values.end(), [](float v) { return !std::isfinite(v); });
     if (bad != t.values.end())
       r.fail("tensor '" + t.name + "' has non-finite values (element " +
              std::to_string(bad - t.values.begin()) + " is " + (std::isnan(*bad) ? "NaN" : "inf") + ")");
   }
+}
+
+Model parseChecked(std::span<const std::uint8_t> bytes, const std::string& file) {
+  Reader r(bytes, file);
+  Model model;
+  model.file = file;
+  const fb::Table* root = r.root();
+  r.begin(root, "Model");
+  const auto version = r.scalar<std::uint32_t>(root, 0, 0, "Model.version");
+  if (version != 3) r.fail("unsupported TFLite schema version " + std::to_string(version));
+  const std::vector<int> codes = operatorCodes(r, root);
+  const std::vector<BufferView> buffers = buffersOf(r, root);
+
+  const auto* subgraphs = r.vec<fb::Offset<fb::Table>>(root, 2, "Model.subgraphs");
+  if (!subgraphs || subgraphs->size() != 1)
+    r.fail("expected exactly one subgraph, found " + std::to_string(subgraphs ? subgraphs->size() : 0));
+  const fb::Table* sg = subgraphs->Get(0);
+  r.begin(sg, "SubGraph");
+  std::map<int, Sparsity> sparsity;
+  const auto* tensors = r.vec<fb::Offset<fb::Table>>(sg, 0, "SubGraph.tensors");
+  if (!tensors) r.fail("subgraph without tensors");
+  for (fb::uoffset_t i = 0; i < tensors->size(); ++i) {
+    std::optional<Sparsity> sp;
+    model.tensors.push_back(tensorOf(r, tensors->Get(i), buffers, sp));
+    if (sp) sparsity[static_cast<int>(i)] = std::move(*sp);
+  }
+  const auto nt = static_cast<int>(model.tensors.size());
+  model.inputs = r.ints(sg, 1, "SubGraph.inputs");
+  model.outputs = r.ints(sg, 2, "SubGraph.outputs");
+  for (int i : model.inputs)
+    if (i < 0 || i >= nt) r.fail("subgraph input refers to tensor " + std::to_string(i) + " of " + std::to_string(nt));
+  for (int i : model.outputs)
+    if (i < 0 || i >= nt) r.fail("subgraph output refers to tensor " + std::to_string(i) + " of " + std::to_string(nt));
+  const auto* ops = r.vec<fb::Offset<fb::Table>>(sg, 3, "SubGraph.operators");
+  if (!ops) r.fail("subgraph without operators");
+  for (fb::uoffset_t i = 0; i < ops->size(); ++i) {
+    OpInfo op = operatorOf(r, ops->Get(i), i, codes, nt);
+    if (op.code == OpCode::kDensify || op.code == OpCode::kDequantize)
+      foldConstant(r, op, model, sparsity);
+    else
+      model.ops.push_back(std::move(op));
+  }
+  r.end();  // SubGraph
+  r.end();  // Model
+  checkDataflow(r, model);
+  checkConstants(r, model, sparsity);
   return model;
 }
 
