@@ -188,28 +188,13 @@ bool looksLikeSeedTxt(const std::string& head) {
   return parseHeader(head.substr(0, nl)).has_value();
 }
 
-SeedFile parseSeedTxt(const std::string& text, const std::string& file, const SeedOptions& opt) {
-  if (opt.width <= 0 || opt.height <= 0)
-    throw std::invalid_argument("seed .txt: image size must be positive, got " + sizeText(opt));
-  const int w = opt.width, h = opt.height;
-  std::vector<std::string_view> lines = split(text, '\n');
-  if (!lines.empty() && lines.back().empty()) lines.pop_back();
-  SeedFile out;
-  if (lines.empty() || trim(lines[0]).empty())
-    throw ParseError(file, 1, "header", "empty file: expected a seed header line");
-  const auto hdr = parseHeader(lines[0]);
-  if (!hdr)
-    throw ParseError(file, 1, "header",
-                     "unknown header '" + std::string(trim(lines[0])) +
-                         "' (expected continuous motion, key position capture, joint motion or "
-                         "limb motion, optionally + '-key positions')");
-  out.kind = hdr->first;
-  out.key_positions = hdr->second;
-  const bool hand =
-      out.kind == SeedKind::kContinuousMotion || out.kind == SeedKind::kKeyPositionCapture;
-  const auto& names = out.kind == SeedKind::kJointMotion ? seedJointNames() : seedLimbNames();
+namespace {
 
-  // Lines -> raw parts.
+/// The lines after the header as body parts: one "right hand" for a hand file; else a name line
+/// (a joint or limb of `names`) before each part's pose lines. Every part has one pose per frame.
+std::vector<RawPart> readParts(const std::vector<std::string_view>& lines, const std::string& file,
+                               const SeedFile& out, bool hand) {
+  const auto& names = out.kind == SeedKind::kJointMotion ? seedJointNames() : seedLimbNames();
   std::vector<RawPart> parts;
   if (hand) parts.push_back({"right hand", 1, {}});
   for (std::size_t i = 1; i < lines.size(); ++i) {
@@ -247,8 +232,11 @@ SeedFile parseSeedTxt(const std::string& text, const std::string& file, const Se
                            " poses, '" + parts.front().name + "' has " +
                            std::to_string(parts.front().lines.size()) +
                            " (every part must have one pose per frame)");
+  return parts;
+}
 
-  // Planar or spatial.
+/// Planar or spatial: as asked, or recognised from the lines (the file does not record it).
+void chooseMode(const std::vector<RawPart>& parts, const std::string& file, const SeedOptions& opt, SeedFile& out) {
   bool allPlanar = true;
   for (const auto& p : parts)
     for (const auto& l : p.lines) {
@@ -261,25 +249,91 @@ SeedFile parseSeedTxt(const std::string& text, const std::string& file, const Se
         std::string("the seed file does not record planar/spatial: recognised as ") +
         (allPlanar ? "planar (every quaternion is (0,0,s,c) and every z is 0)"
                    : "spatial (some quaternion or z is out of the image plane)"));
-  } else {
-    out.mode = opt.mode;
-    out.assumptions.push_back(std::string("mode ") +
-                              (opt.mode == SeedMode::kPlanar ? "planar" : "spatial") +
-                              " as requested");
-    if (opt.mode == SeedMode::kPlanar && out.kind != SeedKind::kJointMotion)
-      for (const auto& p : parts)
-        for (const auto& l : p.lines)
-          if (l.r[0] != 0 || l.r[1] != 0)
-            throw ParseError(file, l.number, l.r[0] != 0 ? "r0" : "r1",
-                             "not a planar quaternion (0,0,s,c) but planar mode was requested");
+    return;
   }
-  const bool planar = out.mode == SeedMode::kPlanar;
+  out.mode = opt.mode;
+  out.assumptions.push_back(std::string("mode ") + (opt.mode == SeedMode::kPlanar ? "planar" : "spatial") +
+                            " as requested");
+  if (opt.mode == SeedMode::kPlanar && out.kind != SeedKind::kJointMotion)
+    for (const auto& p : parts)
+      for (const auto& l : p.lines)
+        if (l.r[0] != 0 || l.r[1] != 0)
+          throw ParseError(file, l.number, l.r[0] != 0 ? "r0" : "r1",
+                           "not a planar quaternion (0,0,s,c) but planar mode was requested");
+}
+
+/// One pose line of a `kind` file as a pose in W (w x h pixels): the seed app's conventions undone
+/// (docs/seed_app.md, design §3). `jointRotations` counts joint lines with a rotation (ignored).
+DualQuaternion poseInW(const Line& l, SeedKind kind, bool planar, int w, int h, const std::string& file,
+                       std::size_t& jointRotations) {
+  Quaternion q;
+  Vec3 p;
+  switch (kind) {
+    case SeedKind::kContinuousMotion:
+    case SeedKind::kKeyPositionCapture: {
+      p = toW(-l.d, w, h);  // the app wrote -d (eqn 2.6 as printed)
+      if (planar) {
+        p.z() = 0;
+        const double th = 2 * std::atan2(l.r[2], l.r[3]);
+        const double thW = std::atan2(w * std::sin(th), h * std::cos(th));
+        q = {0, 0, std::sin(thW / 2), std::cos(thW / 2)};
+      } else {
+        const Quaternion qs = Quaternion{l.r[1], l.r[2], l.r[3], l.r[0]}.normalized();
+        q = (kRx * qs * kRy).normalized();
+      }
+      break;
+    }
+    case SeedKind::kJointMotion: {
+      if (l.r[0] != 0 || l.r[1] != 0 || l.r[2] != 0 || l.r[3] != 1) ++jointRotations;
+      q = Quaternion::identity();
+      // joints: [x, y, -z] written directly (not negated, z already flipped)
+      p = {(l.d.x() - 0.5) * w, (0.5 - l.d.y()) * h, planar ? 0.0 : l.d.z() * w};
+      break;
+    }
+    case SeedKind::kLimbMotion: {
+      p = toW(-l.d, w, h);
+      const Quaternion qs = Quaternion{l.r[0], l.r[1], l.r[2], l.r[3]}.normalized();
+      const Vec3 vImg = rotate(qs, Vec3(0, 1, 0));
+      Vec3 vW(vImg.x() * w, -vImg.y() * h, -vImg.z() * w);
+      if (planar) {
+        p.z() = 0;
+        vW.z() = 0;
+      }
+      if (vW.norm() < 1e-12)
+        throw ParseError(file, l.number, "r0", "limb direction along the image z axis in planar mode");
+      q = minimalRotation(Vec3(0, -1, 0), vW.normalized());
+      break;
+    }
+  }
+  return dualQuatFromRotationTranslation(q, p);
+}
+
+}  // namespace
+
+SeedFile parseSeedTxt(const std::string& text, const std::string& file, const SeedOptions& opt) {
+  if (opt.width <= 0 || opt.height <= 0)
+    throw std::invalid_argument("seed .txt: image size must be positive, got " + sizeText(opt));
+  std::vector<std::string_view> lines = split(text, '\n');
+  if (!lines.empty() && lines.back().empty()) lines.pop_back();
+  SeedFile out;
+  if (lines.empty() || trim(lines[0]).empty())
+    throw ParseError(file, 1, "header", "empty file: expected a seed header line");
+  const auto hdr = parseHeader(lines[0]);
+  if (!hdr)
+    throw ParseError(file, 1, "header",
+                     "unknown header '" + std::string(trim(lines[0])) +
+                         "' (expected continuous motion, key position capture, joint motion or "
+                         "limb motion, optionally + '-key positions')");
+  out.kind = hdr->first;
+  out.key_positions = hdr->second;
+  const bool hand = out.kind == SeedKind::kContinuousMotion || out.kind == SeedKind::kKeyPositionCapture;
+  const std::vector<RawPart> parts = readParts(lines, file, out, hand);
+  chooseMode(parts, file, opt, out);
   out.assumptions.push_back("image size " + sizeText(opt) +
                             " px assumed (the seed file does not record it; the seed app's video "
                             "was 640x480); positions converted from normalised image units into W");
-
   double qmin = 1e300, qmax = 0;
-  std::size_t jointRot = 0;
+  std::size_t jointRotations = 0;
   for (const auto& rp : parts) {
     SeedPart sp;
     sp.name = rp.name;
@@ -287,50 +341,14 @@ SeedFile parseSeedTxt(const std::string& text, const std::string& file, const Se
       const double qn = std::sqrt(l.r[0] * l.r[0] + l.r[1] * l.r[1] + l.r[2] * l.r[2] + l.r[3] * l.r[3]);
       qmin = std::min(qmin, qn);
       qmax = std::max(qmax, qn);
-      Quaternion q;
-      Vec3 p;
-      switch (out.kind) {
-        case SeedKind::kContinuousMotion:
-        case SeedKind::kKeyPositionCapture: {
-          p = toW(-l.d, w, h);  // the app wrote -d (eqn 2.6 as printed)
-          if (planar) {
-            p.z() = 0;
-            const double th = 2 * std::atan2(l.r[2], l.r[3]);
-            const double thW = std::atan2(w * std::sin(th), h * std::cos(th));
-            q = {0, 0, std::sin(thW / 2), std::cos(thW / 2)};
-          } else {
-            const Quaternion qs = Quaternion{l.r[1], l.r[2], l.r[3], l.r[0]}.normalized();
-            q = (kRx * qs * kRy).normalized();
-          }
-          break;
-        }
-        case SeedKind::kJointMotion: {
-          if (l.r[0] != 0 || l.r[1] != 0 || l.r[2] != 0 || l.r[3] != 1) ++jointRot;
-          q = Quaternion::identity();
-          // joints: [x, y, -z] written directly (not negated, z already flipped)
-          p = {(l.d.x() - 0.5) * w, (0.5 - l.d.y()) * h, planar ? 0.0 : l.d.z() * w};
-          break;
-        }
-        case SeedKind::kLimbMotion: {
-          p = toW(-l.d, w, h);
-          const Quaternion qs = Quaternion{l.r[0], l.r[1], l.r[2], l.r[3]}.normalized();
-          const Vec3 vImg = rotate(qs, Vec3(0, 1, 0));
-          Vec3 vW(vImg.x() * w, -vImg.y() * h, -vImg.z() * w);
-          if (planar) {
-            p.z() = 0;
-            vW.z() = 0;
-          }
-          if (vW.norm() < 1e-12)
-            throw ParseError(file, l.number, "r0", "limb direction along the image z axis in planar mode");
-          q = minimalRotation(Vec3(0, -1, 0), vW.normalized());
-          break;
-        }
-      }
-      sp.poses.push_back(dualQuatFromRotationTranslation(q, p));
+      sp.poses.push_back(poseInW(l, out.kind, out.mode == SeedMode::kPlanar, opt.width, opt.height, file,
+                                 jointRotations));
     }
     alignSigns(sp.poses);
     out.parts.push_back(std::move(sp));
   }
+  // what the conversion assumed, said once per file
+  const bool planar = out.mode == SeedMode::kPlanar;
   if (hand) {
     out.assumptions.push_back("the seed records the right hand only: poses named 'right hand'");
     if (planar)
@@ -352,8 +370,8 @@ SeedFile parseSeedTxt(const std::string& text, const std::string& file, const Se
         "design §3)");
   if (out.kind == SeedKind::kJointMotion)
     out.assumptions.push_back("joint positions read as written (the app did not negate them)");
-  if (jointRot)
-    out.assumptions.push_back(std::to_string(jointRot) +
+  if (jointRotations)
+    out.assumptions.push_back(std::to_string(jointRotations) +
                               " joint line(s) had a rotation other than 0,0,0,1: ignored (joints "
                               "are points)");
   if (qmax - qmin > 1e-6 || std::abs(qmax - 1) > 1e-6)

@@ -185,79 +185,75 @@ void writeTrc(const std::filesystem::path& path, const TrcTrajectories& data,
   writeFileAtomically(path, formatTrc(data, opt));
 }
 
-TrcFile parseTrc(const std::string& text, const std::string& file, const TrcReadOptions& ropt) {
-  const auto lines = splitLines(text);
-  auto need = [&](std::size_t i, const std::string& what) -> const std::string& {
-    if (i >= lines.size())
-      throw ParseError(file, i + 1, what, "file ends before the " + what + " line (truncated)");
-    return lines[i];
-  };
-  TrcFile out;
+namespace {
 
-  // Line 1: PathFileType 4 (X/Y/Z) name [dqmotion note]
-  {
-    const auto f = split(need(0, "PathFileType"), '\t');
-    if (trim(f[0]) != "PathFileType")
-      throw ParseError(file, 1, "PathFileType", "not a TRC file (line 1 must start PathFileType)");
-    if (f.size() < 3 || trim(f[1]) != "4")
-      throw ParseError(file, 1, "PathFileType", "only PathFileType 4 is supported");
-    if (trim(f[2]) != "(X/Y/Z)")
-      throw ParseError(file, 1, "PathFileType", "expected (X/Y/Z) after PathFileType 4");
-    if (f.size() > 3) out.file_name = std::string(trim(f[3]));
-    bool note = false;
-    for (std::size_t i = 4; i < f.size(); ++i) {
-      std::string_view s = trim(f[i]);
-      if (s.substr(0, 9) != "dqmotion:") continue;
-      note = true;
-      std::string rest(s.substr(9));
-      // key=value tokens; source= runs to the end of the note
-      const auto src = rest.find(" source=");
-      if (src != std::string::npos) {
-        out.source = rest.substr(src + 8);
-        rest = rest.substr(0, src);
-      }
-      std::istringstream ts(rest);
-      std::string tok;
-      bool haveScale = false, haveAxes = false;
-      while (ts >> tok) {
-        const auto eq = tok.find('=');
-        if (eq == std::string::npos) continue;
-        const std::string key = tok.substr(0, eq), val = tok.substr(eq + 1);
-        if (key == "axes") {
-          try {
-            out.axes = trcAxesFromString(val);
-          } catch (const std::invalid_argument& e) {
-            throw ParseError(file, 1, "axes", e.what());
-          }
-          haveAxes = true;
-        } else if (key == "px_per_m") {
-          const auto v = parseFinite(val);
-          if (!v || !(*v > 0)) throw ParseError(file, 1, "px_per_m", "not a positive number");
-          out.px_per_m = *v;
-          haveScale = true;
-        } else if (key == "frame") {
-          out.metric = val.rfind("C", 0) == 0;
-        } else if (key == "what") {
-          out.what = val;
-          for (auto& c : out.what)
-            if (c == '_') c = ' ';
+/// Line 1: PathFileType 4 (X/Y/Z) name [dqmotion note: axes=, px_per_m=, frame=, what=, source=].
+void readPathFileType(const std::string& line, const std::string& file, const TrcReadOptions& ropt, TrcFile& out) {
+  const auto f = split(line, '\t');
+  if (trim(f[0]) != "PathFileType")
+    throw ParseError(file, 1, "PathFileType", "not a TRC file (line 1 must start PathFileType)");
+  if (f.size() < 3 || trim(f[1]) != "4")
+    throw ParseError(file, 1, "PathFileType", "only PathFileType 4 is supported");
+  if (trim(f[2]) != "(X/Y/Z)")
+    throw ParseError(file, 1, "PathFileType", "expected (X/Y/Z) after PathFileType 4");
+  if (f.size() > 3) out.file_name = std::string(trim(f[3]));
+  bool note = false;
+  for (std::size_t i = 4; i < f.size(); ++i) {
+    std::string_view s = trim(f[i]);
+    if (s.substr(0, 9) != "dqmotion:") continue;
+    note = true;
+    std::string rest(s.substr(9));
+    // key=value tokens; source= runs to the end of the note
+    const auto src = rest.find(" source=");
+    if (src != std::string::npos) {
+      out.source = rest.substr(src + 8);
+      rest = rest.substr(0, src);
+    }
+    std::istringstream ts(rest);
+    std::string tok;
+    bool haveScale = false, haveAxes = false;
+    while (ts >> tok) {
+      const auto eq = tok.find('=');
+      if (eq == std::string::npos) continue;
+      const std::string key = tok.substr(0, eq), val = tok.substr(eq + 1);
+      if (key == "axes") {
+        try {
+          out.axes = trcAxesFromString(val);
+        } catch (const std::invalid_argument& e) {
+          throw ParseError(file, 1, "axes", e.what());
         }
+        haveAxes = true;
+      } else if (key == "px_per_m") {
+        const auto v = parseFinite(val);
+        if (!v || !(*v > 0)) throw ParseError(file, 1, "px_per_m", "not a positive number");
+        out.px_per_m = *v;
+        haveScale = true;
+      } else if (key == "frame") {
+        out.metric = val.rfind("C", 0) == 0;
+      } else if (key == "what") {
+        out.what = val;
+        for (auto& c : out.what)
+          if (c == '_') c = ' ';
       }
-      if (!haveScale) throw ParseError(file, 1, "px_per_m", "dqmotion note without px_per_m");
-      if (!haveAxes) throw ParseError(file, 1, "axes", "dqmotion note without axes");
     }
-    if (!note) {
-      out.px_per_m = ropt.px_per_m;
-      out.axes = ropt.axes;
-      out.assumptions.push_back("no dqmotion note in line 1: assumed axes " + toString(out.axes) +
-                                " (Y up) and " + formatDouble(out.px_per_m) +
-                                " px per metre for mm/m");
-    }
+    if (!haveScale) throw ParseError(file, 1, "px_per_m", "dqmotion note without px_per_m");
+    if (!haveAxes) throw ParseError(file, 1, "axes", "dqmotion note without axes");
   }
+  if (!note) {
+    out.px_per_m = ropt.px_per_m;
+    out.axes = ropt.axes;
+    out.assumptions.push_back("no dqmotion note in line 1: assumed axes " + toString(out.axes) +
+                              " (Y up) and " + formatDouble(out.px_per_m) +
+                              " px per metre for mm/m");
+  }
+}
 
-  // Lines 2-3: header keys and values.
-  const auto keys = split(need(1, "DataRate"), '\t');
-  const auto vals = split(need(2, "DataRate"), '\t');
+/// Lines 2-3: the header's keys and values (every key of kHeaderKeys). Returns NumFrames and
+/// NumMarkers.
+std::pair<long, long> readHeader(const std::string& keyLine, const std::string& valueLine, const std::string& file,
+                                 TrcFile& out) {
+  const auto keys = split(keyLine, '\t');
+  const auto vals = split(valueLine, '\t');
   std::map<std::string, std::string> hv;
   for (std::size_t i = 0; i < keys.size(); ++i) {
     const std::string k(trim(keys[i]));
@@ -292,36 +288,98 @@ TrcFile parseTrc(const std::string& text, const std::string& file, const TrcRead
   } catch (const std::invalid_argument& e) {
     throw ParseError(file, 3, "Units", e.what());
   }
+  return {nf, nm};
+}
 
-  // Line 4: Frame# Time name \t \t name ...
-  {
-    const auto f = split(need(3, "Frame#"), '\t');
-    if (f.size() < 2 || trim(f[0]) != "Frame#" || trim(f[1]) != "Time")
-      throw ParseError(file, 4, "Frame#", "expected 'Frame#<tab>Time' before the marker names");
-    for (std::size_t i = 2; i < f.size(); ++i) {
-      const std::string n(trim(f[i]));
-      if (n.empty()) continue;
-      if ((i - 2) % 3 != 0)
-        throw ParseError(file, 4, n, "marker name not in its column (names are 3 columns apart)");
-      out.data.markers.push_back(n);
+/// Line 4: Frame# Time name \t \t name ... (nm names, 3 columns apart).
+void readMarkerNames(const std::string& line, const std::string& file, long nm, TrcFile& out) {
+  const auto f = split(line, '\t');
+  if (f.size() < 2 || trim(f[0]) != "Frame#" || trim(f[1]) != "Time")
+    throw ParseError(file, 4, "Frame#", "expected 'Frame#<tab>Time' before the marker names");
+  for (std::size_t i = 2; i < f.size(); ++i) {
+    const std::string n(trim(f[i]));
+    if (n.empty()) continue;
+    if ((i - 2) % 3 != 0)
+      throw ParseError(file, 4, n, "marker name not in its column (names are 3 columns apart)");
+    out.data.markers.push_back(n);
+  }
+  if (static_cast<long>(out.data.markers.size()) != nm)
+    throw ParseError(file, 4, "NumMarkers",
+                     "header says " + std::to_string(nm) + " markers, line 4 names " +
+                         std::to_string(out.data.markers.size()));
+}
+
+/// Line 5: \t \t X1 Y1 Z1 ... in order.
+void checkCoordinateLabels(const std::string& line, const std::string& file, long nm) {
+  const auto f = split(line, '\t');
+  std::size_t c = 2;
+  for (long j = 1; j <= nm; ++j)
+    for (const char* a : {"X", "Y", "Z"}) {
+      const std::string want = a + std::to_string(j);
+      if (c >= f.size() || trim(f[c]) != want)
+        throw ParseError(file, 5, want, "coordinate label missing or out of order");
+      ++c;
     }
-    if (static_cast<long>(out.data.markers.size()) != nm)
-      throw ParseError(file, 4, "NumMarkers",
-                       "header says " + std::to_string(nm) + " markers, line 4 names " +
-                           std::to_string(out.data.markers.size()));
+}
+
+/// One data row (line `lineNo`): Frame#, Time and nm markers; a marker missing in all three
+/// coordinates (NaN or empty) is a gap; positions in the file's units, divided by k (units per
+/// pixel) and from its axes into W.
+void readDataRow(const std::string& line, std::size_t lineNo, const std::string& file, long nm, double k,
+                 TrcFile& out) {
+  auto f = split(line, '\t');
+  const std::size_t want = 2 + 3 * static_cast<std::size_t>(nm);
+  if (f.size() == want + 1 && trim(f.back()).empty()) f.pop_back();  // trailing tab
+  if (f.size() != want)
+    throw ParseError(file, lineNo, "columns",
+                     "expected " + std::to_string(want) + " tab-separated fields, found " +
+                         std::to_string(f.size()));
+  const auto fr = parseFinite(f[0]);
+  // A whole number a long holds (the cast below is undefined beyond ±2^63).
+  if (!fr || *fr != std::floor(*fr) || std::abs(*fr) > 9.0e18)
+    throw ParseError(file, lineNo, "Frame#", "not a frame number");
+  const auto t = parseFinite(f[1]);
+  if (!t) throw ParseError(file, lineNo, "Time", "not a finite number: '" + excerpt(f[1]) + "'");
+  std::vector<std::optional<Vec3>> row;
+  for (long j = 0; j < nm; ++j) {
+    const std::size_t c = 2 + 3 * static_cast<std::size_t>(j);
+    const bool e0 = isMissingCell(f[c]), e1 = isMissingCell(f[c + 1]), e2 = isMissingCell(f[c + 2]);
+    if (e0 && e1 && e2) {  // three NaN (OpenSim's missing marker) or three empty cells
+      row.emplace_back(std::nullopt);
+      continue;
+    }
+    Vec3 v;
+    for (int a = 0; a < 3; ++a) {
+      const std::string field = std::string(1, "XYZ"[a]) + std::to_string(j + 1);
+      const auto x = parseFinite(f[c + a]);
+      if (!x)
+        throw ParseError(file, lineNo, field,
+                         isMissingCell(f[c + a]) ? "missing (empty or NaN) while the marker's other coordinates are present"
+                                                : "not a finite number: '" + excerpt(trim(f[c + a])) + "'");
+      v[a] = *x;
+    }
+    row.emplace_back(fromAxes(v / k, out.axes));
   }
-  // Line 5: \t \t X1 Y1 Z1 ...
-  {
-    const auto f = split(need(4, "X1"), '\t');
-    std::size_t c = 2;
-    for (long j = 1; j <= nm; ++j)
-      for (const char* a : {"X", "Y", "Z"}) {
-        const std::string want = a + std::to_string(j);
-        if (c >= f.size() || trim(f[c]) != want)
-          throw ParseError(file, 5, want, "coordinate label missing or out of order");
-        ++c;
-      }
-  }
+  out.frame_numbers.push_back(static_cast<long>(*fr));
+  out.data.times.push_back(*t);
+  out.data.positions.push_back(std::move(row));
+}
+
+}  // namespace
+
+TrcFile parseTrc(const std::string& text, const std::string& file, const TrcReadOptions& ropt) {
+  const auto lines = splitLines(text);
+  auto need = [&](std::size_t i, const std::string& what) -> const std::string& {
+    if (i >= lines.size())
+      throw ParseError(file, i + 1, what, "file ends before the " + what + " line (truncated)");
+    return lines[i];
+  };
+  TrcFile out;
+  readPathFileType(need(0, "PathFileType"), file, ropt, out);
+  const auto& keyLine = need(1, "DataRate");
+  const auto [nf, nm] = readHeader(keyLine, need(2, "DataRate"), file, out);
+  readMarkerNames(need(3, "Frame#"), file, nm, out);
+  checkCoordinateLabels(need(4, "X1"), file, nm);
   // Data rows (blank lines skipped).
   const double k = unitsPerPx(out.units, out.px_per_m);
   std::size_t li = 5;
@@ -330,42 +388,7 @@ TrcFile parseTrc(const std::string& text, const std::string& file, const TrcRead
     if (static_cast<long>(out.data.times.size()) == nf)
       throw ParseError(file, li + 1, "NumFrames",
                        "more data rows than NumFrames = " + std::to_string(nf));
-    auto f = split(lines[li], '\t');
-    const std::size_t want = 2 + 3 * static_cast<std::size_t>(nm);
-    if (f.size() == want + 1 && trim(f.back()).empty()) f.pop_back();  // trailing tab
-    if (f.size() != want)
-      throw ParseError(file, li + 1, "columns",
-                       "expected " + std::to_string(want) + " tab-separated fields, found " +
-                           std::to_string(f.size()));
-    const auto fr = parseFinite(f[0]);
-    // A whole number a long holds (the cast below is undefined beyond ±2^63).
-    if (!fr || *fr != std::floor(*fr) || std::abs(*fr) > 9.0e18)
-      throw ParseError(file, li + 1, "Frame#", "not a frame number");
-    const auto t = parseFinite(f[1]);
-    if (!t) throw ParseError(file, li + 1, "Time", "not a finite number: '" + excerpt(f[1]) + "'");
-    std::vector<std::optional<Vec3>> row;
-    for (long j = 0; j < nm; ++j) {
-      const std::size_t c = 2 + 3 * static_cast<std::size_t>(j);
-      const bool e0 = isMissingCell(f[c]), e1 = isMissingCell(f[c + 1]), e2 = isMissingCell(f[c + 2]);
-      if (e0 && e1 && e2) {  // three NaN (OpenSim's missing marker) or three empty cells
-        row.emplace_back(std::nullopt);
-        continue;
-      }
-      Vec3 v;
-      for (int a = 0; a < 3; ++a) {
-        const std::string field = std::string(1, "XYZ"[a]) + std::to_string(j + 1);
-        const auto x = parseFinite(f[c + a]);
-        if (!x)
-          throw ParseError(file, li + 1, field,
-                           isMissingCell(f[c + a]) ? "missing (empty or NaN) while the marker's other coordinates are present"
-                                                  : "not a finite number: '" + excerpt(trim(f[c + a])) + "'");
-        v[a] = *x;
-      }
-      row.emplace_back(fromAxes(v / k, out.axes));
-    }
-    out.frame_numbers.push_back(static_cast<long>(*fr));
-    out.data.times.push_back(*t);
-    out.data.positions.push_back(std::move(row));
+    readDataRow(lines[li], li + 1, file, nm, k, out);
   }
   if (static_cast<long>(out.data.times.size()) != nf)
     throw ParseError(file, li + 1, "NumFrames",
