@@ -185,184 +185,207 @@ struct Network::Impl {
     return op.inputs[i];
   }
 
+  /// Input i of op as an XNNPACK value, and its shape.
+  std::uint32_t input(const OpInfo& op, std::size_t i) { return value(required(op, i)); }
+  const std::vector<int>& inputShape(const OpInfo& op, std::size_t i) const { return model.tensor(required(op, i)).shape; }
+
+  /// Where an operator writes: its output tensor, the clamp of its fused activation, and the
+  /// padding flag.
+  struct Destination {
+    int out;
+    const TensorInfo& info;
+    float lo, hi;
+    std::uint32_t same;
+  };
+
+  void defineConv2D(const OpInfo& op, const Destination& dst) {
+    const TensorInfo& w = constInput(op, 1, "filter");  // OHWI
+    if (w.shape.size() != 4 || inputShape(op, 0).size() != 4) fail("CONV_2D needs 4-D input and filter");
+    const auto cin = static_cast<std::size_t>(inputShape(op, 0)[3]);
+    const auto gin = static_cast<std::size_t>(w.shape[3]);
+    const auto cout = static_cast<std::size_t>(w.shape[0]);
+    if (cin % gin != 0) fail("CONV_2D: input channels not a multiple of filter channels");
+    const auto groups = static_cast<std::uint32_t>(cin / gin);
+    if (cout % groups != 0) fail("CONV_2D: output channels not a multiple of the groups");
+    checkWindow(op, inputShape(op, 0), dst.info.shape, w.shape[1], w.shape[2], w.shape[0], op.dilation_h, op.dilation_w);
+    const std::uint32_t x = input(op, 0);
+    const std::uint32_t f = defineValue(dims(w.shape), constData(w));
+    check(xnn_define_convolution_2d(subgraph, 0, 0, 0, 0, static_cast<std::uint32_t>(w.shape[1]),
+                                    static_cast<std::uint32_t>(w.shape[2]), static_cast<std::uint32_t>(op.stride_h),
+                                    static_cast<std::uint32_t>(op.stride_w), static_cast<std::uint32_t>(op.dilation_h),
+                                    static_cast<std::uint32_t>(op.dilation_w), groups, gin, cout / groups, dst.lo, dst.hi, x, f,
+                                    bias(op, 2, cout), value(dst.out), dst.same),
+          op, "convolution_2d");
+  }
+
+  void defineDepthwiseConv2D(const OpInfo& op, const Destination& dst) {
+    const TensorInfo& w = constInput(op, 1, "filter");  // [1, H, W, C·m]
+    if (w.shape.size() != 4 || inputShape(op, 0).size() != 4 || w.shape[0] != 1 || op.depth_multiplier <= 0 ||
+        w.shape[3] != static_cast<long long>(inputShape(op, 0)[3]) * op.depth_multiplier)
+      fail("DEPTHWISE_CONV_2D: filter must be [1, H, W, C*multiplier] for a 4-D input");
+    checkWindow(op, inputShape(op, 0), dst.info.shape, w.shape[1], w.shape[2], w.shape[3], op.dilation_h, op.dilation_w);
+    const auto c = static_cast<std::size_t>(inputShape(op, 0).at(3));
+    const std::uint32_t x = input(op, 0);
+    const std::uint32_t f = defineValue(dims(w.shape), constData(w));
+    check(xnn_define_depthwise_convolution_2d(
+              subgraph, 0, 0, 0, 0, static_cast<std::uint32_t>(w.shape[1]), static_cast<std::uint32_t>(w.shape[2]),
+              static_cast<std::uint32_t>(op.stride_h), static_cast<std::uint32_t>(op.stride_w),
+              static_cast<std::uint32_t>(op.dilation_h), static_cast<std::uint32_t>(op.dilation_w),
+              static_cast<std::uint32_t>(op.depth_multiplier), c, dst.lo, dst.hi, x, f,
+              bias(op, 2, static_cast<std::size_t>(w.shape[3])), value(dst.out), dst.same),
+          op, "depthwise_convolution_2d");
+  }
+
+  void defineMaxPool2D(const OpInfo& op, const Destination& dst) {
+    if (inputShape(op, 0).size() != 4) fail("MAX_POOL_2D needs a 4-D input");
+    checkWindow(op, inputShape(op, 0), dst.info.shape, op.filter_h, op.filter_w, inputShape(op, 0)[3], 1, 1);
+    check(xnn_define_max_pooling_2d(subgraph, 0, 0, 0, 0, static_cast<std::uint32_t>(op.filter_h),
+                                    static_cast<std::uint32_t>(op.filter_w), static_cast<std::uint32_t>(op.stride_h),
+                                    static_cast<std::uint32_t>(op.stride_w), 1, 1, dst.lo, dst.hi, input(op, 0), value(dst.out), dst.same),
+          op, "max_pooling_2d");
+  }
+
+  void definePRelu(const OpInfo& op, const Destination& dst) {
+    const TensorInfo& s = constInput(op, 1, "slope");
+    if (inputShape(op, 0).empty()) fail("PRELU of a scalar");
+    const auto c = static_cast<std::size_t>(inputShape(op, 0).back());
+    if (s.elements() != c) fail("PRELU: slope must have one value per channel");
+    sameSize(op, dst.info);
+    const std::uint32_t x = input(op, 0);
+    check(xnn_define_prelu(subgraph, x, defineValue({c}, s.values.data()), value(dst.out), 0), op, "prelu");
+  }
+
+  void definePad(const OpInfo& op, const Destination& dst) {
+    const TensorInfo& p = constInput(op, 1, "paddings");
+    const std::size_t rank = inputShape(op, 0).size();
+    if (p.ints.size() != 2 * rank) fail("PAD: paddings must be [rank, 2] INT32");
+    if (op.inputs.size() > 2 && op.inputs[2] != -1) fail("PAD with a constant value is not supported");
+    std::vector<std::size_t> pre(rank), post(rank);
+    for (std::size_t i = 0; i < rank; ++i) {
+      if (p.ints[2 * i] < 0 || p.ints[2 * i + 1] < 0) fail("PAD: negative padding");
+      pre[i] = static_cast<std::size_t>(p.ints[2 * i]);
+      post[i] = static_cast<std::size_t>(p.ints[2 * i + 1]);
+    }
+    check(xnn_define_static_constant_pad(subgraph, pre.data(), post.data(), 0.0f, input(op, 0), value(dst.out), 0), op,
+          "static_constant_pad");
+  }
+
+  void defineResizeBilinear(const OpInfo& op, const Destination& dst) {
+    // Flags: 0 = half-pixel centres (TF half_pixel_centers), ALIGN_CORNERS, or TF legacy.
+    const std::uint32_t flags = op.align_corners ? XNN_FLAG_ALIGN_CORNERS
+                                : op.half_pixel_centers ? 0u
+                                                        : XNN_FLAG_TENSORFLOW_LEGACY_MODE;
+    if (dst.info.shape.size() != 4 || inputShape(op, 0).size() != 4) fail("RESIZE_BILINEAR needs 4-D input and output");
+    check(xnn_define_static_resize_bilinear_2d(subgraph, static_cast<std::size_t>(dst.info.shape[1]),
+                                               static_cast<std::size_t>(dst.info.shape[2]), input(op, 0), value(dst.out), flags),
+          op, "static_resize_bilinear_2d");
+  }
+
+  void defineFullyConnected(const OpInfo& op, const Destination& dst) {
+    const TensorInfo& w = constInput(op, 1, "weights");  // [out, in]
+    if (w.shape.size() != 2) fail("FULLY_CONNECTED: weights must be 2-D");
+    {
+      const std::size_t inElems = model.tensor(required(op, 0)).elements();
+      const auto k = static_cast<std::size_t>(w.shape[1]), n = static_cast<std::size_t>(w.shape[0]);
+      if (k == 0 || inElems % k != 0 || dst.info.elements() != inElems / k * n)
+        fail("FULLY_CONNECTED: input, weights and output sizes do not agree");
+    }
+    const std::uint32_t x = input(op, 0);
+    const std::uint32_t f = defineValue(dims(w.shape), constData(w));
+    check(xnn_define_fully_connected(subgraph, dst.lo, dst.hi, x, f, bias(op, 2, static_cast<std::size_t>(w.shape[0])),
+                                     value(dst.out), 0),
+          op, "fully_connected");
+  }
+
+  void defineMean(const OpInfo& op, const Destination& dst) {
+    const TensorInfo& axes = constInput(op, 1, "axes");
+    std::vector<int> a = axes.ints;
+    std::sort(a.begin(), a.end());
+    if (inputShape(op, 0).size() != 4 || a != std::vector<int>{1, 2}) fail("MEAN is supported over axes {1,2} of NHWC only");
+    const auto c = static_cast<std::size_t>(inputShape(op, 0)[3]);
+    const auto n = static_cast<std::size_t>(inputShape(op, 0)[0]);
+    const std::uint32_t x = input(op, 0);
+    if (dst.info.shape.size() == 4) {
+      check(xnn_define_global_average_pooling_2d(subgraph, dst.lo, dst.hi, x, value(dst.out), 0), op, "global_average_pooling_2d");
+    } else {
+      const std::uint32_t mid = defineValue({n, 1, 1, c}, nullptr);
+      check(xnn_define_global_average_pooling_2d(subgraph, dst.lo, dst.hi, x, mid, 0), op, "global_average_pooling_2d");
+      const auto d = dims(dst.info.shape);
+      check(xnn_define_static_reshape(subgraph, d.size(), d.data(), mid, value(dst.out), 0), op, "static_reshape");
+    }
+  }
+
+  void defineStridedSlice(const OpInfo& op, const Destination& dst) {
+    // Only a slice of the last (channel) axis: [begin, end) of C, everything else whole, stride 1.
+    const std::vector<int>& s = inputShape(op, 0);
+    const std::size_t rank = s.size();
+    const auto& b = constInput(op, 1, "begin").ints;
+    const auto& e = constInput(op, 2, "end").ints;
+    const auto& st = constInput(op, 3, "strides").ints;
+    if (rank != 4 || b.size() != rank || e.size() != rank || st.size() != rank || op.ellipsis_mask ||
+        op.new_axis_mask || op.shrink_axis_mask)
+      fail("STRIDED_SLICE: only 4-D channel slices are supported");
+    for (std::size_t i = 0; i < rank; ++i) {
+      const bool whole = ((op.begin_mask >> i) & 1 || b[i] == 0) && ((op.end_mask >> i) & 1 || e[i] == s[i]);
+      if (st[i] != 1 || (i + 1 < rank && !whole)) fail("STRIDED_SLICE: only stride-1 channel slices are supported");
+    }
+    const int cin = s[3];
+    const int begin = (op.begin_mask & 8) ? 0 : (b[3] < 0 ? b[3] + cin : b[3]);
+    const int end = (op.end_mask & 8) ? cin : (e[3] < 0 ? e[3] + cin : std::min(e[3], cin));
+    if (begin < 0 || end <= begin) fail("STRIDED_SLICE: empty channel range");
+    const auto cout = static_cast<std::size_t>(end - begin);
+    // Exact: each output is 1·x + 0·(others) (docs/tflite.md "XNNPACK").
+    extraConstants.emplace_back(cout * static_cast<std::size_t>(cin), 0.0f);
+    auto& w = extraConstants.back();
+    for (std::size_t o = 0; o < cout; ++o) w[o * static_cast<std::size_t>(cin) + o + static_cast<std::size_t>(begin)] = 1.0f;
+    const std::uint32_t x = input(op, 0);
+    const std::uint32_t f = defineValue({cout, 1, 1, static_cast<std::size_t>(cin)}, w.data());
+    constexpr float inf = std::numeric_limits<float>::infinity();
+    check(xnn_define_convolution_2d(subgraph, 0, 0, 0, 0, 1, 1, 1, 1, 1, 1, 1, static_cast<std::size_t>(cin), cout,
+                                    -inf, inf, x, f, zeros(cout), value(dst.out), 0),
+          op, "convolution_2d (channel slice)");
+  }
+
+  /// One operator into the subgraph: the kinds with filters, windows or checks of their own by
+  /// their own function (defineConv2D, ...), the element-wise ones here.
   void define(const OpInfo& op) {
     const auto [lo, hi] = clampRange(op.activation);
     if (op.outputs.empty() || op.outputs[0] < 0) fail(std::string(opName(op.code)) + " has no output");
     const int out = op.outputs[0];
-    const TensorInfo& outInfo = model.tensor(out);
-    auto in = [&](std::size_t i) { return value(required(op, i)); };
-    auto inShape = [&](std::size_t i) -> const std::vector<int>& { return model.tensor(required(op, i)).shape; };
-    const std::uint32_t same = op.padding == Padding::kSame ? XNN_FLAG_TENSORFLOW_SAME_PADDING : 0;
+    const Destination dst{out, model.tensor(out), lo, hi,
+                          op.padding == Padding::kSame ? XNN_FLAG_TENSORFLOW_SAME_PADDING : 0u};
     switch (op.code) {
-      case OpCode::kConv2D: {
-        const TensorInfo& w = constInput(op, 1, "filter");  // OHWI
-        if (w.shape.size() != 4 || inShape(0).size() != 4) fail("CONV_2D needs 4-D input and filter");
-        const auto cin = static_cast<std::size_t>(inShape(0)[3]);
-        const auto gin = static_cast<std::size_t>(w.shape[3]);
-        const auto cout = static_cast<std::size_t>(w.shape[0]);
-        if (cin % gin != 0) fail("CONV_2D: input channels not a multiple of filter channels");
-        const auto groups = static_cast<std::uint32_t>(cin / gin);
-        if (cout % groups != 0) fail("CONV_2D: output channels not a multiple of the groups");
-        checkWindow(op, inShape(0), outInfo.shape, w.shape[1], w.shape[2], w.shape[0], op.dilation_h, op.dilation_w);
-        const std::uint32_t x = in(0);
-        const std::uint32_t f = defineValue(dims(w.shape), constData(w));
-        check(xnn_define_convolution_2d(subgraph, 0, 0, 0, 0, static_cast<std::uint32_t>(w.shape[1]),
-                                        static_cast<std::uint32_t>(w.shape[2]), static_cast<std::uint32_t>(op.stride_h),
-                                        static_cast<std::uint32_t>(op.stride_w), static_cast<std::uint32_t>(op.dilation_h),
-                                        static_cast<std::uint32_t>(op.dilation_w), groups, gin, cout / groups, lo, hi, x, f,
-                                        bias(op, 2, cout), value(out), same),
-              op, "convolution_2d");
-        return;
-      }
-      case OpCode::kDepthwiseConv2D: {
-        const TensorInfo& w = constInput(op, 1, "filter");  // [1, H, W, C·m]
-        if (w.shape.size() != 4 || inShape(0).size() != 4 || w.shape[0] != 1 || op.depth_multiplier <= 0 ||
-            w.shape[3] != static_cast<long long>(inShape(0)[3]) * op.depth_multiplier)
-          fail("DEPTHWISE_CONV_2D: filter must be [1, H, W, C*multiplier] for a 4-D input");
-        checkWindow(op, inShape(0), outInfo.shape, w.shape[1], w.shape[2], w.shape[3], op.dilation_h, op.dilation_w);
-        const auto c = static_cast<std::size_t>(inShape(0).at(3));
-        const std::uint32_t x = in(0);
-        const std::uint32_t f = defineValue(dims(w.shape), constData(w));
-        check(xnn_define_depthwise_convolution_2d(
-                  subgraph, 0, 0, 0, 0, static_cast<std::uint32_t>(w.shape[1]), static_cast<std::uint32_t>(w.shape[2]),
-                  static_cast<std::uint32_t>(op.stride_h), static_cast<std::uint32_t>(op.stride_w),
-                  static_cast<std::uint32_t>(op.dilation_h), static_cast<std::uint32_t>(op.dilation_w),
-                  static_cast<std::uint32_t>(op.depth_multiplier), c, lo, hi, x, f,
-                  bias(op, 2, static_cast<std::size_t>(w.shape[3])), value(out), same),
-              op, "depthwise_convolution_2d");
-        return;
-      }
-      case OpCode::kMaxPool2D:
-        if (inShape(0).size() != 4) fail("MAX_POOL_2D needs a 4-D input");
-        checkWindow(op, inShape(0), outInfo.shape, op.filter_h, op.filter_w, inShape(0)[3], 1, 1);
-        check(xnn_define_max_pooling_2d(subgraph, 0, 0, 0, 0, static_cast<std::uint32_t>(op.filter_h),
-                                        static_cast<std::uint32_t>(op.filter_w), static_cast<std::uint32_t>(op.stride_h),
-                                        static_cast<std::uint32_t>(op.stride_w), 1, 1, lo, hi, in(0), value(out), same),
-              op, "max_pooling_2d");
-        return;
+      case OpCode::kConv2D: return defineConv2D(op, dst);
+      case OpCode::kDepthwiseConv2D: return defineDepthwiseConv2D(op, dst);
+      case OpCode::kMaxPool2D: return defineMaxPool2D(op, dst);
       case OpCode::kAdd:
-        broadcastShape(op, outInfo);
-        check(xnn_define_add2(subgraph, lo, hi, in(0), in(1), value(out), 0), op, "add2");
+        broadcastShape(op, dst.info);
+        check(xnn_define_add2(subgraph, dst.lo, dst.hi, input(op, 0), input(op, 1), value(dst.out), 0), op, "add2");
         return;
       case OpCode::kMul:
-        broadcastShape(op, outInfo);
-        check(xnn_define_multiply2(subgraph, lo, hi, in(0), in(1), value(out), 0), op, "multiply2");
+        broadcastShape(op, dst.info);
+        check(xnn_define_multiply2(subgraph, dst.lo, dst.hi, input(op, 0), input(op, 1), value(dst.out), 0), op, "multiply2");
         return;
       case OpCode::kLogistic:
-        sameSize(op, outInfo);
-        check(xnn_define_sigmoid(subgraph, in(0), value(out), 0), op, "sigmoid");
+        sameSize(op, dst.info);
+        check(xnn_define_sigmoid(subgraph, input(op, 0), value(dst.out), 0), op, "sigmoid");
         return;
-      case OpCode::kPRelu: {
-        const TensorInfo& s = constInput(op, 1, "slope");
-        if (inShape(0).empty()) fail("PRELU of a scalar");
-        const auto c = static_cast<std::size_t>(inShape(0).back());
-        if (s.elements() != c) fail("PRELU: slope must have one value per channel");
-        sameSize(op, outInfo);
-        const std::uint32_t x = in(0);
-        check(xnn_define_prelu(subgraph, x, defineValue({c}, s.values.data()), value(out), 0), op, "prelu");
-        return;
-      }
-      case OpCode::kPad: {
-        const TensorInfo& p = constInput(op, 1, "paddings");
-        const std::size_t rank = inShape(0).size();
-        if (p.ints.size() != 2 * rank) fail("PAD: paddings must be [rank, 2] INT32");
-        if (op.inputs.size() > 2 && op.inputs[2] != -1) fail("PAD with a constant value is not supported");
-        std::vector<std::size_t> pre(rank), post(rank);
-        for (std::size_t i = 0; i < rank; ++i) {
-          if (p.ints[2 * i] < 0 || p.ints[2 * i + 1] < 0) fail("PAD: negative padding");
-          pre[i] = static_cast<std::size_t>(p.ints[2 * i]);
-          post[i] = static_cast<std::size_t>(p.ints[2 * i + 1]);
-        }
-        check(xnn_define_static_constant_pad(subgraph, pre.data(), post.data(), 0.0f, in(0), value(out), 0), op,
-              "static_constant_pad");
-        return;
-      }
+      case OpCode::kPRelu: return definePRelu(op, dst);
+      case OpCode::kPad: return definePad(op, dst);
       case OpCode::kReshape: {
-        sameSize(op, outInfo);
-        const auto d = dims(outInfo.shape);
-        check(xnn_define_static_reshape(subgraph, d.size(), d.data(), in(0), value(out), 0), op, "static_reshape");
+        sameSize(op, dst.info);
+        const auto d = dims(dst.info.shape);
+        check(xnn_define_static_reshape(subgraph, d.size(), d.data(), input(op, 0), value(dst.out), 0), op, "static_reshape");
         return;
       }
-      case OpCode::kResizeBilinear: {
-        // Flags: 0 = half-pixel centres (TF half_pixel_centers), ALIGN_CORNERS, or TF legacy.
-        const std::uint32_t flags = op.align_corners ? XNN_FLAG_ALIGN_CORNERS
-                                    : op.half_pixel_centers ? 0u
-                                                            : XNN_FLAG_TENSORFLOW_LEGACY_MODE;
-        if (outInfo.shape.size() != 4 || inShape(0).size() != 4) fail("RESIZE_BILINEAR needs 4-D input and output");
-        check(xnn_define_static_resize_bilinear_2d(subgraph, static_cast<std::size_t>(outInfo.shape[1]),
-                                                   static_cast<std::size_t>(outInfo.shape[2]), in(0), value(out), flags),
-              op, "static_resize_bilinear_2d");
-        return;
-      }
+      case OpCode::kResizeBilinear: return defineResizeBilinear(op, dst);
       case OpCode::kDepthToSpace:
-        check(xnn_define_depth_to_space(subgraph, in(0), value(out), static_cast<std::uint32_t>(op.block_size), 0), op,
+        check(xnn_define_depth_to_space(subgraph, input(op, 0), value(dst.out), static_cast<std::uint32_t>(op.block_size), 0), op,
               "depth_to_space");
         return;
-      case OpCode::kFullyConnected: {
-        const TensorInfo& w = constInput(op, 1, "weights");  // [out, in]
-        if (w.shape.size() != 2) fail("FULLY_CONNECTED: weights must be 2-D");
-        {
-          const std::size_t inElems = model.tensor(required(op, 0)).elements();
-          const auto k = static_cast<std::size_t>(w.shape[1]), n = static_cast<std::size_t>(w.shape[0]);
-          if (k == 0 || inElems % k != 0 || outInfo.elements() != inElems / k * n)
-            fail("FULLY_CONNECTED: input, weights and output sizes do not agree");
-        }
-        const std::uint32_t x = in(0);
-        const std::uint32_t f = defineValue(dims(w.shape), constData(w));
-        check(xnn_define_fully_connected(subgraph, lo, hi, x, f, bias(op, 2, static_cast<std::size_t>(w.shape[0])),
-                                         value(out), 0),
-              op, "fully_connected");
-        return;
-      }
-      case OpCode::kMean: {
-        const TensorInfo& axes = constInput(op, 1, "axes");
-        std::vector<int> a = axes.ints;
-        std::sort(a.begin(), a.end());
-        if (inShape(0).size() != 4 || a != std::vector<int>{1, 2}) fail("MEAN is supported over axes {1,2} of NHWC only");
-        const auto c = static_cast<std::size_t>(inShape(0)[3]);
-        const auto n = static_cast<std::size_t>(inShape(0)[0]);
-        const std::uint32_t x = in(0);
-        if (outInfo.shape.size() == 4) {
-          check(xnn_define_global_average_pooling_2d(subgraph, lo, hi, x, value(out), 0), op, "global_average_pooling_2d");
-        } else {
-          const std::uint32_t mid = defineValue({n, 1, 1, c}, nullptr);
-          check(xnn_define_global_average_pooling_2d(subgraph, lo, hi, x, mid, 0), op, "global_average_pooling_2d");
-          const auto d = dims(outInfo.shape);
-          check(xnn_define_static_reshape(subgraph, d.size(), d.data(), mid, value(out), 0), op, "static_reshape");
-        }
-        return;
-      }
-      case OpCode::kStridedSlice: {
-        // Only a slice of the last (channel) axis: [begin, end) of C, everything else whole, stride 1.
-        const std::vector<int>& s = inShape(0);
-        const std::size_t rank = s.size();
-        const auto& b = constInput(op, 1, "begin").ints;
-        const auto& e = constInput(op, 2, "end").ints;
-        const auto& st = constInput(op, 3, "strides").ints;
-        if (rank != 4 || b.size() != rank || e.size() != rank || st.size() != rank || op.ellipsis_mask ||
-            op.new_axis_mask || op.shrink_axis_mask)
-          fail("STRIDED_SLICE: only 4-D channel slices are supported");
-        for (std::size_t i = 0; i < rank; ++i) {
-          const bool whole = ((op.begin_mask >> i) & 1 || b[i] == 0) && ((op.end_mask >> i) & 1 || e[i] == s[i]);
-          if (st[i] != 1 || (i + 1 < rank && !whole)) fail("STRIDED_SLICE: only stride-1 channel slices are supported");
-        }
-        const int cin = s[3];
-        const int begin = (op.begin_mask & 8) ? 0 : (b[3] < 0 ? b[3] + cin : b[3]);
-        const int end = (op.end_mask & 8) ? cin : (e[3] < 0 ? e[3] + cin : std::min(e[3], cin));
-        if (begin < 0 || end <= begin) fail("STRIDED_SLICE: empty channel range");
-        const auto cout = static_cast<std::size_t>(end - begin);
-        // Exact: each output is 1·x + 0·(others) (docs/tflite.md "XNNPACK").
-        extraConstants.emplace_back(cout * static_cast<std::size_t>(cin), 0.0f);
-        auto& w = extraConstants.back();
-        for (std::size_t o = 0; o < cout; ++o) w[o * static_cast<std::size_t>(cin) + o + static_cast<std::size_t>(begin)] = 1.0f;
-        const std::uint32_t x = in(0);
-        const std::uint32_t f = defineValue({cout, 1, 1, static_cast<std::size_t>(cin)}, w.data());
-        constexpr float inf = std::numeric_limits<float>::infinity();
-        check(xnn_define_convolution_2d(subgraph, 0, 0, 0, 0, 1, 1, 1, 1, 1, 1, 1, static_cast<std::size_t>(cin), cout,
-                                        -inf, inf, x, f, zeros(cout), value(out), 0),
-              op, "convolution_2d (channel slice)");
-        return;
-      }
+      case OpCode::kFullyConnected: return defineFullyConnected(op, dst);
+      case OpCode::kMean: return defineMean(op, dst);
+      case OpCode::kStridedSlice: return defineStridedSlice(op, dst);
       case OpCode::kConcatenation:
         fail("CONCATENATION is supported only as a last operator producing a model output");
       case OpCode::kDequantize:
