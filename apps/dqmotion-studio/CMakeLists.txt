@@ -36,16 +36,22 @@ pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
 find_package(glfw3 3.3 REQUIRED)
 find_package(OpenGL REQUIRED COMPONENTS OpenGL)
 find_package(CLI11 REQUIRED)
-add_executable(dqmotion-studio main.cpp options.cpp mechanism_pane.cpp segment_pane.cpp)
+# main.cpp: the frame loop and the script; app.cpp: the window (ui.hpp); one file per pane; the
+# live input behind one interface (live_input.hpp): live_input.cpp with the tracker, else
+# no_live_input.cpp.
+add_executable(dqmotion-studio main.cpp options.cpp app.cpp video_pane.cpp skeleton_pane.cpp motion_pane.cpp
+  plots_pane.cpp control_box.cpp dialogs.cpp mechanism_pane.cpp segment_pane.cpp)
 target_link_libraries(dqmotion-studio PRIVATE dqm_studio_core PkgConfig::IMGUI glfw OpenGL::OpenGL
   ${CMAKE_DL_LIBS} CLI11::CLI11 dqm_cli_common)
 target_compile_definitions(dqmotion-studio PRIVATE DQM_VERSION="${PROJECT_VERSION}")
 if(TARGET dqm_studio_live)
+  target_sources(dqmotion-studio PRIVATE live_input.cpp)
   target_link_libraries(dqmotion-studio PRIVATE dqm_studio_live dqm_vision)
-  target_compile_definitions(dqmotion-studio PRIVATE DQM_HAVE_VISION=1)
+else()
+  target_sources(dqmotion-studio PRIVATE no_live_input.cpp)
 endif()
 dqm_warnings(dqmotion-studio)
-dqm_pch(dqmotion-studio <CLI/CLI.hpp> ${DQM_PCH_EIGEN} ${DQM_PCH_STD})
+dqm_pch(dqmotion-studio <CLI/CLI.hpp> <imgui.h> ${DQM_PCH_EIGEN} ${DQM_PCH_STD})
 
 # The bash completion (apps/common/completion.hpp) and the man page, from the built binary's
 # --bash-completion and --help (help2man); installed by cmake/DqmInstall.cmake.
