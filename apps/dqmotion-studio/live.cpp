@@ -165,159 +165,194 @@ void LiveSource::lost(const std::string& why) {
   status_.error = why;
 }
 
-void LiveSource::run(std::string input, double tOffset, std::int64_t frameOffset) {
+struct LiveSource::Run {
+  std::string input;
+  double tOffset = 0;          ///< added to the source's times (a loop or reconnect continues the clock)
+  std::int64_t frameOffset = 0;
   std::unique_ptr<vision::FrameSource> src;
-  auto openIt = [&]() -> bool {
-    try {
-      src = vision::openSource(input, opt_.source);
-      return true;
-    } catch (const std::exception& e) {
-      lost(std::string("cannot open it: ") + e.what());
-      return false;
-    }
-  };
-  if (!openIt()) return;
-  const bool camera = src->kind() == vision::SourceKind::kCamera;
-  const double fps = src->fps() > 0 ? src->fps() : 30;
-  {
-    std::lock_guard<std::mutex> lock(m_);
-    status_.camera = camera;
-    status_.fps = fps;
-    status_.count = src->count();
-    status_.description = camera ? "camera " + input : "video " + fs::path(input).filename().string();
-  }
   std::unique_ptr<vision::HolisticTracker> tracker;
-  if (opt_.track) {
-    try {
-      tracker = std::make_unique<vision::HolisticTracker>(opt_.tracker);
-    } catch (const std::exception& e) {
-      std::lock_guard<std::mutex> lock(m_);
-      status_.trackerProblem = e.what();  // the video still plays, without landmarks
-    }
-  } else {
-    std::lock_guard<std::mutex> lock(m_);
-    status_.trackerProblem = "tracking off";
-  }
-
-  vision::Frame f;
-  long position = 0;
+  bool camera = false;
+  double fps = 30;
+  long position = 0;  ///< frames read from this opening of the source
   // Real-time pacing of files: frame t is due at wallRef + (t - tRef); re-anchored after a pause.
   Clock::time_point wallRef{};
   double tRef = 0;
   bool anchored = false;
   Clock::time_point lastRead{};
-  while (true) {
-    {
-      std::unique_lock<std::mutex> lock(m_);
-      auto go = [&] { return stop_ || !paused_ || steps_ > 0; };
-      status_.idle = !go();  // every frame read before is in the queue (tests wait for this)
-      cv_.wait(lock, go);
-      status_.idle = false;
-      if (stop_) return;
-      if (paused_) {
-        --steps_;
-        anchored = false;
-      }
+};
+
+bool LiveSource::openSource(Run& r) {
+  try {
+    r.src = vision::openSource(r.input, opt_.source);
+    return true;
+  } catch (const std::exception& e) {
+    lost(std::string("cannot open it: ") + e.what());
+    return false;
+  }
+}
+
+/// The tracker, when tracking is on; one that cannot be made is said, and the video plays without
+/// landmarks.
+void LiveSource::startTracker(Run& r) {
+  if (!opt_.track) {
+    std::lock_guard<std::mutex> lock(m_);
+    status_.trackerProblem = "tracking off";
+    return;
+  }
+  try {
+    r.tracker = std::make_unique<vision::HolisticTracker>(opt_.tracker);
+  } catch (const std::exception& e) {
+    std::lock_guard<std::mutex> lock(m_);
+    status_.trackerProblem = e.what();
+  }
+}
+
+/// Waits until the next frame may be read: running, or paused with a step asked for.
+bool LiveSource::waitForTurn(Run& r) {
+  std::unique_lock<std::mutex> lock(m_);
+  auto go = [&] { return stop_ || !paused_ || steps_ > 0; };
+  status_.idle = !go();  // every frame read before is in the queue (tests wait for this)
+  cv_.wait(lock, go);
+  status_.idle = false;
+  if (stop_) return false;
+  if (paused_) {
+    --steps_;
+    r.anchored = false;
+  }
+  return true;
+}
+
+/// The source gave no frame: a camera is lost, a file cut short is lost, a file that ended waits
+/// for loop (or stop) and then opens again, the clock running on after its last frame.
+bool LiveSource::atEnd(Run& r) {
+  if (r.camera) {
+    lost("the camera stopped delivering frames (unplugged, or taken by another program)");
+    return false;
+  }
+  const auto count = r.src->count();
+  // A file whose container promises more frames than could be decoded was cut short (one frame
+  // of slack: containers round their durations).
+  if (count && r.position + 1 < *count) {
+    char buf[160];
+    std::snprintf(buf, sizeof buf, "the video ended after %ld of its %ld frames: the file is truncated or damaged",
+                  r.position, *count);
+    lost(buf);
+    return false;
+  }
+  std::unique_lock<std::mutex> lock(m_);
+  if (!loop_) {
+    status_.state = LiveState::kEnded;
+    cv_.wait(lock, [&] { return stop_ || loop_; });
+    if (stop_) return false;
+    status_.state = paused_ ? LiveState::kPaused : LiveState::kRunning;
+  }
+  r.tOffset = lastT_ + 1.0 / r.fps;
+  r.frameOffset = lastFrame_ + 1;
+  lock.unlock();
+  if (!openSource(r)) return false;
+  if (r.tracker) r.tracker->reset();
+  r.position = 0;
+  r.anchored = false;
+  std::lock_guard<std::mutex> l2(m_);
+  status_.position = 0;
+  return true;
+}
+
+/// A file plays in real time (not paused): waits until frame time t is due.
+bool LiveSource::pace(Run& r, double t) {
+  bool paused = false;
+  {
+    std::lock_guard<std::mutex> lock(m_);
+    paused = paused_;
+  }
+  if (!opt_.realtime || r.camera || paused) return true;
+  if (!r.anchored) {
+    r.wallRef = Clock::now();
+    r.tRef = t;
+    r.anchored = true;
+    return true;
+  }
+  const auto due = r.wallRef + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(t - r.tRef));
+  std::unique_lock<std::mutex> lock(m_);
+  cv_.wait_until(lock, due, [&] { return stop_ || paused_; });
+  return !stop_;
+}
+
+/// Tracks frame f and queues it for the UI thread: a camera never waits for the UI (the oldest
+/// frames go), a file waits for room.
+bool LiveSource::deliver(Run& r, vision::Frame& f) {
+  const auto a = Clock::now();
+  LiveFrame out;
+  try {
+    if (r.tracker) {
+      out.landmarks = r.tracker->track(f.bgr, f.t, f.index);
+    } else {
+      out.landmarks.t = f.t;
+      out.landmarks.frame = f.index;
+      out.landmarks.width = f.bgr.cols;
+      out.landmarks.height = f.bgr.rows;
     }
+  } catch (const std::exception& e) {
+    lost(std::string("the tracker failed: ") + e.what());
+    return false;
+  }
+  const auto b = Clock::now();
+  out.bgr = f.bgr;
+  std::unique_lock<std::mutex> lock(m_);
+  auto ema = [](double old, double now) { return old > 0 ? 0.9 * old + 0.1 * now : now; };
+  status_.trackerFps = ema(status_.trackerFps, 1.0 / std::max(1e-6, std::chrono::duration<double>(b - a).count()));
+  if (r.lastRead != Clock::time_point{})
+    status_.cameraFps = ema(status_.cameraFps, 1.0 / std::max(1e-6, std::chrono::duration<double>(a - r.lastRead).count()));
+  r.lastRead = a;
+  if (r.camera) {
+    while (queue_.size() >= opt_.queue) queue_.pop_front();
+  } else {
+    cv_.wait(lock, [&] { return stop_ || queue_.size() < opt_.queue; });
+    if (stop_) return false;
+  }
+  status_.width = f.bgr.cols;
+  status_.height = f.bgr.rows;
+  status_.position = r.position;
+  ++status_.delivered;
+  lastT_ = f.t;
+  lastFrame_ = f.index;
+  queue_.push_back(std::move(out));
+  return true;
+}
+
+void LiveSource::run(std::string input, double tOffset, std::int64_t frameOffset) {
+  Run r;
+  r.input = std::move(input);
+  r.tOffset = tOffset;
+  r.frameOffset = frameOffset;
+  if (!openSource(r)) return;
+  r.camera = r.src->kind() == vision::SourceKind::kCamera;
+  r.fps = r.src->fps() > 0 ? r.src->fps() : 30;
+  {
+    std::lock_guard<std::mutex> lock(m_);
+    status_.camera = r.camera;
+    status_.fps = r.fps;
+    status_.count = r.src->count();
+    status_.description = r.camera ? "camera " + r.input : "video " + fs::path(r.input).filename().string();
+  }
+  startTracker(r);
+  vision::Frame f;
+  while (waitForTurn(r)) {
     bool got = false;
     try {
-      got = src->next(f);
+      got = r.src->next(f);
     } catch (const std::exception& e) {
       lost(std::string("a frame could not be read: ") + e.what());
       return;
     }
     if (!got) {
-      if (camera) {
-        lost("the camera stopped delivering frames (unplugged, or taken by another program)");
-        return;
-      }
-      const auto count = src->count();
-      // A file whose container promises more frames than could be decoded was cut short (one
-      // frame of slack: containers round their durations).
-      if (count && position + 1 < *count) {
-        char buf[160];
-        std::snprintf(buf, sizeof buf, "the video ended after %ld of its %ld frames: the file is truncated or damaged",
-                      position, *count);
-        lost(buf);
-        return;
-      }
-      std::unique_lock<std::mutex> lock(m_);
-      if (!loop_) {
-        status_.state = LiveState::kEnded;
-        cv_.wait(lock, [&] { return stop_ || loop_; });
-        if (stop_) return;
-        status_.state = paused_ ? LiveState::kPaused : LiveState::kRunning;
-      }
-      // Loop: the same file again, the clock running on after the last frame.
-      tOffset = lastT_ + 1.0 / fps;
-      frameOffset = lastFrame_ + 1;
-      lock.unlock();
-      if (!openIt()) return;
-      if (tracker) tracker->reset();
-      position = 0;
-      anchored = false;
-      {
-        std::lock_guard<std::mutex> l2(m_);
-        status_.position = 0;
-      }
+      if (!atEnd(r)) return;
       continue;
     }
-    ++position;
-    f.t += tOffset;
-    f.index += frameOffset;
-    bool paused = false;
-    {
-      std::lock_guard<std::mutex> lock(m_);
-      paused = paused_;
-    }
-    if (opt_.realtime && !camera && !paused) {
-      if (!anchored) {
-        wallRef = Clock::now();
-        tRef = f.t;
-        anchored = true;
-      } else {
-        const auto due = wallRef + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(f.t - tRef));
-        std::unique_lock<std::mutex> lock(m_);
-        cv_.wait_until(lock, due, [&] { return stop_ || paused_; });
-        if (stop_) return;
-      }
-    }
-    const auto a = Clock::now();
-    LiveFrame out;
-    try {
-      if (tracker) {
-        out.landmarks = tracker->track(f.bgr, f.t, f.index);
-      } else {
-        out.landmarks.t = f.t;
-        out.landmarks.frame = f.index;
-        out.landmarks.width = f.bgr.cols;
-        out.landmarks.height = f.bgr.rows;
-      }
-    } catch (const std::exception& e) {
-      lost(std::string("the tracker failed: ") + e.what());
-      return;
-    }
-    const auto b = Clock::now();
-    out.bgr = f.bgr;
-    std::unique_lock<std::mutex> lock(m_);
-    auto ema = [](double old, double now) { return old > 0 ? 0.9 * old + 0.1 * now : now; };
-    status_.trackerFps = ema(status_.trackerFps, 1.0 / std::max(1e-6, std::chrono::duration<double>(b - a).count()));
-    if (lastRead != Clock::time_point{})
-      status_.cameraFps = ema(status_.cameraFps, 1.0 / std::max(1e-6, std::chrono::duration<double>(a - lastRead).count()));
-    lastRead = a;
-    if (camera) {
-      while (queue_.size() >= opt_.queue) queue_.pop_front();  // a camera never waits for the UI
-    } else {
-      cv_.wait(lock, [&] { return stop_ || queue_.size() < opt_.queue; });
-      if (stop_) return;
-    }
-    status_.width = f.bgr.cols;
-    status_.height = f.bgr.rows;
-    status_.position = position;
-    ++status_.delivered;
-    lastT_ = f.t;
-    lastFrame_ = f.index;
-    queue_.push_back(std::move(out));
+    ++r.position;
+    f.t += r.tOffset;
+    f.index += r.frameOffset;
+    if (!pace(r, f.t) || !deliver(r, f)) return;
   }
 }
 

@@ -97,6 +97,15 @@ class LiveSource {
  private:
   void start(const std::string& input, double tOffset, std::int64_t frameOffset, bool paused = false);
   void run(std::string input, double tOffset, std::int64_t frameOffset);
+  // The steps of run(), on the worker thread; each returns false when the run ends (stopped, or
+  // the source lost: then said in the status).
+  struct Run;  ///< one run's source, tracker, position and real-time clock (live.cpp)
+  bool openSource(Run& r);
+  void startTracker(Run& r);
+  bool waitForTurn(Run& r);
+  bool atEnd(Run& r);
+  bool pace(Run& r, double t);
+  bool deliver(Run& r, vision::Frame& f);
   void lost(const std::string& why);
 
   LiveOptions opt_;

@@ -24,10 +24,10 @@ using synthesis::PlanarPose;
 using V2 = Eigen::Vector2d;
 using V3 = Eigen::Vector3d;
 
-constexpr Rgb8 kBlack{0, 0, 0}, kWhite{255, 255, 255}, kGrey{170, 170, 170}, kBlue{31, 119, 180},
+constexpr Rgb kBlack{0, 0, 0}, kWhite{255, 255, 255}, kGrey{170, 170, 170}, kBlue{31, 119, 180},
     kRed{214, 39, 40}, kGreen{44, 160, 44}, kKeyX{230, 0, 0}, kKeyY{0, 150, 0}, kDark{68, 68, 68};
 
-std::string hex(Rgb8 c) {
+std::string hex(Rgb c) {
   char b[8];
   std::snprintf(b, sizeof b, "#%02x%02x%02x", c.r, c.g, c.b);
   return b;
@@ -122,7 +122,7 @@ View viewOf(const synthesis::SphericalFourBar& L) {
 }
 
 /// The great-circle arc from a to b (unit), its far side faint.
-void arc(Canvas& c, const View& v, const V3& a, const V3& b, Rgb8 col, double w, double o,
+void arc(Canvas& c, const View& v, const V3& a, const V3& b, Rgb col, double w, double o,
          bool dashed = false) {
   const double ang = std::atan2(a.cross(b).norm(), a.dot(b));
   const int n = std::max(2, int(ang / 0.05) + 2);
@@ -257,7 +257,7 @@ cv::Mat toImage(const Canvas& c, int w, int h) {
     return cv::Point(int(std::lround((ox + (p.x() - c.lo.x()) * s) * kOne)),
                      int(std::lround((oy + (c.hi.y() - p.y()) * s) * kOne)));
   };
-  auto col = [](Rgb8 k, double o) {  // over white
+  auto col = [](Rgb k, double o) {  // over white
     auto m = [&](unsigned char v) { return 255 * (1 - o) + v * o; };
     return cv::Scalar(m(k.b), m(k.g), m(k.r));
   };

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "dqm/synthesis/planar.hpp"
+#include "dqm/capture/body_parts.hpp"
 #include "dqm/synthesis/spherical.hpp"
 
 #if DQM_HAVE_VIDEO
@@ -20,15 +21,13 @@
 
 namespace dqm::cli {
 
-struct Rgb8 {
-  unsigned char r = 0, g = 0, b = 0;
-};
+using capture::Rgb;  // the one colour type (capture/body_parts.hpp)
 
 /// Primitives in drawing units, y up. Widths and radii in pixels.
 struct Canvas {
   struct Line {
     Eigen::Vector2d a, b;
-    Rgb8 color;
+    Rgb color;
     double width = 1;
     bool dashed = false;
     double opacity = 1;
@@ -36,7 +35,7 @@ struct Canvas {
   struct Dot {
     Eigen::Vector2d c;
     double radius = 4;
-    Rgb8 fill, stroke;
+    Rgb fill, stroke;
     bool square = false;
   };
   struct Text {
@@ -49,11 +48,11 @@ struct Canvas {
   std::string title;
   Eigen::Vector2d lo = Eigen::Vector2d::Zero(), hi = Eigen::Vector2d::Ones();  ///< the view
 
-  void line(const Eigen::Vector2d& a, const Eigen::Vector2d& b, Rgb8 c, double w = 1,
+  void line(const Eigen::Vector2d& a, const Eigen::Vector2d& b, Rgb c, double w = 1,
             bool dashed = false, double opacity = 1) {
     lines.push_back({a, b, c, w, dashed, opacity});
   }
-  void polyline(const std::vector<Eigen::Vector2d>& p, Rgb8 c, double w = 1, double opacity = 1) {
+  void polyline(const std::vector<Eigen::Vector2d>& p, Rgb c, double w = 1, double opacity = 1) {
     for (std::size_t i = 1; i < p.size(); ++i) line(p[i - 1], p[i], c, w, false, opacity);
   }
   /// The view: the primitives' bounds plus a 10 % margin, square units.
