@@ -6,7 +6,10 @@ if(NOT CMAKE_SCRIPT_MODE_FILE)
   add_test(NAME apps_demo
     COMMAND ${CMAKE_COMMAND} -DDQMOTION=$<TARGET_FILE:dqmotion> -DWORK=${CMAKE_CURRENT_BINARY_DIR}/apps_demo
             -P ${CMAKE_CURRENT_LIST_FILE})
-  set_tests_properties(apps_demo PROPERTIES TIMEOUT 600)
+  # the demo draws its pictures in its own process (Mesa's llvmpipe keeps allocations LSan calls
+  # leaks): leak checking off, the other sanitizer checks on, as for every test that renders
+  set_tests_properties(apps_demo PROPERTIES TIMEOUT 600
+    ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
   return()
 endif()
 
