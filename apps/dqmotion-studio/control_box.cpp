@@ -17,9 +17,7 @@ namespace dqm::studio {
 namespace fs = std::filesystem;
 
 void App::controlBox(ImVec2 pos, ImVec2 size) {
-  ImGui::SetNextWindowPos(pos);
-  ImGui::SetNextWindowSize(size);
-  ImGui::Begin("Control box", nullptr, ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoCollapse);
+  beginPane("Control box", pos, size);
   if (ImGui::CollapsingHeader("Type of Capture", ImGuiTreeNodeFlags_DefaultOpen)) {
     const std::pair<CaptureType, const char*> types[] = {
         {CaptureType::kContinuous, "Continuous Motion Capture"}, {CaptureType::kKeyPosition, "Key Position Capture"},

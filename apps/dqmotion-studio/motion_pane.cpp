@@ -17,9 +17,7 @@ namespace dqm::studio {
 namespace fs = std::filesystem;
 
 void App::motionPaneUi(ImVec2 pos, ImVec2 size, int fbHeight, float sx, float sy) {
-  ImGui::SetNextWindowPos(pos);
-  ImGui::SetNextWindowSize(size);
-  ImGui::Begin("3D motion view", nullptr, ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoCollapse);
+  beginPane("3D motion view", pos, size);
   ImVec2 avail = ImGui::GetContentRegionAvail();
   avail.y -= ImGui::GetFrameHeightWithSpacing() * 1.1f;  // the row under the view
   const ImVec2 p0 = ImGui::GetCursorScreenPos();

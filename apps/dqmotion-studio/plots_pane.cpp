@@ -17,9 +17,7 @@ namespace dqm::studio {
 namespace fs = std::filesystem;
 
 void App::plotsPane(ImVec2 pos, ImVec2 size) {
-  ImGui::SetNextWindowPos(pos);
-  ImGui::SetNextWindowSize(size);
-  ImGui::Begin("Plots", nullptr, ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoCollapse);
+  beginPane("Plots", pos, size);
   const char* names[4] = {"x", "y", "z", "angle"};
   for (int k = 0; k < 4; ++k) {
     if (k) ImGui::SameLine();

@@ -17,9 +17,7 @@ namespace dqm::studio {
 namespace fs = std::filesystem;
 
 void App::skeletonPaneUi(ImVec2 pos, ImVec2 size, int fbHeight, float sx, float sy) {
-  ImGui::SetNextWindowPos(pos);
-  ImGui::SetNextWindowSize(size);
-  ImGui::Begin("Skeleton", nullptr, ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoCollapse);
+  beginPane("Skeleton", pos, size);
   const ImVec2 p0 = ImGui::GetCursorScreenPos();
   const ImVec2 avail = ImGui::GetContentRegionAvail();
   ImDrawList* dl = ImGui::GetWindowDrawList();

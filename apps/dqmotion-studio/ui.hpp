@@ -28,6 +28,14 @@ inline void tooltip(const char* text) {
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", text);
 }
 
+/// Opens one fixed pane of the window's layout at (pos, size): no resizing, moving or collapsing.
+/// ImGui::End() closes it.
+inline void beginPane(const char* title, ImVec2 pos, ImVec2 size) {
+  ImGui::SetNextWindowPos(pos);
+  ImGui::SetNextWindowSize(size);
+  ImGui::Begin(title, nullptr, ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoCollapse);
+}
+
 /// A 3D pane drawn from a draw callback: the scene and camera are copied at layout time.
 struct GlPane {
   render::Scene scene;

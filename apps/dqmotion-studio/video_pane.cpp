@@ -40,9 +40,7 @@ std::string depthText(const DepthReadout& d) {
 
 // ---- panes -------------------------------------------------------------------------------
 void App::videoPane(ImVec2 pos, ImVec2 size) {
-  ImGui::SetNextWindowPos(pos);
-  ImGui::SetNextWindowSize(size);
-  ImGui::Begin("Video", nullptr, ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoCollapse);
+  beginPane("Video", pos, size);
   const VideoOverlay o = c.videoOverlay();
   const ImVec2 avail = ImGui::GetContentRegionAvail();
   const float s = std::min(avail.x / static_cast<float>(o.width), avail.y / static_cast<float>(o.height));
