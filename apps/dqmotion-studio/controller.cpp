@@ -1,4 +1,5 @@
 #include "controller.hpp"
+#include "views.hpp"
 
 #include <unistd.h>
 
@@ -41,25 +42,6 @@ const char* toString(CaptureType t) {
   return "?";
 }
 
-const char* toString(MotionType t) {
-  switch (t) {
-    case MotionType::kScrew: return "screw";
-    case MotionType::kBezier: return "bezier";
-    case MotionType::kBSplineApprox: return "bspline";
-    case MotionType::kBSplineInterp: return "interpolate";
-    case MotionType::kFit: return "fit";
-  }
-  return "?";
-}
-
-std::optional<MotionType> parseMotionType(const std::string& s) {
-  for (int i = 0; i < kMotionTypes; ++i)
-    if (s == toString(static_cast<MotionType>(i))) return static_cast<MotionType>(i);
-  if (s == "approximation") return MotionType::kBSplineApprox;
-  if (s == "interpolation") return MotionType::kBSplineInterp;
-  return std::nullopt;
-}
-
 const char* toString(FrameSetting f) {
   switch (f) {
     case FrameSetting::kAuto: return "auto";
@@ -75,48 +57,7 @@ std::optional<FrameSetting> parseFrameSetting(const std::string& s) {
   return std::nullopt;
 }
 
-render::Rgb motionColor(MotionType t) {
-  switch (t) {
-    case MotionType::kScrew: return render::colors::kScrew;
-    case MotionType::kBezier: return render::colors::kBezier;
-    case MotionType::kBSplineApprox: return render::colors::kBSplineApprox;
-    case MotionType::kBSplineInterp: return render::colors::kBSplineInterp;
-    case MotionType::kFit: return render::colors::kLeastSquares;
-  }
-  return render::colors::kContinuous;
-}
-
 namespace {
-
-/// Why a B-spline of `degree` cannot be designed through `keys` key positions (p <= n - 1).
-std::string degreeRefusal(int degree, std::size_t keys) {
-  if (keys < 2)
-    return "degree " + std::to_string(degree) + " refused: " + std::to_string(keys) +
-           " key position(s) carry no B-spline (it needs 2 or more)";
-  return "degree " + std::to_string(degree) + " refused: " + std::to_string(keys) +
-         " key positions carry degrees 1 ... " + std::to_string(keys - 1);
-}
-
-motion::Method methodOf(MotionType t) {
-  switch (t) {
-    case MotionType::kScrew: return motion::Method::kScrew;
-    case MotionType::kBezier: return motion::Method::kBezier;
-    case MotionType::kBSplineApprox: return motion::Method::kBSpline;
-    case MotionType::kBSplineInterp: return motion::Method::kInterpolate;
-    case MotionType::kFit: return motion::Method::kFit;
-  }
-  return motion::Method::kBSpline;
-}
-
-render::Rgb partColor(const BodyPart& p) {
-  if (p.kind == PartKind::kHand) return render::colors::kContinuous;
-  const auto c = capture::colour(p);
-  return {c.r, c.g, c.b};
-}
-
-Vec3 landmarkW(const capture::PoseLandmark& l, int w, int h) {
-  return capture::toWorld(l.x, l.y, l.z, w, h);
-}
 
 std::vector<std::string> words(const std::string& line) {
   std::istringstream in(line);
@@ -153,63 +94,9 @@ bool onOff(const std::string& s) {
   throw std::invalid_argument("expected on or off, got '" + s + "'");
 }
 
-// Selection figure, unit square, v down; the figure faces the viewer (its right on the left).
-struct FigurePoint {
-  capture::Joint joint;
-  double u, v;
-};
-constexpr FigurePoint kFigure[] = {
-    {capture::Joint::kHead, 0.50, 0.10},          {capture::Joint::kRightShoulder, 0.38, 0.25},
-    {capture::Joint::kRightElbow, 0.30, 0.40},    {capture::Joint::kRightWrist, 0.24, 0.55},
-    {capture::Joint::kLeftShoulder, 0.62, 0.25},  {capture::Joint::kLeftElbow, 0.70, 0.40},
-    {capture::Joint::kLeftWrist, 0.76, 0.55},     {capture::Joint::kRightHip, 0.43, 0.56},
-    {capture::Joint::kRightKnee, 0.42, 0.75},     {capture::Joint::kRightAnkle, 0.41, 0.93},
-    {capture::Joint::kLeftHip, 0.57, 0.56},       {capture::Joint::kLeftKnee, 0.58, 0.75},
-    {capture::Joint::kLeftAnkle, 0.59, 0.93},
-};
-std::array<double, 2> figureAt(capture::Joint j) {
-  for (const auto& p : kFigure)
-    if (p.joint == j) return {p.u, p.v};
-  return {0.5, 0.5};
-}
-std::array<double, 4> figureLimb(capture::Limb l) {
-  using capture::Joint;
-  using capture::Limb;
-  auto seg = [](Joint a, Joint b) {
-    const auto p = figureAt(a), q = figureAt(b);
-    return std::array<double, 4>{p[0], p[1], q[0], q[1]};
-  };
-  switch (l) {
-    case Limb::kSpine: return {0.5, 0.25, 0.5, 0.56};
-    case Limb::kRightUpperArm: return seg(Joint::kRightShoulder, Joint::kRightElbow);
-    case Limb::kRightLowerArm: return seg(Joint::kRightElbow, Joint::kRightWrist);
-    case Limb::kLeftUpperArm: return seg(Joint::kLeftShoulder, Joint::kLeftElbow);
-    case Limb::kLeftLowerArm: return seg(Joint::kLeftElbow, Joint::kLeftWrist);
-    case Limb::kRightUpperLeg: return seg(Joint::kRightHip, Joint::kRightKnee);
-    case Limb::kRightLowerLeg: return seg(Joint::kRightKnee, Joint::kRightAnkle);
-    case Limb::kLeftUpperLeg: return seg(Joint::kLeftHip, Joint::kLeftKnee);
-    case Limb::kLeftLowerLeg: return seg(Joint::kLeftKnee, Joint::kLeftAnkle);
-  }
-  return {0, 0, 0, 0};
-}
-double segmentDistance(double u, double v, const std::array<double, 4>& s) {
-  const double dx = s[2] - s[0], dy = s[3] - s[1];
-  const double len2 = dx * dx + dy * dy;
-  const double k = len2 > 0 ? std::clamp(((u - s[0]) * dx + (v - s[1]) * dy) / len2, 0.0, 1.0) : 0;
-  return std::hypot(u - (s[0] + k * dx), v - (s[1] + k * dy));
-}
-
 }  // namespace
 
-Controller::Controller() {
-  for (int i = 0; i < kMotionTypes; ++i) {
-    motion::MotionSpec& s = choices_[static_cast<std::size_t>(i)].spec;
-    s.method = methodOf(static_cast<MotionType>(i));
-    if (s.method == motion::Method::kFit) {
-      s.fit_controls = 8;
-      s.fit_tolerance = 0.05;
-    }
-  }
+Controller::Controller() : choices_(defaultMotionChoices()) {
   camera.frame(render::Box3(Vec3(-320, -240, -100), Vec3(320, 240, 100)), render::View::kFront, 4.0 / 3.0); }
 Controller::~Controller() = default;
 
@@ -221,45 +108,30 @@ void Controller::loadLandmarks(const fs::path& path) {
 
 void Controller::setLandmarks(std::vector<capture::LandmarkFrame> frames, std::string source) {
   if (recording()) throw std::invalid_argument("stop recording before changing the source");
-  frames_ = std::move(frames);
-  source_ = std::move(source);
-  live_source_ = false;
+  play_.openFrames(std::move(frames), std::move(source));
   liveStatus.clear();
-  cursor_ = 0;
-  history_.clear();
-  live_.reset();
   recorder_.reset();
   resetDepth();
-  message_ = "source: " + source_ + " (" + std::to_string(frames_.size()) + " frames)";
+  message_ = "source: " + play_.name() + " (" + std::to_string(play_.frames().size()) + " frames)";
   const FramePlan plan = framePlan();
   if (!plan.note.empty()) message_ += "; " + plan.note;
 }
 
 bool Controller::pushFrame(const capture::LandmarkFrame& f) {
-  live_ = f;
-  history_.push_back(f);
-  if (history_.size() > 20000) history_.erase(history_.begin(), history_.begin() + 10000);
+  play_.deliver(f);
   if (!depth_skip_) updateDepth(f);
   if (!recorder_) return false;
-  // Sizes before the push: what the recorder adds is journaled after the frame.
-  std::vector<std::pair<std::size_t, std::size_t>> before;
-  if (journal_)
-    for (const auto& t : recorder_->capture().tracks) before.emplace_back(t.poses.size(), t.key_positions.size());
   const auto r = recorder_->push(f);
   if (journal_) {
+    // The frame, then what the recorder says it added from it.
     try {
       journal_->append(f);
-      const auto& tracks = recorder_->capture().tracks;
-      for (std::size_t i = 0; i < tracks.size(); ++i) {
-        const auto [np, nk] = i < before.size() ? before[i] : std::pair<std::size_t, std::size_t>{0, 0};
-        for (std::size_t k = np; k < tracks[i].poses.size(); ++k) {
-          const auto& p = tracks[i].poses[k];
-          journal_->append(io::JournalPose{static_cast<std::uint32_t>(i), p.t, p.frame, p.pose});
-        }
-        for (std::size_t k = nk; k < tracks[i].key_positions.size(); ++k) {
-          const auto& p = tracks[i].key_positions[k];
-          journal_->append(io::JournalKeyPosition{{static_cast<std::uint32_t>(i), p.t, p.frame, p.pose}});
-        }
+      for (const capture::AddedSample& a : r.added) {
+        const io::JournalPose p{static_cast<std::uint32_t>(a.track), a.sample.t, a.sample.frame, a.sample.pose};
+        if (a.key)
+          journal_->append(io::JournalKeyPosition{p});
+        else
+          journal_->append(p);
       }
     } catch (const std::exception& e) {
       journalFailed(e);
@@ -288,48 +160,28 @@ bool Controller::pushFrame(const capture::LandmarkFrame& f) {
 
 void Controller::setLiveSource(std::string name, double fps) {
   if (recording()) throw std::invalid_argument("stop recording before changing the source");
-  frames_.clear();
-  cursor_ = 0;
-  history_.clear();
-  live_.reset();
-  playing_ = false;
-  source_ = std::move(name);
-  live_source_ = true;
-  live_fps_ = fps;
+  play_.openLive(std::move(name), fps);
   resetDepth();
-  message_ = "source: " + source_;
+  message_ = "source: " + play_.name();
 }
 
 std::size_t Controller::advance(std::size_t n) {
   std::size_t done = 0;
   for (; done < n; ++done) {
-    if (cursor_ >= frames_.size()) {
-      if (!loop_ || frames_.empty() || recording()) break;
-      cursor_ = 0;
-    }
+    const capture::LandmarkFrame* f = play_.next(/*mayLoop=*/!recording());
+    if (!f) break;
     // The depth readout needs the last second only: a long advance (record-all) skips the PnP of
     // the frames long before its end.
     depth_skip_ = n - done > 256;
-    pushFrame(frames_[cursor_++]);
+    pushFrame(*f);
   }
   depth_skip_ = false;
   return done;
 }
 
 void Controller::rewind() {
-  cursor_ = 0;
-  history_.clear();
-  live_.reset();
+  play_.rewind();
   resetDepth();
-}
-
-const capture::LandmarkFrame* Controller::currentFrame() const { return live_ ? &*live_ : nullptr; }
-
-double Controller::sourceFps() const {
-  if (live_source_) return live_fps_;
-  if (frames_.size() < 2) return 0;
-  const double span = frames_.back().t - frames_.front().t;
-  return span > 0 ? static_cast<double>(frames_.size() - 1) / span : 0;
 }
 
 void Controller::importFile(const fs::path& path) {
@@ -346,7 +198,7 @@ void Controller::importFile(const fs::path& path) {
   std::vector<bool> timed;
   capture::Capture c = io::captureFromTracks(set, &timed);
   if (c.tracks.empty()) throw std::invalid_argument(path.string() + ": no poses to import");
-  source_ = path.string();
+  play_.rename(path.string());
   newCapture(std::move(c), std::move(timed));
   std::string notes;
   for (const auto& n : set.notes) notes += " " + n;
@@ -427,7 +279,8 @@ void Controller::startRecording(bool byGesture) {
   const capture::RecorderOptions opt = recorderOptions(byGesture);
   recorder_ = std::make_unique<capture::Recorder>(opt);
   rec_frames_.clear();
-  const double t = cursor_ < frames_.size() ? frames_[cursor_].t : live_ ? live_->t : 0.0;
+  const capture::LandmarkFrame* at = play_.atCursor() ? play_.atCursor() : play_.current();
+  const double t = at ? at->t : 0.0;
   const std::string where = plan.frame == capture::PoseFrame::kCamera
                                 ? " in frame C (m), camera " + plan.camera->source
                                 : " in frame W (px)" + (plan.note.empty() ? "" : ": " + plan.note);
@@ -443,7 +296,7 @@ void Controller::startRecording(bool byGesture) {
 
 void Controller::stopRecording() {
   if (!recorder_) throw std::invalid_argument("not recording");
-  const double t = live_ ? live_->t : 0.0;
+  const double t = play_.current() ? play_.current()->t : 0.0;
   if (recorder_->recording()) recorder_->stop(t);
   finishRecording("recording stopped");
   closeJournal(t);
@@ -460,7 +313,7 @@ void Controller::finishRecording(const std::string& how) {
   std::vector<capture::LandmarkFrame> body = rec_frames_;  // the body exports' frames (all segments)
   keepSegments(std::move(whole), used);  // the capture: the longest segment; its quality report
   capture_body_ = std::move(body);
-  capture_body_source_ = source_;
+  capture_body_source_ = play_.name();
   std::size_t warnings = 0;
   for (const auto& l : quality_) warnings += l.rfind("WARNING: ", 0) == 0 ? 1 : 0;
   rec_frames_.clear();
@@ -502,7 +355,7 @@ void Controller::setFov(double deg) {
 void Controller::loadCalibration(const fs::path& path) {
   if (recording()) throw std::invalid_argument("cannot change the camera while recording");
   capture::CameraIntrinsics k = io::loadIntrinsics(path);  // io::ParseError: settings unchanged
-  const capture::LandmarkFrame* f = live_ ? &*live_ : !frames_.empty() ? &frames_[std::min(cursor_, frames_.size() - 1)] : nullptr;
+  const capture::LandmarkFrame* f = play_.current() ? play_.current() : !play_.frames().empty() ? &play_.frames()[std::min(play_.cursor(), play_.frames().size() - 1)] : nullptr;
   if (f && f->width > 0 && f->height > 0) (void)io::loadIntrinsics(path, f->width, f->height);  // another aspect ratio
   calibration_ = std::move(k);
   calibration_path_ = path;
@@ -544,8 +397,8 @@ FramePlan Controller::framePlan() const {
     return f.pose_world || f.left_hand_world || f.right_hand_world;
   };
   // A live camera or video is tracked by the studio itself: its frames carry world landmarks.
-  bool world = live_source_ || (live_ && hasWorld(*live_));
-  for (std::size_t i = 0; !world && i < frames_.size(); ++i) world = hasWorld(frames_[i]);
+  bool world = play_.live() || (play_.current() && hasWorld(*play_.current()));
+  for (std::size_t i = 0; !world && i < play_.frames().size(); ++i) world = hasWorld(play_.frames()[i]);
   if (!world) {
     if (frame_setting_ == FrameSetting::kCamera)
       p.problem = "the camera frame needs world landmarks and the source's frames have none (a landmark file "
@@ -556,10 +409,10 @@ FramePlan Controller::framePlan() const {
     return p;
   }
   const capture::LandmarkFrame* sized = nullptr;
-  if (cursor_ < frames_.size() && frames_[cursor_].width > 0) sized = &frames_[cursor_];
-  else if (live_ && live_->width > 0) sized = &*live_;
-  for (std::size_t i = 0; !sized && i < frames_.size(); ++i)
-    if (frames_[i].width > 0 && frames_[i].height > 0) sized = &frames_[i];
+  if (play_.atCursor() && play_.atCursor()->width > 0) sized = play_.atCursor();
+  else if (play_.current() && play_.current()->width > 0) sized = play_.current();
+  for (std::size_t i = 0; !sized && i < play_.frames().size(); ++i)
+    if (play_.frames()[i].width > 0 && play_.frames()[i].height > 0) sized = &play_.frames()[i];
   p.frame = capture::PoseFrame::kCamera;
   if (!sized) {
     p.problem = "the camera frame needs the image size: wait for the source's first frame";
@@ -759,9 +612,9 @@ void Controller::openJournal(bool byGesture, double startT) {
     parts += (parts.empty() ? "" : ",") + capture::slug(p);
   }
   meta.body_part = parts;
-  meta.source = source_;
+  meta.source = play_.name();
   meta.fps = sourceFps();
-  const capture::LandmarkFrame* f = cursor_ < frames_.size() ? &frames_[cursor_] : live_ ? &*live_ : nullptr;
+  const capture::LandmarkFrame* f = play_.atCursor() ? play_.atCursor() : play_.current();
   if (f) {
     meta.width = f->width;
     meta.height = f->height;
@@ -984,11 +837,9 @@ void Controller::recover() {
     }
     if (!stoppedByGesture && rec.recording()) rec.stop(frames.empty() ? startT : frames.back().t);
   }
-  history_ = frames;
-  live_.reset();
+  play_.setDelivered(frames);
   resetDepth();
-  if (!frames.empty()) live_ = frames.back();
-  source_ = rep.meta.source;
+  play_.rename(rep.meta.source);
   std::vector<capture::LandmarkFrame> body;  // the body exports' frames: the recovered recording's
   for (const auto& f : frames)
     if (f.t >= rec.capture().t_start && f.t <= rec.capture().t_stop) body.push_back(f);
@@ -1004,7 +855,7 @@ void Controller::recover() {
     rec_frames_.clear();
   }
   capture_body_ = std::move(body);
-  capture_body_source_ = source_;
+  capture_body_source_ = play_.name();
   const fs::path journal = pending_->path;
   pending_.reset();
   message_ = "recovered the unfinished recording: " + std::to_string(frames.size()) + " frames, " +
@@ -1041,7 +892,7 @@ bool Controller::waitingForGesture() const { return recorder_ && !recorder_->rec
 
 void Controller::recordAll() {
   startRecording(false);
-  advance(frames_.size() - std::min(cursor_, frames_.size()));
+  advance(play_.frames().size() - std::min(play_.cursor(), play_.frames().size()));
   stopRecording();
 }
 
@@ -1160,81 +1011,12 @@ void Controller::setMotion(MotionType t, bool enabled, int degree, motion::Param
   c.enabled = enabled;
   c.spec.degree = degree;
   c.spec.param = p;
-  dirty_ = true;
+  motion_cache_.invalidate();
 }
 
 const std::vector<DesignedMotion>& Controller::motions() const {
-  if (dirty_ || editsSeen_ != edits_ || choicesSeen_ != choices_ || samplesSeen_ != samplesPerMotion)
-    recompute();
-  return motions_;
-}
-
-void Controller::recompute() const {
-  motions_.clear();
-  dirty_ = false;
-  editsSeen_ = edits_;
-  choicesSeen_ = choices_;
-  samplesSeen_ = samplesPerMotion;
-  const capture::Capture* c = recorder_ ? &recorder_->capture() : capture_.get();
-  if (!c) return;
-  for (std::size_t ti = 0; ti < c->tracks.size(); ++ti) {
-    const auto& track = c->tracks[ti];
-    // an imported track without times (a paper table) gets no t: its row numbers are no time
-    const bool timed = recorder_ || ti >= timed_.size() || timed_[ti];
-    for (int mi = 0; mi < kMotionTypes; ++mi) {
-      const auto& choice = choices_[static_cast<std::size_t>(mi)];
-      if (!choice.enabled) continue;
-      const auto type = static_cast<MotionType>(mi);
-      DesignedMotion d;
-      d.type = type;
-      d.track = ti;
-      const auto& src = type == MotionType::kFit ? track.poses : track.key_positions;
-      motion::MotionSpec spec = choice.spec;
-      // a degree the key positions cannot carry is refused with its reason, never lowered
-      // silently (issue 13 item 8; the seed offered degrees 1 ... n-1 for n key positions)
-      spec.clamp_degree = false;
-      spec.samples = static_cast<std::size_t>(std::max(2, samplesPerMotion));
-      // R of the pose distance in the capture's units: 100 px in W, 0.1 m in C (issue 12)
-      if (c->frame == capture::PoseFrame::kCamera)
-        spec.distance_radius = capture::KeyPositionOptions::metricDefaults().radius;
-      if (type == MotionType::kFit) spec.fit_controls = std::min(spec.fit_controls, src.size());
-      d.label = capture::name(track.part) + " " + toString(type);
-      try {
-        if (src.empty())
-          throw std::invalid_argument(type == MotionType::kFit ? "no captured poses" : "no key positions");
-        if ((type == MotionType::kBSplineApprox || type == MotionType::kBSplineInterp) &&
-            static_cast<std::size_t>(std::max(1, spec.degree)) + 1 > src.size())
-          throw std::invalid_argument(degreeRefusal(spec.degree, src.size()));
-        // the one design step (io/design.hpp): joints on their points, the rest on their poses,
-        // sampled at u = k/(N-1) with t through the keys' (a fit: its data's) times
-        io::PoseTrack in;
-        in.name = capture::name(track.part);
-        in.kind = track.part.kind;
-        for (const auto& s : src) {
-          in.poses.emplace_back(s.pose);
-          in.t.push_back(s.t);
-        }
-        io::DesignRequest request;
-        request.spec = spec;
-        request.samples = spec.samples;
-        request.sampling = io::Sampling::kEvenInU;
-        request.timed = timed;
-        io::TrackDesign designed = io::designTrack(in, request);
-        d.label = in.name + " " + io::motionLegend(spec.method, designed.info.degree);
-        for (const auto& q : designed.track.poses) d.samples.push_back(*q);
-        d.poses = render::toRigid(d.samples);
-        d.u = std::move(designed.track.u);
-        d.t = std::move(designed.track.t);
-      } catch (const std::exception& e) {
-        d.error = e.what();
-        d.poses.clear();
-        d.samples.clear();
-        d.u.clear();
-        d.t.clear();
-      }
-      motions_.push_back(std::move(d));
-    }
-  }
+  return motion_cache_.motions({recorder_ ? &recorder_->capture() : capture_.get(), edits_, choices_,
+                                samplesPerMotion, recorder_ ? std::vector<bool>{} : timed_});
 }
 
 // ---- view -----------------------------------------------------------------------------------
@@ -1246,282 +1028,45 @@ void Controller::resetView(render::View v, double aspect) {
   camera.frame(box, v, aspect);
 }
 
-double Controller::limbLength(std::size_t track) const {
+std::vector<double> Controller::limbLengths() const {
   const capture::Capture* c = recorder_ ? &recorder_->capture() : capture_.get();
-  if (!c || track >= c->tracks.size() || c->tracks[track].part.kind != PartKind::kLimb) return 0;
-  const auto& info = capture::info(c->tracks[track].part.limb());
-  double sum = 0;
-  int n = 0;
-  auto mid = [](const capture::PoseLandmarks& p, std::array<int, 2> ij, int w, int h) -> Vec3 {
-    return 0.5 * (landmarkW(p[static_cast<std::size_t>(ij[0])], w, h) +
-                  landmarkW(p[static_cast<std::size_t>(ij[1])], w, h));
-  };
-  const auto& src = history_.empty() ? frames_ : history_;
-  const bool metric = c->frame == capture::PoseFrame::kCamera;
-  for (std::size_t i = 0; i < src.size(); i += std::max<std::size_t>(1, src.size() / 200)) {
-    const auto& f = src[i];
-    if (metric) {  // C: metres, from the pose's world landmarks (lengths do not depend on the axes)
-      if (!f.pose_world) continue;
-      auto at = [&](std::array<int, 2> ij) {
-        const auto& a = (*f.pose_world)[static_cast<std::size_t>(ij[0])];
-        const auto& b = (*f.pose_world)[static_cast<std::size_t>(ij[1])];
-        return Vec3(0.5 * (a.x + b.x), 0.5 * (a.y + b.y), 0.5 * (a.z + b.z));
-      };
-      sum += (at(info.child) - at(info.parent)).norm();
-      ++n;
-      continue;
-    }
-    if (!f.pose) continue;
-    Vec3 a = mid(*f.pose, info.parent, f.width, f.height), b = mid(*f.pose, info.child, f.width, f.height);
-    if (c->mode.space == capture::Space::kPlanar) a.z() = b.z() = 0;
-    sum += (b - a).norm();
-    ++n;
-  }
-  return n ? sum / n : 0;
+  std::vector<double> out;
+  if (!c) return out;
+  const auto& frames = play_.delivered().empty() ? play_.frames() : play_.delivered();
+  for (std::size_t i = 0; i < c->tracks.size(); ++i) out.push_back(views::limbLength(*c, i, frames));
+  return out;
 }
 
 render::Scene Controller::motionScene() const {
-  render::Scene s;
-  s.whiteBackground = view.white;
-  s.density = std::clamp(view.density, 1, 100) / 100.0;
-  s.objectSize = std::clamp(view.objectSize, 1, 100) / 100.0;
-  const capture::Capture* c = recorder_ ? &recorder_->capture() : capture_.get();
-  if (!c) return s;
-  auto glyphFor = [&](const BodyPart& p) {
-    if (p.kind == PartKind::kLimb) return render::Glyph::kCylinder;
-    if (p.kind == PartKind::kJoint) return render::Glyph::kPoint;
-    if (view.frames && view.object) return render::Glyph::kFrameAndObject;
-    if (view.object) return render::Glyph::kObject;
-    if (view.frames) return render::Glyph::kFrame;
-    return render::Glyph::kNone;
-  };
-  std::optional<std::size_t> activeLayer;
-  for (std::size_t ti = 0; ti < c->tracks.size(); ++ti) {
-    const auto& track = c->tracks[ti];
-    const double limb = limbLength(ti);
-    if (view.continuous && !track.poses.empty()) {
-      render::PoseLayer layer;
-      layer.name = capture::name(track.part);
-      for (const auto& p : track.poses) layer.poses.push_back(rigidFromDualQuat(p.pose));
-      layer.color = partColor(track.part);
-      layer.glyph = glyphFor(track.part);
-      layer.limbLength = limb;
-      layer.trajectory = view.trajectory;
-      if (ti == track_) activeLayer = s.layers.size();
-      s.layers.push_back(std::move(layer));
-    }
-    if (view.keyPositions && !track.key_positions.empty()) {
-      render::PoseLayer layer;
-      layer.name = capture::name(track.part) + " key positions";
-      for (const auto& p : track.key_positions) layer.poses.push_back(rigidFromDualQuat(p.pose));
-      layer.color = view.white ? render::colors::kKeyPositionsOnWhite : render::colors::kKeyPositions;
-      layer.glyph = glyphFor(track.part);
-      if (layer.glyph == render::Glyph::kNone) layer.glyph = render::Glyph::kFrame;
-      layer.limbLength = limb;
-      layer.glyphScale = 1.3;
-      layer.fullDensity = true;
-      s.layers.push_back(std::move(layer));
-    }
-  }
-  for (const auto& m : motions()) {
-    if (!m.error.empty()) continue;
-    render::PoseLayer layer;
-    layer.name = m.label;
-    layer.poses = m.poses;
-    layer.color = motionColor(m.type);
-    layer.glyph = glyphFor(c->tracks[m.track].part);
-    layer.limbLength = limbLength(m.track);
-    layer.trajectory = true;
-    layer.tintFrames = true;
-    s.layers.push_back(std::move(layer));
-  }
-  if (activeLayer && selected_ >= 0)
-    s.selected = render::Scene::Selection{*activeLayer, static_cast<std::size_t>(selected_)};
+  render::Scene s = views::motionScene(recorder_ ? &recorder_->capture() : capture_.get(), motions(), view, track_,
+                                       selected_, limbLengths());
   addMechanismToScene(s);
   return s;
 }
 
 render::Scene Controller::skeletonScene() const {
-  render::Scene s;
-  s.whiteBackground = view.white;
-  s.glyphLength = 30;
-  s.objectSize = 1;
-  const capture::LandmarkFrame* f = currentFrame();
-  if (!f || !f->pose) return s;
-  const auto& P = *f->pose;
-  auto W = [&](int i) { return landmarkW(P[static_cast<std::size_t>(i)], f->width, f->height); };
-  auto points = [&](std::initializer_list<int> idx, double scale, render::Rgb color) {
-    render::PoseLayer layer;
-    layer.glyph = render::Glyph::kPoint;
-    layer.glyphScale = scale;
-    layer.color = color;
-    layer.fullDensity = true;
-    for (int i : idx) {
-      RigidTransform T;
-      T.d = W(i);
-      layer.poses.push_back(T);
-    }
-    s.layers.push_back(std::move(layer));
-  };
-  const render::Rgb fg = view.white ? render::colors::kBlack : render::colors::kWhite;
-  // docs/seed_app.md "Skeleton pane": landmarks 0,2,5,7,8 small, 11-16 and 23-28 large.
-  points({0, 2, 5, 7, 8}, 0.6, fg);
-  points({11, 12, 13, 14, 15, 16, 23, 24, 25, 26, 27, 28}, 1.2, fg);
-  for (auto chain : {std::vector<int>{15, 13, 11, 23, 25, 27}, std::vector<int>{16, 14, 12, 24, 26, 28},
-                     std::vector<int>{11, 12}, std::vector<int>{23, 24}, std::vector<int>{7, 2, 0, 5, 8}}) {
-    render::LineLayer line;
-    line.color = fg;
-    for (int i : chain) line.points.push_back(W(i));
-    s.lines.push_back(std::move(line));
-  }
-  // Trajectories of the tracked points: the wrist (hand capture), the selected joints, the
-  // selected limbs' parent joints.
-  std::vector<std::pair<std::vector<int>, render::Rgb>> tracked;
-  if (type_ == CaptureType::kJoint)
-    for (auto j : joints_) tracked.push_back({{capture::info(j).landmark}, partColor(BodyPart::of(j))});
-  else if (type_ == CaptureType::kLimb)
-    for (auto l : limbs_) {
-      const auto& in = capture::info(l);
-      tracked.push_back({{in.parent[0], in.parent[1]}, partColor(BodyPart::of(l))});
-    }
-  else
-    tracked.push_back({{capture::pose::kRightWrist}, render::colors::kContinuous});
-  for (const auto& [idx, color] : tracked) {
-    render::LineLayer trail;
-    trail.color = color;
-    const std::size_t from = history_.size() > 600 ? history_.size() - 600 : 0;
-    for (std::size_t k = from; k < history_.size(); ++k) {
-      const auto& h = history_[k];
-      if (!h.pose) continue;
-      Vec3 p = Vec3::Zero();
-      for (int i : idx) p += landmarkW((*h.pose)[static_cast<std::size_t>(i)], h.width, h.height);
-      trail.points.push_back(p / static_cast<double>(idx.size()));
-    }
-    s.lines.push_back(std::move(trail));
-  }
-  return s;
+  return views::skeletonScene(currentFrame(), play_.delivered(), {type_, joints_, limbs_}, view.white);
 }
 
 render::OrbitCamera Controller::skeletonCamera(double aspect) const {
-  const capture::LandmarkFrame* f = currentFrame();
-  const double w = f && f->width > 0 ? f->width : 640, h = f && f->height > 0 ? f->height : 480;
-  render::OrbitCamera cam;
-  cam.frame(render::Box3(Vec3(-w / 2, -h / 2, -50), Vec3(w / 2, h / 2, 50)), render::View::kFront, aspect);
-  return cam;
+  return views::skeletonCamera(currentFrame(), aspect);
 }
 
-std::vector<FigureItem> Controller::selectionFigure() const {
-  std::vector<FigureItem> out;
-  for (const auto& l : capture::allLimbs()) {
-    const auto s = figureLimb(l.limb);
-    out.push_back({BodyPart::of(l.limb), s[0], s[1], s[2], s[3], partColor(BodyPart::of(l.limb)),
-                   limbs_.count(l.limb) != 0});
-  }
-  for (const auto& j : capture::allJoints()) {
-    const auto p = figureAt(j.joint);
-    out.push_back({BodyPart::of(j.joint), p[0], p[1], p[0], p[1], partColor(BodyPart::of(j.joint)),
-                   joints_.count(j.joint) != 0});
-  }
-  return out;
-}
+std::vector<FigureItem> Controller::selectionFigure() const { return views::selectionFigure({type_, joints_, limbs_}); }
 
 std::optional<BodyPart> Controller::clickFigure(double u, double v, double radius) {
-  std::optional<BodyPart> best;
-  double bestD = radius;
-  if (type_ == CaptureType::kJoint) {
-    for (const auto& p : kFigure) {
-      const double d = std::hypot(u - p.u, v - p.v);
-      if (d <= bestD) {
-        bestD = d;
-        best = BodyPart::of(p.joint);
-      }
-    }
-    if (best) toggleJoint(best->joint());
-  } else if (type_ == CaptureType::kLimb) {
-    for (const auto& l : capture::allLimbs()) {
-      const double d = segmentDistance(u, v, figureLimb(l.limb));
-      if (d <= bestD) {
-        bestD = d;
-        best = BodyPart::of(l.limb);
-      }
-    }
-    if (best) toggleLimb(best->limb());
-  }
-  return best;
+  const std::optional<BodyPart> part = views::figurePartAt(type_, u, v, radius);
+  if (part && part->kind == PartKind::kJoint) toggleJoint(part->joint());
+  if (part && part->kind == PartKind::kLimb) toggleLimb(part->limb());
+  return part;
 }
 
-VideoOverlay Controller::videoOverlay() const {
-  VideoOverlay o;
-  const capture::LandmarkFrame* f = currentFrame();
-  if (f) {
-    o.width = f->width > 0 ? f->width : 640;
-    o.height = f->height > 0 ? f->height : 480;
-    if (f->pose)
-      for (const auto& l : *f->pose) {
-        o.pose.push_back({l.x * o.width, l.y * o.height});
-        o.poseVisibility.push_back(l.visibility);
-      }
-    if (f->left_hand)
-      for (const auto& l : *f->left_hand) o.leftHand.push_back({l.x * o.width, l.y * o.height});
-    if (f->right_hand)
-      for (const auto& l : *f->right_hand) o.rightHand.push_back({l.x * o.width, l.y * o.height});
-  }
-  if (recorder_ && recorder_->options().control == capture::StartStop::kGesture) {
-    const auto px = recorder_->options().gesture.circle.inImage(o.width, o.height);
-    o.showCircle = true;
-    o.cx = px.cx;
-    o.cy = px.cy;
-    o.r = px.r;
-    const auto& g = recorder_->gestureState();
-    o.phase = std::string(capture::toString(g.phase));
-    o.secondsLeft = g.seconds_left;
-    o.circleArmed = g.phase == capture::GesturePhase::kRecording;
-  }
-  o.recording = recorder_ && recorder_->recording();
-  if (o.phase.empty()) o.phase = o.recording ? "recording" : "idle";
-  return o;
-}
+VideoOverlay Controller::videoOverlay() const { return views::videoOverlay(currentFrame(), recorder_.get()); }
 
 bool Controller::plotInSeconds() const { return recorder_ || track_ >= timed_.size() || timed_[track_]; }
 
-std::vector<Controller::PlotLine> Controller::plotLines() const {
-  std::vector<PlotLine> out;
-  const auto* t = activeTrackPtr();
-  if (!t) return out;
-  auto add = [&](std::string label, render::Rgb color, bool dashed, const std::vector<double>& ts,
-                 const std::vector<RigidTransform>& poses) {
-    PlotLine line{std::move(label), color, dashed, ts, {}};
-    for (const auto& p : poses) {
-      for (int k = 0; k < 3; ++k) line.v[static_cast<std::size_t>(k)].push_back(p.d[k]);
-      line.v[3].push_back(std::acos(std::clamp((p.R.trace() - 1) / 2, -1.0, 1.0)) * 180.0 / 3.14159265358979323846);
-    }
-    out.push_back(std::move(line));
-  };
-  const double t0 = t->poses.empty() ? (t->key_positions.empty() ? 0 : t->key_positions.front().t) : t->poses.front().t;
-  const double t1 = t->poses.empty() ? (t->key_positions.empty() ? 1 : t->key_positions.back().t) : t->poses.back().t;
-  std::vector<double> ts;
-  std::vector<RigidTransform> poses;
-  for (const auto& p : t->poses) {
-    ts.push_back(p.t);
-    poses.push_back(rigidFromDualQuat(p.pose));
-  }
-  if (!poses.empty()) add("captured", partColor(t->part), true, ts, poses);
-  ts.clear();
-  poses.clear();
-  for (const auto& p : t->key_positions) {
-    ts.push_back(p.t);
-    poses.push_back(rigidFromDualQuat(p.pose));
-  }
-  if (!poses.empty()) add("key positions", render::Rgb{128, 128, 128}, true, ts, poses);
-  for (const auto& m : motions()) {
-    if (m.track != track_ || !m.error.empty()) continue;
-    // Designed motions are drawn over the captured time span: u in [0,1] -> [t0, t1].
-    std::vector<double> mt;
-    for (std::size_t k = 0; k < m.poses.size(); ++k)
-      mt.push_back(t0 + (t1 - t0) * (m.poses.size() > 1 ? double(k) / double(m.poses.size() - 1) : 0.0));
-    add(m.label, motionColor(m.type), false, mt, m.poses);
-  }
-  return out;
+std::vector<PlotLine> Controller::plotLines() const {
+  return views::plotLines(activeTrackPtr(), track_, motions());
 }
 
 // ---- files ----------------------------------------------------------------------------------
@@ -1539,7 +1084,7 @@ io::TrackSet captureTracks(const capture::Capture& c, const std::string& source,
 
 std::vector<fs::path> Controller::exportKeyPositions(const fs::path& out) const {
   if (!capture_) throw std::invalid_argument("Export Key Positions: nothing captured");
-  const auto set = captureTracks(*capture_, source_, sourceFps(), true);
+  const auto set = captureTracks(*capture_, play_.name(), sourceFps(), true);
   if (set.tracks.empty()) throw std::invalid_argument("Export Key Positions: there are no key positions");
   return io::writeTracks(out, set);
 }
@@ -1562,7 +1107,7 @@ std::string Controller::exportNote() const {
 
 std::vector<fs::path> Controller::exportCaptured(const fs::path& out) {
   if (!capture_) throw std::invalid_argument("Export Captured Motion: nothing captured");
-  const auto set = captureTracks(*capture_, source_, sourceFps(), false);
+  const auto set = captureTracks(*capture_, play_.name(), sourceFps(), false);
   bool any = false;
   for (const auto& t : set.tracks) any = any || t.present() > 0;
   if (!any) throw std::invalid_argument("Export Captured Motion: the capture has no continuous poses");
@@ -1583,7 +1128,7 @@ io::PoseTrack Controller::motionTrack(const DesignedMotion& m) const {
             (m.type == MotionType::kScrew || m.type == MotionType::kBezier ? "" : " degree " + std::to_string(choice.spec.degree)) +
             (m.type == MotionType::kBSplineInterp ? std::string(" ") + motion::toString(choice.spec.param) : "");
   pt.motion = true;
-  pt.source = source_;
+  pt.source = play_.name();
   // u per sample, and t in seconds through the motion's map u <-> t when its keys are timed
   // (issue 13 item 8: the CLI's motion CSV columns)
   pt.u = m.u;
@@ -1597,7 +1142,7 @@ std::vector<fs::path> Controller::exportMotion(MotionType type, const fs::path& 
   io::TrackSet set;
   set.width = capture_->width > 0 ? capture_->width : 640;
   set.height = capture_->height > 0 ? capture_->height : 480;
-  set.source = source_;
+  set.source = play_.name();
   set.frame = capture_->frame;  // the motions are in the capture's frame and units
   set.camera = capture_->camera;
   for (const auto& m : motions()) {
@@ -1615,8 +1160,8 @@ std::vector<fs::path> Controller::exportScene(const fs::path& out) const {
   if (!capture_) throw std::invalid_argument("Export Scene: nothing captured");
   if (io::outputFormatFromExtension(out) != io::FileFormat::kGltf)
     throw std::invalid_argument("Export Scene: " + out.string() + ": a scene is a glTF file; name it .glb or .gltf");
-  io::TrackSet set = captureTracks(*capture_, source_, sourceFps(), false);
-  for (auto& k : captureTracks(*capture_, source_, sourceFps(), true).tracks) set.tracks.push_back(std::move(k));
+  io::TrackSet set = captureTracks(*capture_, play_.name(), sourceFps(), false);
+  for (auto& k : captureTracks(*capture_, play_.name(), sourceFps(), true).tracks) set.tracks.push_back(std::move(k));
   for (const auto& m : motions())
     if (m.error.empty()) set.tracks.push_back(motionTrack(m));
   return io::writeTracks(out, set);
@@ -1646,17 +1191,17 @@ void Controller::exportViewVideo(const fs::path& out, int width, int height) con
 
 void Controller::saveSession(const fs::path& path) {
   io::Session s;
-  if (capture_) s = io::sessionFromTracks(io::tracksFromCapture(*capture_, source_, sourceFps()));
+  if (capture_) s = io::sessionFromTracks(io::tracksFromCapture(*capture_, play_.name(), sourceFps()));
   s.created_by = "dqmotion-studio";
-  s.source.path = source_;
+  s.source.path = play_.name();
   s.source.fps = sourceFps();
-  if (!frames_.empty()) {
-    s.source.width = frames_.front().width;
-    s.source.height = frames_.front().height;
-    if (fs::path(source_).extension() == ".jsonl" && fs::exists(source_))
-      s.landmark_file = fs::absolute(source_).string();
+  if (!play_.frames().empty()) {
+    s.source.width = play_.frames().front().width;
+    s.source.height = play_.frames().front().height;
+    if (fs::path(play_.name()).extension() == ".jsonl" && fs::exists(play_.name()))
+      s.landmark_file = fs::absolute(play_.name()).string();
     else
-      s.landmarks = frames_;
+      s.landmarks = play_.frames();
   } else if (!capture_body_.empty()) {
     // A live recording's landmark frames (with world landmarks) go with it: the session reopens
     // as their landmark source, and `dqmotion export SESSION -o x.bvh` reads them too.
@@ -1708,19 +1253,16 @@ void Controller::saveSession(const fs::path& path) {
 
 void Controller::openSession(const fs::path& path) {
   const io::Session s = io::readSession(path);
-  frames_.clear();
-  if (!s.landmarks.empty()) frames_ = s.landmarks;
-  else if (!s.landmark_file.empty()) {
+  std::vector<capture::LandmarkFrame> frames = s.landmarks;
+  if (frames.empty() && !s.landmark_file.empty()) {
     fs::path lf = s.landmark_file;
     if (lf.is_relative()) lf = path.parent_path() / lf;
-    frames_ = io::readLandmarksJsonl(lf.string());
+    frames = io::readLandmarksJsonl(lf.string());
   }
-  cursor_ = 0;
-  history_.clear();
-  live_.reset();
+  // the session's landmarks (or none) replace the source, a live one too
+  play_.openFrames(std::move(frames), s.source.path.empty() ? path.string() : s.source.path);
   recorder_.reset();
   resetDepth();
-  source_ = s.source.path.empty() ? path.string() : s.source.path;
   std::vector<bool> timed;
   capture::Capture c = io::captureFromTracks(io::tracksFromSession(s), &timed);
   if (!c.tracks.empty()) newCapture(std::move(c), std::move(timed));
@@ -1744,7 +1286,7 @@ void Controller::openSession(const fs::path& path) {
     }
     samplesPerMotion = d.samples > 1 ? d.samples : samplesPerMotion;
   }
-  dirty_ = true;
+  motion_cache_.invalidate();
   view.white = s.view.white_background;
   view.density = s.view.density_percent;
   view.objectSize = s.view.object_size_percent;
@@ -1892,13 +1434,13 @@ void Controller::runAction(const std::string& rawLine) {
   // Playback: the shell's live source (camera / video) when one is open, else the landmark source.
   else if ((a == "play" || a == "pause" || a == "step" || a == "loop") && shellAction &&
            shellAction(a, w.size() > 1 ? w[1] : "")) {}
-  else if (a == "play") { playing_ = w.size() < 2 || onOff(w[1]); }
-  else if (a == "pause") playing_ = false;
+  else if (a == "play") { play_.setPlaying(w.size() < 2 || onOff(w[1])); }
+  else if (a == "pause") play_.setPlaying(false);
   else if (a == "step") {
-    playing_ = false;
+    play_.setPlaying(false);
     advance(w.size() > 1 ? static_cast<std::size_t>(std::max(0, toInt(w[1], "step"))) : 1);
   }
-  else if (a == "loop") { need(1); loop_ = onOff(w[1]); }
+  else if (a == "loop") { need(1); play_.setLoop(onOff(w[1])); }
   else if (a == "recover") recover();
   else if (a == "discard-recovery") discardRecovery();
   else if (a == "rewind") rewind();
@@ -1998,14 +1540,14 @@ std::string Controller::statusLine() const {
   std::ostringstream s;
   s.setf(std::ios::fixed);
   s.precision(1);
-  if (live_source_ && !liveStatus.empty()) {
+  if (play_.live() && !liveStatus.empty()) {
     s << "source: " << liveStatus;  // the shell's: kind, name, position, camera and tracker fps
   } else {
     s << "source: ";
-    if (source_.empty()) s << "none";
-    else s << (live_source_ ? "" : frames_.empty() ? "file " : "landmarks ") << fs::path(source_).filename().string();
-    if (!frames_.empty())
-      s << " [" << cursor_ << "/" << frames_.size() << (playing_ ? ", playing" : ", paused") << (loop_ ? ", loop" : "") << "]";
+    if (play_.name().empty()) s << "none";
+    else s << (play_.live() ? "" : play_.frames().empty() ? "file " : "landmarks ") << fs::path(play_.name()).filename().string();
+    if (!play_.frames().empty())
+      s << " [" << play_.cursor() << "/" << play_.frames().size() << (play_.playing() ? ", playing" : ", paused") << (play_.loop() ? ", loop" : "") << "]";
     s << " | camera " << cameraFps << " fps | tracker " << trackerFps << " fps";
   }
   s << " | ";

@@ -29,6 +29,9 @@
 #include "dqm/render/image.hpp"
 #include "dqm/render/scene.hpp"
 #include "mechanism.hpp"
+#include "motion_cache.hpp"
+#include "playback.hpp"
+#include "views.hpp"
 
 namespace dqm::io {
 class JournalWriter;
@@ -38,10 +41,6 @@ struct SessionMechanism;
 }
 
 namespace dqm::studio {
-
-/// "Type of Capture" (docs/seed_app.md "Control box"; mutually exclusive).
-enum class CaptureType { kNone, kContinuous, kKeyPosition, kLimb, kJoint };
-const char* toString(CaptureType t);
 
 /// The frame of spatial capture (issue 12 item 2; docs/camera_frame.md): the metric camera frame C
 /// (metres, origin at the camera, x right, y up, z toward the viewer: the subject has z < 0) or
@@ -72,70 +71,6 @@ struct DepthReadout {
   std::string problem;          ///< why there is no depth now ("" = there is)
 };
 
-/// "Type of Motion" rows (docs/seed_app.md) plus the least-squares filter (design §4.5).
-enum class MotionType { kScrew = 0, kBezier, kBSplineApprox, kBSplineInterp, kFit };
-inline constexpr int kMotionTypes = 5;
-const char* toString(MotionType t);  ///< "screw", "bezier", "bspline", "interpolate", "fit"
-std::optional<MotionType> parseMotionType(const std::string& s);
-render::Rgb motionColor(MotionType t);
-
-/// One type of motion in the Motions section: shown or not, and its specification (the motion
-/// library's one type: its method is the type's; degree for the B-splines and the fit, param for
-/// interpolation and the fit, fit_controls (0 = by fit_tolerance) for the fit). R, the samples and
-/// the degree rule are the capture's and the section's, set when designed (Controller::recompute).
-struct MotionChoice {
-  bool enabled = false;
-  motion::MotionSpec spec;
-  friend bool operator==(const MotionChoice&, const MotionChoice&) = default;
-};
-
-/// "Motion Properties" + density / object size sliders (docs/seed_app.md).
-struct ViewProps {
-  bool continuous = true, keyPositions = true, trajectory = true, frames = true, object = false,
-       white = false;
-  int density = 100;     ///< 1..100 %
-  int objectSize = 70;   ///< 1..100 %
-  bool selectionUi = true;  ///< skeleton pane: selection figure (true) or live 3D skeleton
-};
-
-/// One designed motion of one track.
-struct DesignedMotion {
-  MotionType type;
-  std::size_t track = 0;
-  std::string label;                     ///< "right hand bspline p=3"
-  std::vector<RigidTransform> poses;     ///< sampled, u = k/(N-1)
-  std::vector<DualQuaternion> samples;   ///< the same, as dual quaternions
-  std::vector<double> u;                 ///< each sample's parameter u = k/(N-1)
-  /// Each sample's time in seconds through the motion's TimeMap (motion.hpp) u <-> t through
-  /// its key positions' (a fit: its data's) times, as the CLI writes it; empty when they have
-  /// no increasing times.
-  std::vector<double> t;
-  std::string error;                     ///< why it could not be designed ("" = ok)
-};
-
-/// The selection figure of the skeleton pane: joints as dots and limbs as segments in a unit
-/// square (u right, v DOWN, like screen pixels), each clickable.
-struct FigureItem {
-  capture::BodyPart part;
-  double u0, v0, u1, v1;  ///< a joint: u0 == u1, v0 == v1
-  render::Rgb color;
-  bool selected;
-};
-
-/// What the video pane overlays: landmarks in source pixels (top-left origin, y down), the
-/// gesture circle and the countdown.
-struct VideoOverlay {
-  int width = 640, height = 480;
-  std::vector<std::array<double, 2>> pose, leftHand, rightHand;
-  bool showCircle = false;
-  double cx = 0, cy = 0, r = 0;
-  bool circleArmed = false;    ///< red while recording (a stop), green before
-  std::string phase;           ///< gesture phase words
-  double secondsLeft = 0;      ///< countdown
-  bool recording = false;
-  std::vector<double> poseVisibility;  ///< per pose landmark (same order as pose), 0 ... 1
-};
-
 class Controller {
  public:
   Controller();
@@ -152,8 +87,8 @@ class Controller {
   /// A live source (camera / video, tracked by the shell) replaces the landmark source: `name`
   /// is what the status line, the journal and the exports call it ("camera 0", "vtest.avi").
   void setLiveSource(std::string name, double fps = 0);
-  bool liveSource() const { return live_source_; }
-  void setLiveFps(double fps) { live_fps_ = fps; }
+  bool liveSource() const { return play_.live(); }
+  void setLiveFps(double fps) { play_.setLiveFps(fps); }
   /// Called with every frame that becomes part of the recording (the shell's --trace).
   std::function<void(const capture::LandmarkFrame&)> frameRecorded;
   /// The shell's one-line state of the live source (state, position, fps); the status line shows
@@ -161,17 +96,17 @@ class Controller {
   std::string liveStatus;
   /// Advance the landmark source by n frames (play); returns frames consumed.
   std::size_t advance(std::size_t n);
-  void setPlaying(bool p) { playing_ = p; }
-  bool playing() const { return playing_; }
-  void setLoop(bool l) { loop_ = l; }
-  bool loop() const { return loop_; }
+  void setPlaying(bool p) { play_.setPlaying(p); }
+  bool playing() const { return play_.playing(); }
+  void setLoop(bool l) { play_.setLoop(l); }
+  bool loop() const { return play_.loop(); }
   /// Rewind the landmark source to its first frame.
   void rewind();
-  std::size_t sourceFrames() const { return frames_.size(); }
-  std::size_t cursor() const { return cursor_; }
-  const capture::LandmarkFrame* currentFrame() const;
-  const std::string& sourceName() const { return source_; }
-  double sourceFps() const;
+  std::size_t sourceFrames() const { return play_.frames().size(); }
+  std::size_t cursor() const { return play_.cursor(); }
+  const capture::LandmarkFrame* currentFrame() const { return play_.current(); }
+  const std::string& sourceName() const { return play_.name(); }
+  double sourceFps() const { return play_.fps(); }
 
   /// Import any file io reads (pose CSV, paper table, seed .txt, session, TRC, landmark JSONL):
   /// its tracks become the capture (key-position tracks attach to their part). A landmark file is
@@ -311,14 +246,7 @@ class Controller {
   /// capture: limb) within `radius`; returns the part toggled.
   std::optional<capture::BodyPart> clickFigure(double u, double v, double radius = 0.04);
   VideoOverlay videoOverlay() const;
-  /// Plot data: per coordinate (x, y, z) of the active track: captured (dashed) vs designed.
-  struct PlotLine {
-    std::string label;
-    render::Rgb color;
-    bool dashed;
-    std::vector<double> t;
-    std::array<std::vector<double>, 4> v;  ///< x, y, z, rotation angle (deg)
-  };
+  using PlotLine = studio::PlotLine;
   std::vector<PlotLine> plotLines() const;
   /// Whether the plotted track's t is time in seconds; false for an imported track without times
   /// (a paper table: t is its row number, and the plot's axis says so).
@@ -448,17 +376,12 @@ class Controller {
   void journalFailed(const std::exception& e);
   void scanJournal();
   std::vector<capture::BodyPart> chosenParts() const;
-  void recompute() const;
   capture::Track* activeTrackPtr();
   const capture::Track* activeTrackPtr() const;
-  double limbLength(std::size_t track) const;
+  /// Each track's limb length for the 3D view (views::limbLength; 0 for a track not a limb).
+  std::vector<double> limbLengths() const;
 
-  std::vector<capture::LandmarkFrame> frames_;
-  std::size_t cursor_ = 0;
-  bool playing_ = false, loop_ = false;
-  std::string source_;
-  std::optional<capture::LandmarkFrame> live_;
-  std::vector<capture::LandmarkFrame> history_;  ///< frames seen since the source was set (skeleton trails)
+  Playback play_;
 
   CaptureType type_ = CaptureType::kNone;
   std::optional<capture::Space> space_;
@@ -473,18 +396,12 @@ class Controller {
   std::size_t track_ = 0;
   int selected_ = -1;
 
-  std::array<MotionChoice, kMotionTypes> choices_{};
-  mutable bool dirty_ = true;
-  mutable std::array<MotionChoice, kMotionTypes> choicesSeen_{};
-  mutable int samplesSeen_ = 0;
-  mutable std::vector<DesignedMotion> motions_;
-  mutable std::size_t editsSeen_ = static_cast<std::size_t>(-1);
+  MotionChoices choices_{};
+  mutable MotionCache motion_cache_;
   std::size_t edits_ = 0;  ///< bumps on every change of the capture
 
   std::string message_;
 
-  bool live_source_ = false;
-  double live_fps_ = 0;
   std::filesystem::path journal_path_;
   std::unique_ptr<io::JournalWriter> journal_;
   bool journal_failed_ = false;        ///< the recording's journal failed: its partial file is stale

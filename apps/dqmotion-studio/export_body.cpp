@@ -17,14 +17,14 @@ namespace dqm::studio {
 namespace fs = std::filesystem;
 
 const std::vector<capture::LandmarkFrame>& Controller::bodyFrames() const {
-  return !capture_body_.empty() ? capture_body_ : frames_;
+  return !capture_body_.empty() ? capture_body_ : play_.frames();
 }
 
 std::string Controller::bodyFramesSource() const {
   if (!capture_body_.empty())
     return "the last recording (" + std::to_string(capture_body_.size()) + " frames)";
-  if (!frames_.empty())
-    return "the landmark source (" + std::to_string(frames_.size()) + " frames)";
+  if (!play_.frames().empty())
+    return "the landmark source (" + std::to_string(play_.frames().size()) + " frames)";
   return "";
 }
 
@@ -49,7 +49,7 @@ std::vector<fs::path> Controller::exportBody(const fs::path& out,
         "file); nothing written");
   // Never overwrite an input (apps/dqmotion/paths.hpp's rule): the landmark file shown.
   std::error_code ec;
-  if (!live_source_ && !source_.empty() && fs::exists(out, ec) && fs::equivalent(out, source_, ec))
+  if (!play_.live() && !play_.name().empty() && fs::exists(out, ec) && fs::equivalent(out, play_.name(), ec))
     throw std::invalid_argument(
         what + " is the landmark file it reads; choose another name; nothing written");
   if (std::none_of(frames.begin(), frames.end(),
@@ -72,7 +72,7 @@ std::vector<fs::path> Controller::exportBody(const fs::path& out,
   if (!capture_body_.empty() && !segments().empty()) cs.segment = segmentChoice();
   // The source named in the files: the recording's (a landmark file opened since is another).
   io::TrackSet set =
-      io::tracksFromLandmarks(frames, capture_body_.empty() ? source_ : capture_body_source_, cs);
+      io::tracksFromLandmarks(frames, capture_body_.empty() ? play_.name() : capture_body_source_, cs);
   if (!set.body_landmarks || std::none_of(set.body_landmarks->points.begin(),
                                           set.body_landmarks->points.end(), [](const auto& row) {
                                             return std::any_of(

@@ -266,6 +266,7 @@ void Recorder::recordFrame(const LandmarkFrame& f, PushResult& r) {
     if (!tr.poses.empty()) s.pose = alignedTo(tr.poses.back().pose, s.pose);  // design §3 signs
     tr.poses.push_back(s);
     tr.recorded.push_back(s);
+    r.added.push_back({i, false, s});
     std::optional<HandPoints21> aligned;
     const bool hk = handKeys(i);
     if (hk) {
@@ -343,6 +344,7 @@ void Recorder::recordFrame(const LandmarkFrame& f, PushResult& r) {
         }
         if (!tr.key_positions.empty()) key.pose = alignedTo(tr.key_positions.back().pose, key.pose);
         tr.key_positions.push_back(key);
+        r.added.push_back({i, true, key});
         ++r.new_keys;
       }
     }

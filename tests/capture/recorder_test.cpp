@@ -193,6 +193,75 @@ TEST(Recorder, KeyPositionHandCapture) {
   EXPECT_FALSE(rec.detector(0)->armed());
 }
 
+// What push() reports it added, appended frame by frame, is the capture: every track's poses and
+// key positions, equal after every push (a limb capture with key positions, three tracks, with
+// frames where some parts are missing, and a spatial hand capture with its live key poses).
+TEST(Recorder, WhatEachPushReportsAddedRebuildsTheCapture) {
+  auto check = [](const RecorderOptions& opt, const std::vector<LandmarkFrame>& frames, std::size_t& added_keys) {
+    Recorder rec(opt);
+    rec.start(frames.front().t);
+    std::vector<std::vector<PoseSample>> poses, keys;
+    added_keys = 0;
+    for (const auto& f : frames) {
+      const PushResult r = rec.push(f);
+      for (const AddedSample& a : r.added) {
+        auto& to = a.key ? keys : poses;
+        if (to.size() <= a.track) to.resize(a.track + 1);
+        to[a.track].push_back(a.sample);
+        added_keys += a.key ? 1 : 0;
+      }
+      const auto& tracks = rec.capture().tracks;
+      poses.resize(std::max(poses.size(), tracks.size()));
+      keys.resize(std::max(keys.size(), tracks.size()));
+      ASSERT_EQ(poses.size(), tracks.size()) << f.frame;
+      for (std::size_t i = 0; i < tracks.size(); ++i) {
+        ASSERT_EQ(poses[i].size(), tracks[i].poses.size()) << f.frame;
+        ASSERT_EQ(keys[i].size(), tracks[i].key_positions.size()) << f.frame;
+        for (std::size_t k = 0; k < poses[i].size(); ++k) {
+          EXPECT_EQ(poses[i][k].frame, tracks[i].poses[k].frame);
+          EXPECT_EQ(poses[i][k].pose.array(), tracks[i].poses[k].pose.array());
+        }
+        for (std::size_t k = 0; k < keys[i].size(); ++k)
+          EXPECT_EQ(keys[i][k].pose.array(), tracks[i].key_positions[k].pose.array());
+      }
+    }
+  };
+  std::size_t keys = 0;
+  std::vector<LandmarkFrame> body;
+  for (int k = 0; k < 120; ++k) {
+    const double t = k / 10.0;
+    const double a = t < 4 ? 0.0 : t < 6 ? 0.3 * (t - 4) : 0.6;  // holds, swings, holds
+    test::BodyPoints b = test::standingBody();
+    test::setLimb(b, Limb::kLeftUpperLeg, test::rotationAbout({0, 0, 1}, a) * Vec3(0, -1, 0));
+    test::FrameSpec s;
+    s.t = t;
+    s.frame = k;
+    s.body = b;
+    LandmarkFrame f = test::makeFrame(s);
+    if (k == 30) (*f.pose)[pose::kLeftKnee].visibility = 0.1;  // one part missing
+    if (k == 31) f.pose.reset();                                // every part missing
+    body.push_back(f);
+  }
+  RecorderOptions lo;
+  lo.mode = CaptureMode::limbs({Limb::kSpine, Limb::kLeftUpperLeg, Limb::kRightLowerArm}, Space::kSpatial, true);
+  check(lo, body, keys);
+  EXPECT_GE(keys, 3u);  // the spine and the arm hold throughout, the leg twice
+
+  std::vector<LandmarkFrame> hand;
+  const RigidTransform A{test::rotationAbout({0, 0, 1}, 0.3), {-80, 20, 0}};
+  const RigidTransform B{test::rotationAbout({1, 0, 0}, 0.6), {90, -30, 20}};
+  for (int k = 0; k < 130; ++k) {
+    test::FrameSpec f;
+    f.t = k / 10.0;
+    f.frame = k;
+    f.body = test::standingBody();
+    if (k != 60) f.right_hand = test::handInWorld(f.t < 6.5 ? A : B, Hand::kRight);
+    hand.push_back(test::makeFrame(f));
+  }
+  check(handOptions(Space::kSpatial, /*keys=*/true), hand, keys);
+  EXPECT_EQ(keys, 2u);
+}
+
 TEST(Recorder, LimbsAndJointsNeedNoHandAndMarkLowVisibility) {
   RecorderOptions lo;
   lo.mode = CaptureMode::limbs({Limb::kSpine, Limb::kLeftUpperLeg, Limb::kRightLowerArm},

@@ -104,12 +104,23 @@ struct RecorderOptions {
   std::optional<PoseFilterOptions> smoothing;
 };
 
-/// What one push() did.
+/// One sample a push() added to the capture: a continuous pose or (key) a key position of track
+/// `track`, as it stands in the capture after the push.
+struct AddedSample {
+  std::size_t track = 0;
+  bool key = false;
+  PoseSample sample;
+};
+
+/// What one push() did: its event, and every sample it added, in the order added (for each track
+/// in turn: its pose, then the key position it completed), so that a caller keeping a copy (the
+/// studio's crash journal) appends these instead of comparing the capture's sizes.
 struct PushResult {
   GestureEvent event = GestureEvent::kNone;
   bool recorded = false;       ///< the frame was part of the recording
   std::size_t new_keys = 0;    ///< key positions taken at this frame (over all tracks)
   std::size_t dropped = 0;     ///< poses dropped as the stop gesture's (on kRecordingStopped)
+  std::vector<AddedSample> added;  ///< at most one pose per track, and the keys it completed
 };
 
 class Recorder {
