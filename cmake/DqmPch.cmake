@@ -17,6 +17,18 @@ function(dqm_pch_warnings target)
     $<$<CXX_COMPILER_ID:GNU>:-Wno-array-bounds -Wno-stringop-overflow>)
 endfunction()
 
+# Unity builds of the apps (build time only). Each app file includes the same large headers (CLI11,
+# ImGui, the controller, Eigen), and even precompiled, loading and instantiating them is most of a
+# file's compile time: the studio's 12 window files took about 120 s one by one and 24 s as two
+# unity files (release, this machine). DQM_UNITY=OFF builds them one by one (the files are written
+# to allow both: no two of a target's files define the same internal name).
+option(DQM_UNITY "Build the apps as unity (jumbo) files" ON)
+function(dqm_unity target batch)
+  if(DQM_UNITY)
+    set_target_properties(${target} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE ${batch})
+  endif()
+endfunction()
+
 # dqm_pch(TARGET HEADERS...): the target's own files are compiled with HEADERS precompiled.
 function(dqm_pch target)
   if(DQM_PCH)

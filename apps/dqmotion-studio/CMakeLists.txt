@@ -10,6 +10,7 @@ target_include_directories(dqm_studio_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(dqm_studio_core PUBLIC dqm_render dqm_capture dqm_motion dqm_io dqm_geometry dqm_synthesis)
 dqm_warnings(dqm_studio_core)
 dqm_pch(dqm_studio_core ${DQM_PCH_EIGEN} ${DQM_PCH_STD})
+dqm_unity(dqm_studio_core 6)
 
 # The live input (camera / video tracked off the UI thread, the camera recording as MP4), when the
 # tracker is built: its own library so tests drive it without a window.
@@ -52,6 +53,7 @@ else()
 endif()
 dqm_warnings(dqmotion-studio)
 dqm_pch(dqmotion-studio <CLI/CLI.hpp> <imgui.h> ${DQM_PCH_EIGEN} ${DQM_PCH_STD})
+dqm_unity(dqmotion-studio 6)
 
 # The bash completion (apps/common/completion.hpp) and the man page, from the built binary's
 # --bash-completion and --help (help2man); installed by cmake/DqmInstall.cmake.

@@ -17,6 +17,7 @@ endforeach()
 # No source or build path is compiled in: the binary finds its data at run time (data_dir.hpp).
 dqm_warnings(dqmotion)
 dqm_pch(dqmotion <CLI/CLI.hpp> <spdlog/spdlog.h> ${DQM_PCH_EIGEN} ${DQM_PCH_STD} <iostream>)
+dqm_unity(dqmotion 6)
 # `dqmotion view`: the page template and script (data/viewer/) embedded at build time
 set(DQM_VIEWER_ASSETS ${CMAKE_CURRENT_BINARY_DIR}/viewer_assets.cpp)
 add_custom_command(OUTPUT ${DQM_VIEWER_ASSETS}

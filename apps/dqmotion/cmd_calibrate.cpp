@@ -134,7 +134,7 @@ int runCalibrate(const CalibrateArgs& a) {
 
 }  // namespace
 
-static Registrar reg(
+static Registrar reg_calibrate(
     "calibrate", "Camera intrinsics from a chessboard in a video, image folder or live camera", 5,
     [](CLI::App& app) -> Handler {
       auto a = std::make_shared<CalibrateArgs>();
@@ -186,7 +186,7 @@ static Registrar reg(
       return [a] { return runCalibrate(*a); };
     });
 #else
-static Registrar reg("calibrate",
+static Registrar reg_calibrate("calibrate",
                      "Camera intrinsics from a chessboard (not built: needs the vision library)", 5,
                      [](CLI::App& app) -> Handler {
                        app.allow_extras();

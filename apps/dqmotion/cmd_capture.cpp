@@ -455,7 +455,7 @@ int runCapture(const CaptureArgs& a) {
   return kOk;
 }
 
-static Registrar reg(
+static Registrar reg_capture(
     "capture", "Capture hand, joint or limb poses and key positions from a landmark file", 20,
     [](CLI::App& app) -> Handler {
       auto a = std::make_shared<CaptureArgs>();

@@ -239,7 +239,7 @@ int runDemo(DemoArgs a) {
   return kOk;
 }
 
-Registrar reg("demo", "Run everything on the built-in inputs (paper tables, a recording, a sample video)", 80,
+Registrar reg_demo("demo", "Run everything on the built-in inputs (paper tables, a recording, a sample video)", 80,
               [](CLI::App& app) -> Handler {
                 auto a = std::make_shared<DemoArgs>();
                 app.footer(

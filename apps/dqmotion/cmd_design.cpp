@@ -248,7 +248,7 @@ struct DesignArgs {
   bool noAlign = false, clampDegree = false, homogeneous = false;
 };
 
-Registrar reg(
+Registrar reg_design(
     "design", "Design a rational motion (screw, Bézier, B-spline, interpolation, fit) from key positions",
     30, [](CLI::App& app) -> Handler {
       auto a = std::make_shared<DesignArgs>();

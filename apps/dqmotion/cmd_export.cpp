@@ -138,7 +138,7 @@ int runExport(const ExportArgs& a) {
   return kOk;
 }
 
-Registrar reg(
+Registrar reg_export(
     "export",
     "Convert between file formats: pose CSV, paper tables, landmark JSONL, session JSON, seed "
     ".txt, OpenSim TRC; write .mot joint angles and glTF (.glb)",

@@ -77,7 +77,7 @@ int runModels(const ModelsArgs& a) {
 }
 #endif
 
-Registrar reg(
+Registrar reg_models(
     "models", "Where the tracker's model files go, which are there, and how to fetch them", 90,
     [](CLI::App& app) -> Handler {
       auto a = std::make_shared<ModelsArgs>();

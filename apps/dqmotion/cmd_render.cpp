@@ -609,7 +609,7 @@ int renderFigure(const RenderOptions& o, const CommandLog& log) {
 
 namespace {
 
-Registrar reg(
+Registrar reg_render(
     "render",
     "Render motions to PNG/SVG/MP4 figures headlessly (EGL), or plot them.\n"
     "  example: dqmotion render table_3_1_planar.csv --motion bspline:3 --motion bezier "

@@ -522,7 +522,7 @@ int runAll(RunArgs a) {
   return worst;
 }
 
-Registrar reg(
+Registrar reg_run(
     "run",
     "Video/camera/landmarks -> capture -> key positions -> every motion -> files and pictures, in "
     "one step",

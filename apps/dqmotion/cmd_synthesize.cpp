@@ -636,7 +636,7 @@ int runSynthesize(const SynthArgs& a) {
   return kOk;
 }
 
-Registrar reg(
+Registrar reg_synthesize(
     "synthesize",
     "Synthesize planar (4R, slider-crank, ...) or spherical four-bar linkages through key "
     "positions",

@@ -157,7 +157,7 @@ int trackToFile(const TrackArgs& a, const CommandLog& log) {
   return kOk;
 }
 
-static Registrar reg("track", "Track body and hand landmarks in a camera, video, image or image folder", 10,
+static Registrar reg_track("track", "Track body and hand landmarks in a camera, video, image or image folder", 10,
                      [](CLI::App& app) -> Handler {
                        auto a = std::make_shared<TrackArgs>();
                        app.add_option("input", a->input,
@@ -191,7 +191,7 @@ static Registrar reg("track", "Track body and hand landmarks in a camera, video,
                        return [a] { return trackToFile(*a, CommandLog::console()); };
                      });
 #else
-static Registrar reg("track", "Track landmarks (not built: needs the vision library)", 10, [](CLI::App& app) -> Handler {
+static Registrar reg_track("track", "Track landmarks (not built: needs the vision library)", 10, [](CLI::App& app) -> Handler {
   app.allow_extras();
   return [] {
     spdlog::error("dqmotion track: this build has no vision library (OpenCV, XNNPACK, flatbuffers)");

@@ -172,7 +172,7 @@ int runView(const ViewArgs& a) {
   return kOk;
 }
 
-Registrar reg("view", "One self-contained HTML viewer (three.js) of sessions, tracks and motions", 65,
+Registrar reg_view("view", "One self-contained HTML viewer (three.js) of sessions, tracks and motions", 65,
               [](CLI::App& app) -> Handler {
                 auto a = std::make_shared<ViewArgs>();
                 app.footer(

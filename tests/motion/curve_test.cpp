@@ -121,11 +121,12 @@ TEST(Bezier, HornerAgreesWithDeCasteljauToTheRoundingBound) {
 
 // Degrees far beyond where the binomial form overflows (C(m, m/2) > 1e308 from m = 1030): finite,
 // inside the control points' bounding box, the curve's evaluate and sample agree, and the cost is
-// linear (1e5 control points x 101 samples runs in well under a second; not timed here).
+// linear (2e4 control points x 101 samples runs in a few milliseconds; not timed here). Degree 2e4
+// is 19 times past the overflow; 1e5 took 46 s of the sanitized test run, to show nothing more.
 TEST(Bezier, HighDegreeIsFiniteBoundedAndSampledLikeEvaluate) {
   std::mt19937_64 rng(7);
   std::uniform_real_distribution<double> coord(-1.0, 1.0);
-  for (std::size_t n : {5000u, 100000u}) {
+  for (std::size_t n : {5000u, 20000u}) {
     std::vector<Vec3> cps(n);
     for (auto& c : cps) c = Vec3(coord(rng), coord(rng), coord(rng));
     const auto c = Curve<Vec3>::bezier(cps);
