@@ -1,4 +1,5 @@
 #include "controller.hpp"
+#include "script_actions.hpp"
 #include "views.hpp"
 
 #include <unistd.h>
@@ -59,44 +60,10 @@ std::optional<FrameSetting> parseFrameSetting(const std::string& s) {
 
 namespace {
 
-std::vector<std::string> words(const std::string& line) {
-  std::istringstream in(line);
-  std::vector<std::string> out;
-  for (std::string w; in >> w;) out.push_back(w);
-  return out;
-}
-
-int toInt(const std::string& s, const std::string& what) {
-  try {
-    std::size_t used = 0;
-    const int v = std::stoi(s, &used);
-    if (used != s.size()) throw std::invalid_argument("");
-    return v;
-  } catch (const std::exception&) {
-    throw std::invalid_argument(what + ": '" + s + "' is not an integer");
-  }
-}
-
-double toDouble(const std::string& s, const std::string& what) {
-  try {
-    std::size_t used = 0;
-    const double v = std::stod(s, &used);
-    if (used != s.size() || !std::isfinite(v)) throw std::invalid_argument("");
-    return v;
-  } catch (const std::exception&) {
-    throw std::invalid_argument(what + ": '" + s + "' is not a number");
-  }
-}
-
-bool onOff(const std::string& s) {
-  if (s == "on" || s == "1" || s == "true" || s == "yes") return true;
-  if (s == "off" || s == "0" || s == "false" || s == "no") return false;
-  throw std::invalid_argument("expected on or off, got '" + s + "'");
-}
-
 }  // namespace
 
 Controller::Controller() : choices_(defaultMotionChoices()) {
+  addScriptActions();
   camera.frame(render::Box3(Vec3(-320, -240, -100), Vec3(320, 240, 100)), render::View::kFront, 4.0 / 3.0); }
 Controller::~Controller() = default;
 
@@ -746,7 +713,7 @@ void Controller::recover() {
   };
   const CaptureType type = parseCaptureType(get("type"));
   const bool byGesture = get("control") == "gesture";
-  const double startT = toDouble(get("start_t"), "start_t");
+  const double startT = scriptDouble(get("start_t"), "start_t");
   const capture::Space space = rep.meta.mode == "planar" ? capture::Space::kPlanar : capture::Space::kSpatial;
   std::set<capture::Joint> joints;
   std::set<capture::Limb> limbs;
@@ -765,17 +732,17 @@ void Controller::recover() {
   }
   if (frame == capture::PoseFrame::kCamera) {
     capture::CameraIntrinsics k;
-    k.fx = toDouble(get("camera_fx"), "camera_fx");
-    k.fy = toDouble(get("camera_fy"), "camera_fy");
-    k.cx = toDouble(get("camera_cx"), "camera_cx");
-    k.cy = toDouble(get("camera_cy"), "camera_cy");
-    k.k1 = toDouble(get("camera_k1"), "camera_k1");
-    k.k2 = toDouble(get("camera_k2"), "camera_k2");
-    k.p1 = toDouble(get("camera_p1"), "camera_p1");
-    k.p2 = toDouble(get("camera_p2"), "camera_p2");
-    k.k3 = toDouble(get("camera_k3"), "camera_k3");
-    k.width = toInt(get("camera_width"), "camera_width");
-    k.height = toInt(get("camera_height"), "camera_height");
+    k.fx = scriptDouble(get("camera_fx"), "camera_fx");
+    k.fy = scriptDouble(get("camera_fy"), "camera_fy");
+    k.cx = scriptDouble(get("camera_cx"), "camera_cx");
+    k.cy = scriptDouble(get("camera_cy"), "camera_cy");
+    k.k1 = scriptDouble(get("camera_k1"), "camera_k1");
+    k.k2 = scriptDouble(get("camera_k2"), "camera_k2");
+    k.p1 = scriptDouble(get("camera_p1"), "camera_p1");
+    k.p2 = scriptDouble(get("camera_p2"), "camera_p2");
+    k.k3 = scriptDouble(get("camera_k3"), "camera_k3");
+    k.width = scriptInt(get("camera_width"), "camera_width");
+    k.height = scriptInt(get("camera_height"), "camera_height");
     k.source = get("camera_source");
     if (const auto why = capture::intrinsicsProblem(k))
       throw io::ParseError(pending_->path.string(), 0, "camera", *why);
@@ -1361,179 +1328,10 @@ const char* Controller::scriptHelp() {
   screenshot OUT.png | quit    (application only))";
 }
 
-void Controller::runAction(const std::string& rawLine) {
-  std::string line = rawLine;
-  if (const auto hash = line.find('#'); hash != std::string::npos) line = line.substr(0, hash);
-  const auto w = words(line);
+void Controller::runAction(const std::string& line) {
+  const ScriptWords w = scriptWords(line);
   if (w.empty()) return;
-  const std::string& a = w[0];
-  auto need = [&](std::size_t n) {
-    if (w.size() < n + 1)
-      throw std::invalid_argument("'" + a + "' needs " + std::to_string(n) + " argument(s)");
-  };
-  auto captureType = [](const std::string& s) {
-    if (s == "continuous") return CaptureType::kContinuous;
-    if (s == "key-position" || s == "key") return CaptureType::kKeyPosition;
-    if (s == "limb" || s == "limbs") return CaptureType::kLimb;
-    if (s == "joint" || s == "joints") return CaptureType::kJoint;
-    throw std::invalid_argument("unknown type of capture '" + s + "'");
-  };
-  auto spaceOf = [](const std::string& s) {
-    if (s == "planar") return capture::Space::kPlanar;
-    if (s == "spatial") return capture::Space::kSpatial;
-    throw std::invalid_argument("expected planar or spatial, got '" + s + "'");
-  };
-  auto viewOf = [](const std::string& s) {
-    const auto v = render::parseView(s);
-    if (!v) throw std::invalid_argument("unknown view '" + s + "'");
-    return *v;
-  };
-  if (a == "load-landmarks") { need(1); loadLandmarks(w[1]); }
-  else if (a == "import") { need(1); importFile(w[1]); }
-  else if (a == "capture" || a == "mode") {
-    need(1);
-    setCaptureType(captureType(w[1]));
-    if (w.size() > 2) setSpace(spaceOf(w[2]));
-  }
-  else if (a == "space") { need(1); setSpace(spaceOf(w[1])); }
-  else if (a == "select-joint") {
-    need(1);
-    const auto j = capture::parseJoint(w[1]);
-    if (!j) throw std::invalid_argument("unknown joint '" + w[1] + "'");
-    toggleJoint(*j);
-  }
-  else if (a == "select-limb") {
-    need(1);
-    const auto l = capture::parseLimb(w[1]);
-    if (!l) throw std::invalid_argument("unknown limb '" + w[1] + "'");
-    toggleLimb(*l);
-  }
-  else if (a == "click") { need(2); clickFigure(toDouble(w[1], "click"), toDouble(w[2], "click")); }
-  else if (a == "frame") {
-    need(1);
-    const auto f = parseFrameSetting(w[1]);
-    if (!f) throw std::invalid_argument("frame: expected auto, camera or pixels, got '" + w[1] + "'");
-    setFrameSetting(*f);
-  }
-  else if (a == "fov") { need(1); setFov(toDouble(w[1], "fov")); }
-  else if (a == "calibration") {
-    need(1);
-    if (w[1] == "none") clearCalibration();
-    else loadCalibration(w[1]);
-  }
-  else if (a == "smooth") { need(1); setSmoothing(onOff(w[1])); }
-  else if (a == "record") startRecording(w.size() > 1 && w[1] == "gesture");
-  else if (a == "stop") stopRecording();
-  else if (a == "record-all") recordAll();
-  else if (a == "frames") {
-    need(1);
-    const int n = toInt(w[1], "frames");
-    if (n < 0) throw std::invalid_argument("frames: N must be >= 0");
-    if (!shellAction || !shellAction("frames", w[1])) advance(static_cast<std::size_t>(n));
-  }
-  // Playback: the shell's live source (camera / video) when one is open, else the landmark source.
-  else if ((a == "play" || a == "pause" || a == "step" || a == "loop") && shellAction &&
-           shellAction(a, w.size() > 1 ? w[1] : "")) {}
-  else if (a == "play") { play_.setPlaying(w.size() < 2 || onOff(w[1])); }
-  else if (a == "pause") play_.setPlaying(false);
-  else if (a == "step") {
-    play_.setPlaying(false);
-    advance(w.size() > 1 ? static_cast<std::size_t>(std::max(0, toInt(w[1], "step"))) : 1);
-  }
-  else if (a == "loop") { need(1); play_.setLoop(onOff(w[1])); }
-  else if (a == "recover") recover();
-  else if (a == "discard-recovery") discardRecovery();
-  else if (a == "rewind") rewind();
-  else if (a == "track") { need(1); setActiveTrack(static_cast<std::size_t>(std::max(0, toInt(w[1], "track")))); }
-  else if (a == "slider") { need(1); setSelectedPose(toInt(w[1], "slider")); }
-  else if (a == "select") selectPose();
-  else if (a == "delete") deletePose();
-  else if (a == "select-positions") selectPositions();
-  else if (a == "undo") undo();
-  else if (a == "reset-keys") resetKeyPositions();
-  else if (a == "reset-continuous") resetContinuous();
-  else if (a == "reset-view") resetView(w.size() > 1 ? viewOf(w[1]) : render::View::kFront);
-  else if (a == "motion" || a == "motion-off") {
-    need(1);
-    const auto t = parseMotionType(w[1]);
-    if (!t) throw std::invalid_argument("unknown motion '" + w[1] + "'");
-    auto& c = motionChoice(*t);
-    if (a == "motion" && w.size() > 2) {  // checked before anything changes: a refusal changes nothing
-      const int degree = toInt(w[2], "motion degree");
-      if (degree < 1) throw std::invalid_argument("motion degree must be 1 or more, got " + w[2]);
-      // the active track's key positions must carry it (the fit's degree is checked against its
-      // control poses when designed)
-      const std::size_t keys = keyCount();
-      if ((*t == MotionType::kBSplineApprox || *t == MotionType::kBSplineInterp) && keys > 0 &&
-          static_cast<std::size_t>(degree) + 1 > keys)
-        throw std::invalid_argument("motion " + w[1] + " " + w[2] + ": " + degreeRefusal(degree, keys));
-      c.spec.degree = degree;
-    }
-    c.enabled = a == "motion";
-    if (a == "motion" && w.size() > 3) {
-      if (*t == MotionType::kFit) {
-        const int controls = toInt(w[3], "fit controls");
-        if (controls < 0) throw std::invalid_argument("fit controls must be 0 (by tolerance) or more, got " + w[3]);
-        c.spec.fit_controls = static_cast<std::size_t>(controls);
-      } else {
-        c.spec.param = motion::parseParametrization(w[3]);
-      }
-    }
-  }
-  else if (a == "show") {
-    need(2);
-    const bool on = onOff(w[2]);
-    const std::string& what = w[1];
-    if (what == "continuous") view.continuous = on;
-    else if (what == "keys" || what == "key-positions") view.keyPositions = on;
-    else if (what == "trajectory") view.trajectory = on;
-    else if (what == "frames") view.frames = on;
-    else if (what == "object") view.object = on;
-    else if (what == "white") view.white = on;
-    else if (what == "selection-ui") view.selectionUi = on;
-    else throw std::invalid_argument("show: unknown property '" + what + "'");
-  }
-  else if (a == "samples") {
-    need(1);
-    const int n = toInt(w[1], "samples");
-    if (n < kMinSamples || n > kMaxSamples)
-      throw std::invalid_argument("samples: " + std::to_string(kMinSamples) + " ... " + std::to_string(kMaxSamples) +
-                                  " samples per motion, got " + w[1]);
-    samplesPerMotion = n;
-  }
-  else if (a == "density") { need(1); view.density = std::clamp(toInt(w[1], "density"), 1, 100); }
-  else if (a == "object-size") { need(1); view.objectSize = std::clamp(toInt(w[1], "object-size"), 1, 100); }
-  else if (a == "view") { need(1); resetView(viewOf(w[1])); }
-  else if (a == "orbit") { need(2); camera.orbit(toDouble(w[1], "orbit"), toDouble(w[2], "orbit"), 480); }
-  else if (a == "pan") { need(2); camera.pan(toDouble(w[1], "pan"), toDouble(w[2], "pan"), 480); }
-  else if (a == "zoom") { need(1); camera.zoom(toDouble(w[1], "zoom")); }
-  else if (a == "export-keys") { need(1); message_ = wroteFiles(exportKeyPositions(w[1])) + exportNote(); }
-  else if (a == "export-captured") { need(1); message_ = wroteFiles(exportCaptured(w[1])) + exportNote(); }
-  else if (a == "export-body") {
-    need(1);
-    std::vector<std::string> angles;
-    if (w.size() > 2) {
-      std::string item;
-      for (char ch : w[2] + ",")
-        if (ch != ',') item += ch;
-        else if (!item.empty()) angles.push_back(std::exchange(item, std::string()));
-    }
-    exportBody(w[1], angles);  // sets the message (files, frame, notes)
-  }
-  else if (a == "export-scene") { need(1); message_ = wroteFiles(exportScene(w[1])) + exportNote(); }
-  else if (a == "export-motion") {
-    need(2);
-    const auto t = parseMotionType(w[1]);
-    if (!t) throw std::invalid_argument("unknown motion '" + w[1] + "'");
-    message_ = wroteFiles(exportMotion(*t, w[2])) + exportNote();
-  }
-  else if (a == "export-video") { need(1); exportViewVideo(w[1]); message_ = "wrote " + w[1]; }
-  else if (a == "save-session") { need(1); saveSession(w[1]); message_ = "session saved to " + w[1] + exportNote(); }
-  else if (a == "open-session") { need(1); openSession(w[1]); }
-  else if (runMechanismAction(w)) {}
-  else if (runSegmentAction(w)) {}
-  else if (shellAction && shellAction(a, w.size() > 1 ? w[1] : "")) {}
-  else throw std::invalid_argument("unknown action '" + a + "' (see --help)");
+  if (!actions_.run(w)) throw std::invalid_argument("unknown action '" + w[0] + "' (see --help)");
 }
 
 std::string Controller::statusLine() const {

@@ -31,6 +31,7 @@
 #include "mechanism.hpp"
 #include "motion_cache.hpp"
 #include "playback.hpp"
+#include "script_actions.hpp"
 #include "views.hpp"
 
 namespace dqm::io {
@@ -333,6 +334,10 @@ class Controller {
   /// One action of the script language (see scriptHelp()); throws std::invalid_argument for an
   /// unknown action or bad arguments, io::ParseError for bad files.
   void runAction(const std::string& line);
+  /// The language's one table of actions: the controller's (controller_script.cpp), to which the
+  /// shell adds its own (screenshot, wait, quit, the live source's) and in front of whose
+  /// playback it puts its live source's.
+  ScriptActions& scriptActions() { return actions_; }
   static const char* scriptHelp();
 
   // ---- status --------------------------------------------------------------------------------
@@ -341,8 +346,6 @@ class Controller {
   void setMessage(std::string m) { message_ = std::move(m); }
   /// Measured fps of the camera / tracker (set by the shell).
   double cameraFps = 0, trackerFps = 0;
-  /// Called for actions the shell handles (screenshot, quit, ...): name, argument.
-  std::function<bool(const std::string&, const std::string&)> shellAction;
   /// Renders one picture of the 3D view for the video export (set by the shell: its window's own
   /// GL context and an offscreen framebuffer, since a second, headless EGL context cannot be made
   /// current beside a GLX window). Unset (tests without a window): a headless OffscreenRenderer.
@@ -356,6 +359,8 @@ class Controller {
   void pickMechanism(std::size_t i);
 
  private:
+  void addScriptActions();
+  ScriptActions actions_;
   bool runMechanismAction(const std::vector<std::string>& words);
   void addMechanismToScene(render::Scene& s) const;
   std::optional<io::SessionMechanism> mechanismForSession(const io::Session& s) const;

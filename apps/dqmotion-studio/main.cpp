@@ -68,8 +68,9 @@ Mouse in the 3D view: left drag orbit, right drag pan, wheel zoom.
 )";
 
 /// The script of --script (and --screenshot's run), one line per UI frame through the controller
-/// (Controller::runAction); the controller hands it the shell's actions: the waits, the prints,
-/// screenshots, the live input's actions and quit. It also plays the landmark source in real time.
+/// (Controller::runAction), whose one table of actions it adds the shell's to: the waits, the
+/// prints, screenshots, the live input's actions and quit. It also plays the landmark source in
+/// real time.
 class ScriptRunner {
  public:
   ScriptRunner(App& app, std::vector<std::string> lines) : app_(app), lines_(std::move(lines)) {}
@@ -77,48 +78,46 @@ class ScriptRunner {
   /// Seconds since the runner was made.
   double now() const { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0_).count(); }
 
-  /// A shell action of the script language: true when it is one (Controller::shellAction).
-  bool shellAction(const std::string& name, const std::string& arg) {
-    if (name == "wait") {
-      waitUntil_ = now() + seconds(arg);
+  /// The shell's actions, added to the controller's table (script_actions.hpp): the waits, the
+  /// prints, screenshots, UI frames, quit and (a build with the tracker) the live input's, which
+  /// takes playback over while its source is open.
+  void addActions(ScriptActions& A) {
+    using W = ScriptWords;
+    auto arg = [](const W& w) { return w.size() > 1 ? w[1] : std::string(); };
+    A.add("wait", [this, arg](const W& w) {
+      waitUntil_ = now() + seconds(arg(w));
       app_.lastAdvance = now();
-      return true;
-    }
-    if (name == "print-status") return print("status: " + app_.c.statusLine());
-    if (name == "print-quality") {
+    });
+    A.add("print-status", [this](const W&) { print("status: " + app_.c.statusLine()); });
+    A.add("print-quality", [this](const W&) {
       if (app_.c.qualityReport().empty()) std::printf("quality: no recording yet\n");
       for (const auto& l : app_.c.qualityReport()) std::printf("quality: %s\n", l.c_str());
       std::fflush(stdout);
-      return true;
-    }
-    if (name == "print-segments") {
+    });
+    A.add("print-segments", [this](const W&) {
       if (app_.c.segments().empty()) std::printf("segments: no recording yet\n");
       for (const auto& l : app_.c.segmentLines()) std::printf("segments: %s\n", l.c_str());
       std::fflush(stdout);
-      return true;
-    }
-    if (name == "list-cameras") {
+    });
+    A.add("list-cameras", [](const W&) {
       const auto cams = listCameras();
       if (cams.empty()) std::printf("%s\n", kNoCamera);
       for (const auto& cam : cams) std::printf("%s\n", cam.label().c_str());
       std::fflush(stdout);
-      return true;
-    }
-    if (name == "frames") {
-      uiFramesLeft_ = std::max(0, std::stoi(arg));
-      return true;
-    }
-    if (name == "screenshot") {
+    });
+    // N UI frames, one landmark frame each (deterministic), instead of N frames at once
+    A.add("frames", [this](const W& w) {
+      needArguments(w, 1);
+      const int n = scriptInt(w[1], "frames");
+      if (n < 0) throw std::invalid_argument("frames: N must be >= 0");
+      uiFramesLeft_ = n;
+    });
+    A.add("screenshot", [this, arg](const W& w) {
       app_.frame();  // draw the current state, then read it back
-      render::writePng(app_.screenshot(), arg);
-      return true;
-    }
-    if (app_.live->built() && liveAction(name, arg)) return true;
-    if (name == "quit") {
-      quit = true;
-      return true;
-    }
-    return false;
+      render::writePng(app_.screenshot(), arg(w));
+    });
+    A.add("quit", [this](const W&) { quit = true; });
+    if (app_.live->built()) addLiveActions(A);
   }
 
   /// One UI frame of a scripted run: a landmark frame, a wait, or the next line; quit after the
@@ -195,52 +194,51 @@ class ScriptRunner {
   }
 
   /// The live input's actions (a build with the tracker).
-  bool liveAction(const std::string& name, const std::string& arg) {
+  void addLiveActions(ScriptActions& A) {
+    using W = ScriptWords;
     LiveInput& live = *app_.live;
-    if (name == "open-media" || name == "open-media-paused" || name == "open-camera") {
-      if (arg.empty()) throw std::invalid_argument(name + " needs an input");
-      live.openMedia(app_.c, arg, name == "open-media-paused");  // paused: no frame until 'step' or 'play'
-      return true;
-    }
-    if (name == "close-media") {
-      live.close();
-      return true;
-    }
-    if (name == "reconnect") {
-      live.reconnect(app_.c);
-      return true;
-    }
-    if (name == "wait-frames") {
-      const long n = std::stol(arg.empty() ? "1" : arg);
+    auto arg = [](const W& w) { return w.size() > 1 ? w[1] : std::string(); };
+    for (const char* name : {"open-media", "open-media-paused", "open-camera"})
+      A.add(name, [this, &live, arg](const W& w) {
+        if (arg(w).empty()) throw std::invalid_argument(w[0] + " needs an input");
+        live.openMedia(app_.c, arg(w), w[0] == "open-media-paused");  // paused: no frame until 'step' or 'play'
+      });
+    A.add("close-media", [&live](const W&) { live.close(); });
+    A.add("reconnect", [this, &live](const W&) { live.reconnect(app_.c); });
+    A.add("wait-frames", [this, &live, arg](const W& w) {
+      const long n = std::stol(arg(w).empty() ? "1" : arg(w));
       waitFrames_ = live.framesTaken() + std::max(0L, n);
       waitDeadline_ = now() + 120;
-      return true;
-    }
-    if (name == "wait-end") {
+    });
+    A.add("wait-end", [this](const W&) {
       waitEnd_ = true;
       waitDeadline_ = now() + 300;
-      return true;
-    }
-    if (name == "export-camera-video") {
-      if (arg.empty()) throw std::invalid_argument("export-camera-video needs OUT.mp4");
-      live.saveRecording(app_.c, arg);
-      return true;
-    }
-    if (live.open(app_.c) && (name == "play" || name == "pause" || name == "step" || name == "loop")) {
-      if (name == "play") live.setPaused(!(arg.empty() || arg == "on" || arg == "1"));
-      else if (name == "pause") live.setPaused(true);
-      else if (name == "step") {
-        const long n = arg.empty() ? 1 : std::stol(arg);
-        for (long k = 0; k < n; ++k) live.step();
-        waitFrames_ = live.framesTaken() + std::max(0L, n);  // the script goes on once they arrived
-        waitDeadline_ = now() + 60;
-      } else {
-        if (arg != "on" && arg != "off") throw std::invalid_argument("loop on|off");
-        live.setLoop(arg == "on");
-      }
-      return true;
-    }
-    return false;
+    });
+    A.add("export-camera-video", [this, &live, arg](const W& w) {
+      if (arg(w).empty()) throw std::invalid_argument("export-camera-video needs OUT.mp4");
+      live.saveRecording(app_.c, arg(w));
+    });
+    // Playback: the live source while one is open, else the landmark source (the controller's).
+    A.insert("play", [this, &live, arg](const W& w, const ScriptActions::Action& before) {
+      if (!live.open(app_.c)) return before(w);
+      live.setPaused(!(arg(w).empty() || arg(w) == "on" || arg(w) == "1"));
+    });
+    A.insert("pause", [this, &live](const W& w, const ScriptActions::Action& before) {
+      if (!live.open(app_.c)) return before(w);
+      live.setPaused(true);
+    });
+    A.insert("step", [this, &live, arg](const W& w, const ScriptActions::Action& before) {
+      if (!live.open(app_.c)) return before(w);
+      const long n = arg(w).empty() ? 1 : std::stol(arg(w));
+      for (long k = 0; k < n; ++k) live.step();
+      waitFrames_ = live.framesTaken() + std::max(0L, n);  // the script goes on once they arrived
+      waitDeadline_ = now() + 60;
+    });
+    A.insert("loop", [this, &live, arg](const W& w, const ScriptActions::Action& before) {
+      if (!live.open(app_.c)) return before(w);
+      if (arg(w) != "on" && arg(w) != "off") throw std::invalid_argument("loop on|off");
+      live.setLoop(arg(w) == "on");
+    });
   }
 
   App& app_;
@@ -344,9 +342,7 @@ int main(int argc, char** argv) {
   ScriptRunner script(app, std::move(lines));
   script.rc = startUp(app, o);
   script.quit = script.rc != 0;
-  app.c.shellAction = [&script](const std::string& name, const std::string& arg) {
-    return script.shellAction(name, arg);
-  };
+  script.addActions(app.c.scriptActions());
   int frameCount = 0;
   std::string lastMessage;
   while (!script.quit && !glfwWindowShouldClose(app.window)) {

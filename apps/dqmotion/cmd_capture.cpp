@@ -42,6 +42,7 @@
 #include "dqm/capture/identity.hpp"
 #include "dqm/geometry/geometry.hpp"
 #include "dqm/io/atomic_file.hpp"
+#include "dqm/io/convert.hpp"
 #include "dqm/io/landmarks_jsonl.hpp"
 #include "dqm/io/number_format.hpp"
 
@@ -68,99 +69,61 @@ struct CaptureArgs {
 
 std::string fmt(double v) { return io::formatDouble(v); }
 
-constexpr double kRadToDeg = 180.0 / M_PI;
-
-std::vector<std::string> columnNames(const std::string& set) {
-  if (set == "dq") return {"q1", "q2", "q3", "q4", "q0_1", "q0_2", "q0_3", "q0_4"};
-  if (set == "quat") return {"qx", "qy", "qz", "qw", "x", "y", "z"};
-  if (set == "euler") return {"rx", "ry", "rz", "x", "y", "z"};
-  if (set == "matrix")
-    return {"m00", "m01", "m02", "m03", "m10", "m11", "m12", "m13", "m20", "m21", "m22", "m23"};
-  throw std::invalid_argument("--columns must be dq, quat, euler or matrix, not '" + set + "'");
-}
-
-std::vector<double> columnValues(const std::string& set, const DualQuaternion& q) {
-  if (set == "dq") {
-    const auto a = q.array();
-    return {a.begin(), a.end()};
-  }
-  const RigidTransform T = rigidFromDualQuat(q);
-  if (set == "quat") {
-    const Quaternion r = q.real.normalized();
-    return {r.x, r.y, r.z, r.w, T.d.x(), T.d.y(), T.d.z()};
-  }
-  if (set == "euler") {
-    const Vec3 e = eulerXYZFromMatrix(T.R) * kRadToDeg;
-    return {e.x(), e.y(), e.z(), T.d.x(), T.d.y(), T.d.z()};
-  }
-  std::vector<double> m;
-  for (int r = 0; r < 3; ++r) {
-    for (int c = 0; c < 3; ++c) m.push_back(T.R(r, c));
-    m.push_back(T.d[r]);
-  }
-  return m;
-}
-
 double estimateFps(const capture::Capture& c) {
   if (c.frames < 2 || c.t_stop <= c.t_start) return 0;
   return static_cast<double>(c.frames - 1) / (c.t_stop - c.t_start);
 }
 
-/// The comment header of a capture CSV. `part` names the track ("right wrist") and `slug` its
-/// body-part slug ("right-wrist"; empty for a points table of several parts). The keys `kind`,
-/// `body part`, `part`, `part kind` and `mode` are those io/pose_csv.cpp reads (issue 13 item 7:
-/// key positions read back as key positions, one name per part).
-void header(std::ostream& o, const std::string& what, bool keys, const capture::Capture& c,
-            const std::string& part, const std::string& slug, const CaptureArgs& a) {
-  o << "# dqmotion capture\n";
-  o << "# what: " << what << "\n";
-  o << "# kind: " << (keys ? "key positions" : "captured") << "\n";
-  o << "# capture mode: " << capture::describe(c.mode) << "\n";
-  o << "# mode: " << capture::toString(c.mode.space) << "\n";
-  o << "# body part: " << part << "\n";
-  if (!slug.empty()) o << "# part: " << slug << "\n";
-  if (!c.tracks.empty())
-    o << "# part kind: "
-      << (c.tracks.front().part.kind == capture::PartKind::kHand    ? "hand"
-          : c.tracks.front().part.kind == capture::PartKind::kJoint ? "joint"
-                                                                    : "limb")
-      << "\n";
+/// The header of a capture CSV, as the `# key: value` lines io's writers put first. `part` names
+/// the track ("right wrist") and `slug` its body-part slug ("right-wrist"; empty for a points
+/// table of several parts). The keys `kind`, `body part`, `part`, `part kind` and `mode` are those
+/// io/pose_csv.cpp reads (issue 13 item 7: key positions read back as key positions, one name per
+/// part); io adds `columns` (and for euler files its `rotation order`) to a pose CSV.
+io::PoseMetadata header(const std::string& what, bool keys, const capture::Capture& c, const std::string& part,
+                        const std::string& slug, const CaptureArgs& a) {
+  io::PoseMetadata md;
+  auto add = [&](std::string key, std::string value) { md.entries.emplace_back(std::move(key), std::move(value)); };
+  md.comments.emplace_back("dqmotion capture");
+  add("what", what);
+  add("kind", keys ? "key positions" : "captured");
+  add("capture mode", capture::describe(c.mode));
+  add("mode", std::string(capture::toString(c.mode.space)));
+  add("body part", part);
+  if (!slug.empty()) add("part", slug);
+  if (!c.tracks.empty()) add("part kind", std::string(capture::toString(c.tracks.front().part.kind)));
   if (c.frame == capture::PoseFrame::kCamera)
-    o << "# frame: C (metres, origin at the camera's optical centre, x right, y up, z toward the "
-         "viewer: the subject has z < 0; docs/camera_frame.md)\n";
+    add("frame", "C (metres, origin at the camera's optical centre, x right, y up, z toward the viewer: the subject "
+                 "has z < 0; docs/camera_frame.md)");
   else
-    o << "# frame: W (pixels of the source image, origin at the image centre, x right, y up, z toward the camera)\n";
-  o << "# image size: " << c.width << "x" << c.height << "\n";
-  if (c.camera) o << "# camera: " << capture::describe(*c.camera) << "\n";
-  o << "# units: " << capture::unitOf(c.frame) << (a.columns == "euler" ? ", degrees" : "") << "\n";
-  // The exact line io/pose_csv.hpp writes and checks for euler files (kEulerOrder).
-  if (a.columns == "euler")
-    o << "# rotation order: R = Rz*Ry*Rx (rx, ry, rz in degrees about the fixed x, y, z axes)\n";
-  o << "# source: " << a.input << "\n";
+    add("frame", "W (pixels of the source image, origin at the image centre, x right, y up, z toward the camera)");
+  add("image size", std::to_string(c.width) + "x" + std::to_string(c.height));
+  if (c.camera) add("camera", capture::describe(*c.camera));
+  add("units", std::string(capture::unitOf(c.frame)) + (a.columns == "euler" ? ", degrees" : ""));
+  add("source", a.input);
   // One person, never two (capture/identity.hpp): where the tracker switched people, and which
   // segment this file holds.
-  for (const auto& l : a.quality) o << "# quality: " << l << "\n";
-  o << "# identity splits: " << a.splits.size();
-  for (const auto& sp : a.splits) o << "; frame " << sp.frame << " t " << fmt(sp.t) << " s (" << sp.why << ")";
-  o << "\n# segment: " << a.segmentLine << "\n";
-  o << "# fps: " << io::formatDouble(estimateFps(c)) << " (from the timestamps)\n";
+  for (const auto& l : a.quality) add("quality", l);
+  std::string splits = std::to_string(a.splits.size());
+  for (const auto& sp : a.splits) splits += "; frame " + std::to_string(sp.frame) + " t " + fmt(sp.t) + " s (" + sp.why + ")";
+  add("identity splits", splits);
+  add("segment", a.segmentLine);
+  add("fps", io::formatDouble(estimateFps(c)) + " (from the timestamps)");
   if (a.smooth == "off") {
-    o << "# smoothing: off\n";
+    add("smoothing", "off");
   } else {
     const capture::PoseFilterOptions f = a.filter;
-    o << "# smoothing: One Euro filter, " << a.smooth << " (mincutoff " << fmt(f.mincutoff)
-      << " Hz, beta " << fmt(f.beta) << " Hz per " << capture::unitOf(c.frame) << "/s, dcutoff "
-      << fmt(f.dcutoff) << " Hz)\n";
+    add("smoothing", "One Euro filter, " + a.smooth + " (mincutoff " + fmt(f.mincutoff) + " Hz, beta " + fmt(f.beta) +
+                         " Hz per " + std::string(capture::unitOf(c.frame)) + "/s, dcutoff " + fmt(f.dcutoff) + " Hz)");
   }
   if (a.key_positions) {
     const capture::KeyPositionOptions& k = a.keys;
     const std::string u(capture::unitOf(c.frame));
-    o << "# key positions: enter within angle " << fmt(k.angle) << " deg, distance " << fmt(k.distance)
-      << " " << u << ", pose distance " << fmt(k.threshold) << " (R " << fmt(k.radius) << " " << u << "), joints "
-      << fmt(k.point_threshold) << " " << u << " (0 = not used) of the pause's running mean over a "
-      << fmt(k.window) << " s window; leave at " << fmt(k.hysteresis) << "x; hold " << fmt(k.hold)
-      << " s\n";
+    add("key positions", "enter within angle " + fmt(k.angle) + " deg, distance " + fmt(k.distance) + " " + u +
+                             ", pose distance " + fmt(k.threshold) + " (R " + fmt(k.radius) + " " + u + "), joints " +
+                             fmt(k.point_threshold) + " " + u + " (0 = not used) of the pause's running mean over a " +
+                             fmt(k.window) + " s window; leave at " + fmt(k.hysteresis) + "x; hold " + fmt(k.hold) + " s");
   }
+  return md;
 }
 
 struct Row {
@@ -206,28 +169,30 @@ std::filesystem::path partPath(const std::filesystem::path& out, const capture::
          (out.stem().string() + "-" + capture::slug(tr.part) + out.extension().string());
 }
 
+// Through io's writers (pose_csv.hpp, convert.hpp): the same column sets, number format and checks
+// as every other pose CSV and points table dqmotion writes.
 std::vector<std::filesystem::path> writePoseCsv(io::AtomicFileSet& files, const std::filesystem::path& out,
                                                 const capture::Capture& c, bool keys,
                                                 const CaptureArgs& a) {
-  const auto names = columnNames(a.columns);
+  const io::PoseColumns columns = io::parsePoseColumns(a.columns);
   std::vector<std::filesystem::path> written;
   for (const auto& tr : c.tracks) {
     const auto path = partPath(out, tr, c.tracks.size());
-    std::ostream& o = openOut(files, path);
-    header(o, keys ? "key positions" : "captured poses", keys, c, capture::name(tr.part),
-           capture::slug(tr.part), a);
-    o << "t,frame";
-    for (const auto& n : names) o << "," << n;
-    o << ",status\n";
+    io::PoseTable table;
+    table.metadata = header(keys ? "key positions" : "captured poses", keys, c, capture::name(tr.part),
+                            capture::slug(tr.part), a);
+    table.lead = io::LeadColumns::kCapture;
+    table.hasStatus = true;
     for (const Row& r : rowsOf(tr, keys)) {
-      o << io::formatDouble(r.t) << "," << r.frame;
-      if (r.pose) {
-        for (double v : columnValues(a.columns, *r.pose)) o << "," << io::formatDouble(v);
-      } else {
-        for (std::size_t k = 0; k < names.size(); ++k) o << ",";
-      }
-      o << "," << r.status << "\n";
+      io::PoseRow row;
+      row.t = r.t;
+      row.frame = r.frame;
+      row.pose = r.pose;
+      row.status = std::string(r.status);
+      table.rows.push_back(std::move(row));
     }
+    std::ostream& o = openOut(files, path);
+    o << io::formatPoseCsv(table, columns);
     if (!o) throw std::runtime_error("write failed: '" + path.string() + "'");
     written.push_back(path);
   }
@@ -236,29 +201,22 @@ std::vector<std::filesystem::path> writePoseCsv(io::AtomicFileSet& files, const 
 
 std::filesystem::path writePointsCsv(io::AtomicFileSet& files, const std::filesystem::path& out,
                                      const capture::Capture& c, bool keys, const CaptureArgs& a) {
-  std::ostream& o = openOut(files, out);
   std::string parts;
   for (const auto& tr : c.tracks) parts += (parts.empty() ? "" : ", ") + capture::slug(tr.part);
-  header(o, keys ? "joint key positions (points)" : "joint trajectories (points)", keys, c, parts, "", a);
-  o << "t,frame,part,x,y,z,status\n";
   // One row per (frame, joint), frames in time order, joints in the selection's order.
-  std::map<std::pair<double, std::int64_t>, std::vector<std::string>> byFrame;
-  for (const auto& tr : c.tracks) {
-    for (const Row& r : rowsOf(tr, keys)) {
-      std::string line = io::formatDouble(r.t) + "," + std::to_string(r.frame) + "," +
-                         capture::slug(tr.part) + ",";
-      if (r.pose) {
-        const Vec3 d = translation(*r.pose);
-        line += io::formatDouble(d.x()) + "," + io::formatDouble(d.y()) + "," + io::formatDouble(d.z());
-      } else {
-        line += ",,";
-      }
-      line += "," + std::string(r.status);
-      byFrame[{r.t, r.frame}].push_back(std::move(line));
-    }
-  }
-  for (const auto& [key, lines] : byFrame)
-    for (const auto& l : lines) o << l << "\n";
+  std::map<std::pair<double, std::int64_t>, std::vector<io::PointRow>> byFrame;
+  for (const auto& tr : c.tracks)
+    for (const Row& r : rowsOf(tr, keys))
+      byFrame[{r.t, r.frame}].push_back(
+          {r.t, r.frame, capture::slug(tr.part), r.pose ? std::optional<Vec3>(translation(*r.pose)) : std::nullopt,
+           std::string(r.status)});
+  std::vector<io::PointRow> rows;
+  for (auto& [key, list] : byFrame)
+    for (auto& row : list) rows.push_back(std::move(row));
+  std::ostream& o = openOut(files, out);
+  o << io::formatPointsCsv(header(keys ? "joint key positions (points)" : "joint trajectories (points)", keys, c, parts,
+                                  "", a),
+                           rows);
   if (!o) throw std::runtime_error("write failed: '" + out.string() + "'");
   return out;
 }
@@ -307,7 +265,11 @@ int runCapture(const CaptureArgs& a) {
   }
   CaptureArgs args = a;
   if (args.columns.empty()) args.columns = kind == CaptureKind::kJoints ? "quat" : "dq";
-  columnNames(args.columns);  // validate before the work
+  try {
+    io::parsePoseColumns(args.columns);  // validate before the work
+  } catch (const std::invalid_argument&) {
+    throw std::invalid_argument("--columns must be dq, quat, euler or matrix, not '" + args.columns + "'");
+  }
   const auto segmentChoice = SegmentChoice::parse(a.segment);
   if (!segmentChoice) throw std::invalid_argument("--segment " + a.segment + ": longest, first, all or a number >= 1");
 

@@ -166,6 +166,33 @@ TrackSet tracksFromPaperTable(const PaperTable& table, int width, int height) {
   return set;
 }
 
+std::string formatPointsCsv(const PoseMetadata& metadata, const std::vector<PointRow>& rows) {
+  auto text = [](const std::string& s, const char* what) -> const std::string& {
+    if (s.find_first_of(",\"\r\n") != std::string::npos)
+      throw std::invalid_argument(std::string("points CSV: ") + what + " '" + s + "' holds a comma, quote or line break");
+    return s;
+  };
+  auto number = [](double v) {
+    if (!std::isfinite(v)) throw std::invalid_argument("points CSV: cannot write a non-finite number");
+    return formatDouble(v);
+  };
+  auto line = [](const std::string& l) -> const std::string& {
+    if (l.find_first_of("\r\n") != std::string::npos)
+      throw std::invalid_argument("points CSV: a header line holds a line break");
+    return l;
+  };
+  std::string s;
+  for (const auto& c : metadata.comments) s += "# " + line(c) + "\n";
+  for (const auto& [k, v] : metadata.entries) s += "# " + line(k) + ": " + line(v) + "\n";
+  s += std::string(kPointsCsvHeader) + "\n";
+  for (const PointRow& r : rows) {
+    s += number(r.t) + "," + std::to_string(r.frame) + "," + text(r.part, "part") + ",";
+    s += r.point ? number(r.point->x()) + "," + number(r.point->y()) + "," + number(r.point->z()) : ",,";
+    s += "," + text(r.status, "status") + "\n";
+  }
+  return s;
+}
+
 TrackSet tracksFromPointsCsv(std::string_view text, const std::string& name) {
   TrackSet set;
   set.source = name;

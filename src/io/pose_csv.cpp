@@ -69,7 +69,7 @@ struct Header {
   std::vector<std::string> names;
   PoseColumns set = PoseColumns::kDualQuat;
   std::vector<std::size_t> poseIdx;  // field index of each pose column
-  std::optional<std::size_t> t, frame, u, label, part;
+  std::optional<std::size_t> t, frame, u, label, part, status;
 };
 
 Header parseHeader(std::string_view line, const std::string& file, std::size_t lineNo) {
@@ -116,6 +116,7 @@ Header parseHeader(std::string_view line, const std::string& file, std::size_t l
   h.u = opt("u");
   h.label = opt("label");
   h.part = opt("part");
+  h.status = opt("status");
   return h;
 }
 
@@ -252,6 +253,7 @@ std::string formatPoseCsv(const PoseTable& table, PoseColumns columns) {
   if (table.hasPart) head.push_back("part");
   if (table.hasLabel) head.push_back("label");
   for (const auto& n : poseColumnNames(columns)) head.push_back(n);
+  if (table.hasStatus) head.push_back("status");
   for (std::size_t i = 0; i < head.size(); ++i) s += (i ? "," : "") + head[i];
   s += "\n";
   const std::size_t width = poseColumnNames(columns).size();
@@ -279,6 +281,10 @@ std::string formatPoseCsv(const PoseTable& table, PoseColumns columns) {
       for (double v : poseCells(*r.pose, columns)) cells.push_back(cell(v));
     } else {
       for (std::size_t i = 0; i < width; ++i) cells.emplace_back();
+    }
+    if (table.hasStatus) {
+      checkText(r.status, "status");
+      cells.push_back(r.status);
     }
     for (std::size_t i = 0; i < cells.size(); ++i) line += (i ? "," : "") + cells[i];
     s += line + "\n";
@@ -326,6 +332,7 @@ PoseTable parsePoseCsv(std::string_view text, const std::string& file) {
       t.lead = h->u ? LeadColumns::kMotion : (h->t || h->frame) ? LeadColumns::kCapture : LeadColumns::kNone;
       t.hasLabel = h->label.has_value();
       t.hasPart = h->part.has_value();
+      t.hasStatus = h->status.has_value();
       if (h->set == PoseColumns::kEuler && eulerOrderLine) {
         const std::string* order = t.metadata.find("rotation order");
         if (order && *order != kEulerOrder)
@@ -369,6 +376,7 @@ PoseTable parsePoseCsv(std::string_view text, const std::string& file) {
     }
     if (h->label) row.label = std::string(trim(f[*h->label]));
     if (h->part) row.part = std::string(trim(f[*h->part]));
+    if (h->status) row.status = std::string(trim(f[*h->status]));
     std::vector<double> v(h->poseIdx.size());
     std::size_t present = 0;
     std::string firstEmpty;

@@ -300,3 +300,85 @@ TEST(PoseCsv, FilesAndPaperTables) {
   EXPECT_EQ(p.rows.front().pose->array(), readTracks(dir / "table_3_1_planar.csv").tracks.at(0).poses.at(0)->array());
   EXPECT_GE(p.rows.size(), 8u);
 }
+
+// The status column (`dqmotion capture`'s rows): written last, read back row by row, in every
+// column set; a row without a pose keeps its reason, and status text with a comma is refused.
+TEST(PoseCsv, StatusColumnRoundTripsWithGaps) {
+  std::mt19937_64 rng(41);
+  for (PoseColumns cols : {PoseColumns::kDualQuat, PoseColumns::kQuat, PoseColumns::kEuler, PoseColumns::kMatrix}) {
+    PoseTable t = sampleTable(rng, LeadColumns::kCapture);
+    t.hasStatus = true;
+    for (std::size_t i = 0; i < t.rows.size(); ++i) {
+      t.rows[i].status = "ok";
+      if (i % 4 == 2) {
+        t.rows[i].pose.reset();
+        t.rows[i].status = "missing hand";
+      }
+    }
+    const std::string text = formatPoseCsv(t, cols);
+    const std::size_t from = text.find("\nt,frame,") + 1;
+    const std::string head = text.substr(from, text.find('\n', from) - from);
+    EXPECT_EQ(head.substr(head.rfind(',') + 1), "status") << head;
+    const PoseTable back = parsePoseCsv(text, "status.csv");
+    EXPECT_TRUE(back.hasStatus);
+    ASSERT_EQ(back.rows.size(), t.rows.size());
+    for (std::size_t i = 0; i < t.rows.size(); ++i) {
+      EXPECT_EQ(back.rows[i].status, t.rows[i].status) << i;
+      EXPECT_EQ(back.rows[i].pose.has_value(), t.rows[i].pose.has_value()) << i;
+      if (t.rows[i].pose) expectSamePose(*back.rows[i].pose, *t.rows[i].pose, 1e-12, 1e-9);
+    }
+    t.rows[0].status = "lost, then found";
+    EXPECT_THROW((void)formatPoseCsv(t, cols), std::invalid_argument);
+  }
+  // Files without the column read as before: no status.
+  PoseTable plain = sampleTable(rng, LeadColumns::kCapture);
+  EXPECT_FALSE(parsePoseCsv(formatPoseCsv(plain, PoseColumns::kDualQuat), "plain.csv").hasStatus);
+}
+
+// A points table written by formatPointsCsv reads back through tracksFromPointsCsv: one joint track
+// per part in first-seen order, each point as d with the identity rotation, gaps where a row has
+// none, the frame from its header; bad cells are refused before anything is written.
+TEST(PointsCsv, WrittenTablesReadBackAsJointTracks) {
+  PoseMetadata md;
+  md.comments.push_back("dqmotion capture");
+  md.entries.emplace_back("frame", "C (metres, x right, y up, z toward the viewer)");
+  md.entries.emplace_back("units", "m");
+  md.entries.emplace_back("capture mode", "spatial joint capture: head, left knee");
+  std::vector<PointRow> rows;
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> x(-2.0, 2.0);
+  for (int k = 0; k < 20; ++k)
+    for (const char* part : {"head", "left-knee"}) {
+      PointRow r{k / 30.0, 100 + k, part, Vec3(x(rng), x(rng), -1.0 - 0.1 * k), "ok"};
+      if (k == 7 && std::string(part) == "left-knee") {
+        r.point.reset();
+        r.status = "low visibility";
+      }
+      rows.push_back(r);
+    }
+  const std::string text = formatPointsCsv(md, rows);
+  EXPECT_EQ(text.rfind("# dqmotion capture\n# frame: C", 0), 0u);
+  const TrackSet set = tracksFromPointsCsv(text, "points.csv");
+  EXPECT_EQ(set.frame, capture::PoseFrame::kCamera);
+  ASSERT_EQ(set.tracks.size(), 2u);
+  EXPECT_EQ(set.tracks[0].partSlug(), "head");
+  EXPECT_EQ(set.tracks[1].partSlug(), "left-knee");
+  for (std::size_t p = 0; p < 2; ++p) {
+    const PoseTrack& tr = set.tracks[p];
+    ASSERT_EQ(tr.poses.size(), 20u);
+    for (std::size_t k = 0; k < 20; ++k) {
+      const PointRow& r = rows[2 * k + p];
+      EXPECT_EQ(tr.t[k], r.t);
+      EXPECT_EQ(tr.frame[k], r.frame);
+      ASSERT_EQ(tr.poses[k].has_value(), r.point.has_value()) << k;
+      if (r.point) {
+        EXPECT_LT((translation(*tr.poses[k]) - *r.point).norm(), 1e-12);
+      }
+    }
+  }
+  rows[3].part = "left,knee";
+  EXPECT_THROW((void)formatPointsCsv(md, rows), std::invalid_argument);
+  rows[3].part = "left-knee";
+  rows[4].point = Vec3(std::nan(""), 0, 0);
+  EXPECT_THROW((void)formatPointsCsv(md, rows), std::invalid_argument);
+}

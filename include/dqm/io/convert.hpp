@@ -60,6 +60,7 @@
 #include "dqm/io/input.hpp"
 #include "dqm/io/mot.hpp"
 #include "dqm/io/paper_tables.hpp"
+#include "dqm/io/pose_csv.hpp"
 #include "dqm/io/seed_txt.hpp"
 #include "dqm/io/session.hpp"
 #include "dqm/io/track.hpp"
@@ -146,6 +147,20 @@ TrackSet tracksFromTrc(const TrcFile& file);
 /// A `capture --points` table (formats.hpp kPointsCsvHeader): one joint track per part, identity
 /// rotation, d = the point, gaps where the row's x, y, z are empty. Throws ParseError.
 TrackSet tracksFromPointsCsv(std::string_view text, const std::string& name);
+/// One row of a points table: joint `part` (its slug) at a frame, its point, or (none) `status`
+/// saying why not.
+struct PointRow {
+  double t = 0;
+  std::int64_t frame = 0;
+  std::string part;
+  std::optional<Vec3> point;
+  std::string status = "ok";
+};
+/// A points table's text: `metadata` as `#` lines (its comments, then its `key: value` entries,
+/// as a pose CSV's), kPointsCsvHeader, then `rows` in their order. std::invalid_argument for a
+/// header line with a line break, a cell with a comma, quote or line break, or a non-finite
+/// number (what tracksFromPointsCsv refuses).
+std::string formatPointsCsv(const PoseMetadata& metadata, const std::vector<PointRow>& rows);
 TrackSet tracksFromSession(const Session& session);
 /// Every track of a capture (gaps where a frame gave no pose), plus one key-position track per
 /// track that has key positions ("<part> key positions").

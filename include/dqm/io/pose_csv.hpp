@@ -8,6 +8,8 @@
 //          motion sampled at a capture's frames: written only then, so plain motions stay `u`;
 //          files without them read as before); optional `label` and `part` text columns (no
 //          commas in them)
+//   status optional, last: why a row has no pose (capture/status.hpp words: "missing hand", ...;
+//          "ok" for a pose), as `dqmotion capture` writes its rows
 //   pose   one column set, with these exact names:
 //     dq      q1,q2,q3,q4,q0_1,q0_2,q0_3,q0_4   the 8 homogeneous numbers, storage order
 //             (Q1..Q4 scalar last, then Q0), written as given (round trips exactly)
@@ -61,6 +63,7 @@ struct PoseRow {
   std::optional<double> u;             ///< motion parameter (designed motions)
   std::string label;                   ///< `label` column (key position / control point names)
   std::string part;                    ///< `part` column (body part)
+  std::string status;                  ///< `status` column ("ok", or why the row has no pose)
   std::optional<DualQuaternion> pose;  ///< std::nullopt: empty cells (no pose in this row)
 };
 
@@ -80,6 +83,7 @@ struct PoseTable {
   LeadColumns lead = LeadColumns::kNone;
   bool hasLabel = false;  ///< a `label` column
   bool hasPart = false;   ///< a `part` column
+  bool hasStatus = false; ///< a `status` column (the last)
   std::vector<PoseRow> rows;
   /// Every row's pose; throws std::invalid_argument naming the first row without one.
   std::vector<DualQuaternion> poses() const;
