@@ -241,7 +241,7 @@ void App::cameraSection() {
     ImGui::TextUnformatted("depth from the camera (-z in C):");
     for (const auto& d : c.depthReadout()) {
       ImGui::Bullet();
-      ImGui::TextColored(depthColour(d), "%s", depthText(d).c_str());
+      ImGui::TextColored(depthColor(d), "%s", depthText(d).c_str());
     }
   }
   tooltip("distance in front of the camera (-z in C) of the captured part now, and its standard deviation "

@@ -1,4 +1,5 @@
 #include "controller.hpp"
+#include "recording_journal.hpp"
 #include "script_actions.hpp"
 #include "views.hpp"
 
@@ -89,21 +90,7 @@ bool Controller::pushFrame(const capture::LandmarkFrame& f) {
   if (!depth_skip_) updateDepth(f);
   if (!recorder_) return false;
   const auto r = recorder_->push(f);
-  if (journal_) {
-    // The frame, then what the recorder says it added from it.
-    try {
-      journal_->append(f);
-      for (const capture::AddedSample& a : r.added) {
-        const io::JournalPose p{static_cast<std::uint32_t>(a.track), a.sample.t, a.sample.frame, a.sample.pose};
-        if (a.key)
-          journal_->append(io::JournalKeyPosition{p});
-        else
-          journal_->append(p);
-      }
-    } catch (const std::exception& e) {
-      journalFailed(e);
-    }
-  }
+  journal_.append(f, r, message_);  // the frame, then what the recorder says it added from it
   if (r.new_keys) {
     message_ = "key position taken at t = " + std::to_string(f.t) + " s";
     ++edits_;
@@ -120,7 +107,7 @@ bool Controller::pushFrame(const capture::LandmarkFrame& f) {
   if (r.event == capture::GestureEvent::kRecordingStopped) {
     finishRecording("recording stopped by the gesture (" + std::to_string(r.dropped) +
                     " poses of the stop gesture dropped)");
-    closeJournal(f.t);
+    journal_.close(f.t, message_);
   }
   return r.recorded;
 }
@@ -236,9 +223,9 @@ capture::RecorderOptions Controller::recorderOptions(bool byGesture) const {
 void Controller::startRecording(bool byGesture) {
   const std::string why = whyCannotRecord();
   if (!why.empty()) throw std::invalid_argument("cannot start recording: " + why);
-  if (pending_)
+  if (journal_.pending())
     throw std::invalid_argument("cannot start recording: an unfinished recording is waiting in " +
-                                pending_->path.string() + "; Recover or Discard it first");
+                                journal_.pending()->path.string() + "; Recover or Discard it first");
   const FramePlan plan = framePlan();
   if (!plan.problem.empty()) throw std::invalid_argument("cannot start recording: " + plan.problem);
   rec_frame_ = plan.frame;
@@ -266,7 +253,7 @@ void Controller::stopRecording() {
   const double t = play_.current() ? play_.current()->t : 0.0;
   if (recorder_->recording()) recorder_->stop(t);
   finishRecording("recording stopped");
-  closeJournal(t);
+  journal_.close(t, message_);
 }
 
 void Controller::finishRecording(const std::string& how) {
@@ -514,61 +501,15 @@ CaptureType parseCaptureType(const std::string& s) {
 }
 }  // namespace
 
-fs::path Controller::defaultJournalPath() {
-  const char* env = std::getenv("DQM_STUDIO_JOURNAL");
-  if (env && *env) return fs::path(env);
-  const fs::path file = fs::path("dqmotion") / "recording.dqj";
-  const char* state = std::getenv("XDG_STATE_HOME");
-  if (state && *state && fs::path(state).is_absolute()) return fs::path(state) / file;  // XDG base dirs
-  const char* home = std::getenv("HOME");
-  if (home && *home) return fs::path(home) / ".local" / "state" / file;
-  return fs::temp_directory_path() / ("dqmotion-" + std::to_string(getuid())) / "recording.dqj";
-}
+fs::path Controller::defaultJournalPath() { return RecordingJournal::defaultPath(); }
 
 void Controller::setJournalPath(fs::path path) {
   if (recording()) throw std::invalid_argument("cannot change the journal while recording");
-  journal_path_ = std::move(path);
-  scanJournal();
-}
-
-void Controller::scanJournal() {
-  pending_.reset();
-  std::error_code ec;
-  if (journal_path_.empty() || !fs::exists(journal_path_, ec)) return;
-  Recovery r;
-  r.path = journal_path_;
-  try {
-    const io::JournalReplay rep = io::replayJournal(journal_path_);
-    r.what = rep.meta.what;
-    r.source = rep.meta.source;
-    r.started = rep.meta.started;
-    r.tail = io::toString(rep.tail);
-    r.problem = rep.problem;
-    const auto frames = rep.frames();
-    r.frames = frames.size();
-    r.keys = rep.keyPositions().size();
-    for (std::uint32_t s = 0; s < rep.meta.streams.size(); ++s) r.poses += rep.poses(s).size();
-    if (!frames.empty()) r.seconds = frames.back().t - frames.front().t;
-  } catch (const std::exception& e) {
-    r.readable = false;
-    r.problem = e.what();
-  }
-  pending_ = std::move(r);
-}
-
-std::string Controller::Recovery::describe() const {
-  if (!readable) return path.string() + " cannot be read (" + problem + ")";
-  std::ostringstream s;
-  s.setf(std::ios::fixed);
-  s.precision(1);
-  s << what << " from " << (source.empty() ? "an unnamed source" : source) << ", started " << started << ": "
-    << frames << " frames (" << seconds << " s), " << poses << " poses, " << keys << " key positions";
-  if (tail != "closed") s << "; the studio stopped without finishing it";
-  return s.str();
+  journal_.setPath(std::move(path));
 }
 
 void Controller::openJournal(bool byGesture, double startT) {
-  if (journal_path_.empty()) return;
+  if (journal_.path().empty()) return;
   io::JournalMeta meta;
   meta.what = std::string(toString(type_)) + " capture";
   meta.mode = std::string(capture::toString(*space_));
@@ -599,116 +540,26 @@ void Controller::openJournal(bool byGesture, double startT) {
     meta.extra["camera_height"] = std::to_string(k.height);
     meta.extra["camera_source"] = k.source;
   }
-  moveKeptJournalAside();  // never overwrite a recovered recording that is not saved yet
-  journal_failed_ = false;
-  try {
-    if (!journal_path_.parent_path().empty()) fs::create_directories(journal_path_.parent_path());
-    io::JournalOptions jo;
-    jo.overwrite = true;
-    journal_ = std::make_unique<io::JournalWriter>(io::JournalWriter::create(journal_path_, meta, jo));
-  } catch (const std::exception& e) {
-    journal_.reset();
-    journal_failed_ = true;  // whatever create() left there is removed at the stop
-    message_ += " (no crash journal: " + std::string(e.what()) + ")";
-  }
+  journal_.open(meta, message_);
 }
 
-void Controller::journalFailed(const std::exception& e) {
-  journal_.reset();  // its destructor swallows a second error
-  journal_failed_ = true;
-  message_ = std::string("the crash journal failed (") + e.what() + "); recording goes on without it";
-}
+void Controller::syncJournal() { journal_.sync(message_); }
 
-void Controller::closeJournal(double t) {
-  if (!journal_) {
-    if (journal_failed_) {
-      // The recording is whole in memory; the journal that failed holds a stale part of it,
-      // which a later start must not offer as an unfinished recording.
-      std::error_code ec;
-      if (fs::is_regular_file(journal_path_, ec)) fs::remove(journal_path_, ec);  // never a device or folder
-      journal_failed_ = false;
-      message_ += " (the crash journal had failed: its incomplete file was removed)";
-    }
-    return;
-  }
-  try {
-    journal_->append(io::JournalEvent{t, "stop"});
-    journal_->close();
-  } catch (const std::exception& e) {
-    message_ += std::string(" (journal: ") + e.what() + ")";
-  }
-  journal_.reset();
-  std::error_code ec;
-  fs::remove(journal_path_, ec);  // a finished recording leaves no journal behind
-}
-
-void Controller::syncJournal() {
-  if (!journal_) return;
-  try {
-    journal_->sync();
-  } catch (const std::exception& e) {
-    journalFailed(e);  // said at once; the recording goes on in memory
-  }
-}
-
-namespace {
-/// `base` + suffix, + "-2", "-3", ... until no such file exists.
-fs::path freshName(const fs::path& base, const std::string& suffix) {
-  std::error_code ec;
-  fs::path p = base.string() + suffix;
-  for (int n = 2; fs::exists(p, ec); ++n) p = base.string() + suffix + "-" + std::to_string(n);
-  return p;
-}
-}  // namespace
-
-void Controller::releaseKeptJournal(const char* why) {
-  if (kept_journal_.empty()) return;
-  std::error_code ec;
-  fs::remove(kept_journal_, ec);
-  if (!ec) message_ += std::string(" (the recovered recording is ") + why + ": its journal was removed)";
-  kept_journal_.clear();
-}
-
-void Controller::moveKeptJournalAside() {
-  if (kept_journal_.empty()) return;
-  std::error_code ec;
-  if (fs::exists(kept_journal_, ec)) {
-    const fs::path aside = freshName(kept_journal_, ".recovered");
-    fs::rename(kept_journal_, aside, ec);
-    message_ += ec ? " (could not move the recovered recording's journal aside: " + ec.message() + ")"
-                   : " (the recovered recording, not saved, is kept in " + aside.string() + ")";
-  }
-  kept_journal_.clear();
-}
-
-void Controller::discardRecovery() {
-  if (!pending_ && !kept_journal_.empty()) {
-    std::error_code ec;
-    fs::remove(kept_journal_, ec);
-    if (ec) throw std::runtime_error("cannot remove " + kept_journal_.string() + ": " + ec.message());
-    kept_journal_.clear();
-    message_ = "the recovered recording's journal was discarded (the capture stays open until replaced)";
-    return;
-  }
-  if (!pending_) throw std::invalid_argument("no unfinished recording to discard");
-  std::error_code ec;
-  fs::remove(pending_->path, ec);
-  if (ec) throw std::runtime_error("cannot remove " + pending_->path.string() + ": " + ec.message());
-  message_ = "unfinished recording discarded";
-  pending_.reset();
-}
+void Controller::discardRecovery() { journal_.discard(message_); }
 
 void Controller::recover() {
-  if (!pending_) throw std::invalid_argument("no unfinished recording to recover");
+  const auto& pending = journal_.pending();
+  if (!pending) throw std::invalid_argument("no unfinished recording to recover");
   if (recording()) throw std::invalid_argument("stop recording before recovering another one");
-  if (!pending_->readable)
-    throw std::invalid_argument("the journal " + pending_->path.string() + " cannot be recovered (" +
-                                pending_->problem + "); discard it");
-  const io::JournalReplay rep = io::replayJournal(pending_->path);
+  if (!pending->readable)
+    throw std::invalid_argument("the journal " + pending->path.string() + " cannot be recovered (" +
+                                pending->problem + "); discard it");
+  const fs::path journalPath = pending->path;
+  const io::JournalReplay rep = io::replayJournal(journalPath);
   auto get = [&](const std::string& key) -> std::string {
     const auto it = rep.meta.extra.find(key);
     if (it == rep.meta.extra.end())
-      throw io::ParseError(pending_->path.string(), 0, key, "the journal's meta record lacks '" + key + "' (not written by the studio)");
+      throw io::ParseError(journalPath.string(), 0, key, "the journal's meta record lacks '" + key + "' (not written by the studio)");
     return it->second;
   };
   const CaptureType type = parseCaptureType(get("type"));
@@ -727,7 +578,7 @@ void Controller::recover() {
   std::optional<capture::CameraIntrinsics> journalCamera;
   if (const auto it = rep.meta.extra.find("frame"); it != rep.meta.extra.end()) {
     const auto f = capture::poseFrameFromString(it->second);
-    if (!f) throw io::ParseError(pending_->path.string(), 0, "frame", "unknown frame '" + it->second + "'");
+    if (!f) throw io::ParseError(journalPath.string(), 0, "frame", "unknown frame '" + it->second + "'");
     frame = *f;
   }
   if (frame == capture::PoseFrame::kCamera) {
@@ -745,7 +596,7 @@ void Controller::recover() {
     k.height = scriptInt(get("camera_height"), "camera_height");
     k.source = get("camera_source");
     if (const auto why = capture::intrinsicsProblem(k))
-      throw io::ParseError(pending_->path.string(), 0, "camera", *why);
+      throw io::ParseError(journalPath.string(), 0, "camera", *why);
     journalCamera = k;
   }
   const auto sm = rep.meta.extra.find("smoothing");
@@ -823,8 +674,6 @@ void Controller::recover() {
   }
   capture_body_ = std::move(body);
   capture_body_source_ = play_.name();
-  const fs::path journal = pending_->path;
-  pending_.reset();
   message_ = "recovered the unfinished recording: " + std::to_string(frames.size()) + " frames, " +
              std::to_string(poseCount()) + " poses, " + std::to_string(keyCount()) + " key positions (journal " +
              io::toString(rep.tail) + ")";
@@ -832,26 +681,7 @@ void Controller::recover() {
     message_ += world ? "; placed in frame C again from the journaled world landmarks"
                       : "; in frame C as journaled (a journal without world landmarks)";
   if (!splits_.empty() && !quality_.empty()) message_ += "; " + quality_.back();  // the switch of people
-  if (rep.tail == io::JournalTail::kCorrupt) {
-    // Damaged inside: keep the whole file as it was, and make its good prefix the journal, so a
-    // second crash recovers the same frames again.
-    const fs::path damaged = freshName(journal, ".damaged");
-    std::error_code ec;
-    fs::rename(journal, damaged, ec);
-    if (ec) throw std::runtime_error("cannot keep the damaged journal as " + damaged.string() + ": " + ec.message());
-    fs::copy_file(damaged, journal, ec);
-    if (!ec) fs::resize_file(journal, rep.valid_bytes, ec);
-    message_ += "; the journal is damaged after byte " + std::to_string(rep.valid_bytes) + " (" +
-                std::to_string(rep.dropped_bytes) + " bytes could not be read: " + rep.problem +
-                "), the whole file is kept as " + damaged.string();
-    if (ec) {
-      fs::remove(journal, ec);
-      message_ += " (its good part could not be copied back: save the capture now)";
-      return;
-    }
-  }
-  kept_journal_ = journal;  // until the capture is saved, exported or discarded
-  message_ += "; its journal is kept until you save or export the capture";
+  journal_.takePending(rep, message_);
 }
 
 bool Controller::recording() const { return recorder_ != nullptr; }
@@ -1079,7 +909,7 @@ std::vector<fs::path> Controller::exportCaptured(const fs::path& out) {
   for (const auto& t : set.tracks) any = any || t.present() > 0;
   if (!any) throw std::invalid_argument("Export Captured Motion: the capture has no continuous poses");
   auto files = io::writeTracks(out, set);
-  releaseKeptJournal("exported");
+  journal_.releaseKept("exported", message_);
   return files;
 }
 
@@ -1215,7 +1045,7 @@ void Controller::saveSession(const fs::path& path) {
   s.view.camera.fov_deg = camera.fovy * 180 / 3.14159265358979323846;
   s.mechanism = mechanismForSession(s);
   io::writeSession(path, s);
-  releaseKeptJournal("saved");
+  journal_.releaseKept("saved", message_);
 }
 
 void Controller::openSession(const fs::path& path) {
@@ -1353,12 +1183,13 @@ std::string Controller::statusLine() const {
     const auto& g = recorder_->gestureState();
     if (g.phase == capture::GesturePhase::kCountdown) s << "countdown " << g.seconds_left << " s";
     else s << (recorder_->recording() ? "RECORDING " : "waiting for the gesture ") << recorder_->elapsed() << " s";
-    if (journal_) s << ", journal " << journal_path_.string();
+    if (journal_.writing()) s << ", journal " << journal_.path().string();
     else s << ", no journal";
   } else {
     s << "not recording";
-    if (pending_) s << " (unfinished recording in " << pending_->path.string() << ")";
-    else if (!kept_journal_.empty()) s << " (recovered recording not saved yet, journal kept in " << kept_journal_.string() << ")";
+    if (journal_.pending()) s << " (unfinished recording in " << journal_.pending()->path.string() << ")";
+    else if (!journal_.kept().empty())
+      s << " (recovered recording not saved yet, journal kept in " << journal_.kept().string() << ")";
   }
   if (trackCount())
     s << " | " << poseCount() << " poses, " << keyCount() << " key positions (frame "

@@ -31,6 +31,7 @@
 #include "mechanism.hpp"
 #include "motion_cache.hpp"
 #include "playback.hpp"
+#include "recording_journal.hpp"
 #include "script_actions.hpp"
 #include "views.hpp"
 
@@ -298,24 +299,16 @@ class Controller {
   /// Journal recordings to `path` ("" = no journal, the default of a Controller). Looks for an
   /// unfinished recording left there (pendingRecovery()). Not while recording.
   void setJournalPath(std::filesystem::path path);
-  const std::filesystem::path& journalPath() const { return journal_path_; }
+  const std::filesystem::path& journalPath() const { return journal_.path(); }
   /// True while a recording is being journaled.
-  bool journaling() const { return journal_ != nullptr; }
+  bool journaling() const { return journal_.writing(); }
   /// Writes what is buffered to the journal and fdatasyncs it (a crash after this loses nothing).
   /// A failure (disk full) ends the journal and says so in the message; it does not throw.
   void syncJournal();
   /// A journal the studio did not finish: a crash, a kill, or a quit while recording (a recording
   /// stopped normally removes its journal).
-  struct Recovery {
-    std::filesystem::path path;
-    bool readable = true;       ///< false: not a journal / unreadable; it can only be discarded
-    std::string problem;        ///< why not readable, or what was dropped from its tail
-    std::string what, source, started, tail;  ///< meta; tail = io::toString(JournalTail)
-    std::size_t frames = 0, poses = 0, keys = 0;
-    double seconds = 0;         ///< source time the journal covers
-    std::string describe() const;
-  };
-  const std::optional<Recovery>& pendingRecovery() const { return pending_; }
+  using Recovery = RecordingJournal::Recovery;
+  const std::optional<Recovery>& pendingRecovery() const { return journal_.pending(); }
   /// Rebuilds the capture from the journal: its landmark frames pushed through a recorder made
   /// with the journaled settings (type, planar/spatial, parts, start), stopped after the last
   /// frame. The journal is KEPT until the recovered capture is safe (saveSession, exportCaptured
@@ -328,7 +321,7 @@ class Controller {
   /// for the recovered capture (the user gives it up).
   void discardRecovery();
   /// The journal kept for a recovered capture that is not saved yet (empty: none).
-  const std::filesystem::path& keptJournal() const { return kept_journal_; }
+  const std::filesystem::path& keptJournal() const { return journal_.kept(); }
 
   // ---- scripting -----------------------------------------------------------------------------
   /// One action of the script language (see scriptHelp()); throws std::invalid_argument for an
@@ -359,7 +352,12 @@ class Controller {
   void pickMechanism(std::size_t i);
 
  private:
-  void addScriptActions();
+  void addScriptActions();  // controller_script.cpp: these five
+  void addInputActions();
+  void addRecordingActions();
+  void addMotionActions();
+  void addViewActions();
+  void addFileActions();
   ScriptActions actions_;
   bool runMechanismAction(const std::vector<std::string>& words);
   void addMechanismToScene(render::Scene& s) const;
@@ -377,9 +375,6 @@ class Controller {
   std::vector<capture::BodyPart> readoutParts() const;
   void resetDepth();
   void openJournal(bool byGesture, double startT);
-  void closeJournal(double t);
-  void journalFailed(const std::exception& e);
-  void scanJournal();
   std::vector<capture::BodyPart> chosenParts() const;
   capture::Track* activeTrackPtr();
   const capture::Track* activeTrackPtr() const;
@@ -407,13 +402,7 @@ class Controller {
 
   std::string message_;
 
-  std::filesystem::path journal_path_;
-  std::unique_ptr<io::JournalWriter> journal_;
-  bool journal_failed_ = false;        ///< the recording's journal failed: its partial file is stale
-  std::optional<Recovery> pending_;
-  std::filesystem::path kept_journal_;  ///< a recovered capture's journal, until the capture is safe
-  void releaseKeptJournal(const char* why);
-  void moveKeptJournalAside();
+  RecordingJournal journal_;
 
   // The frame of spatial capture and the camera.
   FrameSetting frame_setting_ = FrameSetting::kAuto;

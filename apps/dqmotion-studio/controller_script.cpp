@@ -40,9 +40,17 @@ MotionType motionTypeOf(const std::string& s) {
 }  // namespace
 
 void Controller::addScriptActions() {
+  addInputActions();
+  addRecordingActions();
+  addMotionActions();
+  addViewActions();
+  addFileActions();
+}
+
+// The inputs, the type of capture, the frame and the camera.
+void Controller::addInputActions() {
   ScriptActions& A = actions_;
   using W = ScriptWords;
-  // ---- inputs and the type of capture
   A.add("load-landmarks", [this](const W& w) { needArguments(w, 1); loadLandmarks(w[1]); });
   A.add("import", [this](const W& w) { needArguments(w, 1); importFile(w[1]); });
   auto mode = [this](const W& w) {
@@ -69,7 +77,6 @@ void Controller::addScriptActions() {
     needArguments(w, 2);
     clickFigure(scriptDouble(w[1], "click"), scriptDouble(w[2], "click"));
   });
-  // ---- the frame and the camera
   A.add("frame", [this](const W& w) {
     needArguments(w, 1);
     const auto f = parseFrameSetting(w[1]);
@@ -83,8 +90,13 @@ void Controller::addScriptActions() {
     else loadCalibration(w[1]);
   });
   A.add("smooth", [this](const W& w) { needArguments(w, 1); setSmoothing(scriptOnOff(w[1])); });
-  // ---- recording and playback of the landmark source (the shell takes playback over while its
-  // live source is open, and "frames" to count UI frames)
+}
+
+// Recording, playback of the landmark source (the shell takes playback over while its live source
+// is open, and "frames" to count UI frames), recovery, and the capture's editing.
+void Controller::addRecordingActions() {
+  ScriptActions& A = actions_;
+  using W = ScriptWords;
   A.add("record", [this](const W& w) { startRecording(w.size() > 1 && w[1] == "gesture"); });
   A.add("stop", [this](const W&) { stopRecording(); });
   A.add("record-all", [this](const W&) { recordAll(); });
@@ -104,7 +116,6 @@ void Controller::addScriptActions() {
   A.add("recover", [this](const W&) { recover(); });
   A.add("discard-recovery", [this](const W&) { discardRecovery(); });
   A.add("rewind", [this](const W&) { rewind(); });
-  // ---- the capture and its editing
   A.add("track", [this](const W& w) {
     needArguments(w, 1);
     setActiveTrack(static_cast<std::size_t>(std::max(0, scriptInt(w[1], "track"))));
@@ -117,7 +128,12 @@ void Controller::addScriptActions() {
   A.add("reset-keys", [this](const W&) { resetKeyPositions(); });
   A.add("reset-continuous", [this](const W&) { resetContinuous(); });
   A.add("segment", [this](const W& w) { runSegmentAction(w); });
-  // ---- motions
+}
+
+// The Motions section and the Mechanism section (mechanism_actions.cpp).
+void Controller::addMotionActions() {
+  ScriptActions& A = actions_;
+  using W = ScriptWords;
   auto motionAction = [this](const W& w) {
     needArguments(w, 1);
     const MotionType t = motionTypeOf(w[1]);
@@ -155,7 +171,14 @@ void Controller::addScriptActions() {
                                   " samples per motion, got " + w[1]);
     samplesPerMotion = n;
   });
-  // ---- the view
+  for (const char* name : {"synthesize", "mechanism-pick", "mechanism-phase", "mechanism-animate", "mechanism-clear"})
+    A.add(name, [this](const W& w) { runMechanismAction(w); });
+}
+
+// The view's properties and camera.
+void Controller::addViewActions() {
+  ScriptActions& A = actions_;
+  using W = ScriptWords;
   A.add("show", [this](const W& w) {
     needArguments(w, 2);
     const bool on = scriptOnOff(w[2]);
@@ -188,7 +211,12 @@ void Controller::addScriptActions() {
     camera.pan(scriptDouble(w[1], "pan"), scriptDouble(w[2], "pan"), 480);
   });
   A.add("zoom", [this](const W& w) { needArguments(w, 1); camera.zoom(scriptDouble(w[1], "zoom")); });
-  // ---- files
+}
+
+// Exports and sessions.
+void Controller::addFileActions() {
+  ScriptActions& A = actions_;
+  using W = ScriptWords;
   A.add("export-keys", [this](const W& w) {
     needArguments(w, 1);
     message_ = wroteFiles(exportKeyPositions(w[1])) + exportNote();
@@ -227,9 +255,6 @@ void Controller::addScriptActions() {
     message_ = "session saved to " + w[1] + exportNote();
   });
   A.add("open-session", [this](const W& w) { needArguments(w, 1); openSession(w[1]); });
-  // ---- the Mechanism section (mechanism_actions.cpp)
-  for (const char* name : {"synthesize", "mechanism-pick", "mechanism-phase", "mechanism-animate", "mechanism-clear"})
-    A.add(name, [this](const W& w) { runMechanismAction(w); });
 }
 
 }  // namespace dqm::studio

@@ -111,8 +111,8 @@ struct App {
   render::Image screenshot() const;
 };
 
-/// The depth readout's colour and text (video_pane.cpp; the control column shows them too).
-ImVec4 depthColour(const DepthReadout& d);
+/// The depth readout's color and text (video_pane.cpp; the control column shows them too).
+ImVec4 depthColor(const DepthReadout& d);
 std::string depthText(const DepthReadout& d);
 
 }  // namespace dqm::studio

@@ -16,9 +16,9 @@ namespace dqm::studio {
 
 namespace fs = std::filesystem;
 
-/// The depth readout's colour: green while its noise over the last second is under 1 % of the
+/// The depth readout's color: green while its noise over the last second is under 1 % of the
 /// distance, yellow under 3 %, red above (depth then mostly noise for small motions).
-ImVec4 depthColour(const DepthReadout& d) {
+ImVec4 depthColor(const DepthReadout& d) {
   if (!d.depth) return ImVec4(0.6f, 0.6f, 0.6f, 1);
   if (!d.noise) return ImVec4(0.85f, 0.85f, 0.85f, 1);
   const double r = *d.noise / std::max(1e-9, *d.depth);
@@ -86,7 +86,7 @@ void App::videoPane(ImVec2 pos, ImVec2 size) {
       const ImVec2 sz = ImGui::CalcTextSize(text.c_str());
       y -= sz.y + 4;
       dl->AddRectFilled(ImVec2(p0.x + 4, y - 2), ImVec2(p0.x + 12 + sz.x, y + sz.y + 2), IM_COL32(0, 0, 0, 170));
-      dl->AddText(ImVec2(p0.x + 8, y), ImGui::ColorConvertFloat4ToU32(depthColour(*it)), text.c_str());
+      dl->AddText(ImVec2(p0.x + 8, y), ImGui::ColorConvertFloat4ToU32(depthColor(*it)), text.c_str());
     }
   }
   if (o.pose.empty() && o.rightHand.empty() && !picture)

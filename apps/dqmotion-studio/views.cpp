@@ -68,7 +68,7 @@ double segmentDistance(double u, double v, const std::array<double, 4>& s) {
 
 render::Rgb partColor(const BodyPart& p) {
   if (p.kind == PartKind::kHand) return render::colors::kContinuous;
-  const auto c = capture::colour(p);
+  const auto c = capture::color(p);
   return {c.r, c.g, c.b};
 }
 

@@ -77,7 +77,7 @@ struct PartSelection {
 
 namespace views {
 
-/// A part's colour in the views: the hand's continuous colour, else the part's own (capture).
+/// A part's color in the views: the hand's continuous color, else the part's own (capture).
 render::Rgb partColor(const capture::BodyPart& p);
 /// The mean length of track `track`'s limb over (at most 200 of) `frames` (C: from the world
 /// landmarks, metres; W: pixels, planar without z); 0 when the track is not a limb.

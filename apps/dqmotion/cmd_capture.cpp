@@ -221,7 +221,9 @@ std::filesystem::path writePointsCsv(io::AtomicFileSet& files, const std::filesy
   return out;
 }
 
-int runCapture(const CaptureArgs& a) {
+/// The capture mode --mode, --hand / --parts and --key-positions ask for, into `ro`; kUsage (said)
+/// when they do not fit together.
+int modeOf(const CaptureArgs& a, capture::RecorderOptions& ro) {
   using namespace capture;
   CaptureKind kind;
   Space space = a.space == "planar" ? Space::kPlanar : Space::kSpatial;
@@ -236,8 +238,6 @@ int runCapture(const CaptureArgs& a) {
     spdlog::error("dqmotion capture: --mode must be hand-planar, hand-spatial, joints or limbs");
     return kUsage;
   }
-
-  RecorderOptions ro;
   ro.mode.kind = kind;
   ro.mode.space = space;
   ro.mode.key_positions = a.key_positions;
@@ -263,6 +263,90 @@ int runCapture(const CaptureArgs& a) {
     spdlog::error("dqmotion capture: --points is for --mode joints");
     return kUsage;
   }
+  return kOk;
+}
+
+/// Every landmark frame of the input, read once, with progress: KiB of a regular file, or frames
+/// from a pipe or standard input (issue 16 item 4); an interrupt stops the reading.
+std::vector<capture::LandmarkFrame> readFrames(const std::string& input) {
+  io::LandmarkJsonlReader reader(input);
+  std::vector<capture::LandmarkFrame> frames;
+  std::error_code ec;
+  const bool sized = input != "-" && std::filesystem::is_regular_file(input, ec);
+  const auto bytes = sized ? std::filesystem::file_size(input, ec) : std::uintmax_t{0};
+  const bool kib = sized && !ec && bytes > 0;
+  Progress reading("capture", kib ? static_cast<long>((bytes + 1023) / 1024) : 0, kib ? "KiB" : "frames");
+  while (!interrupt::requested()) {
+    auto f = reader.next();
+    if (!f) break;
+    frames.push_back(std::move(*f));
+    reading.update(kib ? static_cast<long>(reader.bytesRead() / 1024) : static_cast<long>(frames.size()));
+  }
+  if (kib) reading.update(static_cast<long>((reader.bytesRead() + 1023) / 1024));
+  return frames;
+}
+
+/// The key-position thresholds and the smoothing filter the options ask for, from the defaults
+/// of the frame (metres in C); each validated (std::invalid_argument -> exit 2, naming the value).
+void keyAndFilterOptions(const CaptureArgs& a, bool metric, capture::RecorderOptions& ro,
+                         capture::PoseFilterOptions& filter) {
+  using namespace capture;
+  if (metric) ro.keys = KeyPositionOptions::metricDefaults();  // thresholds in metres
+  if (a.seed_preset) ro.keys = KeyPositionOptions::seedPreset();
+  if (a.threshold) ro.keys.threshold = *a.threshold;
+  if (a.hold) ro.keys.hold = *a.hold;
+  if (a.radius) ro.keys.radius = *a.radius;
+  if (a.point_threshold) ro.keys.point_threshold = *a.point_threshold;
+  if (a.angle) ro.keys.angle = *a.angle;
+  if (a.distance) ro.keys.distance = *a.distance;
+  if (a.hysteresis) ro.keys.hysteresis = *a.hysteresis;
+  if (a.window) ro.keys.window = *a.window;
+  if (a.min_visibility) ro.pose.min_visibility = *a.min_visibility;
+  ro.keys.validate();
+  filter = metric ? PoseFilterOptions::metricDefaults() : PoseFilterOptions{};
+  if (a.smooth_mincutoff) filter.mincutoff = *a.smooth_mincutoff;
+  if (a.smooth_beta) filter.beta = *a.smooth_beta;
+  filter.validate();
+  if (a.smooth == "live") ro.smoothing = filter;
+}
+
+/// What was captured, on stderr: the mode, the frame and camera, the quality report (kept in
+/// args.quality for the headers), the identity splits and each part's poses and gaps.
+void report(const capture::Capture& c, std::size_t read, const std::string& frameNote, CaptureArgs& args) {
+  using namespace capture;
+  spdlog::info(text("dqmotion capture: ", describe(c.mode), "; ", c.frames, " of ", read, " frames recorded, ",
+                    c.width, "x", c.height, " px", (args.smooth == "off" ? "" : ", smoothing " + args.smooth)));
+  spdlog::info(text("  frame: ", (c.frame == PoseFrame::kCamera ? "camera (C, metres)" : "pixels (W, px)")));
+  if (c.camera) spdlog::info("  " + cameraLine("camera", *c.camera).substr(8));
+  if (!frameNote.empty()) spdlog::info("  NOTE: " + frameNote);
+  CaptureQuality q = assessCapture(c);  // issue 12 item 7: in every header and the summary
+  q.frames_read = read;
+  args.quality = describe(q);
+  for (const auto& l : args.quality) {  // the assessment's "WARNING: ..." lines are warnings
+    if (l.rfind("WARNING: ", 0) == 0) spdlog::warn("  " + l);
+    else spdlog::info("  " + l);
+  }
+  if (!args.splits.empty()) {
+    std::string w = text("  WARNING: the tracker switched people ", args.splits.size(), " time(s):");
+    for (const auto& sp : args.splits) w += text(" frame ", sp.frame, " (", sp.why, ");");
+    spdlog::warn(w + text(" segment ", args.segmentLine));
+  }
+  for (const auto& tr : c.tracks) {
+    std::map<std::string_view, std::size_t> why;
+    for (const auto& m : tr.marked) ++why[toString(m.status)];
+    std::string line = text("  ", name(tr.part), ": ", tr.poses.size(), " poses");
+    if (args.key_positions) line += text(", ", tr.key_positions.size(), " key positions");
+    for (const auto& [w, k] : why) line += text(", ", k, " ", w);
+    spdlog::info(line);
+  }
+}
+
+int runCapture(const CaptureArgs& a) {
+  using namespace capture;
+  RecorderOptions ro;
+  if (int rc = modeOf(a, ro)) return rc;
+  const CaptureKind kind = ro.mode.kind;
+  const Space space = ro.mode.space;
   CaptureArgs args = a;
   if (args.columns.empty()) args.columns = kind == CaptureKind::kJoints ? "quat" : "dq";
   try {
@@ -278,23 +362,7 @@ int runCapture(const CaptureArgs& a) {
   for (const NamedPath& o : {NamedPath{"-o", a.output}, NamedPath{"--poses", a.poses_output}})
     if (int rc = checkOutputExtension("capture", o, {".csv"}, a.points ? "a points CSV" : "a pose CSV")) return rc;
   interrupt::install();  // SIGINT / SIGTERM: stop reading, write what was captured, exit 130 / 143
-  io::LandmarkJsonlReader reader(a.input);
-  std::vector<LandmarkFrame> frames;  // read once; split where the tracker switched people
-  {
-    // progress (issue 16 item 4): KiB of a regular file, or frames from a pipe or standard input
-    std::error_code ec;
-    const bool sized = a.input != "-" && std::filesystem::is_regular_file(a.input, ec);
-    const auto bytes = sized ? std::filesystem::file_size(a.input, ec) : std::uintmax_t{0};
-    const bool kib = sized && !ec && bytes > 0;
-    Progress reading("capture", kib ? static_cast<long>((bytes + 1023) / 1024) : 0, kib ? "KiB" : "frames");
-    while (!interrupt::requested()) {
-      auto f = reader.next();
-      if (!f) break;
-      frames.push_back(std::move(*f));
-      reading.update(kib ? static_cast<long>(reader.bytesRead() / 1024) : static_cast<long>(frames.size()));
-    }
-    if (kib) reading.update(static_cast<long>((reader.bytesRead() + 1023) / 1024));
-  }
+  std::vector<LandmarkFrame> frames = readFrames(a.input);  // read once; split where the tracker switched people
   const std::size_t n = frames.size();
   args.splits = findIdentitySplits(frames);
   // The segments between splits; one is recorded, so no motion joins two people.
@@ -307,23 +375,8 @@ int runCapture(const CaptureArgs& a) {
   ro.frame = fc.frame;
   ro.camera = fc.camera;
   const bool metric = fc.frame == PoseFrame::kCamera;
-  if (metric) ro.keys = KeyPositionOptions::metricDefaults();  // thresholds in metres
-  if (a.seed_preset) ro.keys = KeyPositionOptions::seedPreset();
-  if (a.threshold) ro.keys.threshold = *a.threshold;
-  if (a.hold) ro.keys.hold = *a.hold;
-  if (a.radius) ro.keys.radius = *a.radius;
-  if (a.point_threshold) ro.keys.point_threshold = *a.point_threshold;
-  if (a.angle) ro.keys.angle = *a.angle;
-  if (a.distance) ro.keys.distance = *a.distance;
-  if (a.hysteresis) ro.keys.hysteresis = *a.hysteresis;
-  if (a.window) ro.keys.window = *a.window;
-  if (a.min_visibility) ro.pose.min_visibility = *a.min_visibility;
-  ro.keys.validate();  // std::invalid_argument -> exit 2, naming the bad value
-  PoseFilterOptions filter = metric ? PoseFilterOptions::metricDefaults() : PoseFilterOptions{};
-  if (a.smooth_mincutoff) filter.mincutoff = *a.smooth_mincutoff;
-  if (a.smooth_beta) filter.beta = *a.smooth_beta;
-  filter.validate();
-  if (a.smooth == "live") ro.smoothing = filter;
+  PoseFilterOptions filter;
+  keyAndFilterOptions(a, metric, ro, filter);
   ro.control = a.gesture ? StartStop::kGesture : StartStop::kCommand;
   args.keys = ro.keys;
   args.filter = filter;
@@ -353,33 +406,7 @@ int runCapture(const CaptureArgs& a) {
     return kBadInput;
   }
 
-  spdlog::info(text("dqmotion capture: ", describe(c.mode), "; ", c.frames, " of ", n, " frames recorded, ", c.width,
-                    "x", c.height, " px", (a.smooth == "off" ? "" : ", smoothing " + a.smooth)));
-  spdlog::info(text("  frame: ", (c.frame == PoseFrame::kCamera ? "camera (C, metres)" : "pixels (W, px)")));
-  if (c.camera) spdlog::info("  " + cameraLine("camera", *c.camera).substr(8));
-  if (!fc.note.empty()) spdlog::info("  NOTE: " + fc.note);
-  {
-    CaptureQuality q = assessCapture(c);  // issue 12 item 7: in every header and the summary
-    q.frames_read = n;
-    args.quality = describe(q);
-    for (const auto& l : args.quality) {  // the assessment's "WARNING: ..." lines are warnings
-      if (l.rfind("WARNING: ", 0) == 0) spdlog::warn("  " + l);
-      else spdlog::info("  " + l);
-    }
-  }
-  if (!args.splits.empty()) {
-    std::string w = text("  WARNING: the tracker switched people ", args.splits.size(), " time(s):");
-    for (const auto& sp : args.splits) w += text(" frame ", sp.frame, " (", sp.why, ");");
-    spdlog::warn(w + text(" segment ", args.segmentLine));
-  }
-  for (const auto& tr : c.tracks) {
-    std::map<std::string_view, std::size_t> why;
-    for (const auto& m : tr.marked) ++why[toString(m.status)];
-    std::string line = text("  ", name(tr.part), ": ", tr.poses.size(), " poses");
-    if (a.key_positions) line += text(", ", tr.key_positions.size(), " key positions");
-    for (const auto& [w, k] : why) line += text(", ", k, " ", w);
-    spdlog::info(line);
-  }
+  report(c, n, fc.note, args);
 
   // no file written may be the input or another of the files (each part's name included)
   std::vector<NamedPath> outs;

@@ -52,7 +52,7 @@ struct InputPart {
   std::vector<DualQuaternion> poses;
   std::vector<double> t;  ///< seconds (or the motion parameter u); empty: pose index
   PartKind kind = PartKind::kHand;
-  std::optional<Rgb> color;  ///< a colour the file itself implies (body part, motion kind)
+  std::optional<Rgb> color;  ///< a color the file itself implies (body part, motion kind)
   bool isMotion = false;     ///< a designed motion (drawn with its trajectory)
   bool untimed = false;      ///< t holds the motion parameter u (the input had no times)
   std::string unit = "px";   ///< of the translations: px (frame W) or m (camera frame C)
@@ -96,14 +96,14 @@ std::vector<InputPart> partsOf(const io::TrackSet& set, const std::string& name)
     part.isMotion = track.motion;
     part.unit = std::string(set.unit());
     if (track.motion) {
-      // "motion: bspline degree 3" -> the method's colour
+      // "motion: bspline degree 3" -> the method's color
       const auto colon = track.what.find(':');
       std::string method = colon == std::string::npos ? track.what : track.what.substr(colon + 1);
       method = method.substr(method.find_first_not_of(' ') == std::string::npos ? 0 : method.find_first_not_of(' '));
       method = method.substr(0, method.find(' '));
       part.color = colorOfMethod(lower(method));
     } else if (part.kind != PartKind::kHand) {
-      // "right knee" or "right knee key positions": the body part's colour
+      // "right knee" or "right knee key positions": the body part's color
       part.color = render::bodyPartColor(partName(track.name));
     }
     if (!part.poses.empty()) parts.push_back(std::move(part));
@@ -125,7 +125,7 @@ std::vector<InputPart> readParts(const fs::path& path, io::FileFormat format, co
 }
 
 Rgb paletteColor(std::size_t i) {
-  // The seed's motion colours in order, then a few more distinct ones.
+  // The seed's motion colors in order, then a few more distinct ones.
   static const Rgb palette[] = {render::colors::kContinuous, render::colors::kBezier,
                                 render::colors::kBSplineApprox, render::colors::kBSplineInterp,
                                 render::colors::kScrew, render::colors::kLeastSquares,
@@ -393,7 +393,7 @@ Built build(const RenderOptions& o, const CommandLog& log) {
       ml.poses = render::toRigid(designed.poses);
       ml.color = *designed.color;
       ml.trajectory = true;
-      ml.tintFrames = true;  // tell overlaid motions apart by colour (key positions keep axes)
+      ml.tintFrames = true;  // tell overlaid motions apart by color (key positions keep axes)
       b.scene.layers.push_back(ml);
       b.parts.push_back(std::move(designed));
     }
@@ -451,7 +451,7 @@ void writeFigure(const fs::path& out, bool svg, const std::function<render::Imag
 
 int renderPlotFile(const RenderOptions& o, const Built& b, int w, int h, const CommandLog& log) {
   // One panel per coordinate (x, y, z; or the rotation angle), one line per input / motion in its
-  // colour: captured data and key positions dashed, designed motions solid; one legend panel at
+  // color: captured data and key positions dashed, designed motions solid; one legend panel at
   // the right listing every series (in columns when many).
   const int panels = o.angles ? 1 : 3;
   const char* names[3] = {"x", "y", "z"};

@@ -21,7 +21,7 @@
 
 namespace dqm::cli {
 
-using capture::Rgb;  // the one colour type (capture/body_parts.hpp)
+using capture::Rgb;  // the one color type (capture/body_parts.hpp)
 
 /// Primitives in drawing units, y up. Widths and radii in pixels.
 struct Canvas {

@@ -109,22 +109,22 @@ const css = (c) => 'rgb(' + c.join(',') + ')';
 // ---------------------------------------------------------------- objects
 let objectScale = 0.7;  // seed: object size 70 %
 const baseLen = extent * 0.06;  // the seed's "20 x size" px frame, scaled to the scene
-const frameColours = [0x0000ff, 0x00a000, 0x800080];  // seed: x blue, y green, z purple
+const frameColors = [0x0000ff, 0x00a000, 0x800080];  // seed: x blue, y green, z purple
 
 function makeFrame() {
   const g = new THREE.Group();
   const dirs = [new THREE.Vector3(1, 0, 0), new THREE.Vector3(0, 1, 0), new THREE.Vector3(0, 0, 1)];
   dirs.forEach((d, i) => {
     const geo = new THREE.BufferGeometry().setFromPoints([new THREE.Vector3(), d]);
-    g.add(new THREE.Line(geo, new THREE.LineBasicMaterial({ color: frameColours[i] })));
+    g.add(new THREE.Line(geo, new THREE.LineBasicMaterial({ color: frameColors[i] })));
   });
   return g;
 }
-function makeHand(colour) {
+function makeHand(color) {
   // a flat hand in M: palm centred on the origin (d = P9, the middle-finger MCP), fingers along +y,
   // palm normal +z (design §3 hand frame)
   const g = new THREE.Group();
-  const mat = new THREE.MeshLambertMaterial({ color: colour, transparent: true, opacity: 0.75 });
+  const mat = new THREE.MeshLambertMaterial({ color: color, transparent: true, opacity: 0.75 });
   const palm = new THREE.Mesh(new THREE.BoxGeometry(0.9, 0.9, 0.2), mat);
   palm.position.set(0, -0.45, 0);
   g.add(palm);
@@ -139,17 +139,17 @@ function makeHand(colour) {
   g.add(thumb);
   return g;
 }
-function makeCylinder(colour, length) {
+function makeCylinder(color, length) {
   // seed: a cylinder from the parent joint along the limb, the limb's (0, -1, 0) in M (design §3)
   const g = new THREE.Group();
   const m = new THREE.Mesh(new THREE.CylinderGeometry(0.06 * length, 0.06 * length, length, 16),
-    new THREE.MeshLambertMaterial({ color: colour }));
+    new THREE.MeshLambertMaterial({ color: color }));
   m.position.set(0, -length / 2, 0);
   g.add(m);
   return g;
 }
-function makePoint(colour) {
-  return new THREE.Mesh(new THREE.SphereGeometry(0.12, 16, 12), new THREE.MeshLambertMaterial({ color: colour }));
+function makePoint(color) {
+  return new THREE.Mesh(new THREE.SphereGeometry(0.12, 16, 12), new THREE.MeshLambertMaterial({ color: color }));
 }
 function place(obj, p, r, scale) {
   obj.position.set(p[0], p[1], p[2]);
@@ -161,16 +161,16 @@ function place(obj, p, r, scale) {
 const tracks = [];  // {input, tr, times, present, group, traj, frames, keys, current, ...}
 for (const input of data.inputs) {
   for (const tr of input.tracks) {
-    const colour = rgb(tr.colour);
+    const color = rgb(tr.color);
     const times = timesOf(tr);
     const present = tr.p.map((p, k) => p !== null && tr.r[k] !== null);
     const group = new THREE.Group();
     scene.add(group);
-    const item = { input, tr, times, present, colour, group };
+    const item = { input, tr, times, present, color, group };
     const pts = tr.p.filter((p) => p).map((p) => new THREE.Vector3(...p));
     if (pts.length > 1) {
       item.traj = new THREE.Line(new THREE.BufferGeometry().setFromPoints(pts),
-        new THREE.LineBasicMaterial({ color: colour }));
+        new THREE.LineBasicMaterial({ color: color }));
       group.add(item.traj);
     }
     // the poses drawn along a motion (density) or at every key position
@@ -182,9 +182,9 @@ for (const input of data.inputs) {
     item.current.add(item.currentFrame);
     const limbLen = tr.length || baseLen * 3;
     item.objLen = limbLen;
-    if (tr.kind === 'limb') item.object = makeCylinder(colour, 1);
-    else if (tr.kind === 'joint') item.object = makePoint(colour);
-    else item.object = makeHand(colour);
+    if (tr.kind === 'limb') item.object = makeCylinder(color, 1);
+    else if (tr.kind === 'joint') item.object = makePoint(color);
+    else item.object = makeHand(color);
     item.current.add(item.object);
     group.add(item.current);
     tracks.push(item);
@@ -194,10 +194,10 @@ for (const input of data.inputs) {
 function objectSize(item) {
   return item.tr.kind === 'limb' ? item.objLen : baseLen * 1.5 * objectScale;
 }
-function makeLimbLine(colour, length) {
+function makeLimbLine(color, length) {
   // a limb pose along a motion: the segment from the parent joint along the limb (0, -1, 0) in M
   const geo = new THREE.BufferGeometry().setFromPoints([new THREE.Vector3(), new THREE.Vector3(0, -length, 0)]);
-  return new THREE.Line(geo, new THREE.LineBasicMaterial({ color: colour }));
+  return new THREE.Line(geo, new THREE.LineBasicMaterial({ color: color }));
 }
 function rebuildStatics() {
   const density = Number($('density').value) / 100;
@@ -216,12 +216,12 @@ function rebuildStatics() {
     for (let j = 0; j < idx.length; j += step) {
       const k = idx[j];
       let o;
-      if (tr.kind === 'limb') { o = makeLimbLine(item.colour, 1); place(o, tr.p[k], tr.r[k], item.objLen); }
-      else if (tr.kind === 'joint') { o = makePoint(item.colour); place(o, tr.p[k], tr.r[k], baseLen * objectScale * 0.25); }
+      if (tr.kind === 'limb') { o = makeLimbLine(item.color, 1); place(o, tr.p[k], tr.r[k], item.objLen); }
+      else if (tr.kind === 'joint') { o = makePoint(item.color); place(o, tr.p[k], tr.r[k], baseLen * objectScale * 0.25); }
       else { o = makeFrame(); place(o, tr.p[k], tr.r[k], baseLen * objectScale * (isKeys ? 1.2 : 0.7)); }
       item.statics.add(o);
       if (isKeys) {
-        const s = makePoint(item.colour);
+        const s = makePoint(item.color);
         place(s, tr.p[k], tr.r[k], baseLen * objectScale * 0.5);
         item.statics.add(s);
       }
@@ -258,7 +258,7 @@ for (const input of data.inputs) {
   head.className = 'legend-input';
   head.textContent = input.name + ' (' + (input.frame === 'camera' ? 'C, m' : 'W, px') + ')';
   legend.appendChild(head);
-  const add = (name, what, colour, onToggle, kind) => {
+  const add = (name, what, color, onToggle, kind) => {
     const row = document.createElement('label');
     row.className = 'legend-item';
     row.dataset.track = name;
@@ -267,7 +267,7 @@ for (const input of data.inputs) {
     cb.type = 'checkbox'; cb.checked = true;
     cb.addEventListener('change', () => onToggle(cb.checked));
     const sw = document.createElement('span');
-    sw.className = 'sw'; sw.style.background = colour;
+    sw.className = 'sw'; sw.style.background = color;
     const tx = document.createElement('span');
     tx.append(document.createTextNode(name + ' '));
     const w = document.createElement('span');
@@ -294,7 +294,7 @@ for (const input of data.inputs) {
   const addRow = (...a) => rows.push(add(...a));
   for (const item of tracks.filter((x) => x.input === input)) {
     const n = item.present.filter(Boolean).length;
-    addRow(item.tr.name, item.tr.what + ', ' + n + ' pose' + (n === 1 ? '' : 's'), css(item.tr.colour),
+    addRow(item.tr.name, item.tr.what + ', ' + n + ' pose' + (n === 1 ? '' : 's'), css(item.tr.color),
       (on) => { item.group.visible = on; renderNow(); }, item.tr.motion ? 'motion' : item.tr.key_positions ? 'keys' : 'track');
   }
   for (const s of skeletons.filter((x) => x.input === input))
@@ -319,7 +319,7 @@ tracks.forEach((item, i) => {
   plotSelect.value = String(pick);
 }
 
-const plotColours = ['#d62728', '#2ca02c', '#1f77b4', '#444444'];
+const plotColors = ['#d62728', '#2ca02c', '#1f77b4', '#444444'];
 function seriesOf(item) {
   const { tr, times, present } = item;
   const pos = [[], [], []], ang = [[], [], [], []];
@@ -381,10 +381,10 @@ function drawPlot(canvasEl, title, yUnit, series, names, tau) {
   g.fillText(title + ' (' + yUnit + ')', L, 15);
   g.font = '11px system-ui, sans-serif';
   series.forEach((s, i) => {
-    g.strokeStyle = plotColours[i]; g.lineWidth = 1.5; g.beginPath();
+    g.strokeStyle = plotColors[i]; g.lineWidth = 1.5; g.beginPath();
     s.forEach(([t, y], k) => (k ? g.lineTo(X(t), Y(y)) : g.moveTo(X(t), Y(y))));
     g.stroke();
-    g.fillStyle = plotColours[i];
+    g.fillStyle = plotColors[i];
     g.fillRect(w - R + 8, T + 4 + i * 16, 12, 3);
     g.fillText(names[i], w - R + 24, T + 9 + i * 16);
   });

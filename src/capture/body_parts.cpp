@@ -1,4 +1,4 @@
-// Joint and limb tables: names and colours from docs/seed_app.md, landmarks from design §3.
+// Joint and limb tables: names and colors from docs/seed_app.md, landmarks from design §3.
 #include "dqm/capture/body_parts.hpp"
 
 #include <algorithm>
@@ -127,11 +127,11 @@ std::string slug(const BodyPart& p) {
   return {};
 }
 
-Rgb colour(const BodyPart& p) {
+Rgb color(const BodyPart& p) {
   switch (p.kind) {
     case PartKind::kHand: return {0, 0, 255};  // docs/seed_app.md: continuous motion blue
-    case PartKind::kJoint: return info(p.joint()).colour;
-    case PartKind::kLimb: return info(p.limb()).colour;
+    case PartKind::kJoint: return info(p.joint()).color;
+    case PartKind::kLimb: return info(p.limb()).color;
   }
   return {};
 }

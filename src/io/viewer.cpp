@@ -83,8 +83,8 @@ void track(std::string& o, const TrackSet& set, const PoseTrack& t) {
   str(o, t.what);
   o += t.key_positions ? ",\"key_positions\":true" : ",\"key_positions\":false";
   o += t.motion ? ",\"motion\":true" : ",\"motion\":false";
-  const auto c = viewerColour(t);
-  o += ",\"colour\":[" + std::to_string(c[0]) + "," + std::to_string(c[1]) + "," +
+  const auto c = viewerColor(t);
+  o += ",\"color\":[" + std::to_string(c[0]) + "," + std::to_string(c[1]) + "," +
        std::to_string(c[2]) + "]";
   o += ",\"length\":";
   const double len = limbLength(set, t);
@@ -172,9 +172,9 @@ std::vector<std::string> viewerProblems(const std::vector<ViewerInput>& inputs) 
   return out;
 }
 
-std::array<int, 3> viewerColour(const PoseTrack& t) {
+std::array<int, 3> viewerColor(const PoseTrack& t) {
   const std::string w = t.what + " " + t.name;
-  if (t.motion) {  // docs/seed_app.md "Motion colours"
+  if (t.motion) {  // docs/seed_app.md "Motion colors"
     if (contains(w, "screw")) return {102, 102, 0};
     if (contains(w, "bezier") || contains(w, "Bézier")) return {255, 0, 0};
     if (contains(w, "interpolate") || contains(w, "interpolation")) {
@@ -187,7 +187,7 @@ std::array<int, 3> viewerColour(const PoseTrack& t) {
     return {0, 0, 255};
   }
   if (const auto part = t.part ? t.part : partFromText(t.name)) {
-    const capture::Rgb c = capture::colour(*part);
+    const capture::Rgb c = capture::color(*part);
     return {c.r, c.g, c.b};
   }
   return {0, 0, 255};  // seed: continuous motion blue

@@ -32,10 +32,10 @@ std::vector<std::string> words(const std::string& s) {
   return w;
 }
 
-/// One legend entry per colour drawn (layers of one colour are one thing to the reader: the same
-/// motion method of several parts), in the order the colours first appear. The entry's label is
+/// One legend entry per color drawn (layers of one color are one thing to the reader: the same
+/// motion method of several parts), in the order the colors first appear. The entry's label is
 /// the layers' common last words ("bezier" for "spine bezier", "left knee bezier"), or the first
-/// layer's name and how many more share the colour.
+/// layer's name and how many more share the color.
 std::vector<LegendEntry> layerEntries(const Scene& s) {
   struct Group {
     Rgb color;
@@ -88,7 +88,7 @@ std::string lengthLabel(double v, const std::string& unit) {
   return buf;
 }
 
-/// Flat shading as the GL mesh shader (renderer.cpp kMeshFs): colour * (0.55 + 0.45 |n . l|),
+/// Flat shading as the GL mesh shader (renderer.cpp kMeshFs): color * (0.55 + 0.45 |n . l|),
 /// l the headlight (0.3, 0.5, 1) in eye space.
 Rgb shade(Rgb c, const Vec3& nEye) {
   const double k = 0.55 + 0.45 * std::abs(nEye.normalized().dot(Vec3(0.3, 0.5, 1.0).normalized()));

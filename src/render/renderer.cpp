@@ -88,7 +88,7 @@ GLuint link(const char* vs, const char* fs) {
   return p;
 }
 
-/// 20 floats per instance: model matrix (column-major) then colour (rgb, mix).
+/// 20 floats per instance: model matrix (column-major) then color (rgb, mix).
 using Instance = std::array<float, 20>;
 
 struct GpuMesh {
@@ -204,7 +204,7 @@ Renderer::Renderer() : impl_(std::make_unique<Impl>()) {
   m.lineProgram = link(kLineVs, kLineFs);
   m.frame.create(makeFrame());
   {
-    // Coordinate frames as three coloured line segments: for dense scenes (see kLineFrames).
+    // Coordinate frames as three colored line segments: for dense scenes (see kLineFrames).
     Mesh lines;
     const Rgb cols[3] = {colors::kAxisX, colors::kAxisY, colors::kAxisZ};
     for (int a = 0; a < 3; ++a) {

@@ -23,9 +23,9 @@ cv::Point px(double x, double y, const cv::Mat& img) {
   return {static_cast<int>(std::lround(x * img.cols)), static_cast<int>(std::lround(y * img.rows))};
 }
 
-void drawHand(cv::Mat& img, const capture::HandLandmarks& h, const cv::Scalar& colour, int thick) {
+void drawHand(cv::Mat& img, const capture::HandLandmarks& h, const cv::Scalar& color, int thick) {
   for (auto [a, b] : kHand)
-    cv::line(img, px(h[a].x, h[a].y, img), px(h[b].x, h[b].y, img), colour, thick, cv::LINE_AA);
+    cv::line(img, px(h[a].x, h[a].y, img), px(h[b].x, h[b].y, img), color, thick, cv::LINE_AA);
   for (const auto& m : h) cv::circle(img, px(m.x, m.y, img), thick + 1, cv::Scalar(255, 255, 255), -1, cv::LINE_AA);
 }
 

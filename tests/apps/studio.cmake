@@ -4,7 +4,8 @@
 # (tests/render/studio/live_test.cpp).
 if(TARGET dqm_studio_core)
   dqm_test(apps_studio_controller SOURCES ${PROJECT_SOURCE_DIR}/tests/render/studio/controller_test.cpp
-    ${PROJECT_SOURCE_DIR}/tests/render/studio/segments_test.cpp LIBS dqm_studio_core)
+    ${PROJECT_SOURCE_DIR}/tests/render/studio/segments_test.cpp
+    ${PROJECT_SOURCE_DIR}/tests/render/studio/collaborators_test.cpp LIBS dqm_studio_core)
   target_include_directories(apps_studio_controller PRIVATE ${PROJECT_SOURCE_DIR}/tests/render
     ${PROJECT_SOURCE_DIR}/tests)
 endif()

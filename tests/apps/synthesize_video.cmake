@@ -1,6 +1,6 @@
 # `dqmotion synthesize --animate OUT.mp4 --drawing OUT.png` end to end (issue 18 item 4), planar
 # and spherical: the video read back (avc1, the asked frame count, 800 x 600, the linkage moves
-# between frames), the PNG read back (the linkage's colours drawn). The child writes video through
+# between frames), the PNG read back (the linkage's colors drawn). The child writes video through
 # OpenCV's videoio: no leak check under ASan, as dqm_test's THIRD_PARTY_LEAKS.
 if(TARGET dqm_video AND TARGET dqm_render AND TARGET dqmotion)
   find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs videoio)

@@ -7,17 +7,17 @@
 
 using namespace dqm::capture;
 
-TEST(BodyParts, JointNamesColoursAndLandmarks) {
-  // docs/seed_app.md "Joint colours".
+TEST(BodyParts, JointNamesColorsAndLandmarks) {
+  // docs/seed_app.md "Joint colors".
   EXPECT_EQ(info(Joint::kHead).name, "head");
   EXPECT_EQ(info(Joint::kHead).landmark, pose::kNose);
-  EXPECT_EQ(info(Joint::kHead).colour, (Rgb{102, 0, 102}));
+  EXPECT_EQ(info(Joint::kHead).color, (Rgb{102, 0, 102}));
   EXPECT_EQ(info(Joint::kRightKnee).name, "right knee");
   EXPECT_EQ(info(Joint::kRightKnee).slug, "right-knee");
   EXPECT_EQ(info(Joint::kRightKnee).landmark, pose::kRightKnee);
-  EXPECT_EQ(info(Joint::kRightKnee).colour, (Rgb{138, 43, 226}));
-  EXPECT_EQ(info(Joint::kLeftWrist).colour, (Rgb{0, 250, 154}));
-  EXPECT_EQ(info(Joint::kLeftAnkle).colour, (Rgb{112, 128, 144}));
+  EXPECT_EQ(info(Joint::kRightKnee).color, (Rgb{138, 43, 226}));
+  EXPECT_EQ(info(Joint::kLeftWrist).color, (Rgb{0, 250, 154}));
+  EXPECT_EQ(info(Joint::kLeftAnkle).color, (Rgb{112, 128, 144}));
   EXPECT_EQ(info(Joint::kLeftAnkle).landmark, pose::kLeftAnkle);
   std::set<int> landmarks;
   std::set<std::string_view> slugs;
@@ -31,8 +31,8 @@ TEST(BodyParts, JointNamesColoursAndLandmarks) {
   EXPECT_EQ(slugs.size(), 13u);
 }
 
-TEST(BodyParts, LimbNamesColoursAndLandmarks) {
-  EXPECT_EQ(info(Limb::kSpine).colour, (Rgb{128, 0, 0}));
+TEST(BodyParts, LimbNamesColorsAndLandmarks) {
+  EXPECT_EQ(info(Limb::kSpine).color, (Rgb{128, 0, 0}));
   EXPECT_EQ(info(Limb::kSpine).parent, (std::array<int, 2>{11, 12}));
   EXPECT_EQ(info(Limb::kSpine).child, (std::array<int, 2>{23, 24}));
   EXPECT_EQ(info(Limb::kRightUpperArm).name, "right upper arm");
@@ -40,11 +40,11 @@ TEST(BodyParts, LimbNamesColoursAndLandmarks) {
   EXPECT_EQ(info(Limb::kRightUpperArm).child[0], 14);
   EXPECT_EQ(info(Limb::kRightLowerArm).child[0], 16);
   EXPECT_EQ(info(Limb::kLeftLowerArm).parent[0], 13);
-  EXPECT_EQ(info(Limb::kLeftLowerArm).colour, (Rgb{255, 0, 255}));
+  EXPECT_EQ(info(Limb::kLeftLowerArm).color, (Rgb{255, 0, 255}));
   EXPECT_EQ(info(Limb::kRightLowerLeg).parent[0], 26);
   EXPECT_EQ(info(Limb::kRightLowerLeg).child[0], 28);
   EXPECT_EQ(info(Limb::kLeftUpperLeg).slug, "left-upper-leg");
-  EXPECT_EQ(info(Limb::kLeftUpperLeg).colour, (Rgb{255, 69, 0}));
+  EXPECT_EQ(info(Limb::kLeftUpperLeg).color, (Rgb{255, 69, 0}));
   EXPECT_EQ(info(Limb::kLeftLowerLeg).child[0], 27);
   for (int i = 0; i < kLimbCount; ++i) EXPECT_EQ(static_cast<int>(allLimbs()[i].limb), i);
 }
@@ -68,7 +68,7 @@ TEST(BodyParts, ParseSlugsNamesAndAliases) {
     EXPECT_EQ(parseBodyPart(j.name), BodyPart::of(j.joint));
     EXPECT_EQ(parseBodyPart(j.slug), BodyPart::of(j.joint));
     EXPECT_EQ(slug(BodyPart::of(j.joint)), j.slug);
-    EXPECT_EQ(colour(BodyPart::of(j.joint)), j.colour);
+    EXPECT_EQ(color(BodyPart::of(j.joint)), j.color);
   }
   for (const auto& l : allLimbs()) {
     EXPECT_EQ(parseBodyPart(l.name), BodyPart::of(l.limb));

@@ -242,7 +242,7 @@ TEST(Session, BadFieldsNameTheirJsonPointer) {
       {mutated([](J& j) { j["schema"] = "other"; }), "/schema"},
       {mutated([](J& j) { j.erase("schema_version"); }), "/schema_version"},
       {mutated([](J& j) { j["schema_version"] = 2; }), "/schema_version"},
-      {mutated([](J& j) { j["colour"] = 1; }), "/colour"},
+      {mutated([](J& j) { j["color"] = 1; }), "/color"},
       {mutated([](J& j) { j["source"]["fps"] = "fast"; }), "/source/fps"},
       {mutated([](J& j) { j["landmarks"]["file"] = "x.jsonl"; }), "/landmarks"},
       {mutated([](J& j) { j["landmarks"]["frames"][2]["pose"][5] = J::array({0.1, 0.2, 0.3}); }),

@@ -198,21 +198,21 @@ TEST(Viewer, PaperTableKeyPositionsHaveNoTimes) {
   EXPECT_EQ(j["unit"], "px");
 }
 
-TEST(Viewer, ColoursFollowTheSeedsMotionColours) {
+TEST(Viewer, ColorsFollowTheSeedsMotionColors) {
   PoseTrack t;
   t.motion = true;
   t.what = "motion: screw";
-  EXPECT_EQ(viewerColour(t), (std::array<int, 3>{102, 102, 0}));
+  EXPECT_EQ(viewerColor(t), (std::array<int, 3>{102, 102, 0}));
   t.what = "motion: bezier";
-  EXPECT_EQ(viewerColour(t), (std::array<int, 3>{255, 0, 0}));
+  EXPECT_EQ(viewerColor(t), (std::array<int, 3>{255, 0, 0}));
   t.what = "motion: interpolate degree 3 uniform";
-  EXPECT_EQ(viewerColour(t), (std::array<int, 3>{153, 76, 0}));
+  EXPECT_EQ(viewerColor(t), (std::array<int, 3>{153, 76, 0}));
   t.what = "motion: interpolate degree 3 chord";
-  EXPECT_NE(viewerColour(t), (std::array<int, 3>{153, 76, 0}));  // told apart from uniform
+  EXPECT_NE(viewerColor(t), (std::array<int, 3>{153, 76, 0}));  // told apart from uniform
   t.motion = false;
   t.setPart("left-knee");
-  const capture::Rgb c = capture::colour(capture::BodyPart::of(capture::Joint::kLeftKnee));
-  EXPECT_EQ(viewerColour(t), (std::array<int, 3>{c.r, c.g, c.b}));
+  const capture::Rgb c = capture::color(capture::BodyPart::of(capture::Joint::kLeftKnee));
+  EXPECT_EQ(viewerColor(t), (std::array<int, 3>{c.r, c.g, c.b}));
 }
 
 TEST(Viewer, Base64MatchesRfc4648Vectors) {  // RFC 4648 §10

@@ -1,7 +1,7 @@
 // Figures for papers (issue 15): the vector Drawing (raster and SVG agree on what is drawn), the
 // legend panel lists every entry inside the picture, plots as SVG, and 3D figures: projection
 // agreeing with the camera, depth order, the camera framed on everything drawn (nothing touches
-// the border), the legend's colours those of the layers drawn.
+// the border), the legend's colors those of the layers drawn.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -18,7 +18,7 @@
 using namespace dqm;
 using namespace dqm::render;
 using dqm::render::testing::elementsNamed;
-using dqm::render::testing::hexColour;
+using dqm::render::testing::hexColor;
 using dqm::render::testing::parseXml;
 using dqm::render::testing::XmlElement;
 
@@ -77,7 +77,7 @@ TEST(Drawing, SvgIsWellFormedAndEscapesText) {
   EXPECT_EQ(all.front().name, "svg");
   EXPECT_EQ(all.front().attrs.at("width"), "200");
   EXPECT_EQ(texts(all).count("a < b & c > \"d\" 'e'"), 1u);
-  EXPECT_EQ(elementsNamed(all, "polyline").at(0).attrs.at("stroke"), hexColour(colors::kBezier));
+  EXPECT_EQ(elementsNamed(all, "polyline").at(0).attrs.at("stroke"), hexColor(colors::kBezier));
   EXPECT_EQ(elementsNamed(all, "polyline").at(0).attrs.count("stroke-dasharray"), 1u);
   EXPECT_EQ(elementsNamed(all, "polygon").size(), 1u);
   EXPECT_TRUE(elementsNamed(all, "image").empty());  // vector, never an embedded picture
@@ -147,11 +147,11 @@ TEST(PlotFigure, ThirteenJointsAllInTheLegendPngAndSvg) {
   for (const auto& n : jointNames()) EXPECT_EQ(t.count(n), 1u) << n;
   EXPECT_EQ(t.count("joints"), 1u);
   EXPECT_EQ(t.count("x (px, frame W)"), 1u);
-  // Each series' polyline in its colour, and its legend swatch in the same colour.
+  // Each series' polyline in its color, and its legend swatch in the same color.
   for (const auto& j : kJointColors) {
     int lines = 0;
     for (const auto& e : elementsNamed(all, "polyline"))
-      lines += e.attrs.at("stroke") == hexColour(j.color) ? 1 : 0;
+      lines += e.attrs.at("stroke") == hexColor(j.color) ? 1 : 0;
     EXPECT_GE(lines, 2) << j.name;  // the data and the swatch
   }
   // Nothing of the legend leaves the picture; the PNG is the same size with a white background.
@@ -231,7 +231,7 @@ TEST(Figure, FramedOnEverythingDrawnNothingTouchesTheBorder) {
   EXPECT_GT(dqm::render::testing::countShade(img, limb.color, 0.4), 200);  // the limbs are drawn
 }
 
-TEST(Figure, LegendColoursAreTheLayersDrawnAndSvgMatchesPng) {
+TEST(Figure, LegendColorsAreTheLayersDrawnAndSvgMatchesPng) {
   Scene s;
   s.whiteBackground = true;
   PoseLayer m1, m2;
@@ -268,23 +268,23 @@ TEST(Figure, LegendColoursAreTheLayersDrawnAndSvgMatchesPng) {
   for (Rgb c : {colors::kBezier, colors::kBSplineInterp}) {
     int n = 0;
     for (const auto& e : elementsNamed(all, "polyline"))
-      n += e.attrs.at("stroke") == hexColour(c) ? 1 : 0;
-    EXPECT_GE(n, 29 + 1) << hexColour(c);  // 29 trajectory segments and the legend swatch
+      n += e.attrs.at("stroke") == hexColor(c) ? 1 : 0;
+    EXPECT_GE(n, 29 + 1) << hexColor(c);  // 29 trajectory segments and the legend swatch
   }
   DQM_REQUIRE_GL(r);
   const Image img = figureImage(r->render(s, cam, layout.viewW, layout.viewH), s, cam, layout, fo);
   EXPECT_EQ(img.width, 640);
   EXPECT_EQ(img.height, 400);
   EXPECT_EQ(img.at(0, 0), colors::kWhite);
-  // Both colours drawn, in the view and (the swatches) in the legend panel.
+  // Both colors drawn, in the view and (the swatches) in the legend panel.
   for (Rgb c : {colors::kBezier, colors::kBSplineInterp}) {
     int view = 0, legend = 0;
     for (int y = 0; y < img.height; ++y)
       for (int x = 0; x < img.width; ++x)
         if (dqm::render::testing::isShadeOf(img.at(x, y), c, 0.8, 30))
           ++(x < layout.viewW ? view : legend);
-    EXPECT_GT(view, 100) << hexColour(c);
-    EXPECT_GT(legend, 20) << hexColour(c);
+    EXPECT_GT(view, 100) << hexColor(c);
+    EXPECT_GT(legend, 20) << hexColor(c);
   }
 }
 

@@ -1,4 +1,4 @@
-// Test helpers: one headless renderer per test executable, and colour checks by property.
+// Test helpers: one headless renderer per test executable, and color checks by property.
 #pragma once
 
 #include <gtest/gtest.h>
@@ -32,7 +32,7 @@ inline OffscreenRenderer* renderer(std::string* why = nullptr) {
   auto* r = ::dqm::render::testing::renderer(&why_);                    \
   if (!r) GTEST_SKIP() << "no OpenGL context can be made: " << why_
 
-/// True when c is `want` shaded by a factor k in [kmin, 1.05] (lighting scales colours), to within
+/// True when c is `want` shaded by a factor k in [kmin, 1.05] (lighting scales colors), to within
 /// tol per channel.
 inline bool isShadeOf(Rgb c, Rgb want, double kmin = 0.45, double tol = 40) {
   const double w2 = double(want.r) * want.r + double(want.g) * want.g + double(want.b) * want.b;
@@ -44,7 +44,7 @@ inline bool isShadeOf(Rgb c, Rgb want, double kmin = 0.45, double tol = 40) {
 }
 
 /// Some pixel within `radius` of (x, y) is a shade of `want`.
-inline bool colourNear(const Image& img, double x, double y, Rgb want, int radius = 2,
+inline bool colorNear(const Image& img, double x, double y, Rgb want, int radius = 2,
                        double kmin = 0.45) {
   const int cx = static_cast<int>(std::lround(x)), cy = static_cast<int>(std::lround(y));
   for (int dy = -radius; dy <= radius; ++dy)

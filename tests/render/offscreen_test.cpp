@@ -13,7 +13,7 @@
 
 using namespace dqm;
 using namespace dqm::render;
-using dqm::render::testing::colourNear;
+using dqm::render::testing::colorNear;
 using dqm::render::testing::countShade;
 
 namespace {
@@ -62,7 +62,7 @@ TEST(Offscreen, EmptySceneIsBackground) {
   }
 }
 
-TEST(Offscreen, FrameAxesAreColouredWhereTheyProject) {
+TEST(Offscreen, FrameAxesAreColoredWhereTheyProject) {
   DQM_REQUIRE_GL(r);
   Scene s;
   s.glyphLength = 100;
@@ -75,9 +75,9 @@ TEST(Offscreen, FrameAxesAreColouredWhereTheyProject) {
     const OrbitCamera cam = cameraFor(cube(100), View::kFront);
     const Image img = r->render(s, cam, kW, kH);
     const auto px = cam.project(Vec3(60, 0, 0), kW, kH), py = cam.project(Vec3(0, 60, 0), kW, kH);
-    EXPECT_TRUE(colourNear(img, px->x(), px->y(), colors::kAxisX));
-    EXPECT_TRUE(colourNear(img, py->x(), py->y(), colors::kAxisY));
-    EXPECT_FALSE(colourNear(img, px->x(), px->y(), colors::kAxisY));
+    EXPECT_TRUE(colorNear(img, px->x(), px->y(), colors::kAxisX));
+    EXPECT_TRUE(colorNear(img, py->x(), py->y(), colors::kAxisY));
+    EXPECT_FALSE(colorNear(img, px->x(), px->y(), colors::kAxisY));
     // Nothing drawn on the -x side (no axis points there).
     const auto nx = cam.project(Vec3(-60, 0, 0), kW, kH);
     EXPECT_EQ(img.at(int(nx->x()), int(nx->y())), colors::kBlack);
@@ -88,7 +88,7 @@ TEST(Offscreen, FrameAxesAreColouredWhereTheyProject) {
     const Image img = r->render(s, cam, kW, kH);
     const auto pz = cam.project(Vec3(0, 0, 60), kW, kH);
     EXPECT_LT(pz->x(), kW / 2.0);
-    EXPECT_TRUE(colourNear(img, pz->x(), pz->y(), colors::kAxisZ));
+    EXPECT_TRUE(colorNear(img, pz->x(), pz->y(), colors::kAxisZ));
   }
   // A rotated pose: 90 degrees about z puts its x axis (blue) on W's +y.
   {
@@ -96,12 +96,12 @@ TEST(Offscreen, FrameAxesAreColouredWhereTheyProject) {
     const OrbitCamera cam = cameraFor(cube(100), View::kFront);
     const Image img = r->render(s, cam, kW, kH);
     const auto up = cam.project(Vec3(0, 60, 0), kW, kH), left = cam.project(Vec3(-60, 0, 0), kW, kH);
-    EXPECT_TRUE(colourNear(img, up->x(), up->y(), colors::kAxisX));
-    EXPECT_TRUE(colourNear(img, left->x(), left->y(), colors::kAxisY));
+    EXPECT_TRUE(colorNear(img, up->x(), up->y(), colors::kAxisX));
+    EXPECT_TRUE(colorNear(img, left->x(), left->y(), colors::kAxisY));
   }
 }
 
-TEST(Offscreen, OverlaidTrajectoriesInTheirColours) {
+TEST(Offscreen, OverlaidTrajectoriesInTheirColors) {
   DQM_REQUIRE_GL(r);
   Scene s;
   s.layers.push_back(circleLayer(colors::kScrew, 80, 60, 60));
@@ -114,7 +114,7 @@ TEST(Offscreen, OverlaidTrajectoriesInTheirColours) {
     for (std::size_t i = 0; i + 1 < layer.poses.size(); i += 3) {
       const auto p = cam.project(0.5 * (layer.poses[i].d + layer.poses[i + 1].d), kW, kH);
       ++total;
-      hits += colourNear(img, p->x(), p->y(), layer.color, 1, 0.7) ? 1 : 0;
+      hits += colorNear(img, p->x(), p->y(), layer.color, 1, 0.7) ? 1 : 0;
     }
     EXPECT_GE(hits, total * 9 / 10) << layer.color.r << "," << layer.color.g;
   }
@@ -141,9 +141,9 @@ TEST(Offscreen, SelectedPoseIsYellow) {
   s.selected = Scene::Selection{0, 3};
   const Image img = r->render(s, cam, kW, kH);
   const auto p = cam.project(Vec3(50 + 15, 0, 0), kW, kH);
-  EXPECT_TRUE(colourNear(img, p->x(), p->y(), colors::kSelected, 2, 0.6));
+  EXPECT_TRUE(colorNear(img, p->x(), p->y(), colors::kSelected, 2, 0.6));
   const auto q = cam.project(Vec3(-100 + 15, 0, 0), kW, kH);
-  EXPECT_FALSE(colourNear(img, q->x(), q->y(), colors::kSelected, 2, 0.6));
+  EXPECT_FALSE(colorNear(img, q->x(), q->y(), colors::kSelected, 2, 0.6));
   s.selected = Scene::Selection{4, 0};  // out of range: ignored
   EXPECT_EQ(countShade(r->render(s, cam, kW, kH), colors::kSelected, 0.6), 0);
 }
@@ -176,13 +176,13 @@ TEST(Offscreen, LimbCylindersJointPointsAndObjects) {
   const OrbitCamera cam = cameraFor(Box3(Vec3(-100, -100, -20), Vec3(100, 100, 20)), View::kFront);
   const Image img = r->render(s, cam, kW, kH);
   const auto mid = cam.project(Vec3(-80, 0, 0), kW, kH);
-  EXPECT_TRUE(colourNear(img, mid->x(), mid->y(), limb.color));
+  EXPECT_TRUE(colorNear(img, mid->x(), mid->y(), limb.color));
   const auto above = cam.project(Vec3(-80, 70, 0), kW, kH);
-  EXPECT_FALSE(colourNear(img, above->x(), above->y(), limb.color));
+  EXPECT_FALSE(colorNear(img, above->x(), above->y(), limb.color));
   const auto j = cam.project(Vec3(60, 0, 0), kW, kH);
-  EXPECT_TRUE(colourNear(img, j->x(), j->y(), joint.color));
+  EXPECT_TRUE(colorNear(img, j->x(), j->y(), joint.color));
   const auto h = cam.project(Vec3(0, -50 - 0.3 * 40, 0), kW, kH);  // the palm below the origin
-  EXPECT_TRUE(colourNear(img, h->x(), h->y(), hand.color));
+  EXPECT_TRUE(colorNear(img, h->x(), h->y(), hand.color));
 }
 
 TEST(Offscreen, TenThousandPosesAreInstanced) {

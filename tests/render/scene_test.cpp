@@ -60,7 +60,7 @@ TEST(Scene, ToRigidRoundTrip) {
   EXPECT_THROW(toRigid({DualQuaternion{Quaternion::zero(), Quaternion::zero()}}), DegeneratePose);
 }
 
-TEST(Colors, SeedAppColours) {
+TEST(Colors, SeedAppColors) {
   EXPECT_EQ(bodyPartColor("right_wrist"), (Rgb{255, 20, 147}));
   EXPECT_EQ(bodyPartColor("Left Lower Leg"), (Rgb{128, 128, 128}));
   EXPECT_EQ(bodyPartColor("nose", colors::kWhite), colors::kWhite);
@@ -117,7 +117,7 @@ TEST(Mesh, SphereFrameBoxHand) {
     EXPECT_NEAR(std::hypot(v.position[0], v.position[1], v.position[2]), 2, 1e-5);
   const Mesh f = makeFrame();
   expectValidMesh(f, "frame");
-  // Each axis' farthest vertex carries that axis' colour.
+  // Each axis' farthest vertex carries that axis' color.
   for (int axis = 0; axis < 3; ++axis) {
     const Vertex* best = nullptr;
     for (const auto& v : f.vertices)

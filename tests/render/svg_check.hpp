@@ -132,8 +132,8 @@ inline std::vector<XmlElement> elementsNamed(const std::vector<XmlElement>& all,
   return out;
 }
 
-/// "#rrggbb" of a colour.
-inline std::string hexColour(Rgb c) {
+/// "#rrggbb" of a color.
+inline std::string hexColor(Rgb c) {
   char buf[8];
   std::snprintf(buf, sizeof buf, "#%02x%02x%02x", c.r, c.g, c.b);
   return buf;

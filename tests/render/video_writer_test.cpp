@@ -109,7 +109,7 @@ TEST(VideoWriter, WritesH264ThatOpenCvReadsBackFrameForFrame) {
 TEST(VideoWriter, RealVideoFramesSurviveTheEncoder) {
   // vtest.avi (Debian's opencv-doc), 768x576: 20 frames re-encoded, decoded, compared. libx264 at
   // its default quality (CRF 23) keeps natural images above 30 dB PSNR; a wrong frame order,
-  // colour order or padding would fall far below (two different vtest frames: about 25 dB).
+  // color order or padding would fall far below (two different vtest frames: about 25 dB).
   if (!fs::exists(kVtest)) GTEST_SKIP() << kVtest << " is missing (Debian package opencv-doc)";
   cv::VideoCapture in(kVtest.string());
   ASSERT_TRUE(in.isOpened());

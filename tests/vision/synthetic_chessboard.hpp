@@ -5,7 +5,7 @@
 // undistorted to its normalised ray (cv::undistortPoints with the true distortion, iterated to
 // 1e-12; computed once per renderer), the ray is intersected with the board's plane (the
 // homography [r1 r2 t] of the pose, inverted: Zhang 2000, eqn 2) and the sub-pixel takes the
-// colour of the square it hits. The pixel is the mean of its sub-pixels, so edges are
+// color of the square it hits. The pixel is the mean of its sub-pixels, so edges are
 // anti-aliased and, with distortion, curved exactly as the lens curves them.
 //
 // The board: cols x rows INNER corners (OpenCV's patternSize), so (cols+1) x (rows+1) squares of

@@ -1,9 +1,9 @@
 // dqmotion capture: the body parts that can be captured - 2 hands, 13 joints (math §4.1, §5.4.2),
-// 9 limbs (math §4.2) - with their display names and colours (docs/seed_app.md), CLI slugs
+// 9 limbs (math §4.2) - with their display names and colors (docs/seed_app.md), CLI slugs
 // and MediaPipe pose landmark indices (design §3).
 //
 // Names are the seed app's ("right upper arm", "left knee"); slugs are the same in lower case with
-// '-' for spaces ("right-upper-arm", "left-knee"). Colours are RGB 0..255.
+// '-' for spaces ("right-upper-arm", "left-knee"). Colors are RGB 0..255.
 #pragma once
 
 #include <array>
@@ -17,14 +17,14 @@ namespace dqm::capture {
 
 enum class Hand : std::uint8_t { kRight = 0, kLeft = 1 };
 
-/// The 13 joints, in the seed app's order (docs/seed_app.md "Joint colours").
+/// The 13 joints, in the seed app's order (docs/seed_app.md "Joint colors").
 enum class Joint : std::uint8_t {
   kHead, kRightShoulder, kRightElbow, kRightWrist, kLeftShoulder, kLeftElbow, kLeftWrist,
   kRightHip, kRightKnee, kRightAnkle, kLeftHip, kLeftKnee, kLeftAnkle,
 };
 inline constexpr int kJointCount = 13;
 
-/// The 9 limbs, in the seed app's order (docs/seed_app.md "Limb colours").
+/// The 9 limbs, in the seed app's order (docs/seed_app.md "Limb colors").
 enum class Limb : std::uint8_t {
   kSpine, kRightUpperArm, kRightLowerArm, kLeftUpperArm, kLeftLowerArm,
   kRightUpperLeg, kRightLowerLeg, kLeftUpperLeg, kLeftLowerLeg,
@@ -42,7 +42,7 @@ struct JointInfo {
   std::string_view slug;  ///< "right-knee"
   int landmark;           ///< MediaPipe pose index; head = nose (0): the seed does not say which
                           ///< landmark its head joint uses, the nose is the head's tracked point.
-  Rgb colour;
+  Rgb color;
 };
 
 struct LimbInfo {
@@ -52,7 +52,7 @@ struct LimbInfo {
   /// Parent (upper) and child joint as pose landmark pairs: the point is the midpoint of the two
   /// (equal for everything but the spine: mid-shoulder (11,12) -> mid-hip (23,24), design §3).
   std::array<int, 2> parent, child;
-  Rgb colour;
+  Rgb color;
 };
 
 const JointInfo& info(Joint j);
@@ -80,9 +80,9 @@ struct BodyPart {
 };
 std::string name(const BodyPart& p);  ///< "right hand", "left knee", "spine"
 std::string slug(const BodyPart& p);  ///< "right-hand", "left-knee", "spine"
-/// Colour of a joint or limb (docs/seed_app.md); hands draw in the continuous-motion blue
+/// Color of a joint or limb (docs/seed_app.md); hands draw in the continuous-motion blue
 /// (0,0,255).
-Rgb colour(const BodyPart& p);
+Rgb color(const BodyPart& p);
 
 /// Parse one joint or limb name or slug, case-insensitive, ' ' and '_' read as '-'
 /// ("right-knee", "Right Knee", "left_upper_leg"). The seed's own words are accepted as aliases:

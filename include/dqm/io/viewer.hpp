@@ -16,7 +16,7 @@
 //     "unit": "px|m|mixed", "problems": ["..."],
 //     "inputs": [ { "name", "source", "frame", "unit", "width", "height", "notes": [..],
 //        "tracks": [ { "name", "part", "kind", "space", "what", "key_positions", "motion",
-//                      "colour": [r, g, b], "length": L | null, "t": [..] | null, "u": [..]?,
+//                      "color": [r, g, b], "length": L | null, "t": [..] | null, "u": [..]?,
 //                      "poses": [..], "p": [..], "r": [..] } ],
 //        "skeleton": null | { "t": [..], "points": [ [ [x,y,z] | null  x33 ] ] } } ] }
 #pragma once
@@ -39,11 +39,11 @@ struct ViewerInput {
 /// Empty when every input is in the same frame. Each entry names the inputs and their units.
 std::vector<std::string> viewerProblems(const std::vector<ViewerInput>& inputs);
 
-/// Display colour of a track (RGB 0..255): a designed motion by its method (docs/seed_app.md: screw
+/// Display color of a track (RGB 0..255): a designed motion by its method (docs/seed_app.md: screw
 /// 102,102,0; Bézier red; B-spline approximation green; interpolation 153,76,0, lighter for the
 /// chord and centripetal variants; the fit purple); a captured or key-position track by its body
 /// part (capture/body_parts.hpp; hands the continuous-motion blue).
-std::array<int, 3> viewerColour(const PoseTrack& track);
+std::array<int, 3> viewerColor(const PoseTrack& track);
 
 /// A limb track's length in the set's units: the median over frames of |child - parent| of its
 /// landmarks (capture/body_parts.hpp) in set.body_landmarks; 0 when unknown (not a limb, no

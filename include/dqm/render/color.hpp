@@ -1,4 +1,4 @@
-// dqmotion render: colours of the original app (docs/seed_app.md), RGB 0-255.
+// dqmotion render: colors of the original app (docs/seed_app.md), RGB 0-255.
 // Storage: Rgb{r, g, b}, one byte each.
 #pragma once
 
@@ -10,11 +10,11 @@
 
 namespace dqm::render {
 
-/// One colour type for the whole tree: the body parts' (capture, a layer below render).
+/// One color type for the whole tree: the body parts' (capture, a layer below render).
 using Rgb = capture::Rgb;
 
 namespace colors {
-// Motion colours (docs/seed_app.md "Motion colours").
+// Motion colors (docs/seed_app.md "Motion colors").
 inline constexpr Rgb kContinuous{0, 0, 255};
 inline constexpr Rgb kScrew{102, 102, 0};
 inline constexpr Rgb kBezier{255, 0, 0};
@@ -22,10 +22,10 @@ inline constexpr Rgb kBSplineApprox{0, 255, 0};  // "green"
 inline constexpr Rgb kBSplineInterp{153, 76, 0};
 inline constexpr Rgb kSelected{255, 255, 0};  // selected pose: yellow
 /// Key positions: the seed draws them like the continuous capture; we use white (black on a white
-/// background) so they stand out from every motion colour.
+/// background) so they stand out from every motion color.
 inline constexpr Rgb kKeyPositions{255, 255, 255};
 inline constexpr Rgb kKeyPositionsOnWhite{0, 0, 0};
-/// Least-squares fit (no seed colour; the seed could not filter): teal.
+/// Least-squares fit (no seed color; the seed could not filter): teal.
 inline constexpr Rgb kLeastSquares{0, 160, 160};
 
 // Coordinate frame axes (docs/seed_app.md "3D view": x blue, y green, z purple).
@@ -37,7 +37,7 @@ inline constexpr Rgb kBlack{0, 0, 0};
 inline constexpr Rgb kWhite{255, 255, 255};
 }  // namespace colors
 
-/// The 13 joints of math §4.1/§5.4.2 in the order design §1.2 lists them, with their colours.
+/// The 13 joints of math §4.1/§5.4.2 in the order design §1.2 lists them, with their colors.
 struct NamedColor {
   std::string_view name;
   Rgb color;
@@ -57,7 +57,7 @@ inline constexpr std::array<NamedColor, 13> kJointColors{{
     {"right ankle", {106, 90, 205}},
     {"left ankle", {112, 128, 144}},
 }};
-/// The 9 limbs of math §4.2 with their colours.
+/// The 9 limbs of math §4.2 with their colors.
 inline constexpr std::array<NamedColor, 9> kLimbColors{{
     {"spine", {128, 0, 0}},
     {"right upper arm", {0, 0, 255}},
@@ -70,11 +70,11 @@ inline constexpr std::array<NamedColor, 9> kLimbColors{{
     {"left lower leg", {128, 128, 128}},
 }};
 
-/// Colour of a joint or limb by its name (case-insensitive, '_' or '-' accepted for ' ');
+/// Color of a joint or limb by its name (case-insensitive, '_' or '-' accepted for ' ');
 /// returns fallback when the name is unknown.
 Rgb bodyPartColor(std::string_view name, Rgb fallback = colors::kContinuous);
 
-/// Colour of a motion kind: "continuous"/"captured", "key"/"keys", "screw", "bezier",
+/// Color of a motion kind: "continuous"/"captured", "key"/"keys", "screw", "bezier",
 /// "bspline"/"approximation", "interpolation", "lsq"/"fit"; fallback otherwise.
 Rgb motionColor(std::string_view kind, Rgb fallback = colors::kContinuous);
 

@@ -1,5 +1,5 @@
 // dqmotion render: 3D views as figures for papers (issue 15): a grid behind the scene, the camera
-// framed on everything drawn, a title, a legend listing every layer in its colour, a scale bar in
+// framed on everything drawn, a title, a legend listing every layer in its color, a scale bar in
 // the data's unit and an axis triad; the same figure as PNG (GL picture + overlay) or as a vector
 // SVG of the projected lines, frames, cylinders, points and objects (depth sorted: far first).
 // Pixel coordinates as drawing.hpp (x right, y down, origin top-left); W as scene.hpp.

@@ -1,5 +1,5 @@
 // dqmotion render: procedural meshes (pure, no GL).
-// Storage: Mesh::vertices holds per-vertex position, normal and colour; triangles index it
+// Storage: Mesh::vertices holds per-vertex position, normal and color; triangles index it
 // counter-clockwise seen from outside. Units: 1 = one "glyph length" (scaled per scene).
 #pragma once
 

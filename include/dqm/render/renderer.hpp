@@ -2,7 +2,7 @@
 //
 // A Renderer needs a current OpenGL >= 3.3 core context (a window's, or OffscreenContext's) for its
 // whole life; it draws into whatever framebuffer is bound. Glyphs of one kind are drawn with ONE
-// instanced call (per-instance model matrix and colour), so tens of thousands of poses stay
+// instanced call (per-instance model matrix and color), so tens of thousands of poses stay
 // interactive.
 #pragma once
 
@@ -60,7 +60,7 @@ class OffscreenContext {
   std::unique_ptr<Impl> impl_;
 };
 
-/// An offscreen framebuffer (4x multisampled colour + depth, resolved for read-back) in the
+/// An offscreen framebuffer (4x multisampled color + depth, resolved for read-back) in the
 /// current context.
 class Framebuffer {
  public:

@@ -19,7 +19,7 @@ namespace dqm::render {
 enum class Glyph {
   kNone,      ///< trajectory only
   kFrame,     ///< coordinate frame (x blue, y green, z purple); hand poses
-  kObject,    ///< the hand object mesh, tinted with the layer colour
+  kObject,    ///< the hand object mesh, tinted with the layer color
   kFrameAndObject,
   kCylinder,  ///< a limb: cylinder from d along R*(0,-1,0), length limbLength
   kPoint,     ///< a joint: sphere at d
@@ -34,7 +34,7 @@ struct PoseLayer {
   bool glyphs = true;       ///< draw the glyphs (false: trajectory only)
   double limbLength = 0;    ///< cylinder length in W units; 0 = 4 glyph lengths
   double glyphScale = 1;    ///< multiplies the scene's glyph length for this layer
-  /// Frames in the axis colours (x blue, y green, z purple), or all in the layer colour (to tell
+  /// Frames in the axis colors (x blue, y green, z purple), or all in the layer color (to tell
   /// overlaid motions apart).
   bool tintFrames = false;
   /// Draw every pose's glyph regardless of the scene's density (key positions: they are few).

@@ -58,7 +58,7 @@ async function open(file) {
   return { context, page, errors, requests, loadMs };
 }
 
-/// Share of canvas pixels that differ from the background, and the number of distinct colours.
+/// Share of canvas pixels that differ from the background, and the number of distinct colors.
 async function canvasStats(page) {
   return page.evaluate(() => {
     const c = document.getElementById('scene');
@@ -70,12 +70,12 @@ async function canvasStats(page) {
     const d = g.getImageData(0, 0, w, h).data;
     const bg = [d[0], d[1], d[2]];
     let differ = 0;
-    const colours = new Set();
+    const colors = new Set();
     for (let i = 0; i < d.length; i += 4) {
-      colours.add((d[i] << 16) | (d[i + 1] << 8) | d[i + 2]);
+      colors.add((d[i] << 16) | (d[i + 1] << 8) | d[i + 2]);
       if (Math.abs(d[i] - bg[0]) + Math.abs(d[i + 1] - bg[1]) + Math.abs(d[i + 2] - bg[2]) > 30) differ++;
     }
-    return { share: differ / (w * h), colours: colours.size };
+    return { share: differ / (w * h), colors: colors.size };
   });
 }
 
@@ -97,8 +97,8 @@ for (const file of pages) {
   for (const u of requests) fail(file, 'network request ' + u);
 
   const stats = await canvasStats(page);
-  console.log('  canvas: ' + (stats.share * 100).toFixed(1) + ' % drawn, ' + stats.colours + ' colours');
-  if (stats.share < 0.005 || stats.colours < 4) fail(file, 'the WebGL canvas is blank');
+  console.log('  canvas: ' + (stats.share * 100).toFixed(1) + ' % drawn, ' + stats.colors + ' colors');
+  if (stats.share < 0.005 || stats.colors < 4) fail(file, 'the WebGL canvas is blank');
 
   // the legend lists every track of the data (and each skeleton)
   const check = await page.evaluate(() => {

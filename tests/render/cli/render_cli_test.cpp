@@ -1,5 +1,5 @@
 // `dqmotion render` end to end: runs the built command, checks its pictures by properties
-// (size, background, colours where the motion's projection says they must be) and its exit codes.
+// (size, background, colors where the motion's projection says they must be) and its exit codes.
 #include <gtest/gtest.h>
 
 #include <sys/wait.h>
@@ -82,7 +82,7 @@ TEST(RenderCli, TrajectoryOfTable31WhereItProjects) {
   for (std::size_t i = 0; i + 1 < poses.size(); ++i) {
     const auto p = cam.project(0.5 * (poses[i].d + poses[i + 1].d), 400, 300);
     ASSERT_TRUE(p);
-    hits += dqm::render::testing::colourNear(img, p->x(), p->y(), colors::kContinuous, 2, 0.6) ? 1 : 0;
+    hits += dqm::render::testing::colorNear(img, p->x(), p->y(), colors::kContinuous, 2, 0.6) ? 1 : 0;
   }
   EXPECT_GE(hits, static_cast<int>(poses.size()) - 2);
   // Far from the path (the picture's left edge strip) there is nothing.
@@ -111,7 +111,7 @@ TEST(RenderCli, WhiteBackgroundAndViews) {
 }
 
 #if DQM_TEST_HAVE_MOTION
-TEST(RenderCli, OverlaidMotionsInSeedColours) {
+TEST(RenderCli, OverlaidMotionsInSeedColors) {
   REQUIRE_GL();
   const auto out = tmp("motions.png");
   ASSERT_EQ(run(kTable + " --motion bezier --motion bspline:3 --density 5 --bare --background black --size 480x360 -o " +
@@ -137,7 +137,7 @@ TEST(RenderCli, OverlaidMotionsInSeedColours) {
     int hits = 0, total = 0;
     for (std::size_t i = 0; i + 1 < motions[m].size(); i += 5, ++total) {
       const auto p = cam.project(0.5 * (motions[m][i].d + motions[m][i + 1].d), 480, 360);
-      hits += dqm::render::testing::colourNear(img, p->x(), p->y(), want[m], 2, 0.6) ? 1 : 0;
+      hits += dqm::render::testing::colorNear(img, p->x(), p->y(), want[m], 2, 0.6) ? 1 : 0;
     }
     EXPECT_GE(hits, total * 8 / 10) << "motion " << m;
   }
@@ -186,7 +186,7 @@ TEST(RenderCli, BadInputsGiveDocumentedExitCodes) {
 
 namespace {
 using dqm::render::testing::elementsNamed;
-using dqm::render::testing::hexColour;
+using dqm::render::testing::hexColor;
 using dqm::render::testing::parseXml;
 using dqm::render::testing::XmlElement;
 
@@ -211,7 +211,7 @@ int textCount(const std::vector<XmlElement>& all, const std::string& what) {
 }
 int strokes(const std::vector<XmlElement>& all, Rgb c) {
   int n = 0;
-  for (const auto& e : elementsNamed(all, "polyline")) n += e.attrs.count("stroke") && e.attrs.at("stroke") == hexColour(c) ? 1 : 0;
+  for (const auto& e : elementsNamed(all, "polyline")) n += e.attrs.count("stroke") && e.attrs.at("stroke") == hexColor(c) ? 1 : 0;
   return n;
 }
 bool borderIs(const Image& img, Rgb bg, int band) {
@@ -222,7 +222,7 @@ bool borderIs(const Image& img, Rgb bg, int band) {
 }
 }  // namespace
 
-TEST(RenderCliFigure, SvgWithoutGlListsEveryMotionInItsColour) {
+TEST(RenderCliFigure, SvgWithoutGlListsEveryMotionInItsColor) {
   // -o x.svg projects on the CPU: no GL context needed.
   const auto svg = tmp("fig.svg");
   ASSERT_EQ(run(kTable + " --keys --trajectory --motion screw --motion bezier --motion bspline:3 "
@@ -239,9 +239,9 @@ TEST(RenderCliFigure, SvgWithoutGlListsEveryMotionInItsColour) {
   // One input: its name is the title, the legend says what each layer is.
   for (const char* want : {"table_3_1_planar", "key positions", "screw", "bezier", "bspline p=3", "interpolate p=3"})
     EXPECT_EQ(t.count(want), 1u) << want;
-  // Each motion drawn in its seed colour (its trajectory's segments), and its swatch too.
+  // Each motion drawn in its seed color (its trajectory's segments), and its swatch too.
   for (Rgb c : {colors::kScrew, colors::kBezier, colors::kBSplineApprox, colors::kBSplineInterp})
-    EXPECT_GT(strokes(all, c), 50) << hexColour(c);
+    EXPECT_GT(strokes(all, c), 50) << hexColor(c);
   // Black on request.
   const auto black = tmp("black.svg");
   ASSERT_EQ(run(kTable + " --background black -o " + black.string()), 0);

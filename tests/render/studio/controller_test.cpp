@@ -153,7 +153,7 @@ TEST(Controller, MotionsFollowKeyPositionsAndParameters) {
     EXPECT_LT(poseDistance(m.samples.front(), first, kBodyDistanceRadius), 1e-9) << m.label;
     EXPECT_LT(poseDistance(m.samples.back(), last, kBodyDistanceRadius), 1e-9) << m.label;
   }
-  // Colours in the 3D view: one layer per motion in the seed's colour.
+  // Colors in the 3D view: one layer per motion in the seed's color.
   const auto scene = c.motionScene();
   int found = 0;
   for (const auto& l : scene.layers)

@@ -1,5 +1,5 @@
 // The real dqmotion-studio under Xvfb, driven by a script (issue 7's CI check): the screenshot is
-// checked by properties (panes present, motion colours drawn in the 3D view), and the files the
+// checked by properties (panes present, motion colors drawn in the 3D view), and the files the
 // script exported are read back.
 #include <gtest/gtest.h>
 
@@ -128,7 +128,7 @@ TEST(StudioApp, ScriptedSessionScreenshotAndExports) {
       view3d{8, top + 30, 2 * third - 8, 800 - 26 - 40}, control{2 * third + 4, top + 24, 1276, 774};
   // Plots pane: a white plot area.
   EXPECT_GT(count(img, plots, [](Rgb c) { return c == colors::kWhite; }), (plots.x1 - plots.x0) * (plots.y1 - plots.y0) / 2);
-  // 3D view: black background with the three motions in the seed's colours.
+  // 3D view: black background with the three motions in the seed's colors.
   const int area = (view3d.x1 - view3d.x0) * (view3d.y1 - view3d.y0);
   EXPECT_GT(count(img, view3d, [](Rgb c) { return c == colors::kBlack; }), area / 2);
   for (Rgb want : {colors::kBezier, colors::kBSplineApprox, colors::kBSplineInterp})
@@ -418,7 +418,7 @@ TEST(StudioApp, CameraRecordingOfAVideoIsSavedAsMp4) {
   // The status line names the source and its state.
   EXPECT_NE(text.find("status: source: video vtest.avi "), std::string::npos) << text;
   EXPECT_EQ(text.find("source: none"), std::string::npos);
-  // The video pane shows the picture (vtest's colours, not the dark empty canvas).
+  // The video pane shows the picture (vtest's colors, not the dark empty canvas).
   const Image img = readImage(shot);
   const int top = static_cast<int>((800 - 26) * 0.45), third = 1280 / 3;
   const Rect video{8, 30, third - 8, top - 60};
