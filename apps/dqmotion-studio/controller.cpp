@@ -24,6 +24,7 @@
 #include "dqm/io/number_format.hpp"
 #include "dqm/io/session.hpp"
 #include "dqm/render/color.hpp"
+#include "dqm/render/figure.hpp"
 #include "dqm/render/image.hpp"
 #include "dqm/render/renderer.hpp"
 
@@ -820,7 +821,9 @@ const std::vector<DesignedMotion>& Controller::motions() const {
 
 void Controller::resetView(render::View v, double aspect) {
   const render::Scene s = motionScene();
-  render::Box3 box = s.bounds();
+  // What is drawn, as the CLI's figures frame it (render/figure.hpp): a limb's cylinders reach a
+  // limb's length past its poses, which are its parent joint only (an arm raised: the shoulder).
+  render::Box3 box = render::drawnBounds(s);
   if (box.isEmpty()) box = render::Box3(Vec3(-320, -240, -100), Vec3(320, 240, 100));
   camera.frame(box, v, aspect);
 }

@@ -64,6 +64,40 @@ std::string describe(const motion::MotionSpec& s, const motion::DesignInfo& info
   return d;
 }
 
+/// The control points of every piece (labels P<j>, or piece<i>-P<j> when the fit has pieces), with
+/// the degree, the knots of a single piece and what the column set keeps of the weights.
+io::PoseTable controlPointsTable(const DesignJob& job, const io::PoseTable& in, const std::string& inName,
+                                 const motion::MotionSpec& spec, const motion::TimedDesign<DualQuaternion>& td) {
+  const motion::Motion& m = td.pieces.front();
+  const bool pieces = td.pieces.size() > 1;
+  io::PoseTable cp;
+  cp.hasLabel = true;
+  cp.metadata.set("kind", "control points of " + describe(spec, td.info));
+  cp.metadata.set("degree", std::to_string(m.degree()));
+  if (!pieces && !m.knots().empty()) {
+    std::string U;
+    for (double x : m.knots()) U += (U.empty() ? "" : " ") + io::formatDouble(x);
+    cp.metadata.set("knots", U);
+  }
+  if (pieces) cp.metadata.set("pieces", std::to_string(td.pieces.size()) + " (labels piece<i>-P<j>; each piece has its own knots)");
+  cp.metadata.set("weights", job.columns == io::PoseColumns::kDualQuat
+                                 ? "kept (homogeneous dual quaternions)"
+                                 : "lost (this column set holds poses only; use --columns dq)");
+  for (const char* k : {"mode", "body part", "part", "part kind", "frame", "units", "image size"})
+    copyKey(in.metadata, cp.metadata, k);
+  cp.metadata.set("source", "designed from " + inName);
+  for (std::size_t pi = 0; pi < td.pieces.size(); ++pi) {
+    const auto cps = td.pieces[pi].controlPoints();
+    for (std::size_t i = 0; i < cps.size(); ++i) {
+      io::PoseRow r;
+      r.label = (pieces ? "piece" + std::to_string(pi + 1) + "-" : std::string()) + "P" + std::to_string(i);
+      r.pose = cps[i];
+      cp.rows.push_back(std::move(r));
+    }
+  }
+  return cp;
+}
+
 }  // namespace
 
 DesignResult runDesignJob(const DesignJob& job) {
@@ -88,7 +122,6 @@ DesignResult runDesignJob(const DesignJob& job) {
     td.info = td.pieces.front().info();
   }
   const motion::Motion& m = td.pieces.front();
-  const bool pieces = td.pieces.size() > 1;
   // a fit with times is sampled evenly in time (its gaps become rows without a pose); the other
   // motions evenly in u, t through the map
   const bool byTime = !times.empty() && spec.method == motion::Method::kFit;
@@ -199,34 +232,9 @@ DesignResult runDesignJob(const DesignJob& job) {
   res.written.push_back(job.output);
 
   if (job.controlPoints) {
-    io::PoseTable cp;
-    cp.hasLabel = true;
-    cp.metadata.set("kind", "control points of " + describe(spec, td.info));
-    cp.metadata.set("degree", std::to_string(m.degree()));
-    if (!pieces && !m.knots().empty()) {
-      std::string U;
-      for (double x : m.knots()) U += (U.empty() ? "" : " ") + io::formatDouble(x);
-      cp.metadata.set("knots", U);
-    }
-    if (pieces) cp.metadata.set("pieces", std::to_string(td.pieces.size()) + " (labels piece<i>-P<j>; each piece has its own knots)");
-    cp.metadata.set("weights", job.columns == io::PoseColumns::kDualQuat
-                                   ? "kept (homogeneous dual quaternions)"
-                                   : "lost (this column set holds poses only; use --columns dq)");
-    for (const char* k : {"mode", "body part", "part", "part kind", "frame", "units", "image size"})
-      copyKey(in.metadata, cp.metadata, k);
-    cp.metadata.set("source", "designed from " + inName);
-    for (std::size_t pi = 0; pi < td.pieces.size(); ++pi) {
-      const auto cps = td.pieces[pi].controlPoints();
-      for (std::size_t i = 0; i < cps.size(); ++i) {
-        io::PoseRow r;
-        r.label = (pieces ? "piece" + std::to_string(pi + 1) + "-" : std::string()) + "P" + std::to_string(i);
-        r.pose = cps[i];
-        cp.rows.push_back(std::move(r));
-      }
-    }
     if (job.controlPoints->has_parent_path())
       std::filesystem::create_directories(job.controlPoints->parent_path());
-    files.add(*job.controlPoints).stream() << io::formatPoseCsv(cp, job.columns);
+    files.add(*job.controlPoints).stream() << io::formatPoseCsv(controlPointsTable(job, in, inName, spec, td), job.columns);
     res.written.push_back(*job.controlPoints);
   }
   files.commit();

@@ -608,6 +608,84 @@ std::optional<std::vector<Vec3>> bodyJointTargets(const BodyLandmarks& row) {
   return out;
 }
 
+namespace {
+
+/// One BVH frame of a frame with a body: the root's position, then every joint's ZXY angles
+/// (degrees, unwrapped against `lastAngles`, which it updates), parents first.
+std::vector<double> frameRow(const FramePoints& f, std::vector<std::array<double, 3>>& lastAngles,
+                             std::size_t& triadFallbacks) {
+  const auto& D = defs();
+  const std::size_t nj = D.size();
+  std::vector<Mat3> world(nj);
+  std::vector<double> row;
+  for (std::size_t j = 0; j < nj; ++j) {
+    const JointDef& d = D[j];
+    const Mat3 parent =
+        d.parent < 0 ? Mat3::Identity() : world[static_cast<std::size_t>(d.parent)];
+    Mat3 w = parent;
+    if (d.rule != Rule::kIdentity) {
+      const Vec3 b = (f.p[static_cast<std::size_t>(d.end)] - f.p[static_cast<std::size_t>(d.at)])
+                         .normalized();
+      std::optional<Mat3> fr;
+      if (d.rule == Rule::kTriad) {
+        fr = triadFrame(b, f.secondary[j]);
+        if (!fr) ++triadFallbacks;
+      }
+      if (fr) {
+        // R = F(b, s) F(a, s_rest)ᵀ (TRIAD, bvh.hpp)
+        w = *fr * triadFrame(d.rest, d.rest_secondary)->transpose();
+      } else {
+        // zero twist relative to the parent: the shortest arc from a to b' = R_parentᵀ b
+        w = parent * shortestArc(d.rest, parent.transpose() * b);
+      }
+    }
+    world[j] = w;
+    const Mat3 local = parent.transpose() * w;
+    if (d.parent < 0) {
+      const Vec3& p = f.p[static_cast<std::size_t>(d.at)];
+      row.insert(row.end(), {p.x(), p.y(), p.z()});
+    }
+    const auto a = zxyDegrees(local, lastAngles[j]);
+    lastAngles[j] = a;
+    row.insert(row.end(), a.begin(), a.end());
+  }
+  return row;
+}
+
+/// Frame Time: the median captured interval from frame `first` on (bvh.hpp), with notes when
+/// there is one frame only or the intervals are uneven.
+void setFrameTime(BodyBvh& out, const std::vector<double>& t, std::size_t first) {
+  Bvh& bvh = out.bvh;
+  std::vector<double> dt;
+  for (std::size_t k = first + 1; k < t.size(); ++k) dt.push_back(t[k] - t[k - 1]);
+  if (dt.empty()) {
+    bvh.frame_time = 1.0 / 30.0;
+    out.notes.push_back(
+        "BVH: one frame: Frame Time 1/30 s (a stated default; one frame has no interval)");
+  } else {
+    const double m = median(dt);
+    if (!(m > 0))
+      throw std::invalid_argument("BVH: the frame times do not increase (median interval " +
+                                  formatDouble(m) + " s)");
+    bvh.frame_time = m;
+    bool uneven = false;
+    for (double d : dt) uneven = uneven || std::abs(d - m) > 0.01 * m;
+    if (uneven) {
+      double drift = 0;
+      for (std::size_t k = first; k < t.size(); ++k)
+        drift = std::max(drift, std::abs(t[k] - (t[first] + static_cast<double>(k - first) * m)));
+      out.notes.push_back("BVH: the frame times are uneven (intervals " +
+                          sig6(*std::min_element(dt.begin(), dt.end())) + " to " +
+                          sig6(*std::max_element(dt.begin(), dt.end())) +
+                          " s): one BVH frame per captured frame at the median interval " +
+                          sig6(m) + " s; the written time line is up to " + sig6(drift) +
+                          " s off the captured times");
+    }
+  }
+}
+
+}  // namespace
+
 BodyBvh bodyBvh(const std::vector<double>& t, const std::vector<BodyLandmarks>& rows) {
   if (t.size() != rows.size())
     throw std::invalid_argument("BVH: " + std::to_string(rows.size()) + " landmark frames but " +
@@ -699,72 +777,13 @@ BodyBvh bodyBvh(const std::vector<double>& t, const std::vector<BodyLandmarks>& 
       bvh.frames.push_back(previous);
       continue;
     }
-    const FramePoints& f = *pts[k];
-    std::vector<Mat3> world(nj);
-    std::vector<double> row;
-    for (std::size_t j = 0; j < nj; ++j) {
-      const JointDef& d = D[j];
-      const Mat3 parent =
-          d.parent < 0 ? Mat3::Identity() : world[static_cast<std::size_t>(d.parent)];
-      Mat3 w = parent;
-      if (d.rule != Rule::kIdentity) {
-        const Vec3 b = (f.p[static_cast<std::size_t>(d.end)] - f.p[static_cast<std::size_t>(d.at)])
-                           .normalized();
-        std::optional<Mat3> fr;
-        if (d.rule == Rule::kTriad) {
-          fr = triadFrame(b, f.secondary[j]);
-          if (!fr) ++triadFallbacks;
-        }
-        if (fr) {
-          // R = F(b, s) F(a, s_rest)ᵀ (TRIAD, bvh.hpp)
-          w = *fr * triadFrame(d.rest, d.rest_secondary)->transpose();
-        } else {
-          // zero twist relative to the parent: the shortest arc from a to b' = R_parentᵀ b
-          w = parent * shortestArc(d.rest, parent.transpose() * b);
-        }
-      }
-      world[j] = w;
-      const Mat3 local = parent.transpose() * w;
-      if (d.parent < 0) {
-        const Vec3& p = f.p[static_cast<std::size_t>(d.at)];
-        row.insert(row.end(), {p.x(), p.y(), p.z()});
-      }
-      const auto a = zxyDegrees(local, lastAngles[j]);
-      lastAngles[j] = a;
-      row.insert(row.end(), a.begin(), a.end());
-    }
+    std::vector<double> row = frameRow(*pts[k], lastAngles, triadFallbacks);
     bvh.frames.push_back(row);
     previous = std::move(row);
   }
   out.held = held;
 
-  // Frame Time: the median captured interval (bvh.hpp)
-  std::vector<double> dt;
-  for (std::size_t k = first + 1; k < t.size(); ++k) dt.push_back(t[k] - t[k - 1]);
-  if (dt.empty()) {
-    bvh.frame_time = 1.0 / 30.0;
-    out.notes.push_back(
-        "BVH: one frame: Frame Time 1/30 s (a stated default; one frame has no interval)");
-  } else {
-    const double m = median(dt);
-    if (!(m > 0))
-      throw std::invalid_argument("BVH: the frame times do not increase (median interval " +
-                                  formatDouble(m) + " s)");
-    bvh.frame_time = m;
-    bool uneven = false;
-    for (double d : dt) uneven = uneven || std::abs(d - m) > 0.01 * m;
-    if (uneven) {
-      double drift = 0;
-      for (std::size_t k = first; k < t.size(); ++k)
-        drift = std::max(drift, std::abs(t[k] - (t[first] + static_cast<double>(k - first) * m)));
-      out.notes.push_back("BVH: the frame times are uneven (intervals " +
-                          sig6(*std::min_element(dt.begin(), dt.end())) + " to " +
-                          sig6(*std::max_element(dt.begin(), dt.end())) +
-                          " s): one BVH frame per captured frame at the median interval " +
-                          sig6(m) + " s; the written time line is up to " + sig6(drift) +
-                          " s off the captured times");
-    }
-  }
+  setFrameTime(out, t, first);
   if (first > 0)
     out.notes.push_back("BVH: frames 0-" + std::to_string(first - 1) +
                         " have no body; the BVH starts at captured frame " + std::to_string(first) +

@@ -364,157 +364,149 @@ std::string snake(const std::string& name) {
   return o;
 }
 
-}  // namespace
+/// A track's times (its u as seconds when it has none: `from_u`), the rows that can be sampled,
+/// and each row's transform (scaled by `s`; none where the row has no pose).
+struct TrackTransforms {
+  bool from_u = false;
+  std::vector<double> t;
+  std::vector<std::size_t> rows;
+  std::vector<std::optional<Xf>> x;
+};
+TrackTransforms transformsOf(const PoseTrack& track, double s) {
+  TrackTransforms out;
+  out.t = rowTimes(track, out.from_u);
+  out.rows = usableRows(out.t);
+  out.x.resize(track.poses.size());
+  for (std::size_t k = 0; k < out.x.size(); ++k) out.x[k] = xfOf(track.poses[k], s);
+  return out;
+}
 
-std::string formatGltf(const TrackSet& set, const GltfOptions& o) {
-  const bool metric = set.frame == capture::PoseFrame::kCamera;
-  if (!metric && !(o.px_per_m > 0)) throw std::invalid_argument("glTF: px_per_m must be > 0");
-  const double s = metric ? 1.0 : 1.0 / o.px_per_m;  // gltf.hpp: p_gltf = s p_frame
-  const bool body = set.body_landmarks && !set.body_landmarks->points.empty();
-  std::vector<const PoseTrack*> joints, tracks, keys, motions;
-  for (const auto& t : set.tracks) {
-    if (t.present() == 0) continue;
-    if (t.motion)
-      motions.push_back(&t);
-    else if (t.key_positions)
-      keys.push_back(&t);
-    else if (t.kind == capture::PartKind::kJoint)
-      joints.push_back(&t);
-    else
-      tracks.push_back(&t);
-  }
-  if (!body && joints.empty() && tracks.empty() && keys.empty() && motions.empty())
-    throw std::invalid_argument("glTF: nothing to write: the input has no landmarks and no poses");
-
+/// What formatGltf writes into: the model, its meshes, the one animation, the scale to metres and
+/// the samples skipped.
+struct GltfScene {
   Builder b;
-  const Meshes mesh = makeMeshes(b);
-  // one animation for everything, on the capture's clock: Blender's importer makes only the first
-  // glTF animation active (the others become muted NLA tracks) and three.js plays one clip at a
-  // time, so the motions move with the capture as in the seed's 3D view
+  Meshes mesh;
   tinygltf::Animation capture;
-  capture.name = kGltfAnimationName;
+  double s = 1;
   std::size_t skipped = 0;
-
-  auto addSampled = [&](tinygltf::Animation& anim, int node, const std::optional<Samples>& smp) {
-    if (smp && !smp->t.empty()) b.animate(anim, node, *smp);
-  };
-
-  // skeleton
-  if (body || !joints.empty()) {
-    const int root = b.node("skeleton", -1);
-    if (body) {
-      const LandmarkTable& lt = *set.body_landmarks;
-      const auto rows = usableRows(lt.t);
-      skipped += lt.t.size() - rows.size();
-      std::array<bool, capture::pose::kCount> placed{};
-      for (int i = 0; i < capture::pose::kCount; ++i) {
-        std::vector<std::optional<Xf>> x(lt.points.size());
-        for (std::size_t k = 0; k < lt.points.size(); ++k)
-          if (const auto& p = lt.points[k][static_cast<std::size_t>(i)])
-            x[k] = Xf{*p * s, Quaternion::identity(), {1, 1, 1}};
-        const auto smp = sample(lt.t, rows, x, false, false);
-        if (!smp) continue;  // never placed: no node
-        placed[static_cast<std::size_t>(i)] = true;
-        const int n = b.node(std::string(capture::pose::name(i)), root, mesh.marker);
-        tinygltf::Value::Object ex{{"landmark", tinygltf::Value(i)}};
-        b.at(n).extras = tinygltf::Value(std::move(ex));
-        addSampled(capture, n, smp);
-      }
-      for (const auto& [a, c] : kPoseConnections) {
-        if (!placed[static_cast<std::size_t>(a)] || !placed[static_cast<std::size_t>(c)]) continue;
-        std::vector<std::optional<Xf>> x(lt.points.size());
-        for (std::size_t k = 0; k < lt.points.size(); ++k) {
-          const auto& pa = lt.points[k][static_cast<std::size_t>(a)];
-          const auto& pc = lt.points[k][static_cast<std::size_t>(c)];
-          if (!pa || !pc) continue;
-          const Vec3 v = (*pc - *pa) * s;
-          x[k] = Xf{*pa * s, fromYTo(v), {1, v.norm(), 1}};  // the unit box along +Y spans a -> c
-        }
-        const auto smp = sample(lt.t, rows, x, true, true);
-        if (!smp) continue;
-        const int n = b.node("bone_" + std::string(capture::pose::name(a)) + "__" +
-                                 std::string(capture::pose::name(c)),
-                             root, mesh.bone);
-        addSampled(capture, n, smp);
-      }
-    } else {
-      for (const PoseTrack* t : joints) {
-        bool fromU = false;
-        const auto tt = rowTimes(*t, fromU);
-        const auto rows = usableRows(tt);
-        std::vector<std::optional<Xf>> x(t->poses.size());
-        for (std::size_t k = 0; k < x.size(); ++k) {
-          x[k] = xfOf(t->poses[k], s);
-          if (x[k]) x[k]->q = Quaternion::identity();  // a joint is a point
-        }
-        const int n = b.node(snake(t->name), root, mesh.marker);
-        addSampled(capture, n, sample(tt, rows, x, false, false));
-      }
-    }
+  GltfScene() : mesh(makeMeshes(b)) {}
+  void addSampled(int node, const std::optional<Samples>& smp) {
+    if (smp && !smp->t.empty()) b.animate(capture, node, smp.value());
   }
-  // continuous tracks with rotations (hands, limbs)
-  if (!tracks.empty()) {
-    const int root = b.node("tracks", -1);
-    for (const PoseTrack* t : tracks) {
-      bool fromU = false;
-      const auto tt = rowTimes(*t, fromU);
-      const auto rows = usableRows(tt);
-      std::vector<std::optional<Xf>> x(t->poses.size());
-      for (std::size_t k = 0; k < x.size(); ++k) x[k] = xfOf(t->poses[k], s);
-      const int n = b.node(snake(t->name), root, mesh.triad);
-      tinygltf::Value::Object ex{
-          {"track", str(t->name)}, {"kind", str(std::string(capture::toString(t->kind)))}, {"what", str(t->what)}};
+};
+
+/// The skeleton: the 33 body landmarks and their bones when the set has them, else its joints.
+void addSkeleton(GltfScene& sc, const TrackSet& set, bool body, const std::vector<const PoseTrack*>& joints) {
+  Builder& b = sc.b;
+  const Meshes& mesh = sc.mesh;
+  const double s = sc.s;
+  const int root = b.node("skeleton", -1);
+  if (body) {
+    const LandmarkTable& lt = *set.body_landmarks;
+    const auto rows = usableRows(lt.t);
+    sc.skipped += lt.t.size() - rows.size();
+    std::array<bool, capture::pose::kCount> placed{};
+    for (int i = 0; i < capture::pose::kCount; ++i) {
+      std::vector<std::optional<Xf>> x(lt.points.size());
+      for (std::size_t k = 0; k < lt.points.size(); ++k)
+        if (const auto& p = lt.points[k][static_cast<std::size_t>(i)])
+          x[k] = Xf{*p * s, Quaternion::identity(), {1, 1, 1}};
+      const auto smp = sample(lt.t, rows, x, false, false);
+      if (!smp) continue;  // never placed: no node
+      placed[static_cast<std::size_t>(i)] = true;
+      const int n = b.node(std::string(capture::pose::name(i)), root, mesh.marker);
+      tinygltf::Value::Object ex{{"landmark", tinygltf::Value(i)}};
       b.at(n).extras = tinygltf::Value(std::move(ex));
-      addSampled(capture, n, sample(tt, rows, x, true, false));
+      sc.addSampled(n, smp);
     }
-  }
-  // key positions: static frames
-  if (!keys.empty()) {
-    const int root = b.node("key positions", -1);
-    for (const PoseTrack* t : keys) {
-      const int group = b.node(snake(t->name), root);
-      const std::string prefix =
-          keys.size() == 1 ? "key_" : snake(t->part ? t->partSlug() : t->name) + "_key_";
-      int i = 0;
-      for (std::size_t k = 0; k < t->poses.size(); ++k) {
-        const auto x = xfOf(t->poses[k], s);
-        if (!x) continue;
-        const int n = b.node(prefix + std::to_string(++i), group, mesh.triad);
-        auto& nd = b.at(n);
-        nd.translation = {x->d.x(), x->d.y(), x->d.z()};
-        nd.rotation = {x->q.x, x->q.y, x->q.z, x->q.w};
-        tinygltf::Value::Object ex{{"track", str(t->name)}, {"pose_dq", poseValue(*t->poses[k])}};
-        if (k < t->t.size() && std::isfinite(t->t[k])) ex["t"] = num(t->t[k]);
-        if (k < t->frame.size()) ex["frame"] = num(static_cast<double>(t->frame[k]));
-        nd.extras = tinygltf::Value(std::move(ex));
+    for (const auto& [a, c] : kPoseConnections) {
+      if (!placed[static_cast<std::size_t>(a)] || !placed[static_cast<std::size_t>(c)]) continue;
+      std::vector<std::optional<Xf>> x(lt.points.size());
+      for (std::size_t k = 0; k < lt.points.size(); ++k) {
+        const auto& pa = lt.points[k][static_cast<std::size_t>(a)];
+        const auto& pc = lt.points[k][static_cast<std::size_t>(c)];
+        if (!pa || !pc) continue;
+        const Vec3 v = (*pc - *pa) * s;
+        x[k] = Xf{*pa * s, fromYTo(v), {1, v.norm(), 1}};  // the unit box along +Y spans a -> c
       }
-    }
-  }
-  // designed motions: the object moved by each motion
-  if (!motions.empty()) {
-    const int root = b.node("motions", -1);
-    for (const PoseTrack* t : motions) {
-      bool fromU = false;
-      const auto tt = rowTimes(*t, fromU);
-      const auto rows = usableRows(tt);
-      std::vector<std::optional<Xf>> x(t->poses.size());
-      for (std::size_t k = 0; k < x.size(); ++k) x[k] = xfOf(t->poses[k], s);
-      const auto smp = sample(tt, rows, x, true, false);
+      const auto smp = sample(lt.t, rows, x, true, true);
       if (!smp) continue;
-      const int n = b.node(snake(t->name), root, mesh.object);
-      tinygltf::Value::Object ex{
-          {"track", str(t->name)},
-          {"what", str(t->what)},
-          {"samples", tinygltf::Value(static_cast<int>(smp->t.size()))},
-          {"time", str(fromU ? "u in [0,1] as seconds (the motion has no times)"
-                             : "t in seconds (the motion's map u <-> t)")}};
-      b.at(n).extras = tinygltf::Value(std::move(ex));
-      b.animate(capture, n, *smp);
+      const int n = b.node("bone_" + std::string(capture::pose::name(a)) + "__" +
+                               std::string(capture::pose::name(c)),
+                           root, mesh.bone);
+      sc.addSampled(n, smp);
+    }
+  } else {
+    for (const PoseTrack* t : joints) {
+      TrackTransforms tx = transformsOf(*t, s);
+      for (auto& x : tx.x)
+        if (x) x->q = Quaternion::identity();  // a joint is a point
+      const int n = b.node(snake(t->name), root, mesh.marker);
+      sc.addSampled(n, sample(tx.t, tx.rows, tx.x, false, false));
     }
   }
-  auto& m = b.model();
-  if (!capture.channels.empty()) m.animations.push_back(std::move(capture));
+}
 
+/// Continuous tracks with rotations (hands, limbs): an animated triad each.
+void addTracks(GltfScene& sc, const std::vector<const PoseTrack*>& tracks) {
+  Builder& b = sc.b;
+  const int root = b.node("tracks", -1);
+  for (const PoseTrack* t : tracks) {
+    const TrackTransforms tx = transformsOf(*t, sc.s);
+    const int n = b.node(snake(t->name), root, sc.mesh.triad);
+    tinygltf::Value::Object ex{
+        {"track", str(t->name)}, {"kind", str(std::string(capture::toString(t->kind)))}, {"what", str(t->what)}};
+    b.at(n).extras = tinygltf::Value(std::move(ex));
+    sc.addSampled(n, sample(tx.t, tx.rows, tx.x, true, false));
+  }
+}
+
+/// Key positions: static frames.
+void addKeyPositions(GltfScene& sc, const std::vector<const PoseTrack*>& keys) {
+  Builder& b = sc.b;
+  const int root = b.node("key positions", -1);
+  for (const PoseTrack* t : keys) {
+    const int group = b.node(snake(t->name), root);
+    const std::string prefix =
+        keys.size() == 1 ? "key_" : snake(t->part ? t->partSlug() : t->name) + "_key_";
+    int i = 0;
+    for (std::size_t k = 0; k < t->poses.size(); ++k) {
+      const auto x = xfOf(t->poses[k], sc.s);
+      if (!x) continue;
+      const int n = b.node(prefix + std::to_string(++i), group, sc.mesh.triad);
+      auto& nd = b.at(n);
+      nd.translation = {x->d.x(), x->d.y(), x->d.z()};
+      nd.rotation = {x->q.x, x->q.y, x->q.z, x->q.w};
+      tinygltf::Value::Object ex{{"track", str(t->name)}, {"pose_dq", poseValue(*t->poses[k])}};
+      if (k < t->t.size() && std::isfinite(t->t[k])) ex["t"] = num(t->t[k]);
+      if (k < t->frame.size()) ex["frame"] = num(static_cast<double>(t->frame[k]));
+      nd.extras = tinygltf::Value(std::move(ex));
+    }
+  }
+}
+
+/// Designed motions: the object moved by each motion.
+void addMotions(GltfScene& sc, const std::vector<const PoseTrack*>& motions) {
+  Builder& b = sc.b;
+  const int root = b.node("motions", -1);
+  for (const PoseTrack* t : motions) {
+    const TrackTransforms tx = transformsOf(*t, sc.s);
+    const auto smp = sample(tx.t, tx.rows, tx.x, true, false);
+    if (!smp) continue;
+    const int n = b.node(snake(t->name), root, sc.mesh.object);
+    tinygltf::Value::Object ex{
+        {"track", str(t->name)},
+        {"what", str(t->what)},
+        {"samples", tinygltf::Value(static_cast<int>(smp->t.size()))},
+        {"time", str(tx.from_u ? "u in [0,1] as seconds (the motion has no times)"
+                           : "t in seconds (the motion's map u <-> t)")}};
+    b.at(n).extras = tinygltf::Value(std::move(ex));
+    b.animate(sc.capture, n, *smp);
+  }
+}
+
+/// The asset's `dqmotion` extras: the frame, units, scale, axes, time and gaps, the source.
+tinygltf::Value::Object assetInfo(const TrackSet& set, const GltfOptions& o, bool metric, double s, std::size_t skipped) {
   tinygltf::Value::Object info{
       {"frame",
        str(metric ? "C (metric camera frame: metres, origin at the camera, x right, y up, z toward "
@@ -531,7 +523,43 @@ std::string formatGltf(const TrackSet& set, const GltfOptions& o) {
   };
   if (!metric) info["px_per_m"] = num(o.px_per_m);
   if (skipped) info["skipped_samples"] = tinygltf::Value(static_cast<int>(skipped));
-  tinygltf::Value::Object ax{{"dqmotion", tinygltf::Value(std::move(info))}};
+  return info;
+}
+
+}  // namespace
+
+std::string formatGltf(const TrackSet& set, const GltfOptions& o) {
+  const bool metric = set.frame == capture::PoseFrame::kCamera;
+  if (!metric && !(o.px_per_m > 0)) throw std::invalid_argument("glTF: px_per_m must be > 0");
+  const bool body = set.body_landmarks && !set.body_landmarks->points.empty();
+  std::vector<const PoseTrack*> joints, tracks, keys, motions;
+  for (const auto& t : set.tracks) {
+    if (t.present() == 0) continue;
+    if (t.motion)
+      motions.push_back(&t);
+    else if (t.key_positions)
+      keys.push_back(&t);
+    else if (t.kind == capture::PartKind::kJoint)
+      joints.push_back(&t);
+    else
+      tracks.push_back(&t);
+  }
+  if (!body && joints.empty() && tracks.empty() && keys.empty() && motions.empty())
+    throw std::invalid_argument("glTF: nothing to write: the input has no landmarks and no poses");
+
+  GltfScene sc;
+  sc.s = metric ? 1.0 : 1.0 / o.px_per_m;  // gltf.hpp: p_gltf = s p_frame
+  // one animation for everything, on the capture's clock: Blender's importer makes only the first
+  // glTF animation active (the others become muted NLA tracks) and three.js plays one clip at a
+  // time, so the motions move with the capture as in the seed's 3D view
+  sc.capture.name = kGltfAnimationName;
+  if (body || !joints.empty()) addSkeleton(sc, set, body, joints);
+  if (!tracks.empty()) addTracks(sc, tracks);
+  if (!keys.empty()) addKeyPositions(sc, keys);
+  if (!motions.empty()) addMotions(sc, motions);
+  auto& m = sc.b.model();
+  if (!sc.capture.channels.empty()) m.animations.push_back(std::move(sc.capture));
+  tinygltf::Value::Object ax{{"dqmotion", tinygltf::Value(assetInfo(set, o, metric, sc.s, sc.skipped))}};
   m.asset.extras = tinygltf::Value(std::move(ax));
   m.buffers[0].name = "dqmotion";
 

@@ -222,3 +222,33 @@ TEST(Controller, OpeningASessionEndsALiveSource) {
   EXPECT_FALSE(d.liveSource());
   EXPECT_NE(d.capture(), nullptr);
 }
+
+// "Reset To Original Position" frames what is drawn, as the CLI's figures do: a limb capture's
+// poses are its parent joint (an arm raised: the shoulder, still), its cylinders reach a limb's
+// length beyond; every cylinder's far end is in the picture.
+TEST(Controller, ResetViewFramesTheLimbsCylindersNotOnlyTheirJoint) {
+  Controller c;
+  c.loadLandmarks(fs::path(DQM_DATA_DIR) / "landmarks" / "arm_raise.jsonl");
+  c.setCaptureType(CaptureType::kLimb);
+  c.setSpace(capture::Space::kSpatial);
+  c.toggleLimb(capture::Limb::kRightUpperArm);
+  c.recordAll();
+  c.view.object = true;
+  c.resetView(render::View::kFront, 4.0 / 3.0);
+  const render::Scene s = c.motionScene();
+  std::size_t ends = 0;
+  for (const auto& layer : s.layers) {
+    if (layer.glyph != render::Glyph::kCylinder) continue;
+    ASSERT_GT(layer.limbLength, 0.1);  // metres: an upper arm
+    for (const auto& p : layer.poses) {
+      const auto px = c.camera.project(p.d + p.R * Vec3(0, -layer.limbLength, 0), 640, 480);
+      ASSERT_TRUE(px.has_value());
+      EXPECT_GE(px->x(), 0);
+      EXPECT_LE(px->x(), 640);
+      EXPECT_GE(px->y(), 0);
+      EXPECT_LE(px->y(), 480);
+      ++ends;
+    }
+  }
+  EXPECT_GT(ends, 10u);
+}
