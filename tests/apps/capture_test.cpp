@@ -134,13 +134,7 @@ fs::path limbFile() {
   for (int k = 0; k < 100; ++k) {
     const double t = k / 10.0;
     const double a = t < 4.5 ? 0.0 : t < 5.5 ? 0.6 * (t - 4.5) : 0.6;
-    test::BodyPoints b = test::standingBody();
-    test::setLimb(b, Limb::kLeftUpperLeg, test::rotationAbout({0, 0, 1}, a) * Vec3(0, -1, 0));
-    test::FrameSpec s;
-    s.t = t;
-    s.frame = k;
-    s.body = b;
-    frames.push_back(test::makeFrame(s));
+    frames.push_back(test::thighFrame(t, k, a));
   }
   io::writeLandmarksJsonl(p.string(), frames);
   return p;

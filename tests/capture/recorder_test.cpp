@@ -231,13 +231,7 @@ TEST(Recorder, WhatEachPushReportsAddedRebuildsTheCapture) {
   for (int k = 0; k < 120; ++k) {
     const double t = k / 10.0;
     const double a = t < 4 ? 0.0 : t < 6 ? 0.3 * (t - 4) : 0.6;  // holds, swings, holds
-    test::BodyPoints b = test::standingBody();
-    test::setLimb(b, Limb::kLeftUpperLeg, test::rotationAbout({0, 0, 1}, a) * Vec3(0, -1, 0));
-    test::FrameSpec s;
-    s.t = t;
-    s.frame = k;
-    s.body = b;
-    LandmarkFrame f = test::makeFrame(s);
+    LandmarkFrame f = test::thighFrame(t, k, a);
     if (k == 30) (*f.pose)[pose::kLeftKnee].visibility = 0.1;  // one part missing
     if (k == 31) f.pose.reset();                                // every part missing
     body.push_back(f);
@@ -271,13 +265,7 @@ TEST(Recorder, LimbsAndJointsNeedNoHandAndMarkLowVisibility) {
   std::vector<LandmarkFrame> frames;
   for (int k = 0; k < 100; ++k) {
     const double t = k / 20.0;
-    test::BodyPoints b = test::standingBody();
-    test::setLimb(b, Limb::kLeftUpperLeg, test::rotationAbout({0, 0, 1}, 0.5 * std::sin(t)) * Vec3(0, -1, 0));
-    test::FrameSpec s;
-    s.t = t;
-    s.frame = k;
-    s.body = b;
-    LandmarkFrame f = test::makeFrame(s);  // no hands at all
+    LandmarkFrame f = test::thighFrame(t, k, 0.5 * std::sin(t));  // no hands at all
     if (k == 40) (*f.pose)[pose::kLeftKnee].visibility = 0.1;
     if (k == 41) f.pose.reset();
     if (k == 42) (*f.pose)[pose::kRightKnee].x = std::nan("");
@@ -377,14 +365,8 @@ TEST(Recorder, NoisyLimbAnglesAtSeveralFrameRatesWithMissingFrames) {
     std::vector<LandmarkFrame> frames;
     for (int k = 0; k < static_cast<int>(6 * fps); ++k) {
       const double t = static_cast<double>(k) / fps;
-      test::BodyPoints b = test::standingBody();
-      test::setLimb(b, Limb::kLeftUpperLeg,
-                    test::rotationAbout({0, 0, 1}, 0.7 * std::sin(t)) * Vec3(0, -1, 0));
-      test::FrameSpec s;
-      s.t = t;
-      s.frame = k;
-      if (k % 7 != 5) s.body = b;  // every 7th frame the tracker lost the body
-      LandmarkFrame f = test::makeFrame(s);
+      LandmarkFrame f = test::thighFrame(t, k, 0.7 * std::sin(t));
+      if (k % 7 == 5) f.pose.reset();  // every 7th frame the tracker lost the body
       test::addNoise(f, rng, 0.5);
       frames.push_back(f);
     }

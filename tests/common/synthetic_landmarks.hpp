@@ -192,4 +192,16 @@ inline Mat3 rotationAbout(const Vec3& axis, double angle) {
   return rotationMatrix(quatFromAxisAngle(axis, angle));
 }
 
+/// Frame `frame` at time t of the standing body with its left thigh turned by `angle` rad about z
+/// (in the image plane) from pointing down; no hands.
+inline capture::LandmarkFrame thighFrame(double t, std::int64_t frame, double angle) {
+  BodyPoints b = standingBody();
+  setLimb(b, capture::Limb::kLeftUpperLeg, rotationAbout({0, 0, 1}, angle) * Vec3(0, -1, 0));
+  FrameSpec s;
+  s.t = t;
+  s.frame = frame;
+  s.body = b;
+  return makeFrame(s);
+}
+
 }  // namespace dqm::test
