@@ -18,46 +18,7 @@ namespace fs = std::filesystem;
 
 void App::controlBox(ImVec2 pos, ImVec2 size) {
   beginPane("Control box", pos, size);
-  if (ImGui::CollapsingHeader("Type of Capture", ImGuiTreeNodeFlags_DefaultOpen)) {
-    const std::pair<CaptureType, const char*> types[] = {
-        {CaptureType::kContinuous, "Continuous Motion Capture"}, {CaptureType::kKeyPosition, "Key Position Capture"},
-        {CaptureType::kLimb, "Limb Motion Capture"}, {CaptureType::kJoint, "Joint Motion Capture"}};
-    ImGui::BeginDisabled(c.recording());
-    for (const auto& [t, name] : types) {
-      bool on = c.captureType() == t;
-      if (ImGui::Checkbox(name, &on)) act([&] { c.setCaptureType(on ? t : CaptureType::kNone); });
-    }
-    ImGui::BeginDisabled(c.captureType() == CaptureType::kNone);
-    bool planar = c.space() == capture::Space::kPlanar, spatial = c.space() == capture::Space::kSpatial;
-    if (ImGui::Checkbox("Planar", &planar) && planar) act([&] { c.setSpace(capture::Space::kPlanar); });
-    ImGui::SameLine();
-    if (ImGui::Checkbox("Spatial", &spatial) && spatial) act([&] { c.setSpace(capture::Space::kSpatial); });
-    ImGui::EndDisabled();
-    ImGui::EndDisabled();
-    int ui = c.view.selectionUi ? 0 : 1;
-    const char* uis[] = {"Selection UI", "Pose Skeleton"};
-    ImGui::SetNextItemWidth(160);
-    if (ImGui::Combo("skeleton pane", &ui, uis, 2)) c.view.selectionUi = ui == 0;
-    ImGui::Checkbox("start by gesture", &byGesture);
-    tooltip("hold the index fingertip in the green circle: 5 s countdown, then recording");
-    ImGui::SameLine();
-    if (!c.recording()) {
-      ImGui::BeginDisabled(!c.canStartRecording());
-      if (ImGui::Button("Start Recording")) act([&] { c.startRecording(byGesture); c.setPlaying(true); });
-      ImGui::EndDisabled();
-      if (!c.canStartRecording()) tooltip(c.whyCannotRecord().c_str());
-      else tooltip("R");
-    } else if (ImGui::Button("Stop Recording")) {
-      act([&] { c.stopRecording(); });
-    }
-    if (c.pendingRecovery()) {
-      ImGui::TextColored(ImVec4(1, 0.8f, 0.2f, 1), "unfinished recording in the journal");
-      ImGui::SameLine();
-      if (ImGui::SmallButton("Recover")) act([&] { c.recover(); });
-      ImGui::SameLine();
-      if (ImGui::SmallButton("Discard")) act([&] { c.discardRecovery(); });
-    }
-  }
+  if (ImGui::CollapsingHeader("Type of Capture", ImGuiTreeNodeFlags_DefaultOpen)) captureSection();
   if (ImGui::CollapsingHeader("Camera and depth", ImGuiTreeNodeFlags_DefaultOpen)) cameraSection();
   if (ImGui::CollapsingHeader("Quality of the last recording", ImGuiTreeNodeFlags_DefaultOpen)) qualitySection();
   if (ImGui::CollapsingHeader("Segments (one person each)", ImGuiTreeNodeFlags_DefaultOpen))
@@ -74,105 +35,154 @@ void App::controlBox(ImVec2 pos, ImVec2 size) {
     ImGui::SameLine(200);
     ImGui::Checkbox("White Background", &c.view.white);
   }
-  if (ImGui::CollapsingHeader("Type of Motion", ImGuiTreeNodeFlags_DefaultOpen)) {
-    const int keys = static_cast<int>(c.keyCount());
-    const char* names[] = {"Screw", "Bezier", "B-Spline Approximation", "B-Spline Interpolation", "Least-squares fit"};
-    for (int i = 0; i < kMotionTypes; ++i) {
-      const auto t = static_cast<MotionType>(i);
-      MotionChoice& ch = c.motionChoice(t);
-      ImGui::PushID(i);
-      ImGui::PushStyleColor(ImGuiCol_Text, col4(motionColor(t) == render::Rgb{0, 0, 0} ? render::colors::kWhite : motionColor(t)));
-      ImGui::Checkbox(names[i], &ch.enabled);
-      ImGui::PopStyleColor();
-      if (t == MotionType::kBSplineApprox || t == MotionType::kBSplineInterp || t == MotionType::kFit) {
-        ImGui::SameLine(230);
-        ImGui::SetNextItemWidth(70);
-        const int maxDeg = std::max(1, (t == MotionType::kFit ? static_cast<int>(c.poseCount()) : keys) - 1);
-        ImGui::SliderInt("degree", &ch.spec.degree, 1, std::max(1, std::min(maxDeg, 10)));
-        tooltip("degrees 1 ... N-1 for N key positions");
-      }
-      if (t == MotionType::kBSplineInterp || t == MotionType::kFit) {
-        ImGui::SameLine();
-        int p = static_cast<int>(ch.spec.param);
-        const char* ps[] = {"uniform", "chord", "centripetal"};
-        ImGui::SetNextItemWidth(100);
-        if (ImGui::Combo("##param", &p, ps, 3)) ch.spec.param = static_cast<motion::Parametrization>(p);
-      }
-      if (t == MotionType::kFit) {
-        ImGui::SetNextItemWidth(100);
-        int controls = static_cast<int>(std::min<std::size_t>(ch.spec.fit_controls, 1u << 24));
-        if (ImGui::InputInt("controls (0 = tolerance)", &controls))
-          ch.spec.fit_controls = static_cast<std::size_t>(std::max(0, controls));
-        if (ch.spec.fit_controls == 0) {
-          ImGui::SetNextItemWidth(100);
-          ImGui::InputDouble("tolerance", &ch.spec.fit_tolerance, 0.01, 0.1, "%.3f");
-        }
-      }
-      ImGui::PopID();
-    }
-    ImGui::SetNextItemWidth(200);
-    ImGui::SliderInt("Density", &c.view.density, 1, 100, "%d %%");
-    ImGui::SetNextItemWidth(200);
-    ImGui::SliderInt("Object Size", &c.view.objectSize, 1, 100, "%d %%");
-    ImGui::SetNextItemWidth(200);
-    if (ImGui::InputInt("Samples", &c.samplesPerMotion, 10, 100))
-      c.samplesPerMotion = std::clamp(c.samplesPerMotion, Controller::kMinSamples, Controller::kMaxSamples);
-    tooltip("samples per designed motion (the `samples N` script action)");
-  }
+  if (ImGui::CollapsingHeader("Type of Motion", ImGuiTreeNodeFlags_DefaultOpen)) motionTypeSection();
   if (ImGui::CollapsingHeader("Mechanism", ImGuiTreeNodeFlags_DefaultOpen)) mechanismSection(c, motionAspect());
-  if (ImGui::CollapsingHeader("General Settings", ImGuiTreeNodeFlags_DefaultOpen)) {
-    if (ImGui::Button("Reset Key Positions")) act([&] { c.resetKeyPositions(); });
-    ImGui::SameLine();
-    if (ImGui::Button("Reset Continuous Motion")) act([&] { c.resetContinuous(); });
-    if (ImGui::Button("Reset To Original Position")) act([&] { c.resetView(render::View::kFront, motionAspect()); });
-    tooltip("reset the 3D view (Home)");
-    for (auto v : {render::View::kSide, render::View::kTop, render::View::kIso}) {
-      ImGui::SameLine();
-      const char* n = v == render::View::kSide ? "side" : v == render::View::kTop ? "top" : "iso";
-      if (ImGui::SmallButton(n)) act([&] { c.resetView(v, motionAspect()); });
-    }
-    ImGui::SetNextItemWidth(260);
-    ImGui::InputText("export to", exportPath, sizeof exportPath);
-    tooltip(".csv (pose CSV), .json (session), .txt (seed app), .trc (OpenSim), .glb (glTF); Export Body:\n"
-            ".bvh, .trc (33 landmarks), .mot/.sto (joint angles)");
-    if (ImGui::Button("Export Key Positions")) act([&] { c.setMessage(Controller::wroteFiles(c.exportKeyPositions(exportPath)) + c.exportNote()); });
-    ImGui::SameLine();
-    if (ImGui::Button("Export Captured Motion")) act([&] { c.setMessage(Controller::wroteFiles(c.exportCaptured(exportPath)) + c.exportNote()); });
-    ImGui::SameLine();
-    if (ImGui::Button("Export Scene (glTF)")) act([&] {
-      fs::path p = exportPath;
-      p.replace_extension(".glb");
-      c.setMessage(Controller::wroteFiles(c.exportScene(p)) + c.exportNote());
-    });
-    tooltip("the capture, its key positions and every designed motion as one .glb (Blender, three.js)");
-    ImGui::SameLine();
-    if (ImGui::Button("Export Body")) act([&] { c.exportBody(exportPath); });  // sets the message
-    tooltip(".bvh skeleton, .trc the 33 landmarks or .mot/.sto joint angles (the extension chooses) from the\n"
-            "last recording's landmark frames, else the landmark source's, as `dqmotion export` writes them");
-    for (int i = 0; i < kMotionTypes; ++i) {
-      const auto t = static_cast<MotionType>(i);
-      if (!c.motionChoice(t).enabled) continue;
-      if (i) ImGui::SameLine();
-      const std::string label = std::string("Export ") + toString(t);
-      if (ImGui::Button(label.c_str())) act([&] { c.setMessage(Controller::wroteFiles(c.exportMotion(t, exportPath)) + c.exportNote()); });
-    }
-    if (ImGui::Button("Download Video")) act([&] {
-      fs::path p = exportPath;
-      p.replace_extension(".mp4");
-      c.exportViewVideo(p);
-      c.setMessage("wrote " + p.string());
-    });
-    tooltip("the 3D view as MP4");
-    ImGui::SameLine();
-    if (ImGui::Button("Choose File")) openImport = true;
-    tooltip("import a file (file dialog)");
-    ImGui::SetNextItemWidth(260);
-    ImGui::InputText("session", sessionPath, sizeof sessionPath);
-    if (ImGui::Button("Save Session")) act([&] { c.saveSession(sessionPath); c.setMessage(std::string("saved ") + sessionPath); });
-    ImGui::SameLine();
-    if (ImGui::Button("Open Session")) act([&] { c.openSession(sessionPath); });
-  }
+  if (ImGui::CollapsingHeader("General Settings", ImGuiTreeNodeFlags_DefaultOpen)) generalSection();
   ImGui::End();
+}
+
+/// The type of capture, planar / spatial, the skeleton pane's use, start / stop and recovery.
+void App::captureSection() {
+  const std::pair<CaptureType, const char*> types[] = {
+      {CaptureType::kContinuous, "Continuous Motion Capture"}, {CaptureType::kKeyPosition, "Key Position Capture"},
+      {CaptureType::kLimb, "Limb Motion Capture"}, {CaptureType::kJoint, "Joint Motion Capture"}};
+  ImGui::BeginDisabled(c.recording());
+  for (const auto& [t, name] : types) {
+    bool on = c.captureType() == t;
+    if (ImGui::Checkbox(name, &on)) act([&] { c.setCaptureType(on ? t : CaptureType::kNone); });
+  }
+  ImGui::BeginDisabled(c.captureType() == CaptureType::kNone);
+  bool planar = c.space() == capture::Space::kPlanar, spatial = c.space() == capture::Space::kSpatial;
+  if (ImGui::Checkbox("Planar", &planar) && planar) act([&] { c.setSpace(capture::Space::kPlanar); });
+  ImGui::SameLine();
+  if (ImGui::Checkbox("Spatial", &spatial) && spatial) act([&] { c.setSpace(capture::Space::kSpatial); });
+  ImGui::EndDisabled();
+  ImGui::EndDisabled();
+  int ui = c.view.selectionUi ? 0 : 1;
+  const char* uis[] = {"Selection UI", "Pose Skeleton"};
+  ImGui::SetNextItemWidth(160);
+  if (ImGui::Combo("skeleton pane", &ui, uis, 2)) c.view.selectionUi = ui == 0;
+  ImGui::Checkbox("start by gesture", &byGesture);
+  tooltip("hold the index fingertip in the green circle: 5 s countdown, then recording");
+  ImGui::SameLine();
+  if (!c.recording()) {
+    ImGui::BeginDisabled(!c.canStartRecording());
+    if (ImGui::Button("Start Recording")) act([&] { c.startRecording(byGesture); c.setPlaying(true); });
+    ImGui::EndDisabled();
+    if (!c.canStartRecording()) tooltip(c.whyCannotRecord().c_str());
+    else tooltip("R");
+  } else if (ImGui::Button("Stop Recording")) {
+    act([&] { c.stopRecording(); });
+  }
+  if (c.pendingRecovery()) {
+    ImGui::TextColored(ImVec4(1, 0.8f, 0.2f, 1), "unfinished recording in the journal");
+    ImGui::SameLine();
+    if (ImGui::SmallButton("Recover")) act([&] { c.recover(); });
+    ImGui::SameLine();
+    if (ImGui::SmallButton("Discard")) act([&] { c.discardRecovery(); });
+  }
+}
+
+/// Each type of motion, shown or not, with its degree, parametrisation and fit settings; the
+/// density, object size and samples per motion.
+void App::motionTypeSection() {
+  const int keys = static_cast<int>(c.keyCount());
+  const char* names[] = {"Screw", "Bezier", "B-Spline Approximation", "B-Spline Interpolation", "Least-squares fit"};
+  for (int i = 0; i < kMotionTypes; ++i) {
+    const auto t = static_cast<MotionType>(i);
+    MotionChoice& ch = c.motionChoice(t);
+    ImGui::PushID(i);
+    ImGui::PushStyleColor(ImGuiCol_Text, col4(motionColor(t) == render::Rgb{0, 0, 0} ? render::colors::kWhite : motionColor(t)));
+    ImGui::Checkbox(names[i], &ch.enabled);
+    ImGui::PopStyleColor();
+    if (t == MotionType::kBSplineApprox || t == MotionType::kBSplineInterp || t == MotionType::kFit) {
+      ImGui::SameLine(230);
+      ImGui::SetNextItemWidth(70);
+      const int maxDeg = std::max(1, (t == MotionType::kFit ? static_cast<int>(c.poseCount()) : keys) - 1);
+      ImGui::SliderInt("degree", &ch.spec.degree, 1, std::max(1, std::min(maxDeg, 10)));
+      tooltip("degrees 1 ... N-1 for N key positions");
+    }
+    if (t == MotionType::kBSplineInterp || t == MotionType::kFit) {
+      ImGui::SameLine();
+      int p = static_cast<int>(ch.spec.param);
+      const char* ps[] = {"uniform", "chord", "centripetal"};
+      ImGui::SetNextItemWidth(100);
+      if (ImGui::Combo("##param", &p, ps, 3)) ch.spec.param = static_cast<motion::Parametrization>(p);
+    }
+    if (t == MotionType::kFit) {
+      ImGui::SetNextItemWidth(100);
+      int controls = static_cast<int>(std::min<std::size_t>(ch.spec.fit_controls, 1u << 24));
+      if (ImGui::InputInt("controls (0 = tolerance)", &controls))
+        ch.spec.fit_controls = static_cast<std::size_t>(std::max(0, controls));
+      if (ch.spec.fit_controls == 0) {
+        ImGui::SetNextItemWidth(100);
+        ImGui::InputDouble("tolerance", &ch.spec.fit_tolerance, 0.01, 0.1, "%.3f");
+      }
+    }
+    ImGui::PopID();
+  }
+  ImGui::SetNextItemWidth(200);
+  ImGui::SliderInt("Density", &c.view.density, 1, 100, "%d %%");
+  ImGui::SetNextItemWidth(200);
+  ImGui::SliderInt("Object Size", &c.view.objectSize, 1, 100, "%d %%");
+  ImGui::SetNextItemWidth(200);
+  if (ImGui::InputInt("Samples", &c.samplesPerMotion, 10, 100))
+    c.samplesPerMotion = std::clamp(c.samplesPerMotion, Controller::kMinSamples, Controller::kMaxSamples);
+  tooltip("samples per designed motion (the `samples N` script action)");
+}
+
+/// Resets, the 3D view's presets, every export, the video, the import and the session.
+void App::generalSection() {
+  if (ImGui::Button("Reset Key Positions")) act([&] { c.resetKeyPositions(); });
+  ImGui::SameLine();
+  if (ImGui::Button("Reset Continuous Motion")) act([&] { c.resetContinuous(); });
+  if (ImGui::Button("Reset To Original Position")) act([&] { c.resetView(render::View::kFront, motionAspect()); });
+  tooltip("reset the 3D view (Home)");
+  for (auto v : {render::View::kSide, render::View::kTop, render::View::kIso}) {
+    ImGui::SameLine();
+    const char* n = v == render::View::kSide ? "side" : v == render::View::kTop ? "top" : "iso";
+    if (ImGui::SmallButton(n)) act([&] { c.resetView(v, motionAspect()); });
+  }
+  ImGui::SetNextItemWidth(260);
+  ImGui::InputText("export to", exportPath, sizeof exportPath);
+  tooltip(".csv (pose CSV), .json (session), .txt (seed app), .trc (OpenSim), .glb (glTF); Export Body:\n"
+          ".bvh, .trc (33 landmarks), .mot/.sto (joint angles)");
+  if (ImGui::Button("Export Key Positions")) act([&] { c.setMessage(Controller::wroteFiles(c.exportKeyPositions(exportPath)) + c.exportNote()); });
+  ImGui::SameLine();
+  if (ImGui::Button("Export Captured Motion")) act([&] { c.setMessage(Controller::wroteFiles(c.exportCaptured(exportPath)) + c.exportNote()); });
+  ImGui::SameLine();
+  if (ImGui::Button("Export Scene (glTF)")) act([&] {
+    fs::path p = exportPath;
+    p.replace_extension(".glb");
+    c.setMessage(Controller::wroteFiles(c.exportScene(p)) + c.exportNote());
+  });
+  tooltip("the capture, its key positions and every designed motion as one .glb (Blender, three.js)");
+  ImGui::SameLine();
+  if (ImGui::Button("Export Body")) act([&] { c.exportBody(exportPath); });  // sets the message
+  tooltip(".bvh skeleton, .trc the 33 landmarks or .mot/.sto joint angles (the extension chooses) from the\n"
+          "last recording's landmark frames, else the landmark source's, as `dqmotion export` writes them");
+  for (int i = 0; i < kMotionTypes; ++i) {
+    const auto t = static_cast<MotionType>(i);
+    if (!c.motionChoice(t).enabled) continue;
+    if (i) ImGui::SameLine();
+    const std::string label = std::string("Export ") + toString(t);
+    if (ImGui::Button(label.c_str())) act([&] { c.setMessage(Controller::wroteFiles(c.exportMotion(t, exportPath)) + c.exportNote()); });
+  }
+  if (ImGui::Button("Download Video")) act([&] {
+    fs::path p = exportPath;
+    p.replace_extension(".mp4");
+    c.exportViewVideo(p);
+    c.setMessage("wrote " + p.string());
+  });
+  tooltip("the 3D view as MP4");
+  ImGui::SameLine();
+  if (ImGui::Button("Choose File")) openImport = true;
+  tooltip("import a file (file dialog)");
+  ImGui::SetNextItemWidth(260);
+  ImGui::InputText("session", sessionPath, sizeof sessionPath);
+  if (ImGui::Button("Save Session")) act([&] { c.saveSession(sessionPath); c.setMessage(std::string("saved ") + sessionPath); });
+  ImGui::SameLine();
+  if (ImGui::Button("Open Session")) act([&] { c.openSession(sessionPath); });
 }
 
 void App::sourceSection() {

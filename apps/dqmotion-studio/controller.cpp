@@ -79,7 +79,6 @@ void Controller::setLandmarks(std::vector<capture::LandmarkFrame> frames, std::s
   if (recording()) throw std::invalid_argument("stop recording before changing the source");
   play_.openFrames(std::move(frames), std::move(source));
   liveStatus.clear();
-  recorder_.reset();
   resetDepth();
   message_ = "source: " + play_.name() + " (" + std::to_string(play_.frames().size()) + " frames)";
   const FramePlan plan = framePlan();
@@ -89,26 +88,21 @@ void Controller::setLandmarks(std::vector<capture::LandmarkFrame> frames, std::s
 bool Controller::pushFrame(const capture::LandmarkFrame& f) {
   play_.deliver(f);
   if (!depth_skip_) updateDepth(f);
-  if (!recorder_) return false;
-  const auto r = recorder_->push(f);
-  journal_.append(f, r, message_);  // the frame, then what the recorder says it added from it
+  if (!recording_.active()) return false;
+  const auto r = recording_.push(f, message_);  // journaled, and kept when recorded
   if (r.new_keys) {
     message_ = "key position taken at t = " + std::to_string(f.t) + " s";
     ++edits_;
   }
   if (r.recorded) {
     ++edits_;
-    // Kept whole (world landmarks too) for the identity splits at the stop, to record a segment
-    // again from its own frames when the tracker switched people (segments.cpp), and for the
-    // body exports (export_body.cpp).
-    rec_frames_.push_back(f);
     if (frameRecorded) frameRecorded(f);
   }
   if (r.event == capture::GestureEvent::kRecordingStarted) message_ = "recording (gesture)";
   if (r.event == capture::GestureEvent::kRecordingStopped) {
-    finishRecording("recording stopped by the gesture (" + std::to_string(r.dropped) +
-                    " poses of the stop gesture dropped)");
-    journal_.close(f.t, message_);
+    finishRecording(recording_.stop(f.t), "recording stopped by the gesture (" + std::to_string(r.dropped) +
+                                              " poses of the stop gesture dropped)");
+    recording_.closeJournal(f.t, message_);
   }
   return r.recorded;
 }
@@ -202,7 +196,8 @@ std::string Controller::whyCannotRecord() const {
 
 bool Controller::canStartRecording() const { return whyCannotRecord().empty(); }
 
-capture::RecorderOptions Controller::recorderOptions(bool byGesture) const {
+capture::RecorderOptions Controller::recorderOptions(bool byGesture, capture::PoseFrame frame,
+                                                     const std::optional<capture::CameraIntrinsics>& intrinsics) const {
   capture::RecorderOptions opt;
   switch (type_) {
     case CaptureType::kContinuous: opt.mode = capture::CaptureMode::hand(capture::Hand::kRight, *space_, false); break;
@@ -213,9 +208,9 @@ capture::RecorderOptions Controller::recorderOptions(bool byGesture) const {
   }
   opt.control = byGesture ? capture::StartStop::kGesture : capture::StartStop::kCommand;
   // The frame fixed at the recording's start (framePlan): in C the thresholds are in metres.
-  opt.frame = rec_frame_;
-  opt.camera = rec_camera_;
-  const bool metric = rec_frame_ == capture::PoseFrame::kCamera;
+  opt.frame = frame;
+  opt.camera = intrinsics;
+  const bool metric = frame == capture::PoseFrame::kCamera;
   if (metric) opt.keys = capture::KeyPositionOptions::metricDefaults();
   if (smoothing_) opt.smoothing = metric ? capture::PoseFilterOptions::metricDefaults() : capture::PoseFilterOptions{};
   return opt;
@@ -224,55 +219,38 @@ capture::RecorderOptions Controller::recorderOptions(bool byGesture) const {
 void Controller::startRecording(bool byGesture) {
   const std::string why = whyCannotRecord();
   if (!why.empty()) throw std::invalid_argument("cannot start recording: " + why);
-  if (journal_.pending())
+  if (recording_.journal().pending())
     throw std::invalid_argument("cannot start recording: an unfinished recording is waiting in " +
-                                journal_.pending()->path.string() + "; Recover or Discard it first");
+                                recording_.journal().pending()->path.string() + "; Recover or Discard it first");
   const FramePlan plan = framePlan();
   if (!plan.problem.empty()) throw std::invalid_argument("cannot start recording: " + plan.problem);
-  rec_frame_ = plan.frame;
-  rec_camera_ = plan.camera;
-  const capture::RecorderOptions opt = recorderOptions(byGesture);
-  recorder_ = std::make_unique<capture::Recorder>(opt);
-  rec_frames_.clear();
+  // the frame and intrinsics are fixed at the start
+  const capture::RecorderOptions opt = recorderOptions(byGesture, plan.frame, plan.camera);
   const capture::LandmarkFrame* at = play_.atCursor() ? play_.atCursor() : play_.current();
   const double t = at ? at->t : 0.0;
   const std::string where = plan.frame == capture::PoseFrame::kCamera
                                 ? " in frame C (m), camera " + plan.camera->source
                                 : " in frame W (px)" + (plan.note.empty() ? "" : ": " + plan.note);
-  if (!byGesture) {
-    recorder_->start(t);
-    message_ = "recording: " + capture::describe(opt.mode) + where;
-  } else {
-    message_ = "hold the index fingertip in the green circle to start recording" + where;
-  }
-  openJournal(byGesture, t);
+  message_ = byGesture ? "hold the index fingertip in the green circle to start recording" + where
+                       : "recording: " + capture::describe(opt.mode) + where;
+  recording_.start(opt, t, journalMeta(opt, t), message_);
   view.selectionUi = false;  // show the live skeleton while recording
 }
 
 void Controller::stopRecording() {
-  if (!recorder_) throw std::invalid_argument("not recording");
+  if (!recording_.active()) throw std::invalid_argument("not recording");
   const double t = play_.current() ? play_.current()->t : 0.0;
-  if (recorder_->recording()) recorder_->stop(t);
-  finishRecording("recording stopped");
-  journal_.close(t, message_);
+  finishRecording(recording_.stop(t), "recording stopped");
+  recording_.closeJournal(t, message_);
 }
 
-void Controller::finishRecording(const std::string& how) {
-  capture::Capture whole = recorder_->capture();
-  const capture::RecorderOptions used = recorder_->options();
-  recorder_.reset();
-  // One person, never two (issue 12 item 6): where the tracker switched people. The frames of a
-  // dropped stop gesture are not part of the capture.
-  std::erase_if(rec_frames_, [&](const capture::LandmarkFrame& f) { return f.t > whole.t_stop; });
-  splits_ = capture::findIdentitySplits(rec_frames_);
-  std::vector<capture::LandmarkFrame> body = rec_frames_;  // the body exports' frames (all segments)
-  keepSegments(std::move(whole), used);  // the capture: the longest segment; its quality report
+void Controller::finishRecording(FinishedRecording done, const std::string& how) {
+  std::vector<capture::LandmarkFrame> body = done.frames;  // the body exports' frames (all segments)
+  keepSegments(std::move(done));  // the capture: the longest segment; its quality report
   capture_body_ = std::move(body);
   capture_body_source_ = play_.name();
   std::size_t warnings = 0;
   for (const auto& l : quality_) warnings += l.rfind("WARNING: ", 0) == 0 ? 1 : 0;
-  rec_frames_.clear();
-  rec_frames_.shrink_to_fit();
   message_ = how + ": " + std::to_string(capture_->frames) + " frames, " + std::to_string(poseCount()) +
              " poses, " + std::to_string(keyCount()) + " key positions in frame " +
              (capture_->frame == capture::PoseFrame::kCamera ? "C (m)" : "W (px)");
@@ -388,7 +366,7 @@ void Controller::setSmoothing(bool on) {
 }
 
 capture::PoseFrame Controller::shownFrame() const {
-  const capture::Capture* c = recorder_ ? &recorder_->capture() : capture_.get();
+  const capture::Capture* c = shownCapture();
   return c ? c->frame : capture::PoseFrame::kPixels;
 }
 
@@ -490,11 +468,6 @@ std::string Controller::depthLine() const {
 // ---- the journal ----------------------------------------------------------------------------
 
 namespace {
-std::string exact(double v) {
-  char buf[40];
-  std::snprintf(buf, sizeof buf, "%.17g", v);  // round-trips a binary64
-  return buf;
-}
 CaptureType parseCaptureType(const std::string& s) {
   for (auto t : {CaptureType::kContinuous, CaptureType::kKeyPosition, CaptureType::kLimb, CaptureType::kJoint})
     if (s == toString(t)) return t;
@@ -506,15 +479,13 @@ fs::path Controller::defaultJournalPath() { return RecordingJournal::defaultPath
 
 void Controller::setJournalPath(fs::path path) {
   if (recording()) throw std::invalid_argument("cannot change the journal while recording");
-  journal_.setPath(std::move(path));
+  recording_.journal().setPath(std::move(path));
 }
 
-void Controller::openJournal(bool byGesture, double startT) {
-  if (journal_.path().empty()) return;
+io::JournalMeta Controller::journalMeta(const capture::RecorderOptions& opt, double startT) const {
   io::JournalMeta meta;
   meta.what = std::string(toString(type_)) + " capture";
   meta.mode = std::string(capture::toString(*space_));
-  const capture::RecorderOptions opt = recorderOptions(byGesture);
   std::string parts;
   for (const auto& p : opt.mode.parts) {
     meta.streams.push_back(capture::slug(p));
@@ -528,28 +499,22 @@ void Controller::openJournal(bool byGesture, double startT) {
     meta.width = f->width;
     meta.height = f->height;
   }
+  const bool byGesture = opt.control == capture::StartStop::kGesture;
   meta.extra = {{"type", toString(type_)}, {"control", byGesture ? "gesture" : "command"},
-                {"start_t", exact(startT)}, {"parts", parts}, {"writer", "dqmotion-studio"},
-                {"frame", std::string(capture::toString(rec_frame_))}, {"smoothing", smoothing_ ? "on" : "off"}};
-  if (rec_camera_) {  // a recovery places the frames in C with the same intrinsics
-    const auto& k = *rec_camera_;
-    const std::pair<const char*, double> values[] = {{"fx", k.fx}, {"fy", k.fy}, {"cx", k.cx}, {"cy", k.cy},
-                                                     {"k1", k.k1}, {"k2", k.k2}, {"p1", k.p1}, {"p2", k.p2},
-                                                     {"k3", k.k3}};
-    for (const auto& [key, v] : values) meta.extra[std::string("camera_") + key] = exact(v);
-    meta.extra["camera_width"] = std::to_string(k.width);
-    meta.extra["camera_height"] = std::to_string(k.height);
-    meta.extra["camera_source"] = k.source;
-  }
-  journal_.open(meta, message_);
+                {"start_t", exactNumber(startT)}, {"parts", parts}, {"writer", "dqmotion-studio"},
+                {"frame", std::string(capture::toString(opt.frame))}, {"smoothing", smoothing_ ? "on" : "off"}};
+  // a recovery places the frames in C with the same intrinsics
+  if (opt.camera) RecordingSession::writeCamera(*opt.camera, meta.extra);
+  return meta;
 }
 
-void Controller::syncJournal() { journal_.sync(message_); }
+void Controller::syncJournal() { recording_.journal().sync(message_); }
 
-void Controller::discardRecovery() { journal_.discard(message_); }
+void Controller::discardRecovery() { recording_.journal().discard(message_); }
 
 void Controller::recover() {
-  const auto& pending = journal_.pending();
+  RecordingJournal& journal = recording_.journal();
+  const auto& pending = journal.pending();
   if (!pending) throw std::invalid_argument("no unfinished recording to recover");
   if (recording()) throw std::invalid_argument("stop recording before recovering another one");
   if (!pending->readable)
@@ -582,96 +547,30 @@ void Controller::recover() {
     if (!f) throw io::ParseError(journalPath.string(), 0, "frame", "unknown frame '" + it->second + "'");
     frame = *f;
   }
-  if (frame == capture::PoseFrame::kCamera) {
-    capture::CameraIntrinsics k;
-    k.fx = scriptDouble(get("camera_fx"), "camera_fx");
-    k.fy = scriptDouble(get("camera_fy"), "camera_fy");
-    k.cx = scriptDouble(get("camera_cx"), "camera_cx");
-    k.cy = scriptDouble(get("camera_cy"), "camera_cy");
-    k.k1 = scriptDouble(get("camera_k1"), "camera_k1");
-    k.k2 = scriptDouble(get("camera_k2"), "camera_k2");
-    k.p1 = scriptDouble(get("camera_p1"), "camera_p1");
-    k.p2 = scriptDouble(get("camera_p2"), "camera_p2");
-    k.k3 = scriptDouble(get("camera_k3"), "camera_k3");
-    k.width = scriptInt(get("camera_width"), "camera_width");
-    k.height = scriptInt(get("camera_height"), "camera_height");
-    k.source = get("camera_source");
-    if (const auto why = capture::intrinsicsProblem(k))
-      throw io::ParseError(journalPath.string(), 0, "camera", *why);
-    journalCamera = k;
-  }
+  if (frame == capture::PoseFrame::kCamera) journalCamera = RecordingSession::readCamera(get, journalPath.string());
   const auto sm = rep.meta.extra.find("smoothing");
   // The settings of the lost recording become the current ones.
   type_ = type;
   space_ = space;
-  rec_frame_ = frame;
-  rec_camera_ = journalCamera;
   smoothing_ = sm != rep.meta.extra.end() && sm->second == "on";
   if (type == CaptureType::kJoint) joints_ = joints;
   if (type == CaptureType::kLimb) limbs_ = limbs;
-  const capture::RecorderOptions ropt = recorderOptions(byGesture);
-  capture::Recorder rec(ropt);
+  bool world = true;
+  FinishedRecording done =
+      RecordingSession::replay(rep, recorderOptions(byGesture, frame, journalCamera), startT, world);
   const auto frames = rep.frames();
-  // A journal's frames carry their world landmarks (io/journal.hpp, frame bits 3-5), so a capture
-  // in C is placed again from them like one in W: pushed through the recorder, it gives what the
-  // uninterrupted recording gave (its key positions made at the stop included). A journal written
-  // before world landmarks were journaled cannot be placed again: its journaled poses are taken.
-  const bool world = std::any_of(frames.begin(), frames.end(), [](const capture::LandmarkFrame& f) {
-    return f.pose_world || f.left_hand_world || f.right_hand_world;
-  });
-  if (frame == capture::PoseFrame::kCamera && !world) {
-    capture::Capture& c = rec.capture();
-    c.camera = journalCamera;
-    c.width = rep.meta.width;
-    c.height = rep.meta.height;
-    for (std::uint32_t si = 0; si < c.tracks.size(); ++si)
-      for (const auto& p : rep.poses(si)) {
-        c.tracks[si].poses.push_back({p.t, p.frame, p.pose});
-        c.tracks[si].recorded.push_back({p.t, p.frame, p.pose});
-      }
-    for (const auto& k : rep.keyPositions())
-      if (k.stream < c.tracks.size()) c.tracks[k.stream].key_positions.push_back({k.t, k.frame, k.pose});
-    // Recorded: from the start (a gesture's: the first journaled pose) to the last frame.
-    double t0 = startT;
-    if (byGesture) {
-      t0 = frames.empty() ? startT : frames.back().t;
-      for (const auto& tr : c.tracks)
-        if (!tr.poses.empty()) t0 = std::min(t0, tr.poses.front().t);
-    }
-    c.t_start = t0;
-    c.t_stop = frames.empty() ? t0 : frames.back().t;
-    c.frames = static_cast<std::size_t>(
-        std::count_if(frames.begin(), frames.end(), [&](const capture::LandmarkFrame& f) { return f.t >= t0; }));
-  } else {
-    rec_frames_.clear();
-    if (!byGesture) rec.start(startT);
-    bool stoppedByGesture = false;
-    for (const auto& f : frames) {
-      const capture::PushResult pr = rec.push(f);
-      if (pr.recorded) rec_frames_.push_back(f);  // for the identity splits, as at a stop
-      if (pr.event == capture::GestureEvent::kRecordingStopped) {
-        stoppedByGesture = true;
-        break;
-      }
-    }
-    if (!stoppedByGesture && rec.recording()) rec.stop(frames.empty() ? startT : frames.back().t);
-  }
   play_.setDelivered(frames);
   resetDepth();
   play_.rename(rep.meta.source);
   std::vector<capture::LandmarkFrame> body;  // the body exports' frames: the recovered recording's
   for (const auto& f : frames)
-    if (f.t >= rec.capture().t_start && f.t <= rec.capture().t_stop) body.push_back(f);
-  if (rec_frames_.empty()) {
+    if (f.t >= done.capture.t_start && f.t <= done.capture.t_stop) body.push_back(f);
+  if (done.frames.empty()) {
     splits_.clear();
-    newCapture(rec.capture());
+    newCapture(std::move(done.capture));
   } else {
     // One person, never two, in a recovered recording too: its segments as at a stop (segments.cpp).
-    const double stop = rec.capture().t_stop;
-    std::erase_if(rec_frames_, [&](const capture::LandmarkFrame& f) { return f.t > stop; });
-    splits_ = capture::findIdentitySplits(rec_frames_);
-    keepSegments(rec.capture(), ropt);
-    rec_frames_.clear();
+    keepSegments(std::move(done));
   }
   capture_body_ = std::move(body);
   capture_body_source_ = play_.name();
@@ -682,11 +581,15 @@ void Controller::recover() {
     message_ += world ? "; placed in frame C again from the journaled world landmarks"
                       : "; in frame C as journaled (a journal without world landmarks)";
   if (!splits_.empty() && !quality_.empty()) message_ += "; " + quality_.back();  // the switch of people
-  journal_.takePending(rep, message_);
+  journal.takePending(rep, message_);
 }
 
-bool Controller::recording() const { return recorder_ != nullptr; }
-bool Controller::waitingForGesture() const { return recorder_ && !recorder_->recording(); }
+bool Controller::recording() const { return recording_.active(); }
+bool Controller::waitingForGesture() const { return recording_.waitingForGesture(); }
+
+const capture::Capture* Controller::shownCapture() const {
+  return recording_.recorder() ? &recording_.recorder()->capture() : capture_.get();
+}
 
 void Controller::recordAll() {
   startRecording(false);
@@ -710,7 +613,7 @@ void Controller::newCapture(capture::Capture c, std::vector<bool> timed) {
 }
 
 std::size_t Controller::trackCount() const {
-  const capture::Capture* c = recorder_ ? &recorder_->capture() : capture_.get();
+  const capture::Capture* c = shownCapture();
   return c ? c->tracks.size() : 0;
 }
 
@@ -721,12 +624,12 @@ void Controller::setActiveTrack(std::size_t t) {
 }
 
 const capture::Track* Controller::activeTrackPtr() const {
-  const capture::Capture* c = recorder_ ? &recorder_->capture() : capture_.get();
+  const capture::Capture* c = shownCapture();
   if (!c || track_ >= c->tracks.size()) return nullptr;
   return &c->tracks[track_];
 }
 capture::Track* Controller::activeTrackPtr() {
-  if (recorder_ || !capture_ || track_ >= capture_->tracks.size()) return nullptr;
+  if (recording() || !capture_ || track_ >= capture_->tracks.size()) return nullptr;
   return &capture_->tracks[track_];
 }
 
@@ -813,8 +716,8 @@ void Controller::setMotion(MotionType t, bool enabled, int degree, motion::Param
 }
 
 const std::vector<DesignedMotion>& Controller::motions() const {
-  return motion_cache_.motions({recorder_ ? &recorder_->capture() : capture_.get(), edits_, choices_,
-                                samplesPerMotion, recorder_ ? std::vector<bool>{} : timed_});
+  return motion_cache_.motions({shownCapture(), edits_, choices_,
+                                samplesPerMotion, recording() ? std::vector<bool>{} : timed_});
 }
 
 // ---- view -----------------------------------------------------------------------------------
@@ -829,7 +732,7 @@ void Controller::resetView(render::View v, double aspect) {
 }
 
 std::vector<double> Controller::limbLengths() const {
-  const capture::Capture* c = recorder_ ? &recorder_->capture() : capture_.get();
+  const capture::Capture* c = shownCapture();
   std::vector<double> out;
   if (!c) return out;
   const auto& frames = play_.delivered().empty() ? play_.frames() : play_.delivered();
@@ -838,7 +741,7 @@ std::vector<double> Controller::limbLengths() const {
 }
 
 render::Scene Controller::motionScene() const {
-  render::Scene s = views::motionScene(recorder_ ? &recorder_->capture() : capture_.get(), motions(), view, track_,
+  render::Scene s = views::motionScene(shownCapture(), motions(), view, track_,
                                        selected_, limbLengths());
   addMechanismToScene(s);
   return s;
@@ -861,9 +764,9 @@ std::optional<BodyPart> Controller::clickFigure(double u, double v, double radiu
   return part;
 }
 
-VideoOverlay Controller::videoOverlay() const { return views::videoOverlay(currentFrame(), recorder_.get()); }
+VideoOverlay Controller::videoOverlay() const { return views::videoOverlay(currentFrame(), recording_.recorder()); }
 
-bool Controller::plotInSeconds() const { return recorder_ || track_ >= timed_.size() || timed_[track_]; }
+bool Controller::plotInSeconds() const { return recording() || track_ >= timed_.size() || timed_[track_]; }
 
 std::vector<PlotLine> Controller::plotLines() const {
   return views::plotLines(activeTrackPtr(), track_, motions());
@@ -912,28 +815,21 @@ std::vector<fs::path> Controller::exportCaptured(const fs::path& out) {
   for (const auto& t : set.tracks) any = any || t.present() > 0;
   if (!any) throw std::invalid_argument("Export Captured Motion: the capture has no continuous poses");
   auto files = io::writeTracks(out, set);
-  journal_.releaseKept("exported", message_);
+  recording_.journal().releaseKept("exported", message_);
   return files;
 }
 
 io::PoseTrack Controller::motionTrack(const DesignedMotion& m) const {
   const auto& track = capture_->tracks[m.track];
-  const auto& choice = motionChoice(m.type);
-  io::PoseTrack pt;
+  // the design step's samples: u per sample, and t in seconds through the motion's map u <-> t
+  // when its keys are timed (issue 13 item 8: the CLI's motion CSV columns); `kind` as the CLI's
+  io::PoseTrack pt = m.design.track;
   pt.name = m.label;
   pt.part = track.part;
   pt.kind = track.part.kind;
   pt.space = capture_->mode.space;
-  pt.what = std::string("motion: ") + toString(m.type) +
-            (m.type == MotionType::kScrew || m.type == MotionType::kBezier ? "" : " degree " + std::to_string(choice.spec.degree)) +
-            (m.type == MotionType::kBSplineInterp ? std::string(" ") + motion::toString(choice.spec.param) : "");
-  pt.motion = true;
+  pt.what = m.design.description;
   pt.source = play_.name();
-  // u per sample, and t in seconds through the motion's map u <-> t when its keys are timed
-  // (issue 13 item 8: the CLI's motion CSV columns)
-  pt.u = m.u;
-  if (m.t.size() == m.samples.size()) pt.t = m.t;
-  pt.poses.assign(m.samples.begin(), m.samples.end());
   return pt;
 }
 
@@ -1048,7 +944,7 @@ void Controller::saveSession(const fs::path& path) {
   s.view.camera.fov_deg = camera.fovy * 180 / 3.14159265358979323846;
   s.mechanism = mechanismForSession(s);
   io::writeSession(path, s);
-  journal_.releaseKept("saved", message_);
+  recording_.journal().releaseKept("saved", message_);
 }
 
 void Controller::openSession(const fs::path& path) {
@@ -1061,7 +957,7 @@ void Controller::openSession(const fs::path& path) {
   }
   // the session's landmarks (or none) replace the source, a live one too
   play_.openFrames(std::move(frames), s.source.path.empty() ? path.string() : s.source.path);
-  recorder_.reset();
+  recording_.abandon();
   resetDepth();
   std::vector<bool> timed;
   capture::Capture c = io::captureFromTracks(io::tracksFromSession(s), &timed);
@@ -1182,22 +1078,22 @@ std::string Controller::statusLine() const {
     s << " | camera " << cameraFps << " fps | tracker " << trackerFps << " fps";
   }
   s << " | ";
-  if (recorder_) {
-    const auto& g = recorder_->gestureState();
+  if (const capture::Recorder* recorder = recording_.recorder()) {
+    const auto& g = recorder->gestureState();
     if (g.phase == capture::GesturePhase::kCountdown) s << "countdown " << g.seconds_left << " s";
-    else s << (recorder_->recording() ? "RECORDING " : "waiting for the gesture ") << recorder_->elapsed() << " s";
-    if (journal_.writing()) s << ", journal " << journal_.path().string();
+    else s << (recorder->recording() ? "RECORDING " : "waiting for the gesture ") << recorder->elapsed() << " s";
+    if (recording_.journal().writing()) s << ", journal " << recording_.journal().path().string();
     else s << ", no journal";
   } else {
     s << "not recording";
-    if (journal_.pending()) s << " (unfinished recording in " << journal_.pending()->path.string() << ")";
-    else if (!journal_.kept().empty())
-      s << " (recovered recording not saved yet, journal kept in " << journal_.kept().string() << ")";
+    if (recording_.journal().pending()) s << " (unfinished recording in " << recording_.journal().pending()->path.string() << ")";
+    else if (!recording_.journal().kept().empty())
+      s << " (recovered recording not saved yet, journal kept in " << recording_.journal().kept().string() << ")";
   }
   if (trackCount())
     s << " | " << poseCount() << " poses, " << keyCount() << " key positions (frame "
       << (shownFrame() == capture::PoseFrame::kCamera ? "C, m" : "W, px") << ")";
-  if (!recorder_ && space_ == capture::Space::kSpatial) {
+  if (!recording() && space_ == capture::Space::kSpatial) {
     const FramePlan plan = framePlan();  // what the next spatial recording would use
     if (!plan.problem.empty()) s << " | frame C unavailable: " << plan.problem;
     else if (plan.frame == capture::PoseFrame::kCamera) s << " | next: frame C (m), " << plan.camera->source;

@@ -32,6 +32,7 @@
 #include "motion_cache.hpp"
 #include "playback.hpp"
 #include "recording_journal.hpp"
+#include "recording_session.hpp"
 #include "script_actions.hpp"
 #include "views.hpp"
 
@@ -299,16 +300,16 @@ class Controller {
   /// Journal recordings to `path` ("" = no journal, the default of a Controller). Looks for an
   /// unfinished recording left there (pendingRecovery()). Not while recording.
   void setJournalPath(std::filesystem::path path);
-  const std::filesystem::path& journalPath() const { return journal_.path(); }
+  const std::filesystem::path& journalPath() const { return recording_.journal().path(); }
   /// True while a recording is being journaled.
-  bool journaling() const { return journal_.writing(); }
+  bool journaling() const { return recording_.journal().writing(); }
   /// Writes what is buffered to the journal and fdatasyncs it (a crash after this loses nothing).
   /// A failure (disk full) ends the journal and says so in the message; it does not throw.
   void syncJournal();
   /// A journal the studio did not finish: a crash, a kill, or a quit while recording (a recording
   /// stopped normally removes its journal).
   using Recovery = RecordingJournal::Recovery;
-  const std::optional<Recovery>& pendingRecovery() const { return journal_.pending(); }
+  const std::optional<Recovery>& pendingRecovery() const { return recording_.journal().pending(); }
   /// Rebuilds the capture from the journal: its landmark frames pushed through a recorder made
   /// with the journaled settings (type, planar/spatial, parts, start), stopped after the last
   /// frame. The journal is KEPT until the recovered capture is safe (saveSession, exportCaptured
@@ -321,7 +322,7 @@ class Controller {
   /// for the recovered capture (the user gives it up).
   void discardRecovery();
   /// The journal kept for a recovered capture that is not saved yet (empty: none).
-  const std::filesystem::path& keptJournal() const { return journal_.kept(); }
+  const std::filesystem::path& keptJournal() const { return recording_.journal().kept(); }
 
   // ---- scripting -----------------------------------------------------------------------------
   /// One action of the script language (see scriptHelp()); throws std::invalid_argument for an
@@ -366,15 +367,21 @@ class Controller {
   void restoreMechanismFrom(const io::SessionMechanism& m);
   /// `timed`: per track, whether its poses have times (empty: all have; see timed_).
   void newCapture(capture::Capture c, std::vector<bool> timed = {});
-  capture::RecorderOptions recorderOptions(bool byGesture) const;
+  /// The recorder's options for the chosen type, space and parts, in `frame` (with `intrinsics`
+  /// in C: the thresholds in metres) and the smoothing setting.
+  capture::RecorderOptions recorderOptions(bool byGesture, capture::PoseFrame frame,
+                                           const std::optional<capture::CameraIntrinsics>& intrinsics) const;
+  /// The capture drawn and edited: the recording's so far while recording, else the last one.
+  const capture::Capture* shownCapture() const;
   /// A designed motion as the io track its exports write (u, t in seconds when timed).
   io::PoseTrack motionTrack(const DesignedMotion& m) const;
   /// The recording stopped (command or gesture): the capture, its quality report and splits.
-  void finishRecording(const std::string& how);
+  void finishRecording(FinishedRecording done, const std::string& how);
   void updateDepth(const capture::LandmarkFrame& f);
   std::vector<capture::BodyPart> readoutParts() const;
   void resetDepth();
-  void openJournal(bool byGesture, double startT);
+  /// What the journal of a recording started now with `options` says of it.
+  io::JournalMeta journalMeta(const capture::RecorderOptions& options, double startT) const;
   std::vector<capture::BodyPart> chosenParts() const;
   capture::Track* activeTrackPtr();
   const capture::Track* activeTrackPtr() const;
@@ -387,7 +394,6 @@ class Controller {
   std::optional<capture::Space> space_;
   std::set<capture::Joint> joints_;
   std::set<capture::Limb> limbs_;
-  std::unique_ptr<capture::Recorder> recorder_;
   std::unique_ptr<capture::Capture> capture_;
   /// Per track of an imported capture_: its poses came with times (a paper table's did not; their
   /// t is the row number, so its motions get u only). Empty: every track is timed.
@@ -402,7 +408,8 @@ class Controller {
 
   std::string message_;
 
-  RecordingJournal journal_;
+  /// The recording in progress (recorder, journal, the frames it recorded).
+  RecordingSession recording_;
 
   // The frame of spatial capture and the camera.
   FrameSetting frame_setting_ = FrameSetting::kAuto;
@@ -411,11 +418,6 @@ class Controller {
   std::filesystem::path calibration_path_;
   std::optional<capture::CameraIntrinsics> calibration_;  ///< as loaded (its own image size)
   bool smoothing_ = false;
-  /// The recording's frame and intrinsics, fixed at its start (recorderOptions, the journal).
-  capture::PoseFrame rec_frame_ = capture::PoseFrame::kPixels;
-  std::optional<capture::CameraIntrinsics> rec_camera_;
-  /// The frames of the recording (with their world landmarks): the identity splits at its stop.
-  std::vector<capture::LandmarkFrame> rec_frames_;
   std::vector<std::string> quality_;
   std::vector<capture::IdentitySplit> splits_;
   /// The last recording's segments (segments.cpp): its frames (with world landmarks, kept only
@@ -432,9 +434,9 @@ class Controller {
   };
   SegmentState seg_;
   std::size_t capture_serial_ = 0;  ///< bumps with every newCapture
-  /// At the stop: keeps the segments of `whole` (recorded from rec_frames_ with `options`), makes
-  /// the default segment the capture and assesses it.
-  void keepSegments(capture::Capture whole, const capture::RecorderOptions& options);
+  /// At the stop (or a recovery): keeps the segments of what was recorded (its frames, splits and
+  /// options), makes the default segment the capture and assesses it.
+  void keepSegments(FinishedRecording done);
   /// The capture from the segment `choice` picks, and its quality report.
   void showSegment(const capture::SegmentChoice& choice);
   bool runSegmentAction(const std::vector<std::string>& words);

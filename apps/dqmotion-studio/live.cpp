@@ -167,27 +167,25 @@ void LiveSource::lost(const std::string& why) {
 
 struct LiveSource::Run {
   std::string input;
-  double tOffset = 0;          ///< added to the source's times (a loop or reconnect continues the clock)
-  std::int64_t frameOffset = 0;
-  std::unique_ptr<vision::FrameSource> src;
   std::unique_ptr<vision::HolisticTracker> tracker;
+  /// The source -> tracker loop `dqmotion track` runs too (vision/tracked_stream.hpp): how the
+  /// frames end (a file's end, a video cut short, a camera lost) is its rule.
+  std::unique_ptr<vision::TrackedStream> stream;
   bool camera = false;
   double fps = 30;
-  long position = 0;  ///< frames read from this opening of the source
   // Real-time pacing of files: frame t is due at wallRef + (t - tRef); re-anchored after a pause.
   Clock::time_point wallRef{};
   double tRef = 0;
   bool anchored = false;
-  Clock::time_point lastRead{};
+  Clock::time_point lastDelivered{};
 };
 
-bool LiveSource::openSource(Run& r) {
+std::unique_ptr<vision::FrameSource> LiveSource::openSource(const Run& r) {
   try {
-    r.src = vision::openSource(r.input, opt_.source);
-    return true;
+    return vision::openSource(r.input, opt_.source);
   } catch (const std::exception& e) {
     lost(std::string("cannot open it: ") + e.what());
-    return false;
+    return nullptr;
   }
 }
 
@@ -222,21 +220,11 @@ bool LiveSource::waitForTurn(Run& r) {
   return true;
 }
 
-/// The source gave no frame: a camera is lost, a file cut short is lost, a file that ended waits
+/// The source gave no frame: a camera lost or a file cut short is lost; a file that ended waits
 /// for loop (or stop) and then opens again, the clock running on after its last frame.
 bool LiveSource::atEnd(Run& r) {
-  if (r.camera) {
-    lost("the camera stopped delivering frames (unplugged, or taken by another program)");
-    return false;
-  }
-  const auto count = r.src->count();
-  // A file whose container promises more frames than could be decoded was cut short (one frame
-  // of slack: containers round their durations).
-  if (count && r.position + 1 < *count) {
-    char buf[160];
-    std::snprintf(buf, sizeof buf, "the video ended after %ld of its %ld frames: the file is truncated or damaged",
-                  r.position, *count);
-    lost(buf);
+  if (r.stream->end() != vision::StreamEnd::kEnded) {
+    lost(r.stream->why());
     return false;
   }
   std::unique_lock<std::mutex> lock(m_);
@@ -246,12 +234,12 @@ bool LiveSource::atEnd(Run& r) {
     if (stop_) return false;
     status_.state = paused_ ? LiveState::kPaused : LiveState::kRunning;
   }
-  r.tOffset = lastT_ + 1.0 / r.fps;
-  r.frameOffset = lastFrame_ + 1;
+  const double tOffset = lastT_ + 1.0 / r.fps;
+  const std::int64_t frameOffset = lastFrame_ + 1;
   lock.unlock();
-  if (!openSource(r)) return false;
-  if (r.tracker) r.tracker->reset();
-  r.position = 0;
+  auto src = openSource(r);
+  if (!src) return false;
+  r.stream->restart(std::move(src), tOffset, frameOffset);
   r.anchored = false;
   std::lock_guard<std::mutex> l2(m_);
   status_.position = 0;
@@ -278,32 +266,20 @@ bool LiveSource::pace(Run& r, double t) {
   return !stop_;
 }
 
-/// Tracks frame f and queues it for the UI thread: a camera never waits for the UI (the oldest
-/// frames go), a file waits for room.
-bool LiveSource::deliver(Run& r, vision::Frame& f) {
-  const auto a = Clock::now();
+/// Queues a tracked frame for the UI thread: a camera never waits for the UI (the oldest frames
+/// go), a file waits for room.
+bool LiveSource::deliver(Run& r, vision::TrackedFrame&& f) {
+  const auto now = Clock::now();
   LiveFrame out;
-  try {
-    if (r.tracker) {
-      out.landmarks = r.tracker->track(f.bgr, f.t, f.index);
-    } else {
-      out.landmarks.t = f.t;
-      out.landmarks.frame = f.index;
-      out.landmarks.width = f.bgr.cols;
-      out.landmarks.height = f.bgr.rows;
-    }
-  } catch (const std::exception& e) {
-    lost(std::string("the tracker failed: ") + e.what());
-    return false;
-  }
-  const auto b = Clock::now();
+  out.landmarks = std::move(f.landmarks);
   out.bgr = f.bgr;
   std::unique_lock<std::mutex> lock(m_);
-  auto ema = [](double old, double now) { return old > 0 ? 0.9 * old + 0.1 * now : now; };
-  status_.trackerFps = ema(status_.trackerFps, 1.0 / std::max(1e-6, std::chrono::duration<double>(b - a).count()));
-  if (r.lastRead != Clock::time_point{})
-    status_.cameraFps = ema(status_.cameraFps, 1.0 / std::max(1e-6, std::chrono::duration<double>(a - r.lastRead).count()));
-  r.lastRead = a;
+  auto ema = [](double old, double x) { return old > 0 ? 0.9 * old + 0.1 * x : x; };
+  if (r.tracker) status_.trackerFps = ema(status_.trackerFps, 1.0 / std::max(1e-6, f.track_seconds));
+  if (r.lastDelivered != Clock::time_point{})
+    status_.cameraFps =
+        ema(status_.cameraFps, 1.0 / std::max(1e-6, std::chrono::duration<double>(now - r.lastDelivered).count()));
+  r.lastDelivered = now;
   if (r.camera) {
     while (queue_.size() >= opt_.queue) queue_.pop_front();
   } else {
@@ -312,10 +288,10 @@ bool LiveSource::deliver(Run& r, vision::Frame& f) {
   }
   status_.width = f.bgr.cols;
   status_.height = f.bgr.rows;
-  status_.position = r.position;
+  status_.position = r.stream->read();
   ++status_.delivered;
-  lastT_ = f.t;
-  lastFrame_ = f.index;
+  lastT_ = out.landmarks.t;
+  lastFrame_ = out.landmarks.frame;
   queue_.push_back(std::move(out));
   return true;
 }
@@ -323,36 +299,34 @@ bool LiveSource::deliver(Run& r, vision::Frame& f) {
 void LiveSource::run(std::string input, double tOffset, std::int64_t frameOffset) {
   Run r;
   r.input = std::move(input);
-  r.tOffset = tOffset;
-  r.frameOffset = frameOffset;
-  if (!openSource(r)) return;
-  r.camera = r.src->kind() == vision::SourceKind::kCamera;
-  r.fps = r.src->fps() > 0 ? r.src->fps() : 30;
+  auto src = openSource(r);
+  if (!src) return;
+  r.camera = src->kind() == vision::SourceKind::kCamera;
+  r.fps = src->fps() > 0 ? src->fps() : 30;
   {
     std::lock_guard<std::mutex> lock(m_);
     status_.camera = r.camera;
     status_.fps = r.fps;
-    status_.count = r.src->count();
+    status_.count = src->count();
     status_.description = r.camera ? "camera " + r.input : "video " + fs::path(r.input).filename().string();
   }
   startTracker(r);
-  vision::Frame f;
+  r.stream = std::make_unique<vision::TrackedStream>(std::move(src), r.tracker.get(), false, tOffset, frameOffset);
   while (waitForTurn(r)) {
-    bool got = false;
+    std::optional<vision::TrackedFrame> got;
     try {
-      got = r.src->next(f);
-    } catch (const std::exception& e) {
+      if (!r.stream->step([&](vision::TrackedFrame&& f) { got = std::move(f); })) {
+        if (!atEnd(r)) return;
+        continue;
+      }
+    } catch (const vision::MediaError& e) {
       lost(std::string("a frame could not be read: ") + e.what());
       return;
+    } catch (const std::exception& e) {
+      lost(std::string("the tracker failed: ") + e.what());
+      return;
     }
-    if (!got) {
-      if (!atEnd(r)) return;
-      continue;
-    }
-    ++r.position;
-    f.t += r.tOffset;
-    f.index += r.frameOffset;
-    if (!pace(r, f.t) || !deliver(r, f)) return;
+    if (!pace(r, got->landmarks.t) || !deliver(r, std::move(*got))) return;
   }
 }
 

@@ -26,6 +26,7 @@
 #include "dqm/capture/landmarks.hpp"
 #include "dqm/vision/holistic.hpp"
 #include "dqm/vision/source.hpp"
+#include "dqm/vision/tracked_stream.hpp"
 
 namespace dqm::studio {
 
@@ -100,12 +101,12 @@ class LiveSource {
   // The steps of run(), on the worker thread; each returns false when the run ends (stopped, or
   // the source lost: then said in the status).
   struct Run;  ///< one run's source, tracker, position and real-time clock (live.cpp)
-  bool openSource(Run& r);
+  std::unique_ptr<vision::FrameSource> openSource(const Run& r);  ///< nullptr: lost (said)
   void startTracker(Run& r);
   bool waitForTurn(Run& r);
   bool atEnd(Run& r);
   bool pace(Run& r, double t);
-  bool deliver(Run& r, vision::Frame& f);
+  bool deliver(Run& r, vision::TrackedFrame&& f);
   void lost(const std::string& why);
 
   LiveOptions opt_;

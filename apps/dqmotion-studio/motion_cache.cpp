@@ -107,18 +107,15 @@ DesignedMotion designMotion(const capture::Capture& c, std::size_t track, Motion
     request.samples = spec.samples;
     request.sampling = io::Sampling::kEvenInU;
     request.timed = timed;
-    io::TrackDesign designed = io::designTrack(in, request);
-    d.label = in.name + " " + io::motionLegend(spec.method, designed.info.degree);
-    for (const auto& q : designed.track.poses) d.samples.push_back(*q);
+    d.design = io::designTrack(in, request);
+    d.label = in.name + " " + io::motionLegend(spec.method, d.design.info.degree);
+    for (const auto& q : d.design.track.poses) d.samples.push_back(*q);
     d.poses = render::toRigid(d.samples);
-    d.u = std::move(designed.track.u);
-    d.t = std::move(designed.track.t);
   } catch (const std::exception& e) {
     d.error = e.what();
+    d.design = {};
     d.poses.clear();
     d.samples.clear();
-    d.u.clear();
-    d.t.clear();
   }
   return d;
 }

@@ -12,6 +12,7 @@
 
 #include "dqm/capture/capture.hpp"
 #include "dqm/geometry/types.hpp"
+#include "dqm/io/design.hpp"
 #include "dqm/motion/motion.hpp"
 #include "dqm/render/color.hpp"
 
@@ -44,19 +45,20 @@ using MotionChoices = std::array<MotionChoice, kMotionTypes>;
 /// The defaults: each type's method; the fit with 8 control positions and tolerance 0.05.
 MotionChoices defaultMotionChoices();
 
-/// One designed motion of one track.
+/// One designed motion of one track: what the one design step made (io::TrackDesign, as the CLI
+/// has it: design.track's u = k/(N-1) per sample, and t in seconds through the motion's map u <-> t
+/// through its key positions' (a fit: its data's) times, empty when they have no increasing
+/// times), and its samples as the views draw them.
 struct DesignedMotion {
   MotionType type;
   std::size_t track = 0;
   std::string label;                     ///< "right hand bspline p=3"
-  std::vector<RigidTransform> poses;     ///< sampled, u = k/(N-1)
-  std::vector<DualQuaternion> samples;   ///< the same, as dual quaternions
-  std::vector<double> u;                 ///< each sample's parameter u = k/(N-1)
-  /// Each sample's time in seconds through the motion's TimeMap (motion.hpp) u <-> t through
-  /// its key positions' (a fit: its data's) times, as the CLI writes it; empty when they have
-  /// no increasing times.
-  std::vector<double> t;
+  io::TrackDesign design;
+  std::vector<DualQuaternion> samples;   ///< design.track's poses (every one present)
+  std::vector<RigidTransform> poses;     ///< the same, as (R, d)
   std::string error;                     ///< why it could not be designed ("" = ok)
+  const std::vector<double>& u() const { return design.track.u; }
+  const std::vector<double>& t() const { return design.track.t; }
 };
 
 /// What the motions of a capture are designed from, besides the capture.

@@ -1,6 +1,7 @@
 #include "script_actions.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <sstream>
 #include <stdexcept>
 #include <utility>
@@ -47,6 +48,12 @@ int scriptInt(const std::string& s, const std::string& what) {
   } catch (const std::exception&) {
     throw std::invalid_argument(what + ": '" + s + "' is not an integer");
   }
+}
+
+std::string exactNumber(double v) {
+  char buf[40];
+  std::snprintf(buf, sizeof buf, "%.17g", v);  // round-trips a binary64
+  return buf;
 }
 
 double scriptDouble(const std::string& s, const std::string& what) {

@@ -39,6 +39,8 @@ void needArguments(const ScriptWords& w, std::size_t n);
 /// A script argument as a whole int / a finite double (std::invalid_argument naming `what`).
 int scriptInt(const std::string& s, const std::string& what);
 double scriptDouble(const std::string& s, const std::string& what);
+/// A double as scriptDouble reads it back exactly ("%.17g": round-trips a binary64).
+std::string exactNumber(double v);
 /// on | 1 | true | yes, off | 0 | false | no.
 bool scriptOnOff(const std::string& s);
 

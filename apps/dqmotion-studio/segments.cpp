@@ -52,8 +52,10 @@ std::vector<std::string> Controller::segmentLines() const {
   return out;
 }
 
-void Controller::keepSegments(capture::Capture whole, const capture::RecorderOptions& options) {
+void Controller::keepSegments(FinishedRecording done) {
   seg_ = SegmentState{};
+  splits_ = std::move(done.splits);
+  const std::vector<capture::LandmarkFrame>& frames = done.frames;
   // The runs of frames between the splits (SegmentSelection's [begin, end) of each).
   std::size_t begin = 0;
   auto add = [&](std::size_t end) {
@@ -61,25 +63,24 @@ void Controller::keepSegments(capture::Capture whole, const capture::RecorderOpt
     Segment s;
     s.number = seg_.list.size() + 1;
     s.frames = end - begin;
-    s.firstFrame = rec_frames_[begin].frame;
-    s.lastFrame = rec_frames_[end - 1].frame;
-    s.t0 = rec_frames_[begin].t;
-    s.t1 = rec_frames_[end - 1].t;
+    s.firstFrame = frames[begin].frame;
+    s.lastFrame = frames[end - 1].frame;
+    s.t0 = frames[begin].t;
+    s.t1 = frames[end - 1].t;
     seg_.list.push_back(s);
     begin = end;
   };
   for (const auto& sp : splits_) add(sp.index);
-  add(rec_frames_.size());
-  seg_.options = options;
+  add(frames.size());
+  seg_.options = done.options;
   seg_.options.control =
       capture::StartStop::kCommand;  // a segment runs from its first frame to its last
-  seg_.whole = std::move(whole);
-  seg_.read = rec_frames_.size();
+  seg_.whole = std::move(done.capture);
+  seg_.read = frames.size();
   seg_.choice = capture::SegmentChoice{};  // the longest
-  seg_.selection = capture::selectSegment(rec_frames_, splits_, seg_.choice);
+  seg_.selection = capture::selectSegment(frames, splits_, seg_.choice);
   if (!splits_.empty())
-    seg_.frames = std::move(rec_frames_);  // to record a segment again; not needed for one
-  rec_frames_.clear();
+    seg_.frames = std::move(done.frames);  // to record a segment again; not needed for one
   showSegment(seg_.choice);
 }
 

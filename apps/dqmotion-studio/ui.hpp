@@ -99,6 +99,9 @@ struct App {
   void motionPaneUi(ImVec2 pos, ImVec2 size, int fbHeight, float sx, float sy);    // motion_pane.cpp
   void plotsPane(ImVec2 pos, ImVec2 size);                                          // plots_pane.cpp
   void controlBox(ImVec2 pos, ImVec2 size);                                         // control_box.cpp
+  void captureSection();
+  void motionTypeSection();
+  void generalSection();
   void sourceSection();
   void cameraSection();
   void qualitySection();

@@ -11,6 +11,7 @@
 #include "command.hpp"
 #include "design_jobs.hpp"
 #include "dqm/io/atomic_file.hpp"
+#include "dqm/io/design.hpp"
 #include "dqm/io/gltf.hpp"
 #include "dqm/io/input.hpp"
 #include "dqm/io/paper_tables.hpp"
@@ -21,73 +22,34 @@ namespace dqm::cli {
 
 namespace {
 
-/// Key positions of a file; rows without a pose (gaps) are skipped with a note. times: each
-/// pose's t (seconds) when every pose has one and they do not decrease, else empty.
-std::vector<DualQuaternion> keysOf(const io::PoseTable& t, const std::string& file,
-                                   std::vector<std::string>& notes, std::vector<double>& times) {
-  std::vector<DualQuaternion> keys;
-  std::size_t gaps = 0;
-  bool timed = true;
-  for (const auto& r : t.rows) {
-    if (r.pose) {
-      keys.push_back(*r.pose);
-      timed = timed && r.t && std::isfinite(*r.t) && (times.empty() || *r.t >= times.back());
-      if (timed) times.push_back(*r.t);
-    } else {
-      ++gaps;
-    }
-  }
-  if (timed && keys.size() > 1 && !(times.back() > times.front())) {
-    notes.push_back(file + ": every pose has the same t: the motion is written without times");
-    timed = false;
-    times.clear();
-  }
-  if (!timed) {
-    if (!times.empty() || std::any_of(t.rows.begin(), t.rows.end(), [](const io::PoseRow& r) { return r.t.has_value(); }))
-      notes.push_back(file + ": its t column is incomplete or decreasing: the motion is written without times");
-    times.clear();
-  }
-  if (gaps) notes.push_back(file + ": skipped " + std::to_string(gaps) + " rows without a pose");
-  if (keys.empty()) throw std::invalid_argument(file + ": no poses to design a motion from");
-  return keys;
-}
-
 void copyKey(const io::PoseMetadata& from, io::PoseMetadata& to, const char* key) {
   if (const std::string* v = from.find(key)) to.set(key, *v);
-}
-
-std::string describe(const motion::MotionSpec& s, const motion::DesignInfo& info) {
-  std::string d = std::string("motion: ") + motion::toString(s.method);
-  if (s.method != motion::Method::kScrew) d += " degree " + std::to_string(info.degree);
-  if (s.method == motion::Method::kInterpolate || s.method == motion::Method::kFit)
-    d += std::string(" ") + motion::toString(s.param);
-  return d;
 }
 
 /// The control points of every piece (labels P<j>, or piece<i>-P<j> when the fit has pieces), with
 /// the degree, the knots of a single piece and what the column set keeps of the weights.
 io::PoseTable controlPointsTable(const DesignJob& job, const io::PoseTable& in, const std::string& inName,
-                                 const motion::MotionSpec& spec, const motion::TimedDesign<DualQuaternion>& td) {
-  const motion::Motion& m = td.pieces.front();
-  const bool pieces = td.pieces.size() > 1;
+                                 const io::TrackDesign& d) {
+  const io::DesignPiece& first = d.pieces.front();
+  const bool pieces = d.pieces.size() > 1;
   io::PoseTable cp;
   cp.hasLabel = true;
-  cp.metadata.set("kind", "control points of " + describe(spec, td.info));
-  cp.metadata.set("degree", std::to_string(m.degree()));
-  if (!pieces && !m.knots().empty()) {
+  cp.metadata.set("kind", "control points of " + d.description);
+  cp.metadata.set("degree", std::to_string(first.degree));
+  if (!pieces && !first.knots.empty()) {
     std::string U;
-    for (double x : m.knots()) U += (U.empty() ? "" : " ") + io::formatDouble(x);
+    for (double x : first.knots) U += (U.empty() ? "" : " ") + io::formatDouble(x);
     cp.metadata.set("knots", U);
   }
-  if (pieces) cp.metadata.set("pieces", std::to_string(td.pieces.size()) + " (labels piece<i>-P<j>; each piece has its own knots)");
+  if (pieces) cp.metadata.set("pieces", std::to_string(d.pieces.size()) + " (labels piece<i>-P<j>; each piece has its own knots)");
   cp.metadata.set("weights", job.columns == io::PoseColumns::kDualQuat
                                  ? "kept (homogeneous dual quaternions)"
                                  : "lost (this column set holds poses only; use --columns dq)");
   for (const char* k : {"mode", "body part", "part", "part kind", "frame", "units", "image size"})
     copyKey(in.metadata, cp.metadata, k);
   cp.metadata.set("source", "designed from " + inName);
-  for (std::size_t pi = 0; pi < td.pieces.size(); ++pi) {
-    const auto cps = td.pieces[pi].controlPoints();
+  for (std::size_t pi = 0; pi < d.pieces.size(); ++pi) {
+    const auto& cps = d.pieces[pi].controls;
     for (std::size_t i = 0; i < cps.size(); ++i) {
       io::PoseRow r;
       r.label = (pieces ? "piece" + std::to_string(pi + 1) + "-" : std::string()) + "P" + std::to_string(i);
@@ -98,6 +60,58 @@ io::PoseTable controlPointsTable(const DesignJob& job, const io::PoseTable& in, 
   return cp;
 }
 
+/// What the motion file says of its design: method, degree, knots, the fit's controls and error,
+/// how it was sampled and what the poses are.
+void describeDesign(const DesignJob& job, const io::TrackDesign& d, bool timed, io::PoseMetadata& md) {
+  const motion::MotionSpec& spec = job.spec;
+  md.set("kind", d.description);
+  md.set("method", motion::toString(spec.method));
+  md.set("degree", std::to_string(d.info.degree));
+  if (spec.method == motion::Method::kInterpolate || spec.method == motion::Method::kFit)
+    md.set("parametrisation", motion::toString(spec.param));
+  if (spec.method == motion::Method::kInterpolate)
+    md.set("knots", d.info.uniform_knots_fallback || spec.param != motion::Parametrization::kUniform
+                        ? "averaged (NURBS Book eqn 9.8)"
+                        : "clamped uniform (math (2.20))");
+  if (spec.method == motion::Method::kFit) {
+    md.set("control poses", std::to_string(d.info.controls) + " (at most max(p+1, n/4) per piece)");
+    md.set("fit max distance", io::formatDouble(d.info.fit_max_error));
+    md.set("fit error", "the largest pose distance between the curve and the piecewise-linear "
+                        "interpolant of the data, at the data and " +
+                        std::to_string(motion::kFitErrorSamplesPerSpan - 1) +
+                        " points inside every data span");
+    if (spec.fit_smoothing > 0)
+      md.set("fit smoothing", io::formatDouble(spec.fit_smoothing) +
+                                  " (second-difference penalty on the control poses, Eilers & Marx 1996)");
+    if (timed)
+      md.set("fit pieces", std::to_string(d.pieces.size()) + " (split at gaps longer than " +
+                               io::formatDouble(d.max_gap) + " s; nothing is fitted across a gap)");
+  }
+  if (spec.method == motion::Method::kInterpolate || spec.method == motion::Method::kFit)
+    md.set("distance radius", io::formatDouble(spec.distance_radius));
+  md.set("sign alignment", spec.align_signs ? "on" : "off");
+  md.set("key positions", std::to_string(d.info.keys));
+  if (d.by_time) {
+    md.set("samples", std::to_string(job.samples) + " at t = t0 + k (t1 - t0)/(N-1), both ends included; "
+                      "rows in a gap have no pose");
+    md.set("time", "t in seconds, the data's; u is each piece's parameter, through the piecewise-linear "
+                   "map u <-> t through the data's (u_k, t_k)");
+  } else {
+    md.set("samples", std::to_string(job.samples) + " at u = k/(N-1), both ends included");
+    if (timed)
+      md.set("time", "t in seconds: the piecewise-linear map u <-> t through the key positions' "
+                     "(u_k, t_k)");
+  }
+  md.set("poses", job.homogeneous && job.columns == io::PoseColumns::kDualQuat
+                      ? "homogeneous dual quaternions as evaluated"
+                      : "unit dual quaternions (the same poses as the evaluated motion)");
+  if (!d.info.notes.empty()) {
+    std::string all;
+    for (const auto& n : d.info.notes) all += (all.empty() ? "" : "; ") + n;
+    md.set("note", all);
+  }
+}
+
 }  // namespace
 
 DesignResult runDesignJob(const DesignJob& job) {
@@ -106,105 +120,39 @@ DesignResult runDesignJob(const DesignJob& job) {
   const io::InputText text = io::readInput(job.input, job.format);  // the one read of the input
   const io::PoseTable in = io::readPoseCsv(text);
   const std::string inName = text.name;
-  motion::MotionSpec spec = job.spec;
-  // A paper table is read into W pixels (io/pose_csv.hpp, issue 13 item 3), so the body-sized
-  // default R = 100 px (design §3) holds for it as for a capture.
-  std::vector<double> times;
-  const auto keys = keysOf(in, inName, res.notes, times);
-  // With times: one motion per piece (a fit is split at gaps longer than job.maxGap), each with
-  // its map u <-> t through the keys' (data's) times. Without: one motion on u in [0,1].
-  motion::TimedDesign<DualQuaternion> td;
-  if (!times.empty()) {
-    td = motion::designTimed<DualQuaternion>(keys, times, spec, job.maxGap);
-  } else {
-    td.pieces.push_back(motion::designMotion(keys, spec));
-    td.ranges = {{0, keys.size()}};
-    td.info = td.pieces.front().info();
-  }
-  const motion::Motion& m = td.pieces.front();
-  // a fit with times is sampled evenly in time (its gaps become rows without a pose); the other
-  // motions evenly in u, t through the map
-  const bool byTime = !times.empty() && spec.method == motion::Method::kFit;
-  res.info = td.info;
-  for (const auto& n : td.info.notes) res.notes.push_back(n);
+  // The key positions as a track (a paper table is read into W pixels, io/pose_csv.hpp, so the
+  // body-sized default R = 100 px, design §3, holds for it as for a capture); rows without a pose
+  // are skipped, poses whose times are incomplete or decreasing are designed on u only.
+  io::PoseTrack keys = io::tracksFromPoseTable(in, inName, "key positions").tracks.front();
+  keys.motion = false;  // a motion file read as keys: its samples are the poses designed through
+  const std::size_t gaps = keys.poses.size() - keys.present();
+  if (gaps) res.notes.push_back(inName + ": skipped " + std::to_string(gaps) + " rows without a pose");
+  if (keys.present() == 0) throw std::invalid_argument(inName + ": no poses to design a motion from");
+  // The one design step: a fit of timed poses evenly in time, split at gaps longer than
+  // job.maxGap; every other motion on u = k/(N-1), t through its map u <-> t.
+  io::DesignRequest request;
+  request.spec = job.spec;
+  request.samples = job.samples;
+  request.max_gap = job.maxGap;
+  request.sampling = io::Sampling::kFitInTime;
+  const io::TrackDesign d = io::designTrack(keys, request);
+  const bool timed = !io::poseTimes(keys).empty();
+  res.info = d.info;
+  for (const auto& n : d.notes) res.notes.push_back(n);
 
   io::PoseTable out;
   out.lead = io::LeadColumns::kMotion;
-  auto& md = out.metadata;
-  md.set("kind", describe(spec, td.info));
-  md.set("method", motion::toString(spec.method));
-  md.set("degree", std::to_string(m.info().degree));
-  if (spec.method == motion::Method::kInterpolate || spec.method == motion::Method::kFit)
-    md.set("parametrisation", motion::toString(spec.param));
-  if (spec.method == motion::Method::kInterpolate)
-    md.set("knots", m.info().uniform_knots_fallback || spec.param != motion::Parametrization::kUniform
-                        ? "averaged (NURBS Book eqn 9.8)"
-                        : "clamped uniform (math (2.20))");
-  if (spec.method == motion::Method::kFit) {
-    md.set("control poses", std::to_string(td.info.controls) + " (at most max(p+1, n/4) per piece)");
-    md.set("fit max distance", io::formatDouble(td.info.fit_max_error));
-    md.set("fit error", "the largest pose distance between the curve and the piecewise-linear "
-                        "interpolant of the data, at the data and " +
-                        std::to_string(motion::kFitErrorSamplesPerSpan - 1) +
-                        " points inside every data span");
-    if (spec.fit_smoothing > 0)
-      md.set("fit smoothing", io::formatDouble(spec.fit_smoothing) +
-                                  " (second-difference penalty on the control poses, Eilers & Marx 1996)");
-    if (!times.empty())
-      md.set("fit pieces", std::to_string(td.pieces.size()) + " (split at gaps longer than " +
-                               io::formatDouble(td.max_gap) + " s; nothing is fitted across a gap)");
-  }
-  if (spec.method == motion::Method::kInterpolate || spec.method == motion::Method::kFit)
-    md.set("distance radius", io::formatDouble(spec.distance_radius));
-  md.set("sign alignment", spec.align_signs ? "on" : "off");
-  md.set("key positions", std::to_string(keys.size()));
-  if (byTime) {
-    md.set("samples", std::to_string(job.samples) + " at t = t0 + k (t1 - t0)/(N-1), both ends included; "
-                      "rows in a gap have no pose");
-    md.set("time", "t in seconds, the data's; u is each piece's parameter, through the piecewise-linear "
-                   "map u <-> t through the data's (u_k, t_k)");
-  } else {
-    md.set("samples", std::to_string(job.samples) + " at u = k/(N-1), both ends included");
-    if (!times.empty())
-      md.set("time", "t in seconds: the piecewise-linear map u <-> t through the key positions' "
-                     "(u_k, t_k)");
-  }
-  md.set("poses", job.homogeneous && job.columns == io::PoseColumns::kDualQuat
-                      ? "homogeneous dual quaternions as evaluated"
-                      : "unit dual quaternions (the same poses as the evaluated motion)");
+  describeDesign(job, d, timed, out.metadata);
   for (const char* k : {"mode", "body part", "part", "part kind", "frame", "units", "image size", "fps"})
-    copyKey(in.metadata, md, k);
-  md.set("source", "designed from " + inName);
-  if (!td.info.notes.empty()) {
-    std::string all;
-    for (const auto& n : td.info.notes) all += (all.empty() ? "" : "; ") + n;
-    md.set("note", all);
-  }
-
-  auto addRow = [&](std::optional<double> u, std::optional<double> t, const motion::Motion* piece) {
+    copyKey(in.metadata, out.metadata, k);
+  out.metadata.set("source", "designed from " + inName);
+  const io::PoseTrack& m = d.track;
+  for (std::size_t k = 0; k < m.poses.size(); ++k) {
     io::PoseRow r;
-    r.u = u;
-    r.t = t;
-    if (piece && u) {
-      const DualQuaternion q = piece->evaluate(*u);
-      r.pose = job.homogeneous ? q : q.normalized();  // DegeneratePose where |Q(u)| ~ 0
-    }
+    if (std::isfinite(m.u[k])) r.u = m.u[k];  // NaN: a gap of a fit
+    if (k < m.t.size()) r.t = m.t[k];
+    if (m.poses[k]) r.pose = job.homogeneous ? *m.poses[k] : m.poses[k]->normalized();  // DegeneratePose where |Q(u)| ~ 0
     out.rows.push_back(std::move(r));
-  };
-  const std::size_t N = job.samples;
-  if (byTime) {
-    const double t0 = td.start(), t1 = td.end();
-    for (std::size_t k = 0; k < N; ++k) {
-      const double t = N > 1 ? (k + 1 == N ? t1 : t0 + (t1 - t0) * double(k) / double(N - 1)) : t0;
-      const motion::Motion* piece = td.at(t);
-      addRow(piece ? std::optional<double>(piece->time().u(t)) : std::nullopt, t, piece);
-    }
-  } else {
-    // u_k = k/(N-1) exactly as written (the first column), evaluated at those same numbers
-    for (std::size_t k = 0; k < N; ++k) {
-      const double u = k == 0 ? 0.0 : double(k) / double(N - 1);
-      addRow(u, m.time().empty() ? std::nullopt : std::optional<double>(m.time().t(u)), &m);
-    }
   }
   if (job.output.has_parent_path()) std::filesystem::create_directories(job.output.parent_path());
   // the samples and the control points are committed together, after both are written
@@ -212,7 +160,7 @@ DesignResult runDesignJob(const DesignJob& job) {
   if (io::outputFormatFromExtension(job.output) == io::FileFormat::kGltf) {
     // glTF (io/gltf.hpp): the key positions as frames and the motion as the animated object
     io::TrackSet set = io::tracksFromPoseTable(out, inName, "motion");
-    set.tracks.front().name = describe(spec, td.info);
+    set.tracks.front().name = d.description;
     io::TrackSet keySet = io::tracksFromPoseTable(in, inName, "key positions");
     for (auto& k : keySet.tracks) {
       k.name = "key positions";
@@ -234,7 +182,7 @@ DesignResult runDesignJob(const DesignJob& job) {
   if (job.controlPoints) {
     if (job.controlPoints->has_parent_path())
       std::filesystem::create_directories(job.controlPoints->parent_path());
-    files.add(*job.controlPoints).stream() << io::formatPoseCsv(controlPointsTable(job, in, inName, spec, td), job.columns);
+    files.add(*job.controlPoints).stream() << io::formatPoseCsv(controlPointsTable(job, in, inName, d), job.columns);
     res.written.push_back(*job.controlPoints);
   }
   files.commit();

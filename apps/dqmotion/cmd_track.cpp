@@ -30,6 +30,7 @@
 #include "dqm/vision/models.hpp"
 #include "dqm/vision/overlay.hpp"
 #include "dqm/vision/source.hpp"
+#include "dqm/vision/tracked_stream.hpp"
 #include "dqm/io/landmarks_jsonl.hpp"
 #include "dqm/io/atomic_file.hpp"
 #endif
@@ -80,46 +81,26 @@ int trackToFile(const TrackArgs& a, const CommandLog& log) {
   if (a.progress) progress.emplace("track", total, "frames");
 
   long frames = 0, withPose = 0;
-  auto emit = [&](const capture::LandmarkFrame& f, cv::Mat img) {
-    writer.write(f);
-    if (f.pose) ++withPose;
+  auto emit = [&](vision::TrackedFrame&& f) {
+    writer.write(f.landmarks);
+    if (f.landmarks.pose) ++withPose;
     if (video) {
-      cv::Mat canvas = img.clone();
-      vision::drawLandmarks(canvas, f);
+      cv::Mat canvas = f.bgr.clone();
+      vision::drawLandmarks(canvas, f.landmarks);
       video->write(canvas);
     }
     ++frames;
     if (progress) progress->update(frames);
   };
 
-  // Frames in flight in the pipelined tracker keep their images for the overlay.
-  std::vector<cv::Mat> pending;
+  // The source -> tracker loop the studio's live source runs too (vision/tracked_stream.hpp),
+  // pipelined: reading and tracking overlap. A camera lost ends it; the frames so far are kept.
   const auto t0 = std::chrono::steady_clock::now();
-  vision::Frame fr;
-  long read = 0;
-  std::string lost;  // a camera lost mid-stream (vision/source.hpp): the frames so far are kept
-  auto nextFrame = [&] {
-    try {
-      return source->next(fr);
-    } catch (const vision::MediaError& e) {
-      if (source->kind() != vision::SourceKind::kCamera) throw;
-      lost = e.what();
-      return false;
-    }
-  };
+  vision::TrackedStream stream(std::move(source), &tracker, true);
   // SIGINT / SIGTERM: checked once per frame; the frame in the tracker is finished below.
-  while ((a.maxFrames <= 0 || read < a.maxFrames) && !interrupt::requested() && nextFrame()) {
-    ++read;
-    pending.push_back(fr.bgr);
-    if (auto done = tracker.push(fr.bgr, fr.t, fr.index)) {
-      emit(*done, pending.front());
-      pending.erase(pending.begin());
-    }
+  while ((a.maxFrames <= 0 || stream.read() < a.maxFrames) && !interrupt::requested() && stream.step(emit)) {
   }
-  if (auto done = tracker.finish()) {
-    emit(*done, pending.front());
-    pending.erase(pending.begin());
-  }
+  stream.finish(emit);
   if (frames > 0) writer.close();  // renamed over -o, whole (with no frame: see the throw below)
   std::optional<render::VideoResult> overlay;
   if (video && video->frames() > 0) overlay = video->finish();  // the MP4's index, renamed over --overlay
@@ -137,14 +118,12 @@ int trackToFile(const TrackArgs& a, const CommandLog& log) {
     return interrupt::exitCode();
   }
   // Frames that could not be read: a cut or damaged video, undecodable images of a folder.
-  for (const auto& m : source->missing())
+  for (const auto& m : stream.source().missing())
     log.warn(text("dqmotion track: warning: ", m, ": cannot decode the image; its frame is missing"));
-  if (lost.empty() && source->kind() == vision::SourceKind::kVideo && source->count() &&
-      (a.maxFrames <= 0 || read < a.maxFrames) && read < *source->count())
-    log.warn(text("dqmotion track: warning: the video ended after ", read, " of ", *source->count(),
-                      " frames: truncated or damaged (", a.input, ")"));
-  if (!lost.empty()) {  // one error line; the landmark file holds every frame read before
-    log.error(text("dqmotion track: error: ", lost, "; ", frames, " frames tracked and written to ",
+  if (stream.end() == vision::StreamEnd::kTruncated)
+    log.warn(text("dqmotion track: warning: ", stream.why(), " (", a.input, ")"));
+  if (stream.end() == vision::StreamEnd::kLost) {  // one error line; the landmark file holds every frame read before
+    log.error(text("dqmotion track: error: ", stream.why(), "; ", frames, " frames tracked and written to ",
                        shownOutput(a.output)));
     return kRuntime;
   }
@@ -179,8 +158,9 @@ static Registrar reg_track("track", "Track body and hand landmarks in a camera, 
                        app.footer(
                            "Exit status: 0 done (a video that ends before its container's frame count, or\n"
                            "images of a folder that cannot be decoded, are a warning on stderr naming what is\n"
-                           "missing: \"the video ended after N of M frames: truncated or damaged\"), 1 usage,\n"
-                           "2 bad input, 3 runtime failure (a camera lost: the frames before it are kept),\n"
+                           "missing: \"the video ended after N of its M frames: the file is truncated or\n"
+                           "damaged\"), 1 usage, 2 bad input, 3 runtime failure (a camera lost: the frames\n"
+                           "before it are kept),\n"
                            "130 / 143 interrupted by SIGINT / SIGTERM (the current frame is finished, the\n"
                            "landmark file and the overlay video are closed whole, what was kept is said).\n"
                            "The overlay is H.264 (browsers play it); where OpenCV's FFmpeg has no H.264 encoder\n"

@@ -94,14 +94,20 @@ motion::MotionSpec specOf(const std::string& method, int degree, const std::stri
   return s;
 }
 
-/// The one design step (io/design.hpp), its notes added to `notes`.
-io::PoseTrack designTrack(const io::PoseTrack& in, const motion::MotionSpec& spec, std::size_t N,
-                          std::vector<std::string>& notes, double rate = 0) {
+/// The one design step (io/design.hpp) as the CLI samples it: evenly in time (kEvenInTime).
+io::TrackDesign designTimed(const io::PoseTrack& in, const motion::MotionSpec& spec, std::size_t N,
+                            double rate = 0) {
   io::DesignRequest r;
   r.spec = spec;
   r.samples = N;
   r.rate = rate;
-  io::TrackDesign d = io::designTrack(in, r);
+  return io::designTrack(in, r);
+}
+
+/// designTimed's samples, its notes added to `notes`.
+io::PoseTrack designTrack(const io::PoseTrack& in, const motion::MotionSpec& spec, std::size_t N,
+                          std::vector<std::string>& notes, double rate = 0) {
+  io::TrackDesign d = designTimed(in, spec, N, rate);
   notes.insert(notes.end(), d.notes.begin(), d.notes.end());
   return std::move(d.track);
 }
@@ -142,7 +148,7 @@ std::vector<std::string> addKeyPositionMotions(io::TrackSet& set, const Resample
   return notes;
 }
 
-std::vector<DesignedMotion> designEveryMotion(const io::PoseTrack& keys, const io::PoseTrack* fitData,
+std::vector<SessionMotion> designEveryMotion(const io::PoseTrack& keys, const io::PoseTrack* fitData,
                                               std::size_t samples, std::vector<std::string>& failures,
                                               bool fitOnly, double radius) {
   struct Job {
@@ -153,13 +159,13 @@ std::vector<DesignedMotion> designEveryMotion(const io::PoseTrack& keys, const i
   std::vector<Job> jobs = {{"screw", 1, "uniform"},          {"bezier", 1, "uniform"},
                            {"bspline", 3, "uniform"},        {"interpolate", 3, "uniform"},
                            {"interpolate", 3, "chord"},      {"interpolate", 3, "centripetal"}};
-  std::vector<DesignedMotion> out;
+  std::vector<SessionMotion> out;
   auto run = [&](const Job& j, const io::PoseTrack& data, std::size_t controls) {
-    DesignedMotion d;
+    SessionMotion d;
     const auto spec = specOf(j.method, j.degree, j.param, controls, 0.05, radius);
     const std::string label = io::motionLabel(spec);
     try {
-      d.samples = designTrack(data, spec, samples, d.notes);
+      d.design = designTimed(data, spec, samples);
     } catch (const std::exception& e) {
       failures.push_back(data.name + " " + label + ": " + e.what());
       return;
@@ -193,7 +199,7 @@ std::vector<std::string> addKeyPositionMotions(io::TrackSet&, const ResampleArgs
 std::vector<std::string> resampleTracks(io::TrackSet&, const ResampleArgs&) {
   throw std::invalid_argument("--resample needs the motion library, which this build lacks");
 }
-std::vector<DesignedMotion> designEveryMotion(const io::PoseTrack&, const io::PoseTrack*, std::size_t,
+std::vector<SessionMotion> designEveryMotion(const io::PoseTrack&, const io::PoseTrack*, std::size_t,
                                               std::vector<std::string>& failures, bool, double) {
   failures.push_back("motion design skipped: this build has no motion library");
   return {};
@@ -223,7 +229,7 @@ ResultFormats ResultFormats::parse(const std::vector<std::string>& names) {
 }
 
 Written writeResults(const fs::path& dir, const io::TrackSet& captured,
-                     const std::vector<DesignedMotion>& motions, const std::string& columns,
+                     const std::vector<SessionMotion>& motions, const std::string& columns,
                      const io::Session* sessionBase, const ResultFormats& f) {
   Written w;
   fs::create_directories(dir);
@@ -244,9 +250,9 @@ Written writeResults(const fs::path& dir, const io::TrackSet& captured,
       w.skipped.push_back("CSV of " + t.name + ": " + e.what());
     }
   }
-  for (const auto& m : f.csv ? motions : std::vector<DesignedMotion>{}) {
+  for (const auto& m : f.csv ? motions : std::vector<SessionMotion>{}) {
     try {
-      for (const auto& p : io::writeTracks(dir / (m.definition.name + ".csv"), single(m.samples), o))
+      for (const auto& p : io::writeTracks(dir / (m.definition.name + ".csv"), single(m.design.track), o))
         w.files.push_back(p);
     } catch (const std::invalid_argument& e) {
       w.skipped.push_back("CSV of " + m.definition.name + ": " + e.what());
@@ -296,7 +302,7 @@ Written writeResults(const fs::path& dir, const io::TrackSet& captured,
   if (f.glb) {
     io::TrackSet scene = captured;
     for (const auto& m : motions) {
-      io::PoseTrack t = m.samples;
+      io::PoseTrack t = m.design.track;
       t.name = m.definition.name;
       scene.tracks.push_back(std::move(t));
     }
@@ -352,7 +358,7 @@ Written writeResults(const fs::path& dir, const io::TrackSet& captured,
   {
     io::TrackSet all = captured;
     for (const auto& m : motions) {
-      io::PoseTrack t = m.samples;
+      io::PoseTrack t = m.design.track;
       t.name = m.definition.name;
       all.tracks.push_back(t);
     }
@@ -498,7 +504,7 @@ PipelineResult processLandmarks(const fs::path& jsonl, const fs::path& dir, cons
   io::TrackSet set = io::captureTracks(io::readTracks(jsonl), cs);
   r.notes = set.notes;
   r.tracks = set.tracks.size();
-  std::vector<DesignedMotion> motions;
+  std::vector<SessionMotion> motions;
   std::vector<std::string> failures;
   const double radius = set.distanceRadius();  // the pose distance's R in the set's units
   for (const auto& keys : set.tracks) {
@@ -514,7 +520,7 @@ PipelineResult processLandmarks(const fs::path& jsonl, const fs::path& dir, cons
     }
     auto m = designEveryMotion(keys, cont, o.samples, failures, false, radius);
     for (auto& x : m) {
-      for (const auto& n : x.notes) r.notes.push_back(n);
+      for (const auto& n : x.design.notes) r.notes.push_back(n);
       motions.push_back(std::move(x));
     }
   }
@@ -524,7 +530,7 @@ PipelineResult processLandmarks(const fs::path& jsonl, const fs::path& dir, cons
     if (io::keyPositionsOf(set, cont)) continue;
     r.notes.push_back(cont.name + ": no key positions (no pause); only the fit of the capture");
     for (auto& x : designEveryMotion(cont, &cont, o.samples, failures, true, radius)) {
-      for (const auto& n : x.notes) r.notes.push_back(n);
+      for (const auto& n : x.design.notes) r.notes.push_back(n);
       motions.push_back(std::move(x));
     }
   }

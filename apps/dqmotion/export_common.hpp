@@ -11,6 +11,7 @@
 #include <CLI/CLI.hpp>
 
 #include "dqm/io/convert.hpp"
+#include "dqm/io/design.hpp"
 #include "render_command.hpp"
 #include "track_command.hpp"
 
@@ -45,11 +46,11 @@ std::vector<std::string> resampleTracks(io::TrackSet& set, const ResampleArgs& a
 /// designed from, is skipped with a note. Returns the notes.
 std::vector<std::string> addKeyPositionMotions(io::TrackSet& set, const ResampleArgs& a);
 
-/// One designed motion: its definition (for the session) and its samples (u in t).
-struct DesignedMotion {
+/// One designed motion of a result folder: its definition (for the session) and what the one
+/// design step made of it (io::TrackDesign: the samples, u and t, the label, the notes).
+struct SessionMotion {
   io::MotionDefinition definition;
-  io::PoseTrack samples;
-  std::vector<std::string> notes;
+  io::TrackDesign design;
 };
 
 /// Every kind of motion from one key-position track: screw, Bézier, B-spline approximation
@@ -57,7 +58,7 @@ struct DesignedMotion {
 /// centripetal), and — for a continuous track (`fitData` non-empty) — the least-squares fit.
 /// Methods that fail on these keys are reported in `failures` and skipped. `fitOnly`: only the
 /// fit of `fitData` (a part with fewer than 2 key positions: issue 19 item 7).
-std::vector<DesignedMotion> designEveryMotion(const io::PoseTrack& keys, const io::PoseTrack* fitData,
+std::vector<SessionMotion> designEveryMotion(const io::PoseTrack& keys, const io::PoseTrack* fitData,
                                               std::size_t samples, std::vector<std::string>& failures,
                                               bool fitOnly = false, double radius = 100);
 
@@ -89,7 +90,7 @@ struct ResultFormats {
 /// always session.json (captures + motion definitions + motion samples). What a format cannot
 /// hold goes to `skipped` with the reason.
 Written writeResults(const std::filesystem::path& dir, const io::TrackSet& captured,
-                     const std::vector<DesignedMotion>& motions, const std::string& columns,
+                     const std::vector<SessionMotion>& motions, const std::string& columns,
                      const io::Session* sessionBase = nullptr, const ResultFormats& f = {});
 
 #if DQM_HAVE_VISION

@@ -38,9 +38,14 @@ std::size_t pairRows(std::size_t a, std::size_t b, const char* what) {
                               " rows do not match (equal, or one of them 1)");
 }
 
-}  // namespace
+/// |Q| ~ 0 in row k of `what`: DegeneratePose (it has no rotation, translation or unit form).
+void checkNotDegenerate(const Quaternion& real, std::size_t k, const char* what, const char* q) {
+  if (real.norm2() <= kDegenerateNorm2)
+    throw DegeneratePose(std::string(what) + ": row " + std::to_string(k) + " has |" + q + "| ~ 0 (degenerate pose)");
+}
 
-void bindGeometry(py::module_& m) {
+/// Quaternions, rotation matrices, axis-angle and Euler angles.
+void bindRotations(py::module_& m) {
   m.def("quat_from_matrix", [](const DArray& R) {
     const std::size_t n = rows(R, {3, 3}, "rotation matrices");
     checkFiniteRows(R, "rotation matrices");
@@ -81,8 +86,7 @@ void bindGeometry(py::module_& m) {
     auto angles = newArray({ss(n)});
     for (std::size_t k = 0; k < n; ++k) {
       const Quaternion r = quatAt(q.data() + 4 * k);
-      if (r.norm2() <= kDegenerateNorm2)
-        throw DegeneratePose("quaternions: row " + std::to_string(k) + " has |q| ~ 0 (degenerate pose)");
+      checkNotDegenerate(r, k, "quaternions", "q");
       const AxisAngle aa = axisAngle(r);
       for (int j = 0; j < 3; ++j) axes.mutable_data()[3 * k + static_cast<std::size_t>(j)] = aa.axis[j];
       angles.mutable_data()[k] = aa.angle;
@@ -112,6 +116,10 @@ void bindGeometry(py::module_& m) {
     }
     return out;
   });
+}
+
+/// Dual quaternions: from and to matrices, rotation and translation, products, signs, distance.
+void bindDualQuaternions(py::module_& m) {
   m.def("dq_from_matrix", [](const DArray& M) {
     const std::size_t n = rows(M, {4, 4}, "4x4 matrices");
     checkFiniteRows(M, "4x4 matrices");
@@ -146,8 +154,7 @@ void bindGeometry(py::module_& m) {
     for (std::size_t k = 0; k < n; ++k) {
       const double* t = d.data() + 3 * (nd == 1 ? 0 : k);
       const Quaternion r = quatAt(q.data() + 4 * (nq == 1 ? 0 : k));
-      if (r.norm2() <= kDegenerateNorm2)
-        throw DegeneratePose("quaternions: row " + std::to_string(k) + " has |q| ~ 0 (degenerate pose)");
+      checkNotDegenerate(r, k, "quaternions", "q");
       putDq(out.mutable_data() + 8 * k, dualQuatFromRotationTranslation(r, Vec3(t[0], t[1], t[2])));  // math (2.7)
     }
     return out;
@@ -156,8 +163,7 @@ void bindGeometry(py::module_& m) {
     const auto poses = posesOf(q, "poses");
     auto out = newArray({ss(poses.size()), 3});
     for (std::size_t k = 0; k < poses.size(); ++k) {
-      if (poses[k].real.norm2() <= kDegenerateNorm2)
-        throw DegeneratePose("poses: row " + std::to_string(k) + " has |Q| ~ 0 (degenerate pose)");
+      checkNotDegenerate(poses[k].real, k, "poses", "Q");
       const Vec3 d = translation(poses[k]);  // math (2.8)
       for (int j = 0; j < 3; ++j) out.mutable_data()[3 * k + static_cast<std::size_t>(j)] = d[j];
     }
@@ -167,8 +173,7 @@ void bindGeometry(py::module_& m) {
     const auto poses = posesOf(q, "poses");
     auto out = newArray({ss(poses.size()), 4});
     for (std::size_t k = 0; k < poses.size(); ++k) {
-      if (poses[k].real.norm2() <= kDegenerateNorm2)
-        throw DegeneratePose("poses: row " + std::to_string(k) + " has |Q| ~ 0 (degenerate pose)");
+      checkNotDegenerate(poses[k].real, k, "poses", "Q");
       putQuat(out.mutable_data() + 4 * k, poses[k].real.normalized());
     }
     return out;
@@ -176,8 +181,7 @@ void bindGeometry(py::module_& m) {
   m.def("dq_normalize", [](const DArray& q) {
     auto poses = posesOf(q, "poses");
     for (std::size_t k = 0; k < poses.size(); ++k) {
-      if (poses[k].real.norm2() <= kDegenerateNorm2)
-        throw DegeneratePose("poses: row " + std::to_string(k) + " has |Q| ~ 0 (degenerate pose)");
+      checkNotDegenerate(poses[k].real, k, "poses", "Q");
       poses[k] = poses[k].normalized();
     }
     return posesArray(poses);
@@ -205,6 +209,13 @@ void bindGeometry(py::module_& m) {
   });
   m.attr("SEED_DISTANCE_RADIUS") = kSeedDistanceRadius;
   m.attr("BODY_DISTANCE_RADIUS") = kBodyDistanceRadius;
+}
+
+}  // namespace
+
+void bindGeometry(py::module_& m) {
+  bindRotations(m);
+  bindDualQuaternions(m);
 }
 
 }  // namespace dqm::py_bind

@@ -41,24 +41,39 @@ void sampleInTime(const motion::TimedDesign<P>& td, std::size_t N, double rate, 
   out.fps = rate > 0 ? rate : (N > 1 && span > 0 ? static_cast<double>(N - 1) / span : 0.0);
 }
 
-/// One motion at u = k/(N-1) (as MotionT::sample), t through its time map when it has one.
+/// One motion at u = k/(N-1) (u_k exactly as written, evaluated at those same numbers), t through
+/// its time map when it has one.
 template <class P>
 void sampleInU(const motion::MotionT<P>& m, std::size_t N, PoseTrack& out,
                const std::function<DualQuaternion(const P&)>& pose) {
-  for (const P& p : m.sample(N)) out.poses.emplace_back(pose(p));
   for (std::size_t k = 0; k < N; ++k) {
     const double u = k == 0 ? 0.0 : static_cast<double>(k) / static_cast<double>(N - 1);
     out.u.push_back(u);
+    out.poses.emplace_back(pose(m.evaluate(u)));
     if (!m.time().empty()) out.t.push_back(m.time().t(u));
   }
 }
 
 template <class P>
+DesignPiece pieceOf(const motion::MotionT<P>& m, const std::function<DualQuaternion(const P&)>& pose) {
+  DesignPiece piece;
+  piece.degree = m.degree();
+  piece.knots.assign(m.knots().begin(), m.knots().end());
+  for (const P& c : m.controlPoints()) piece.controls.push_back(pose(c));
+  if (!m.time().empty()) {
+    piece.t0 = m.time().start();
+    piece.t1 = m.time().end();
+  }
+  return piece;
+}
+
+/// The design (one motion, or motion::designTimed's pieces) and its samples, by the request's rule.
+template <class P>
 void design(const std::vector<P>& data, const std::vector<double>& times, const DesignRequest& r,
             const std::function<motion::MotionT<P>(const std::vector<P>&)>& one,
             const std::function<DualQuaternion(const P&)>& pose, TrackDesign& d) {
-  const std::size_t N = r.samples;
-  if (r.sampling == Sampling::kEvenInU) {
+  motion::TimedDesign<P> td;
+  if (times.empty() || r.sampling == Sampling::kEvenInU) {
     motion::MotionT<P> m = one(data);
     if (times.size() >= 2) {
       try {
@@ -66,24 +81,20 @@ void design(const std::vector<P>& data, const std::vector<double>& times, const 
       } catch (const std::invalid_argument&) {  // a design without one parameter per pose: no t
       }
     }
-    d.info = m.info();
-    sampleInU<P>(m, N, d.track, pose);
-    return;
+    td.info = m.info();
+    td.pieces.push_back(std::move(m));
+  } else {
+    td = motion::designTimed<P>(data, times, r.spec, r.max_gap);
   }
-  if (times.empty()) {  // no times: u = k/(N-1) on the one motion
-    const motion::MotionT<P> m = one(data);
-    d.info = m.info();
-    for (std::size_t k = 0; k < N; ++k) {
-      const double u = N > 1 ? static_cast<double>(k) / static_cast<double>(N - 1) : 0.0;
-      d.track.u.push_back(u);
-      d.track.poses.emplace_back(pose(m.evaluate(u)));
-    }
-    return;
-  }
-  const motion::TimedDesign<P> td = motion::designTimed<P>(data, times, r.spec);
   d.info = td.info;
-  d.pieces = td.pieces.size();
-  sampleInTime<P>(td, N, r.rate, d.track, pose);
+  d.max_gap = td.max_gap;
+  for (const auto& m : td.pieces) d.pieces.push_back(pieceOf<P>(m, pose));
+  d.by_time = !times.empty() && (r.sampling == Sampling::kEvenInTime ||
+                                 (r.sampling == Sampling::kFitInTime && r.spec.method == motion::Method::kFit));
+  if (d.by_time)
+    sampleInTime<P>(td, r.samples, r.rate, d.track, pose);
+  else
+    sampleInU<P>(td.pieces.front(), r.samples, d.track, pose);
 }
 
 }  // namespace
@@ -96,6 +107,14 @@ std::string motionLabel(const motion::MotionSpec& s) {
   if (s.method == motion::Method::kInterpolate || s.method == motion::Method::kFit)
     l += std::string("-") + motion::toString(s.param);
   return l;
+}
+
+std::string motionDescription(const motion::MotionSpec& s, const motion::DesignInfo& info) {
+  std::string d = std::string("motion: ") + motion::toString(s.method);
+  if (s.method != motion::Method::kScrew) d += " degree " + std::to_string(info.degree);
+  if (s.method == motion::Method::kInterpolate || s.method == motion::Method::kFit)
+    d += std::string(" ") + motion::toString(s.param);
+  return d;
 }
 
 std::string motionLegend(motion::Method method, std::size_t degree_used) {
@@ -145,10 +164,11 @@ TrackDesign designTrack(const PoseTrack& in, const DesignRequest& r) {
         [&](const std::vector<DualQuaternion>& k) { return motion::designMotion(k, r.spec); },
         [](const DualQuaternion& q) { return q; }, d);
   }
+  d.description = motionDescription(r.spec, d.info);
   if (r.spec.method == motion::Method::kFit) {  // the dense error (DesignInfo::fit_max_error), stated
     char buf[160];
     std::snprintf(buf, sizeof buf, "; %zu control poses in %zu piece(s), fit max distance %.4g (dense)",
-                  d.info.controls, d.pieces, d.info.fit_max_error);
+                  d.info.controls, d.pieces.size(), d.info.fit_max_error);
     out.what += buf;
   }
   const std::string who = in.name + " " + d.label + ": ";

@@ -1,8 +1,9 @@
 // End-to-end: `dqmotion track` on damaged media (issue 19 item 10). A video cut short says how
-// many of the container's frames were read ("the video ended after N of M frames: truncated or
-// damaged") and exits 0 with the frames it read; a damaged video does not flood stderr with codec
-// messages; an undecodable image of a folder is a named missing frame while every other frame keeps
-// its own landmarks and number. Needs Debian's opencv-doc sample media and the model cache.
+// many of the container's frames were read ("the video ended after N of its M frames: the file is
+// truncated or damaged", the studio's words: vision/tracked_stream.hpp) and exits 0 with the
+// frames it read; a damaged video does not flood stderr with codec messages; an undecodable image
+// of a folder is a named missing frame while every other frame keeps its own landmarks and number.
+// Needs Debian's opencv-doc sample media and the model cache.
 //
 // Usage: apps_track_media_test --dqmotion=PATH [gtest flags]
 #include <gtest/gtest.h>
@@ -75,7 +76,7 @@ TEST(TrackMedia, CutVideoSaysHowManyFramesItRead) {
   ASSERT_GT(f.size(), 0u) << r.err;
   EXPECT_LT(f.size(), 795u);
   EXPECT_NE(r.err.find("warning: the video ended after " + std::to_string(f.size()) +
-                       " of 795 frames: truncated or damaged"),
+                       " of its 795 frames: the file is truncated or damaged"),
             std::string::npos)
       << r.err;
   EXPECT_LE(lines(r.err), 3u) << r.err;  // the warning, no codec messages

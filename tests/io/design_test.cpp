@@ -34,8 +34,16 @@ motion::MotionSpec bspline(int degree) {
   return s;
 }
 
-// Exact agreement: the step calls the same engine on the same poses, so every sample is the
-// engine's sample bit for bit.
+// Exact agreement: the step calls the same engine on the same poses and evaluates it at the u it
+// writes, u_k = k/(N-1), so every sample is the engine's value there bit for bit.
+template <class M>
+auto sampledAt(const M& m, std::size_t N) {
+  std::vector<decltype(m.evaluate(0.0))> out;
+  for (std::size_t k = 0; k < N; ++k)
+    out.push_back(m.evaluate(k == 0 ? 0.0 : static_cast<double>(k) / static_cast<double>(N - 1)));
+  return out;
+}
+
 void expectSameDq(const DualQuaternion& a, const DualQuaternion& b) {
   for (int i = 0; i < 8; ++i) EXPECT_EQ(a[i], b[i]) << "component " << i;
 }
@@ -49,7 +57,7 @@ TEST(DesignTrack, APaperTableIsDesignedOnItsPosesAndSampledAtEvenU) {
   r.sampling = Sampling::kEvenInU;
   r.timed = false;  // a paper table's rows are no times
   const TrackDesign d = designTrack(keys, r);
-  const auto direct = motion::designMotion(keys.presentPoses(), r.spec).sample(37);
+  const auto direct = sampledAt(motion::designMotion(keys.presentPoses(), r.spec), 37);
   ASSERT_EQ(d.track.poses.size(), 37u);
   ASSERT_EQ(d.track.u.size(), 37u);
   EXPECT_TRUE(d.track.t.empty());
@@ -79,7 +87,7 @@ TEST(DesignTrack, AJointIsDesignedOnItsPointsAndAHandOnItsPoses) {
   const TrackDesign j = designTrack(wrist, r);
   std::vector<Vec3> pts;
   for (const auto& q : wrist.presentPoses()) pts.push_back(translation(q));
-  const auto points = motion::designTrajectory(pts, r.spec).sample(25);
+  const auto points = sampledAt(motion::designTrajectory(pts, r.spec), 25);
   ASSERT_EQ(j.track.poses.size(), 25u);
   for (std::size_t k = 0; k < 25; ++k) {
     ASSERT_TRUE(j.track.poses[k]);
@@ -89,7 +97,7 @@ TEST(DesignTrack, AJointIsDesignedOnItsPointsAndAHandOnItsPoses) {
     EXPECT_EQ((translation(*j.track.poses[k]) - points[k]).norm(), 0.0);
   }
   const TrackDesign h = designTrack(hand, r);
-  const auto poses = motion::designMotion(hand.presentPoses(), r.spec).sample(25);
+  const auto poses = sampledAt(motion::designMotion(hand.presentPoses(), r.spec), 25);
   for (std::size_t k = 0; k < 25; ++k) expectSameDq(*h.track.poses[k], poses[k]);
 }
 
@@ -136,7 +144,7 @@ TEST(DesignTrack, AFitAcrossAGapLeavesTheGapEmptyInTime) {
   r.spec.clamp_degree = true;
   r.samples = 200;
   const TrackDesign d = designTrack(hand, r);
-  EXPECT_EQ(d.pieces, 2u);
+  EXPECT_EQ(d.pieces.size(), 2u);
   std::size_t empty = 0;
   for (std::size_t k = 0; k < d.track.poses.size(); ++k) {
     if (d.track.poses[k]) continue;

@@ -11,7 +11,7 @@ file(GLOB DQM_VISION_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.
 foreach(src ${DQM_VISION_TESTS})
   get_filename_component(stem ${src} NAME_WE)
   set(leaks)
-  if(stem STREQUAL "source_test")
+  if(stem STREQUAL "source_test" OR stem STREQUAL "tracked_stream_test")
     set(leaks THIRD_PARTY_LEAKS)  # OpenCV videoio plugins and camera probes (libusb)
   endif()
   dqm_test(vision_${stem} SOURCES ${src} LIBS dqm_vision vision_reference ${leaks})

@@ -244,6 +244,153 @@ std::vector<double> parametersFor(std::span<const P> pts, Parametrization kind, 
   return parametersFromDistances(dist, kind);
 }
 
+namespace detail {
+
+/// Global interpolation through every key (NURBS Book A9.1): the seed's uniform knots (math
+/// (2.20)), or averaged knots (NURBS eqn 9.8) for chord / centripetal parameters and where the
+/// uniform ones are ill-conditioned.
+template <ControlPoint P>
+MotionT<P> interpolationDesign(std::span<const P> keys, const MotionSpec& spec, DesignInfo info) {
+  const std::size_t n = keys.size();
+  const std::size_t p = checkedDegree(spec.degree, n - 1, spec.clamp_degree, "interpolation", info);
+  info.controls = n;
+  auto params = parametersFor<P>(keys, spec.param, spec.distance_radius, true);
+  const bool uniform = spec.param == Parametrization::kUniform;
+  auto ip = uniform ? interpolate<P>(keys, p, params, KnotRule::kSeedUniform)
+                    : interpolate<P>(keys, p, std::move(params), KnotRule::kAveraged);
+  if (uniform && !(ip.growth <= kUniformKnotsMaxGrowth)) {
+    auto avg = interpolate<P>(keys, p, std::move(params), KnotRule::kAveraged);
+    if (avg.growth < ip.growth) {
+      char buf[64];
+      std::snprintf(buf, sizeof buf, "%.3g", ip.growth);
+      info.uniform_knots_fallback = true;
+      info.notes.push_back("uniform knots (math (2.20)) are ill-conditioned for " +
+                           std::to_string(n) + " key positions of degree " + std::to_string(p) +
+                           " (growth " + buf +
+                           "); used knots averaged from the uniform parameters (NURBS eqn 9.8)");
+      ip = std::move(avg);
+    }
+  }
+  info.growth = ip.growth;
+  return MotionT<P>(std::move(ip.curve), std::move(ip.params), std::move(info));
+}
+
+/// The dense error of a fit (DesignInfo::fit_max_error): the largest distance from the curve to
+/// the piecewise-linear interpolant of the data (math (2.14)), at the data and inside every span.
+template <ControlPoint P>
+struct DenseFitError {
+  std::vector<double> u;
+  std::vector<P> ref;
+  double radius = 1;
+  DenseFitError(std::span<const P> keys, const std::vector<double>& params, double r) : radius(r) {
+    const std::size_t n = keys.size();
+    for (std::size_t k = 0; k < n; ++k) {
+      u.push_back(params[k]);
+      ref.push_back(keys[k]);
+      if (k + 1 == n || !(params[k + 1] > params[k])) continue;
+      for (std::size_t j = 1; j < kFitErrorSamplesPerSpan; ++j) {
+        const double s = double(j) / double(kFitErrorSamplesPerSpan);
+        u.push_back((1.0 - s) * params[k] + s * params[k + 1]);
+        ref.push_back((1.0 - s) * keys[k] + s * keys[k + 1]);  // eqn 2.14
+      }
+    }
+  }
+  double operator()(const Curve<P>& c) const {
+    std::vector<P> at(u.size());
+    c.evaluateMany(u, at);
+    double e = 0.0;
+    for (std::size_t k = 0; k < at.size(); ++k) {
+      const double d = PointTraits<P>::distance(at[k], ref[k], radius);
+      e = std::isfinite(d) ? std::max(e, d) : std::numeric_limits<double>::infinity();
+    }
+    return e;
+  }
+};
+
+inline std::string fitToleranceNote(double err, double tolerance, std::size_t n, std::size_t cap) {
+  char buf[96];
+  std::snprintf(buf, sizeof buf, "%.4g (tolerance %.4g)", err, tolerance);
+  return "fit: the tolerance is not met with the most control poses the " + std::to_string(n) +
+         " poses support (" + std::to_string(cap) + " = max(p+1, n/4)): dense error " + buf;
+}
+
+/// A fit of degree p whose control count meets spec.fit_tolerance: bisection on h+1 in
+/// [p+1, maxFitControls(n, p)] (the error is not strictly monotone in h, so this finds a small
+/// count that meets the tolerance); if even the cap does not meet it, the cap is used and a note
+/// gives the error reached.
+template <ControlPoint P>
+MotionT<P> fitByTolerance(std::span<const P> keys, std::size_t p, std::vector<double> params,
+                          const MotionSpec& spec, const DenseFitError<P>& errorOf, DesignInfo info) {
+  const std::size_t n = keys.size();
+  const double lambda = spec.fit_smoothing;
+  std::size_t lo = p + 1, hi = std::max(lo, maxFitControls(n, p));
+  Curve<P> best = fitLeastSquares<P>(keys, p, lo, params, lambda);
+  double bestErr = errorOf(best);
+  if (bestErr > spec.fit_tolerance && hi == lo)
+    info.notes.push_back(fitToleranceNote(bestErr, spec.fit_tolerance, n, hi));
+  if (bestErr > spec.fit_tolerance && hi > lo) {
+    Curve<P> top = fitLeastSquares<P>(keys, p, hi, params, lambda);
+    double topErr = errorOf(top);
+    if (topErr > spec.fit_tolerance) {
+      info.notes.push_back(fitToleranceNote(topErr, spec.fit_tolerance, n, hi));
+      lo = hi - 1;  // skip the search: the cap's curve is the answer
+    }
+    while (hi - lo > 1) {
+      const std::size_t mid = lo + (hi - lo) / 2;
+      Curve<P> c = fitLeastSquares<P>(keys, p, mid, params, lambda);
+      const double e = errorOf(c);
+      if (e <= spec.fit_tolerance) {
+        hi = mid;
+        top = std::move(c);
+        topErr = e;
+      } else {
+        lo = mid;
+      }
+    }
+    best = std::move(top);
+    bestErr = topErr;
+    lo = hi;
+  }
+  info.controls = lo;
+  info.fit_max_error = bestErr;
+  return MotionT<P>(std::move(best), std::move(params), std::move(info));
+}
+
+/// Least-squares fitting (NURBS Book 9.4.1) with spec.fit_controls control poses (lowered to
+/// maxFitControls), or as few as meet spec.fit_tolerance.
+template <ControlPoint P>
+MotionT<P> fitDesign(std::span<const P> keys, const MotionSpec& spec, DesignInfo info) {
+  const std::size_t n = keys.size();
+  auto params = parametersFor<P>(keys, spec.param, spec.distance_radius, false);
+  const DenseFitError<P> errorOf(keys, params, spec.distance_radius);
+  if (!(spec.fit_smoothing >= 0.0) || !std::isfinite(spec.fit_smoothing))
+    throw std::invalid_argument("fit: smoothing must be a finite number >= 0");
+  std::size_t controls = spec.fit_controls;
+  if (controls == 0) {
+    if (!(spec.fit_tolerance > 0.0) || !std::isfinite(spec.fit_tolerance))
+      throw std::invalid_argument("fit: give a number of control poses or a tolerance > 0");
+    const std::size_t p = checkedDegree(spec.degree, n - 1, spec.clamp_degree, "fitting", info);
+    return fitByTolerance<P>(keys, p, std::move(params), spec, errorOf, std::move(info));
+  }
+  if (controls > n)
+    throw std::invalid_argument("fit: " + std::to_string(controls) + " control poses requested but only " +
+                                std::to_string(n) + " poses given");
+  if (controls < 2) throw std::invalid_argument("fit: at least 2 control poses are needed");
+  const std::size_t p = checkedDegree(spec.degree, controls - 1, spec.clamp_degree, "fitting", info);
+  if (controls > maxFitControls(n, p)) {
+    info.notes.push_back("fit: " + std::to_string(controls) + " control poses lowered to " +
+                         std::to_string(maxFitControls(n, p)) + " (at most max(p+1, n/4) for " +
+                         std::to_string(n) + " poses)");
+    controls = maxFitControls(n, p);
+  }
+  auto c = fitLeastSquares<P>(keys, p, controls, params, spec.fit_smoothing);
+  info.fit_max_error = errorOf(c);
+  info.controls = controls;
+  return MotionT<P>(std::move(c), std::move(params), std::move(info));
+}
+
+}  // namespace detail
+
 /// Design a motion of any point type through / near the keys (see the header comment).
 template <ControlPoint P>
 MotionT<P> design(std::span<const P> keysIn, const MotionSpec& spec) {
@@ -291,129 +438,8 @@ MotionT<P> design(std::span<const P> keysIn, const MotionSpec& spec) {
       auto g = detail::grevilleAbscissae(c.knots(), n, p);
       return MotionT<P>(std::move(c), std::move(g), std::move(info));
     }
-    case Method::kInterpolate: {
-      const std::size_t p = detail::checkedDegree(spec.degree, n - 1, spec.clamp_degree,
-                                                  "interpolation", info);
-      info.controls = n;
-      auto params = parametersFor<P>(keys, spec.param, spec.distance_radius, true);
-      const bool uniform = spec.param == Parametrization::kUniform;
-      auto ip = uniform ? interpolate<P>(keys, p, params, KnotRule::kSeedUniform)
-                        : interpolate<P>(keys, p, std::move(params), KnotRule::kAveraged);
-      if (uniform && !(ip.growth <= kUniformKnotsMaxGrowth)) {
-        auto avg = interpolate<P>(keys, p, std::move(params), KnotRule::kAveraged);
-        if (avg.growth < ip.growth) {
-          char buf[64];
-          std::snprintf(buf, sizeof buf, "%.3g", ip.growth);
-          info.uniform_knots_fallback = true;
-          info.notes.push_back("uniform knots (math (2.20)) are ill-conditioned for " +
-                               std::to_string(n) + " key positions of degree " + std::to_string(p) +
-                               " (growth " + buf +
-                               "); used knots averaged from the uniform parameters (NURBS eqn 9.8)");
-          ip = std::move(avg);
-        }
-      }
-      info.growth = ip.growth;
-      return MotionT<P>(std::move(ip.curve), std::move(ip.params), std::move(info));
-    }
-    case Method::kFit: {
-      auto params = parametersFor<P>(keys, spec.param, spec.distance_radius, false);
-      std::size_t p = 0;
-      // The dense error (DesignInfo::fit_max_error): at the data and inside every span,
-      // against the piecewise-linear interpolant of the data (math (2.14)).
-      std::vector<double> denseU;
-      std::vector<P> denseRef;
-      for (std::size_t k = 0; k < n; ++k) {
-        denseU.push_back(params[k]);
-        denseRef.push_back(keys[k]);
-        if (k + 1 == n || !(params[k + 1] > params[k])) continue;
-        for (std::size_t j = 1; j < kFitErrorSamplesPerSpan; ++j) {
-          const double s = double(j) / double(kFitErrorSamplesPerSpan);
-          denseU.push_back((1.0 - s) * params[k] + s * params[k + 1]);
-          denseRef.push_back((1.0 - s) * keys[k] + s * keys[k + 1]);  // eqn 2.14
-        }
-      }
-      auto errorOf = [&](const Curve<P>& c) {
-        std::vector<P> at(denseU.size());
-        c.evaluateMany(denseU, at);
-        double e = 0.0;
-        for (std::size_t k = 0; k < at.size(); ++k) {
-          const double d = PointTraits<P>::distance(at[k], denseRef[k], spec.distance_radius);
-          e = std::isfinite(d) ? std::max(e, d) : std::numeric_limits<double>::infinity();
-        }
-        return e;
-      };
-      if (!(spec.fit_smoothing >= 0.0) || !std::isfinite(spec.fit_smoothing))
-        throw std::invalid_argument("fit: smoothing must be a finite number >= 0");
-      const double lambda = spec.fit_smoothing;
-      std::size_t controls = spec.fit_controls;
-      if (controls > 0) {
-        if (controls > n)
-          throw std::invalid_argument("fit: " + std::to_string(controls) +
-                                      " control poses requested but only " + std::to_string(n) +
-                                      " poses given");
-        if (controls < 2) throw std::invalid_argument("fit: at least 2 control poses are needed");
-        p = detail::checkedDegree(spec.degree, controls - 1, spec.clamp_degree, "fitting", info);
-        if (controls > maxFitControls(n, p)) {
-          info.notes.push_back("fit: " + std::to_string(controls) + " control poses lowered to " +
-                               std::to_string(maxFitControls(n, p)) + " (at most max(p+1, n/4) for " +
-                               std::to_string(n) + " poses)");
-          controls = maxFitControls(n, p);
-        }
-      } else {
-        if (!(spec.fit_tolerance > 0.0) || !std::isfinite(spec.fit_tolerance))
-          throw std::invalid_argument("fit: give a number of control poses or a tolerance > 0");
-        p = detail::checkedDegree(spec.degree, n - 1, spec.clamp_degree, "fitting", info);
-      }
-      if (controls > 0) {
-        auto c = fitLeastSquares<P>(keys, p, controls, params, lambda);
-        info.fit_max_error = errorOf(c);
-        info.controls = controls;
-        return MotionT<P>(std::move(c), std::move(params), std::move(info));
-      }
-      // By tolerance: bisection on h+1 in [p+1, maxFitControls(n, p)] (the error is not strictly
-      // monotone in h, so this finds a small count that meets the tolerance); if even the cap
-      // does not meet it, the cap is used and a note gives the error reached.
-      std::size_t lo = p + 1, hi = std::max(lo, maxFitControls(n, p));
-      Curve<P> best = fitLeastSquares<P>(keys, p, lo, params, lambda);
-      double bestErr = errorOf(best);
-      if (bestErr > spec.fit_tolerance && hi == lo) {
-        char buf[96];
-        std::snprintf(buf, sizeof buf, "%.4g (tolerance %.4g)", bestErr, spec.fit_tolerance);
-        info.notes.push_back("fit: the tolerance is not met with the most control poses the " +
-                             std::to_string(n) + " poses support (" + std::to_string(hi) +
-                             " = max(p+1, n/4)): dense error " + buf);
-      }
-      if (bestErr > spec.fit_tolerance && hi > lo) {
-        Curve<P> top = fitLeastSquares<P>(keys, p, hi, params, lambda);
-        double topErr = errorOf(top);
-        if (topErr > spec.fit_tolerance) {
-          char buf[96];
-          std::snprintf(buf, sizeof buf, "%.4g (tolerance %.4g)", topErr, spec.fit_tolerance);
-          info.notes.push_back("fit: the tolerance is not met with the most control poses the " +
-                               std::to_string(n) + " poses support (" + std::to_string(hi) +
-                               " = max(p+1, n/4)): dense error " + buf);
-          lo = hi - 1;  // skip the search: the cap's curve is the answer
-        }
-        while (hi - lo > 1) {
-          const std::size_t mid = lo + (hi - lo) / 2;
-          Curve<P> c = fitLeastSquares<P>(keys, p, mid, params, lambda);
-          const double e = errorOf(c);
-          if (e <= spec.fit_tolerance) {
-            hi = mid;
-            top = std::move(c);
-            topErr = e;
-          } else {
-            lo = mid;
-          }
-        }
-        best = std::move(top);
-        bestErr = topErr;
-        lo = hi;
-      }
-      info.controls = lo;
-      info.fit_max_error = bestErr;
-      return MotionT<P>(std::move(best), std::move(params), std::move(info));
-    }
+    case Method::kInterpolate: return detail::interpolationDesign<P>(keys, spec, std::move(info));
+    case Method::kFit: return detail::fitDesign<P>(keys, spec, std::move(info));
   }
   throw std::invalid_argument("unknown motion method");
 }

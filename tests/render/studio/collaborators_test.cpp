@@ -1,8 +1,10 @@
 // The controller's collaborators on their own (issue 17 item 5): the script table, the playback,
-// the motion cache and the views as functions; and what the controller does through them.
+// the motion cache, the recording session and the views as functions; and what the controller
+// does through them.
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <map>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -11,8 +13,11 @@
 #include "common/scratch_dir.hpp"
 #include "controller.hpp"
 #include "dqm/io/convert.hpp"
+#include "dqm/io/error.hpp"
+#include "dqm/io/journal.hpp"
 #include "motion_cache.hpp"
 #include "playback.hpp"
+#include "recording_session.hpp"
 #include "script_actions.hpp"
 #include "studio/synthetic_landmarks.hpp"
 #include "views.hpp"
@@ -251,4 +256,128 @@ TEST(Controller, ResetViewFramesTheLimbsCylindersNotOnlyTheirJoint) {
     }
   }
   EXPECT_GT(ends, 10u);
+}
+
+namespace {
+/// The journal meta a recording of `opt` needs for its replay (the streams are its parts).
+io::JournalMeta metaOf(const capture::RecorderOptions& opt) {
+  io::JournalMeta meta;
+  meta.mode = std::string(capture::toString(opt.mode.space));
+  for (const auto& p : opt.mode.parts) meta.streams.push_back(capture::slug(p));
+  meta.width = 640;
+  meta.height = 480;
+  return meta;
+}
+void expectSamePoses(const capture::Capture& a, const capture::Capture& b) {
+  ASSERT_EQ(a.tracks.size(), b.tracks.size());
+  for (std::size_t i = 0; i < a.tracks.size(); ++i) {
+    ASSERT_EQ(a.tracks[i].poses.size(), b.tracks[i].poses.size()) << i;
+    ASSERT_EQ(a.tracks[i].key_positions.size(), b.tracks[i].key_positions.size()) << i;
+    for (std::size_t k = 0; k < a.tracks[i].poses.size(); ++k) {
+      EXPECT_EQ(a.tracks[i].poses[k].t, b.tracks[i].poses[k].t);
+      EXPECT_EQ(a.tracks[i].poses[k].pose.array(), b.tracks[i].poses[k].pose.array()) << k;
+    }
+  }
+  EXPECT_EQ(a.t_start, b.t_start);
+  EXPECT_EQ(a.t_stop, b.t_stop);
+  EXPECT_EQ(a.frames, b.frames);
+}
+}  // namespace
+
+// A recording session records what a plain recorder records, keeps the frames it recorded, and
+// its journal, replayed as a recovery does, gives the same capture again; the journal of a
+// finished recording is removed.
+TEST(RecordingSession, RecordsWhatTheRecorderRecordsAndItsJournalReplaysToTheSame) {
+  // the frames from the start on (the studio pushes the source's frames from its cursor)
+  auto all = frames(160);
+  ASSERT_GT(all.size(), 110u);
+  all.erase(all.begin(), all.begin() + 10);
+  capture::RecorderOptions opt;
+  opt.mode = capture::CaptureMode::hand(capture::Hand::kRight, capture::Space::kSpatial, true);
+  opt.control = capture::StartStop::kCommand;
+  const double t0 = all.front().t;
+
+  capture::Recorder plain(opt);
+  plain.start(t0);
+  for (const auto& f : all) plain.push(f);
+  plain.stop(all.back().t);
+
+  const fs::path journal = dqm::testing::scratchDir("collaborators_test") / "session.dqj";
+  RecordingSession s;
+  s.journal().setPath(journal);
+  EXPECT_THROW((void)s.stop(0), std::invalid_argument);  // not recording
+  std::string message;
+  s.start(opt, t0, metaOf(opt), message);
+  ASSERT_TRUE(s.active());
+  EXPECT_FALSE(s.waitingForGesture());
+  EXPECT_TRUE(s.journal().writing()) << message;
+  std::size_t recorded = 0;
+  for (const auto& f : all) recorded += s.push(f, message).recorded ? 1 : 0;
+  ASSERT_NE(s.recorder(), nullptr);
+  s.journal().sync(message);
+
+  // the journal as a crash leaves it, replayed as the recovery does
+  bool placedAgain = false;
+  const FinishedRecording replayed = RecordingSession::replay(io::replayJournal(journal), opt, t0, placedAgain);
+  EXPECT_TRUE(placedAgain);  // frame W: always pushed through the recorder again
+
+  const FinishedRecording done = s.stop(all.back().t);
+  EXPECT_FALSE(s.active());
+  EXPECT_EQ(s.recorder(), nullptr);
+  expectSamePoses(done.capture, plain.capture());
+  ASSERT_FALSE(done.capture.tracks[0].key_positions.empty());  // the sequence pauses
+  EXPECT_EQ(done.frames.size(), recorded);
+  EXPECT_EQ(done.frames.front().t, t0);
+  EXPECT_TRUE(done.splits.empty());  // one person
+  EXPECT_EQ(done.options.mode.parts, opt.mode.parts);
+  expectSamePoses(replayed.capture, done.capture);
+  EXPECT_EQ(replayed.frames.size(), done.frames.size());
+
+  EXPECT_TRUE(fs::exists(journal));
+  s.closeJournal(all.back().t, message);
+  EXPECT_FALSE(fs::exists(journal)) << message;  // a finished recording leaves no journal
+
+  // abandoned: no result, nothing recorded any more
+  s.start(opt, t0, metaOf(opt), message);
+  s.abandon();
+  EXPECT_FALSE(s.active());
+  EXPECT_FALSE(s.push(all[20], message).recorded);
+}
+
+// The camera of a recording in C goes into the journal's meta and comes back exactly; intrinsics
+// that cannot be used are a parse error naming the journal.
+TEST(RecordingSession, TheCameraRoundTripsThroughTheJournalMeta) {
+  capture::CameraIntrinsics k;
+  k.fx = 612.3456789012345;
+  k.fy = 611.1;
+  k.cx = 319.75;
+  k.cy = 240.125;
+  k.k1 = -0.123456789;
+  k.k2 = 0.0456;
+  k.p1 = 1e-4;
+  k.p2 = -2e-4;
+  k.k3 = 0.001;
+  k.width = 640;
+  k.height = 480;
+  k.source = "calibration.yaml";
+  std::map<std::string, std::string> extra;
+  RecordingSession::writeCamera(k, extra);
+  auto get = [&](const std::string& key) { return extra.at(key); };
+  const capture::CameraIntrinsics back = RecordingSession::readCamera(get, "j.dqj");
+  EXPECT_EQ(back.fx, k.fx);
+  EXPECT_EQ(back.fy, k.fy);
+  EXPECT_EQ(back.cx, k.cx);
+  EXPECT_EQ(back.cy, k.cy);
+  EXPECT_EQ(back.k1, k.k1);
+  EXPECT_EQ(back.k2, k.k2);
+  EXPECT_EQ(back.p1, k.p1);
+  EXPECT_EQ(back.p2, k.p2);
+  EXPECT_EQ(back.k3, k.k3);
+  EXPECT_EQ(back.width, k.width);
+  EXPECT_EQ(back.height, k.height);
+  EXPECT_EQ(back.source, k.source);
+  extra["camera_fx"] = "-5";
+  EXPECT_THROW((void)RecordingSession::readCamera(get, "j.dqj"), io::ParseError);
+  extra["camera_fx"] = "many";
+  EXPECT_THROW((void)RecordingSession::readCamera(get, "j.dqj"), std::invalid_argument);
 }

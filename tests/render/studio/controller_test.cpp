@@ -231,8 +231,8 @@ TEST(Controller, ADegreeTheKeysCannotCarryIsRefusedAndSamplesAreAControl) {
   EXPECT_TRUE(c.motions()[0].error.empty()) << c.motions()[0].error;
   EXPECT_NE(c.motions()[0].label.find("p=7"), std::string::npos) << c.motions()[0].label;
   // a paper table has no times: its motion has u only (its row numbers are no seconds)
-  EXPECT_EQ(c.motions()[0].u.size(), c.motions()[0].samples.size());
-  EXPECT_TRUE(c.motions()[0].t.empty());
+  EXPECT_EQ(c.motions()[0].u().size(), c.motions()[0].samples.size());
+  EXPECT_TRUE(c.motions()[0].t().empty());
   EXPECT_FALSE(c.plotInSeconds());  // its plot's axis is the row number, not seconds
   // fewer key positions later (another file): the motion says why, it is not clamped to p = 2
   const fs::path three = tmpDir() / "three_keys.csv";
@@ -253,7 +253,7 @@ TEST(Controller, ADegreeTheKeysCannotCarryIsRefusedAndSamplesAreAControl) {
   // the samples control
   c.runAction("samples 33");
   EXPECT_EQ(c.motions()[0].samples.size(), 33u);
-  EXPECT_EQ(c.motions()[0].u.size(), 33u);
+  EXPECT_EQ(c.motions()[0].u().size(), 33u);
   EXPECT_THROW(c.runAction("samples 1"), std::invalid_argument);
   EXPECT_THROW(c.runAction("samples many"), std::invalid_argument);
   EXPECT_EQ(c.samplesPerMotion, 33);
@@ -269,13 +269,13 @@ TEST(Controller, MotionExportsCarryUAndTimeInSeconds) {
   ASSERT_EQ(c.motions().size(), 1u);
   const DesignedMotion m = c.motions()[0];
   ASSERT_TRUE(m.error.empty()) << m.error;
-  ASSERT_EQ(m.t.size(), m.samples.size());  // the keys are timed: t through the motion's map
+  ASSERT_EQ(m.t().size(), m.samples.size());  // the keys are timed: t through the motion's map
   EXPECT_TRUE(c.plotInSeconds());
   const auto& keys = c.capture()->tracks.at(0).key_positions;
   // the map runs from the first key's time to the last's (seconds), not over u in [0, 1]
-  EXPECT_DOUBLE_EQ(m.t.front(), keys.front().t);
-  EXPECT_DOUBLE_EQ(m.t.back(), keys.back().t);
-  for (std::size_t k = 1; k < m.t.size(); ++k) EXPECT_GE(m.t[k], m.t[k - 1]);
+  EXPECT_DOUBLE_EQ(m.t().front(), keys.front().t);
+  EXPECT_DOUBLE_EQ(m.t().back(), keys.back().t);
+  for (std::size_t k = 1; k < m.t().size(); ++k) EXPECT_GE(m.t()[k], m.t()[k - 1]);
   const fs::path dir = tmpDir();
   for (const char* name : {"timed.csv", "timed.json"}) {
     try {
@@ -287,8 +287,8 @@ TEST(Controller, MotionExportsCarryUAndTimeInSeconds) {
     const auto back = io::readTracks(dir / name);
     ASSERT_EQ(back.tracks.size(), 1u) << name;
     EXPECT_TRUE(back.tracks[0].motion) << name;
-    EXPECT_EQ(back.tracks[0].t, m.t) << name;
-    EXPECT_EQ(back.tracks[0].u, m.u) << name;
+    EXPECT_EQ(back.tracks[0].t, m.t()) << name;
+    EXPECT_EQ(back.tracks[0].u, m.u()) << name;
   }
 }
 

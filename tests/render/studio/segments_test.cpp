@@ -198,9 +198,9 @@ TEST(ControllerSegments, ChoosingASegmentGivesDesignsAndExportsOfItsFramesOnly) 
   ASSERT_EQ(c.motions().size(), 1u);
   const DesignedMotion& m = c.motions()[0];
   ASSERT_TRUE(m.error.empty()) << m.error;
-  ASSERT_FALSE(m.t.empty());
+  ASSERT_FALSE(m.t().empty());
   const auto& keys = c.capture()->tracks[0].key_positions;
-  for (double t : m.t) {
+  for (double t : m.t()) {
     EXPECT_GE(t, keys.front().t - 1e-9);
     EXPECT_LE(t, keys.back().t + 1e-9);
     EXPECT_GE(t, frames[kSwitchW].t);  // after the split
