@@ -76,7 +76,7 @@ int main(int argc, char** argv) {
         drawMs += std::chrono::duration<double, std::milli>(e - b).count();
       }
       std::printf("density %3d%% frames%s: %6zu glyphs, %6zu line vertices, %zu draw calls: scene %.2f ms + draw %.2f ms = %.2f ms/frame (%.0f fps)\n",
-                  density, object ? "+object" : "       ", stats.instances, stats.lineVertices, stats.drawCalls,
+                  density, object ? "+object" : "       ", stats.instances, stats.line_vertices, stats.draw_calls,
                   sceneMs / frames, drawMs / frames, (sceneMs + drawMs) / frames, 1000.0 * frames / (sceneMs + drawMs));
     }
   }

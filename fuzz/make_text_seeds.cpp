@@ -100,7 +100,7 @@ int main(int argc, char** argv) {
   dqm::io::PoseTable pt;
   pt.metadata.set("kind", "key positions");
   pt.metadata.set("source", "table_3_1_planar");
-  pt.hasLabel = true;
+  pt.has_label = true;
   for (int i = 0; i < 3; ++i) {
     dqm::io::PoseRow r;
     r.label = "C" + std::to_string(i + 1);

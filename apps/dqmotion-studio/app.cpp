@@ -22,10 +22,10 @@ namespace {
 
 void drawGlPane(const ImDrawList*, const ImDrawCmd* cmd) {
   auto* p = static_cast<GlPane*>(cmd->UserCallbackData);
-  const int x = static_cast<int>(p->pos.x * p->scaleX);
-  const int w = static_cast<int>(p->size.x * p->scaleX);
-  const int h = static_cast<int>(p->size.y * p->scaleY);
-  const int y = p->framebufferHeight - static_cast<int>((p->pos.y + p->size.y) * p->scaleY);
+  const int x = static_cast<int>(p->pos.x * p->scale_x);
+  const int w = static_cast<int>(p->size.x * p->scale_x);
+  const int h = static_cast<int>(p->size.y * p->scale_y);
+  const int y = p->framebuffer_height - static_cast<int>((p->pos.y + p->size.y) * p->scale_y);
   if (w > 0 && h > 0) p->stats = p->renderer->draw(p->scene, p->camera, x, y, w, h);
 }
 
@@ -38,14 +38,14 @@ void queueGlPane(ImDrawList* dl, GlPane& pane, render::Scene scene, const render
   pane.pos = pos;
   pane.size = size;
   pane.renderer = renderer;
-  pane.framebufferHeight = fbHeight;
-  pane.scaleX = sx;
-  pane.scaleY = sy;
+  pane.framebuffer_height = fbHeight;
+  pane.scale_x = sx;
+  pane.scale_y = sy;
   dl->AddCallback(drawGlPane, &pane);
   dl->AddCallback(ImDrawCallback_ResetRenderState, nullptr);
 }
 
-App::App() : dialogDir(std::filesystem::current_path().string()) {}
+App::App() : dialog_dir(std::filesystem::current_path().string()) {}
 
 App::~App() { live->close(); }
 
@@ -58,7 +58,7 @@ void App::act(const std::function<void()>& f) {
 }
 
 void App::calibrationInput(const std::string& path) {
-  std::snprintf(calibrationPath, sizeof calibrationPath, "%s", path.c_str());
+  std::snprintf(calibration_path, sizeof calibration_path, "%s", path.c_str());
 }
 
 /// One picture of the 3D view for the video export: the window's own GL context renders into
@@ -66,11 +66,11 @@ void App::calibrationInput(const std::string& path) {
 /// framebuffer is bound again for ImGui.
 render::Image App::renderViewOffscreen(const render::Scene& scene, const render::OrbitCamera& cam, int w, int h) {
   glfwMakeContextCurrent(window);
-  if (!exportFbo || exportFbo->width() != w || exportFbo->height() != h)
-    exportFbo = std::make_unique<render::Framebuffer>(w, h);
-  exportFbo->bind();
+  if (!export_fbo || export_fbo->width() != w || export_fbo->height() != h)
+    export_fbo = std::make_unique<render::Framebuffer>(w, h);
+  export_fbo->bind();
   renderer->draw(scene, cam, 0, 0, w, h);
-  render::Image img = exportFbo->read();  // leaves framebuffer 0 bound
+  render::Image img = export_fbo->read();  // leaves framebuffer 0 bound
   int fbw = 0, fbh = 0;
   glfwGetFramebufferSize(window, &fbw, &fbh);
   glViewport(0, 0, fbw, fbh);
@@ -123,7 +123,7 @@ void App::frame() {
   ImGui::SetNextWindowPos(ImVec2(0, H - status));
   ImGui::SetNextWindowSize(ImVec2(W, status));
   ImGui::Begin("status", nullptr, ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoMove);
-  ImGui::Text("%s | UI %.1f ms", c.statusLine().c_str(), uiFrameMs);
+  ImGui::Text("%s | UI %.1f ms", c.statusLine().c_str(), ui_frame_ms);
   ImGui::End();
   importDialog();
   recoveryDialog();

@@ -27,7 +27,7 @@ void App::controlBox(ImVec2 pos, ImVec2 size) {
   if (ImGui::CollapsingHeader("Motion Properties", ImGuiTreeNodeFlags_DefaultOpen)) {
     ImGui::Checkbox("Continuous Motion", &c.view.continuous);
     ImGui::SameLine(200);
-    ImGui::Checkbox("Key Positions", &c.view.keyPositions);
+    ImGui::Checkbox("Key Positions", &c.view.key_positions);
     ImGui::Checkbox("Trajectory", &c.view.trajectory);
     ImGui::SameLine(200);
     ImGui::Checkbox("Coordinate Frames", &c.view.frames);
@@ -58,16 +58,16 @@ void App::captureSection() {
   if (ImGui::Checkbox("Spatial", &spatial) && spatial) act([&] { c.setSpace(capture::Space::kSpatial); });
   ImGui::EndDisabled();
   ImGui::EndDisabled();
-  int ui = c.view.selectionUi ? 0 : 1;
+  int ui = c.view.selection_ui ? 0 : 1;
   const char* uis[] = {"Selection UI", "Pose Skeleton"};
   ImGui::SetNextItemWidth(160);
-  if (ImGui::Combo("skeleton pane", &ui, uis, 2)) c.view.selectionUi = ui == 0;
-  ImGui::Checkbox("start by gesture", &byGesture);
+  if (ImGui::Combo("skeleton pane", &ui, uis, 2)) c.view.selection_ui = ui == 0;
+  ImGui::Checkbox("start by gesture", &by_gesture);
   tooltip("hold the index fingertip in the green circle: 5 s countdown, then recording");
   ImGui::SameLine();
   if (!c.recording()) {
     ImGui::BeginDisabled(!c.canStartRecording());
-    if (ImGui::Button("Start Recording")) act([&] { c.startRecording(byGesture); c.setPlaying(true); });
+    if (ImGui::Button("Start Recording")) act([&] { c.startRecording(by_gesture); c.setPlaying(true); });
     ImGui::EndDisabled();
     if (!c.canStartRecording()) tooltip(c.whyCannotRecord().c_str());
     else tooltip("R");
@@ -124,10 +124,10 @@ void App::motionTypeSection() {
   ImGui::SetNextItemWidth(200);
   ImGui::SliderInt("Density", &c.view.density, 1, 100, "%d %%");
   ImGui::SetNextItemWidth(200);
-  ImGui::SliderInt("Object Size", &c.view.objectSize, 1, 100, "%d %%");
+  ImGui::SliderInt("Object Size", &c.view.object_size, 1, 100, "%d %%");
   ImGui::SetNextItemWidth(200);
-  if (ImGui::InputInt("Samples", &c.samplesPerMotion, 10, 100))
-    c.samplesPerMotion = std::clamp(c.samplesPerMotion, Controller::kMinSamples, Controller::kMaxSamples);
+  if (ImGui::InputInt("Samples", &c.samples_per_motion, 10, 100))
+    c.samples_per_motion = std::clamp(c.samples_per_motion, Controller::kMinSamples, Controller::kMaxSamples);
   tooltip("samples per designed motion (the `samples N` script action)");
 }
 
@@ -144,21 +144,21 @@ void App::generalSection() {
     if (ImGui::SmallButton(n)) act([&] { c.resetView(v, motionAspect()); });
   }
   ImGui::SetNextItemWidth(260);
-  ImGui::InputText("export to", exportPath, sizeof exportPath);
+  ImGui::InputText("export to", export_path, sizeof export_path);
   tooltip(".csv (pose CSV), .json (session), .txt (seed app), .trc (OpenSim), .glb (glTF); Export Body:\n"
           ".bvh, .trc (33 landmarks), .mot/.sto (joint angles)");
-  if (ImGui::Button("Export Key Positions")) act([&] { c.setMessage(Controller::wroteFiles(c.exportKeyPositions(exportPath)) + c.exportNote()); });
+  if (ImGui::Button("Export Key Positions")) act([&] { c.setMessage(Controller::wroteFiles(c.exportKeyPositions(export_path)) + c.exportNote()); });
   ImGui::SameLine();
-  if (ImGui::Button("Export Captured Motion")) act([&] { c.setMessage(Controller::wroteFiles(c.exportCaptured(exportPath)) + c.exportNote()); });
+  if (ImGui::Button("Export Captured Motion")) act([&] { c.setMessage(Controller::wroteFiles(c.exportCaptured(export_path)) + c.exportNote()); });
   ImGui::SameLine();
   if (ImGui::Button("Export Scene (glTF)")) act([&] {
-    fs::path p = exportPath;
+    fs::path p = export_path;
     p.replace_extension(".glb");
     c.setMessage(Controller::wroteFiles(c.exportScene(p)) + c.exportNote());
   });
   tooltip("the capture, its key positions and every designed motion as one .glb (Blender, three.js)");
   ImGui::SameLine();
-  if (ImGui::Button("Export Body")) act([&] { c.exportBody(exportPath); });  // sets the message
+  if (ImGui::Button("Export Body")) act([&] { c.exportBody(export_path); });  // sets the message
   tooltip(".bvh skeleton, .trc the 33 landmarks or .mot/.sto joint angles (the extension chooses) from the\n"
           "last recording's landmark frames, else the landmark source's, as `dqmotion export` writes them");
   for (int i = 0; i < kMotionTypes; ++i) {
@@ -166,23 +166,23 @@ void App::generalSection() {
     if (!c.motionChoice(t).enabled) continue;
     if (i) ImGui::SameLine();
     const std::string label = std::string("Export ") + toString(t);
-    if (ImGui::Button(label.c_str())) act([&] { c.setMessage(Controller::wroteFiles(c.exportMotion(t, exportPath)) + c.exportNote()); });
+    if (ImGui::Button(label.c_str())) act([&] { c.setMessage(Controller::wroteFiles(c.exportMotion(t, export_path)) + c.exportNote()); });
   }
   if (ImGui::Button("Download Video")) act([&] {
-    fs::path p = exportPath;
+    fs::path p = export_path;
     p.replace_extension(".mp4");
     c.exportViewVideo(p);
     c.setMessage("wrote " + p.string());
   });
   tooltip("the 3D view as MP4");
   ImGui::SameLine();
-  if (ImGui::Button("Choose File")) openImport = true;
+  if (ImGui::Button("Choose File")) open_import = true;
   tooltip("import a file (file dialog)");
   ImGui::SetNextItemWidth(260);
-  ImGui::InputText("session", sessionPath, sizeof sessionPath);
-  if (ImGui::Button("Save Session")) act([&] { c.saveSession(sessionPath); c.setMessage(std::string("saved ") + sessionPath); });
+  ImGui::InputText("session", session_path, sizeof session_path);
+  if (ImGui::Button("Save Session")) act([&] { c.saveSession(session_path); c.setMessage(std::string("saved ") + session_path); });
   ImGui::SameLine();
-  if (ImGui::Button("Open Session")) act([&] { c.openSession(sessionPath); });
+  if (ImGui::Button("Open Session")) act([&] { c.openSession(session_path); });
 }
 
 void App::sourceSection() {
@@ -231,10 +231,10 @@ void App::cameraSection() {
   if (ImGui::Checkbox("smooth", &smooth)) act([&] { c.setSmoothing(smooth); });
   tooltip("live One Euro smoothing of the poses as they are recorded");
   ImGui::SetNextItemWidth(260);
-  ImGui::InputText("calibration", calibrationPath, sizeof calibrationPath);
+  ImGui::InputText("calibration", calibration_path, sizeof calibration_path);
   tooltip("a calibration file from 'dqmotion calibrate' (.yaml or .json)");
   ImGui::SameLine();
-  if (ImGui::SmallButton("Load")) act([&] { c.loadCalibration(calibrationPath); });
+  if (ImGui::SmallButton("Load")) act([&] { c.loadCalibration(calibration_path); });
   ImGui::SameLine();
   ImGui::BeginDisabled(c.calibrationPath().empty());
   if (ImGui::SmallButton("Clear")) act([&] { c.clearCalibration(); });

@@ -78,7 +78,7 @@ void Controller::loadLandmarks(const fs::path& path) {
 void Controller::setLandmarks(std::vector<capture::LandmarkFrame> frames, std::string source) {
   if (recording()) throw std::invalid_argument("stop recording before changing the source");
   play_.openFrames(std::move(frames), std::move(source));
-  liveStatus.clear();
+  live_status.clear();
   resetDepth();
   message_ = "source: " + play_.name() + " (" + std::to_string(play_.frames().size()) + " frames)";
   const FramePlan plan = framePlan();
@@ -96,7 +96,7 @@ bool Controller::pushFrame(const capture::LandmarkFrame& f) {
   }
   if (r.recorded) {
     ++edits_;
-    if (frameRecorded) frameRecorded(f);
+    if (frame_recorded) frame_recorded(f);
   }
   if (r.event == capture::GestureEvent::kRecordingStarted) message_ = "recording (gesture)";
   if (r.event == capture::GestureEvent::kRecordingStopped) {
@@ -160,7 +160,7 @@ void Controller::importFile(const fs::path& path) {
 void Controller::setCaptureType(CaptureType t) {
   if (recording()) throw std::invalid_argument("cannot change the type of capture while recording");
   type_ = t;
-  if (t == CaptureType::kLimb || t == CaptureType::kJoint) view.selectionUi = true;
+  if (t == CaptureType::kLimb || t == CaptureType::kJoint) view.selection_ui = true;
 }
 
 void Controller::setSpace(capture::Space s) {
@@ -234,7 +234,7 @@ void Controller::startRecording(bool byGesture) {
   message_ = byGesture ? "hold the index fingertip in the green circle to start recording" + where
                        : "recording: " + capture::describe(opt.mode) + where;
   recording_.start(opt, t, journalMeta(opt, t), message_);
-  view.selectionUi = false;  // show the live skeleton while recording
+  view.selection_ui = false;  // show the live skeleton while recording
 }
 
 void Controller::stopRecording() {
@@ -717,7 +717,7 @@ void Controller::setMotion(MotionType t, bool enabled, int degree, motion::Param
 
 const std::vector<DesignedMotion>& Controller::motions() const {
   return motion_cache_.motions({shownCapture(), edits_, choices_,
-                                samplesPerMotion, recording() ? std::vector<bool>{} : timed_});
+                                samples_per_motion, recording() ? std::vector<bool>{} : timed_});
 }
 
 // ---- view -----------------------------------------------------------------------------------
@@ -868,7 +868,7 @@ void Controller::exportViewVideo(const fs::path& out, int width, int height) con
   if (full.layers.empty()) throw std::invalid_argument("Download Video: nothing to show");
   // The shell's renderer (its window's context, an FBO) or, without a window, a headless one.
   std::unique_ptr<render::OffscreenRenderer> headless;
-  if (!renderView) headless = std::make_unique<render::OffscreenRenderer>();
+  if (!render_view) headless = std::make_unique<render::OffscreenRenderer>();
   render::VideoFile video(out, width, height, 30);
   std::size_t longest = 0;
   for (const auto& l : full.layers) longest = std::max(longest, l.poses.size());
@@ -880,7 +880,7 @@ void Controller::exportViewVideo(const fs::path& out, int width, int height) con
     for (auto& l : s.layers)
       l.poses.resize(std::min(l.poses.size(), static_cast<std::size_t>(std::lround(frac * double(l.poses.size() - 1))) + 1));
     s.selected.reset();
-    video.write(renderView ? renderView(s, cam, width, height) : headless->render(s, cam, width, height));
+    video.write(render_view ? render_view(s, cam, width, height) : headless->render(s, cam, width, height));
   }
   video.close();  // H.264, renamed over `out` whole (an exception before leaves `out` as it was)
 }
@@ -925,14 +925,14 @@ void Controller::saveSession(const fs::path& path) {
         d.spec.fit_controls = c.spec.fit_controls;
         if (c.spec.fit_controls == 0) d.spec.fit_tolerance = c.spec.fit_tolerance;
       }
-      d.samples = samplesPerMotion;
+      d.samples = samples_per_motion;
       s.motions.push_back(d);
     }
   s.view.white_background = view.white;
   s.view.density_percent = view.density;
-  s.view.object_size_percent = view.objectSize;
+  s.view.object_size_percent = view.object_size;
   s.view.layers.continuous = view.continuous;
-  s.view.layers.key_positions = view.keyPositions;
+  s.view.layers.key_positions = view.key_positions;
   s.view.layers.trajectory = view.trajectory;
   s.view.layers.frames = view.frames;
   s.view.layers.object = view.object;
@@ -980,14 +980,14 @@ void Controller::openSession(const fs::path& path) {
       ch.spec.fit_controls = d.spec.fit_controls;
       if (d.spec.fit_tolerance > 0) ch.spec.fit_tolerance = d.spec.fit_tolerance;
     }
-    samplesPerMotion = d.samples > 1 ? d.samples : samplesPerMotion;
+    samples_per_motion = d.samples > 1 ? d.samples : samples_per_motion;
   }
   motion_cache_.invalidate();
   view.white = s.view.white_background;
   view.density = s.view.density_percent;
-  view.objectSize = s.view.object_size_percent;
+  view.object_size = s.view.object_size_percent;
   view.continuous = s.view.layers.continuous;
-  view.keyPositions = s.view.layers.key_positions;
+  view.key_positions = s.view.layers.key_positions;
   view.trajectory = s.view.layers.trajectory;
   view.frames = s.view.layers.frames;
   view.object = s.view.layers.object;
@@ -1067,15 +1067,15 @@ std::string Controller::statusLine() const {
   std::ostringstream s;
   s.setf(std::ios::fixed);
   s.precision(1);
-  if (play_.live() && !liveStatus.empty()) {
-    s << "source: " << liveStatus;  // the shell's: kind, name, position, camera and tracker fps
+  if (play_.live() && !live_status.empty()) {
+    s << "source: " << live_status;  // the shell's: kind, name, position, camera and tracker fps
   } else {
     s << "source: ";
     if (play_.name().empty()) s << "none";
     else s << (play_.live() ? "" : play_.frames().empty() ? "file " : "landmarks ") << fs::path(play_.name()).filename().string();
     if (!play_.frames().empty())
       s << " [" << play_.cursor() << "/" << play_.frames().size() << (play_.playing() ? ", playing" : ", paused") << (play_.loop() ? ", loop" : "") << "]";
-    s << " | camera " << cameraFps << " fps | tracker " << trackerFps << " fps";
+    s << " | camera " << camera_fps << " fps | tracker " << tracker_fps << " fps";
   }
   s << " | ";
   if (const capture::Recorder* recorder = recording_.recorder()) {

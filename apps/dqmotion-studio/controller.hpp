@@ -93,10 +93,10 @@ class Controller {
   bool liveSource() const { return play_.live(); }
   void setLiveFps(double fps) { play_.setLiveFps(fps); }
   /// Called with every frame that becomes part of the recording (the shell's --trace).
-  std::function<void(const capture::LandmarkFrame&)> frameRecorded;
+  std::function<void(const capture::LandmarkFrame&)> frame_recorded;
   /// The shell's one-line state of the live source (state, position, fps); the status line shows
   /// it instead of the landmark source's.
-  std::string liveStatus;
+  std::string live_status;
   /// Advance the landmark source by n frames (play); returns frames consumed.
   std::size_t advance(std::size_t n);
   void setPlaying(bool p) { play_.setPlaying(p); }
@@ -184,7 +184,7 @@ class Controller {
   struct Segment {
     std::size_t number = 0;                      ///< 1-based
     std::size_t frames = 0;                      ///< recorded frames in it
-    std::int64_t firstFrame = 0, lastFrame = 0;  ///< source frame numbers of its first and last
+    std::int64_t first_frame = 0, last_frame = 0;  ///< source frame numbers of its first and last
     double t0 = 0, t1 = 0;                       ///< s, its first and last frame's time
     double duration() const { return t1 - t0; }  ///< s, first to last frame
   };
@@ -231,7 +231,7 @@ class Controller {
                  motion::Parametrization p = motion::Parametrization::kUniform);
   /// The designed motions (recomputed when key positions or parameters changed).
   const std::vector<DesignedMotion>& motions() const;
-  int samplesPerMotion = 101;  ///< kMinSamples ... kMaxSamples (the `samples` action, the UI)
+  int samples_per_motion = 101;  ///< kMinSamples ... kMaxSamples (the `samples` action, the UI)
   static constexpr int kMinSamples = 2, kMaxSamples = 100000;
 
   // ---- view ----------------------------------------------------------------------------------
@@ -339,11 +339,11 @@ class Controller {
   const std::string& message() const { return message_; }
   void setMessage(std::string m) { message_ = std::move(m); }
   /// Measured fps of the camera / tracker (set by the shell).
-  double cameraFps = 0, trackerFps = 0;
+  double camera_fps = 0, tracker_fps = 0;
   /// Renders one picture of the 3D view for the video export (set by the shell: its window's own
   /// GL context and an offscreen framebuffer, since a second, headless EGL context cannot be made
   /// current beside a GLX window). Unset (tests without a window): a headless OffscreenRenderer.
-  std::function<render::Image(const render::Scene&, const render::OrbitCamera&, int, int)> renderView;
+  std::function<render::Image(const render::Scene&, const render::OrbitCamera&, int, int)> render_view;
 
   // ---- Mechanism section (issue 18 item 5; mechanism_actions.cpp) -----------------------------
   Mechanism mechanism;
@@ -385,7 +385,7 @@ class Controller {
   std::vector<capture::BodyPart> chosenParts() const;
   capture::Track* activeTrackPtr();
   const capture::Track* activeTrackPtr() const;
-  /// Each track's limb length for the 3D view (views::limbLength; 0 for a track not a limb).
+  /// Each track's limb length for the 3D view (views::limb_length; 0 for a track not a limb).
   std::vector<double> limbLengths() const;
 
   Playback play_;

@@ -169,7 +169,7 @@ void Controller::addMotionActions() {
     if (n < kMinSamples || n > kMaxSamples)
       throw std::invalid_argument("samples: " + std::to_string(kMinSamples) + " ... " + std::to_string(kMaxSamples) +
                                   " samples per motion, got " + w[1]);
-    samplesPerMotion = n;
+    samples_per_motion = n;
   });
   for (const char* name : {"synthesize", "mechanism-pick", "mechanism-phase", "mechanism-animate", "mechanism-clear"})
     A.add(name, [this](const W& w) { runMechanismAction(w); });
@@ -184,12 +184,12 @@ void Controller::addViewActions() {
     const bool on = scriptOnOff(w[2]);
     const std::string& what = w[1];
     if (what == "continuous") view.continuous = on;
-    else if (what == "keys" || what == "key-positions") view.keyPositions = on;
+    else if (what == "keys" || what == "key-positions") view.key_positions = on;
     else if (what == "trajectory") view.trajectory = on;
     else if (what == "frames") view.frames = on;
     else if (what == "object") view.object = on;
     else if (what == "white") view.white = on;
-    else if (what == "selection-ui") view.selectionUi = on;
+    else if (what == "selection-ui") view.selection_ui = on;
     else throw std::invalid_argument("show: unknown property '" + what + "'");
   });
   A.add("density", [this](const W& w) {
@@ -198,7 +198,7 @@ void Controller::addViewActions() {
   });
   A.add("object-size", [this](const W& w) {
     needArguments(w, 1);
-    view.objectSize = std::clamp(scriptInt(w[1], "object-size"), 1, 100);
+    view.object_size = std::clamp(scriptInt(w[1], "object-size"), 1, 100);
   });
   A.add("reset-view", [this](const W& w) { resetView(w.size() > 1 ? viewOf(w[1]) : render::View::kFront); });
   A.add("view", [this](const W& w) { needArguments(w, 1); resetView(viewOf(w[1])); });

@@ -20,9 +20,9 @@ namespace fs = std::filesystem;
 /// At start (and whenever asked): an unfinished recording in the journal -> Recover / Discard.
 void App::recoveryDialog() {
   const auto& pending = c.pendingRecovery();
-  if (pending && !recoveryAsked) {
+  if (pending && !recovery_asked) {
     ImGui::OpenPopup("Recover the unfinished recording?");
-    recoveryAsked = true;
+    recovery_asked = true;
   }
   ImGui::SetNextWindowSize(ImVec2(620, 0), ImGuiCond_Appearing);
   if (!ImGui::BeginPopupModal("Recover the unfinished recording?")) return;
@@ -56,30 +56,30 @@ void App::recoveryDialog() {
 }
 
 void App::importDialog() {
-  if (openImport) {
+  if (open_import) {
     ImGui::OpenPopup("Choose File");
-    openImport = false;
+    open_import = false;
   }
   ImGui::SetNextWindowSize(ImVec2(560, 420), ImGuiCond_Appearing);
   if (!ImGui::BeginPopupModal("Choose File")) return;
-  ImGui::TextUnformatted(dialogDir.c_str());
+  ImGui::TextUnformatted(dialog_dir.c_str());
   ImGui::BeginChild("files", ImVec2(0, -ImGui::GetFrameHeightWithSpacing() * 2));
-  if (ImGui::Selectable("..")) dialogDir = fs::path(dialogDir).parent_path().string();
+  if (ImGui::Selectable("..")) dialog_dir = fs::path(dialog_dir).parent_path().string();
   std::error_code ec;
   std::vector<fs::directory_entry> entries;
-  for (const auto& e : fs::directory_iterator(dialogDir, ec)) entries.push_back(e);
+  for (const auto& e : fs::directory_iterator(dialog_dir, ec)) entries.push_back(e);
   std::sort(entries.begin(), entries.end(), [](const auto& a, const auto& b) { return a.path() < b.path(); });
   for (const auto& e : entries) {
     const std::string name = e.path().filename().string() + (e.is_directory() ? "/" : "");
     if (ImGui::Selectable(name.c_str())) {
-      if (e.is_directory()) dialogDir = e.path().string();
-      else std::snprintf(importPath, sizeof importPath, "%s", e.path().string().c_str());
+      if (e.is_directory()) dialog_dir = e.path().string();
+      else std::snprintf(import_path, sizeof import_path, "%s", e.path().string().c_str());
     }
   }
   ImGui::EndChild();
-  ImGui::InputText("file", importPath, sizeof importPath);
+  ImGui::InputText("file", import_path, sizeof import_path);
   if (ImGui::Button("Import")) {
-    act([&] { c.importFile(importPath); });
+    act([&] { c.importFile(import_path); });
     ImGui::CloseCurrentPopup();
   }
   ImGui::SameLine();
@@ -93,13 +93,13 @@ void App::shortcuts() {
   if (ImGui::IsKeyPressed(GLFW_KEY_R, false))
     act([&] {
       if (c.recording()) c.stopRecording();
-      else { c.startRecording(byGesture); c.setPlaying(true); }
+      else { c.startRecording(by_gesture); c.setPlaying(true); }
     });
   if (ImGui::IsKeyPressed(GLFW_KEY_K, false)) act([&] { c.selectPose(); });
   if (ImGui::IsKeyPressed(GLFW_KEY_DELETE, false)) act([&] { c.deletePose(); });
   if (io.KeyCtrl && ImGui::IsKeyPressed(GLFW_KEY_Z, false)) act([&] { c.undo(); });
-  if (io.KeyCtrl && ImGui::IsKeyPressed(GLFW_KEY_E, false)) act([&] { c.setMessage(Controller::wroteFiles(c.exportCaptured(exportPath)) + c.exportNote()); });
-  if (io.KeyCtrl && ImGui::IsKeyPressed(GLFW_KEY_S, false)) act([&] { c.saveSession(sessionPath); c.setMessage(std::string("saved ") + sessionPath); });
+  if (io.KeyCtrl && ImGui::IsKeyPressed(GLFW_KEY_E, false)) act([&] { c.setMessage(Controller::wroteFiles(c.exportCaptured(export_path)) + c.exportNote()); });
+  if (io.KeyCtrl && ImGui::IsKeyPressed(GLFW_KEY_S, false)) act([&] { c.saveSession(session_path); c.setMessage(std::string("saved ") + session_path); });
   if (ImGui::IsKeyPressed(GLFW_KEY_SPACE, false)) togglePlay();
   if (ImGui::IsKeyPressed(GLFW_KEY_RIGHT, true)) stepOne();
   if (ImGui::IsKeyPressed(GLFW_KEY_L, false)) toggleLoop();

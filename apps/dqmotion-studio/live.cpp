@@ -40,9 +40,9 @@ std::string LiveStatus::line() const {
   if (state == LiveState::kLost) return s + " LOST: " + error;
   if (state != LiveState::kRunning) s += std::string(" ") + toString(state);
   if (loop) s += " loop";
-  std::snprintf(buf, sizeof buf, ", camera %.1f fps, tracker %.1f fps", cameraFps, trackerFps);
+  std::snprintf(buf, sizeof buf, ", camera %.1f fps, tracker %.1f fps", camera_fps, tracker_fps);
   s += buf;
-  if (!trackerProblem.empty()) s += " (no landmarks: " + trackerProblem + ")";
+  if (!tracker_problem.empty()) s += " (no landmarks: " + tracker_problem + ")";
   return s;
 }
 
@@ -173,11 +173,11 @@ struct LiveSource::Run {
   std::unique_ptr<vision::TrackedStream> stream;
   bool camera = false;
   double fps = 30;
-  // Real-time pacing of files: frame t is due at wallRef + (t - tRef); re-anchored after a pause.
-  Clock::time_point wallRef{};
-  double tRef = 0;
+  // Real-time pacing of files: frame t is due at wall_ref + (t - t_ref); re-anchored after a pause.
+  Clock::time_point wall_ref{};
+  double t_ref = 0;
   bool anchored = false;
-  Clock::time_point lastDelivered{};
+  Clock::time_point last_delivered{};
 };
 
 std::unique_ptr<vision::FrameSource> LiveSource::openSource(const Run& r) {
@@ -194,14 +194,14 @@ std::unique_ptr<vision::FrameSource> LiveSource::openSource(const Run& r) {
 void LiveSource::startTracker(Run& r) {
   if (!opt_.track) {
     std::lock_guard<std::mutex> lock(m_);
-    status_.trackerProblem = "tracking off";
+    status_.tracker_problem = "tracking off";
     return;
   }
   try {
     r.tracker = std::make_unique<vision::HolisticTracker>(opt_.tracker);
   } catch (const std::exception& e) {
     std::lock_guard<std::mutex> lock(m_);
-    status_.trackerProblem = e.what();
+    status_.tracker_problem = e.what();
   }
 }
 
@@ -255,12 +255,12 @@ bool LiveSource::pace(Run& r, double t) {
   }
   if (!opt_.realtime || r.camera || paused) return true;
   if (!r.anchored) {
-    r.wallRef = Clock::now();
-    r.tRef = t;
+    r.wall_ref = Clock::now();
+    r.t_ref = t;
     r.anchored = true;
     return true;
   }
-  const auto due = r.wallRef + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(t - r.tRef));
+  const auto due = r.wall_ref + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(t - r.t_ref));
   std::unique_lock<std::mutex> lock(m_);
   cv_.wait_until(lock, due, [&] { return stop_ || paused_; });
   return !stop_;
@@ -275,11 +275,11 @@ bool LiveSource::deliver(Run& r, vision::TrackedFrame&& f) {
   out.bgr = f.bgr;
   std::unique_lock<std::mutex> lock(m_);
   auto ema = [](double old, double x) { return old > 0 ? 0.9 * old + 0.1 * x : x; };
-  if (r.tracker) status_.trackerFps = ema(status_.trackerFps, 1.0 / std::max(1e-6, f.track_seconds));
-  if (r.lastDelivered != Clock::time_point{})
-    status_.cameraFps =
-        ema(status_.cameraFps, 1.0 / std::max(1e-6, std::chrono::duration<double>(now - r.lastDelivered).count()));
-  r.lastDelivered = now;
+  if (r.tracker) status_.tracker_fps = ema(status_.tracker_fps, 1.0 / std::max(1e-6, f.track_seconds));
+  if (r.last_delivered != Clock::time_point{})
+    status_.camera_fps =
+        ema(status_.camera_fps, 1.0 / std::max(1e-6, std::chrono::duration<double>(now - r.last_delivered).count()));
+  r.last_delivered = now;
   if (r.camera) {
     while (queue_.size() >= opt_.queue) queue_.pop_front();
   } else {
@@ -393,7 +393,7 @@ void CameraRecorder::run() {
     render::VideoWriterOptions vo;
     vo.fps = fps_;
     vo.mismatch = render::VideoWriterOptions::Mismatch::kFit;
-    vo.onNote = [](const std::string& s) { std::fprintf(stderr, "dqmotion-studio: camera recording: %s\n", s.c_str()); };
+    vo.on_note = [](const std::string& s) { std::fprintf(stderr, "dqmotion-studio: camera recording: %s\n", s.c_str()); };
     video.emplace(path_, std::move(vo));
   } catch (const std::exception& e) {
     error = path_.string() + ": cannot write the camera recording: " + e.what();

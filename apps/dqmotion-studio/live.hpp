@@ -62,12 +62,12 @@ struct LiveStatus {
   long position = 0;                 ///< frames read in the current pass over the file
   std::optional<long> count;         ///< frames the file says it has
   double fps = 0;                    ///< the source's nominal rate
-  double cameraFps = 0, trackerFps = 0;  ///< measured (exponential moving averages)
+  double camera_fps = 0, tracker_fps = 0;  ///< measured (exponential moving averages)
   int width = 0, height = 0;
   bool loop = false;
   bool idle = false;                 ///< the reader waits (paused, no step asked): nothing is in flight
   std::string error;                 ///< why it is Lost
-  std::string trackerProblem;        ///< why frames carry no landmarks ("" = tracking)
+  std::string tracker_problem;        ///< why frames carry no landmarks ("" = tracking)
   /// "video vtest.avi 120/795 paused, camera 10.0 fps, tracker 35.2 fps" / "camera 0 LOST: ...".
   std::string line() const;
 };

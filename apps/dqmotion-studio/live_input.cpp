@@ -72,9 +72,9 @@ class TrackedInput final : public LiveInput {
   void poll(Controller& c, const Act& act) override {
     const LiveStatus st = live_.status();
     if (c.liveSource()) {
-      c.cameraFps = st.cameraFps;
-      c.trackerFps = st.trackerFps;
-      c.liveStatus = st.line();
+      c.camera_fps = st.camera_fps;
+      c.tracker_fps = st.tracker_fps;
+      c.live_status = st.line();
       c.setLiveFps(st.fps);
     }
     if (st.state == LiveState::kLost && st.error != lastLiveError_) {

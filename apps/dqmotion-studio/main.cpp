@@ -86,7 +86,7 @@ class ScriptRunner {
     auto arg = [](const W& w) { return w.size() > 1 ? w[1] : std::string(); };
     A.add("wait", [this, arg](const W& w) {
       waitUntil_ = now() + seconds(arg(w));
-      app_.lastAdvance = now();
+      app_.last_advance = now();
     });
     A.add("print-status", [this](const W&) { print("status: " + app_.c.statusLine()); });
     A.add("print-quality", [this](const W&) {
@@ -160,15 +160,15 @@ class ScriptRunner {
     Controller& c = app_.c;
     if (c.playing() && c.sourceFrames()) {
       const double fps = c.sourceFps() > 0 ? c.sourceFps() : 30;
-      const auto due = static_cast<std::size_t>((start - app_.lastAdvance) * fps);
+      const auto due = static_cast<std::size_t>((start - app_.last_advance) * fps);
       if (due > 0) {
         app_.act([&] { c.advance(std::min<std::size_t>(due, 5)); });
-        app_.lastAdvance += static_cast<double>(due) / fps;
-        if (start - app_.lastAdvance > 0.5) app_.lastAdvance = start;  // fell behind: do not race to catch up
+        app_.last_advance += static_cast<double>(due) / fps;
+        if (start - app_.last_advance > 0.5) app_.last_advance = start;  // fell behind: do not race to catch up
       }
       if (!c.loop() && c.cursor() >= c.sourceFrames()) c.setPlaying(false);
     } else {
-      app_.lastAdvance = start;
+      app_.last_advance = start;
     }
   }
 
@@ -291,14 +291,14 @@ int startUp(App& app, const StudioOptions& o) {
   int rc = 0;
   try {
     app.renderer = std::make_unique<render::Renderer>();
-    app.c.renderView = [&app](const render::Scene& scene, const render::OrbitCamera& cam, int w, int h) {
+    app.c.render_view = [&app](const render::Scene& scene, const render::OrbitCamera& cam, int w, int h) {
       return app.renderViewOffscreen(scene, cam, w, h);
     };
     app.c.setJournalPath(o.journal);
     if (!o.frame.empty()) app.c.setFrameSetting(*parseFrameSetting(o.frame));
     if (o.fov) app.c.setFov(*o.fov);
     if (!o.landmarks.empty()) app.c.loadLandmarks(o.landmarks);
-    if (!o.importFile.empty()) app.c.importFile(o.importFile);
+    if (!o.import_file.empty()) app.c.importFile(o.import_file);
     if (!o.calibration.empty()) {  // after the source: checked against its image size
       app.calibrationInput(o.calibration);
       // A bad calibration file is the status line's error; the studio stays usable.
@@ -311,7 +311,7 @@ int startUp(App& app, const StudioOptions& o) {
   if (o.trace) {
     std::printf("pid %d\n", static_cast<int>(getpid()));
     std::fflush(stdout);
-    app.c.frameRecorded = [](const capture::LandmarkFrame& f) {
+    app.c.frame_recorded = [](const capture::LandmarkFrame& f) {
       std::printf("recorded frame %lld t %.6f\n", static_cast<long long>(f.frame), f.t);
       std::fflush(stdout);
     };
@@ -360,11 +360,11 @@ int main(int argc, char** argv) {
     }
     app.frame();
     glFinish();
-    app.uiFrameMs = (script.now() - start) * 1000;
+    app.ui_frame_ms = (script.now() - start) * 1000;
     if (script.quit && scripted && !o.screenshot.empty() && script.rc == 0) {
       try {
         render::writePng(app.screenshot(), o.screenshot);
-        std::cout << "wrote " << o.screenshot << " (UI frame " << app.uiFrameMs << " ms)\n";
+        std::cout << "wrote " << o.screenshot << " (UI frame " << app.ui_frame_ms << " ms)\n";
       } catch (const std::exception& e) {
         std::cerr << "dqmotion-studio: " << e.what() << "\n";
         script.rc = 3;

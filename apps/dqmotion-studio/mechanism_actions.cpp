@@ -82,8 +82,8 @@ void Controller::addMechanismToScene(render::Scene& s) const {
     layer.poses = {*T};
     layer.color = render::Rgb{214, 39, 40};
     layer.glyph = render::Glyph::kFrame;
-    layer.glyphScale = 1.5;
-    layer.fullDensity = true;
+    layer.glyph_scale = 1.5;
+    layer.full_density = true;
     s.layers.push_back(std::move(layer));
     render::PoseLayer path;
     path.name = "mechanism coupler path";

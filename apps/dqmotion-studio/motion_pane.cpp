@@ -31,7 +31,7 @@ void App::motionPaneUi(ImVec2 pos, ImVec2 size, int fbHeight, float sx, float sy
   }
   if (ImGui::IsItemHovered() && io.MouseWheel != 0) c.camera.zoom(std::pow(1.1, io.MouseWheel));
   ImDrawList* dl = ImGui::GetWindowDrawList();
-  queueGlPane(dl, motionPane, c.motionScene(), c.camera, p0, avail, renderer.get(), fbHeight, sx, sy);
+  queueGlPane(dl, motion_pane, c.motionScene(), c.camera, p0, avail, renderer.get(), fbHeight, sx, sy);
   // Legend of the motions shown.
   float ly = p0.y + 6;
   for (const auto& m : c.motions()) {

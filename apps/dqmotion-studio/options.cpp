@@ -25,7 +25,7 @@ std::optional<StudioOptions> parseStudioOptions(int argc, char** argv,
   app.footer(footer);
   app.get_formatter()->column_width(30);
   app.add_option(
-      "FILE", o.importFile,
+      "FILE", o.import_file,
       "import at start (pose CSV, paper table, seed .txt, TRC, session JSON, landmark JSONL)");
   app.add_option("--landmarks", o.landmarks,
                  "landmark JSON Lines file as the source (play it, record from it)")

@@ -9,7 +9,7 @@
 namespace dqm::studio {
 
 struct StudioOptions {
-  std::string script, screenshot, landmarks, importFile, journal;
+  std::string script, screenshot, landmarks, import_file, journal;
   std::string frame, calibration;
   std::optional<double> fov;
   bool trace = false;

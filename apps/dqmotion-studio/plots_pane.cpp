@@ -21,12 +21,12 @@ void App::plotsPane(ImVec2 pos, ImVec2 size) {
   const char* names[4] = {"x", "y", "z", "angle"};
   for (int k = 0; k < 4; ++k) {
     if (k) ImGui::SameLine();
-    ImGui::RadioButton(names[k], &plotCoord, k);
+    ImGui::RadioButton(names[k], &plot_coord, k);
   }
   ImGui::SameLine();
-  const std::string unit = plotCoord == 3 ? "deg" : c.units();
-  ImGui::TextDisabled("%s in %s, captured (dashed) vs designed, active track", names[plotCoord],
-                      plotCoord == 3 ? "deg" : c.units() == "m" ? "m (frame C)" : "px (frame W)");
+  const std::string unit = plot_coord == 3 ? "deg" : c.units();
+  ImGui::TextDisabled("%s in %s, captured (dashed) vs designed, active track", names[plot_coord],
+                      plot_coord == 3 ? "deg" : c.units() == "m" ? "m (frame C)" : "px (frame W)");
   const auto lines = c.plotLines();
   const ImVec2 p0 = ImGui::GetCursorScreenPos();
   const ImVec2 avail = ImGui::GetContentRegionAvail();
@@ -35,7 +35,7 @@ void App::plotsPane(ImVec2 pos, ImVec2 size) {
   dl->AddRectFilled(p0, ImVec2(p0.x + avail.x, p0.y + avail.y), IM_COL32(255, 255, 255, 255));
   dl->AddRect(a0, a1, IM_COL32(0, 0, 0, 255));
   double tmin = 1e300, tmax = -1e300, vmin = 1e300, vmax = -1e300;
-  const auto k = static_cast<std::size_t>(plotCoord);
+  const auto k = static_cast<std::size_t>(plot_coord);
   for (const auto& l : lines)
     for (std::size_t i = 0; i < l.t.size(); ++i) {
       tmin = std::min(tmin, l.t[i]);

@@ -42,8 +42,8 @@ std::vector<std::string> Controller::segmentLines() const {
     char b[256];
     std::snprintf(b, sizeof b,
                   "segment %zu: frames %lld to %lld (%zu frames), t %.3f to %.3f s, %.3f s%s",
-                  s.number, static_cast<long long>(s.firstFrame),
-                  static_cast<long long>(s.lastFrame), s.frames, s.t0, s.t1, s.duration(),
+                  s.number, static_cast<long long>(s.first_frame),
+                  static_cast<long long>(s.last_frame), s.frames, s.t0, s.t1, s.duration(),
                   all                 ? " (shown, joined)"
                   : s.number == shown ? " (shown)"
                                       : "");
@@ -63,8 +63,8 @@ void Controller::keepSegments(FinishedRecording done) {
     Segment s;
     s.number = seg_.list.size() + 1;
     s.frames = end - begin;
-    s.firstFrame = frames[begin].frame;
-    s.lastFrame = frames[end - 1].frame;
+    s.first_frame = frames[begin].frame;
+    s.last_frame = frames[end - 1].frame;
     s.t0 = frames[begin].t;
     s.t1 = frames[end - 1].t;
     seg_.list.push_back(s);

@@ -21,7 +21,7 @@ void App::skeletonPaneUi(ImVec2 pos, ImVec2 size, int fbHeight, float sx, float 
   const ImVec2 p0 = ImGui::GetCursorScreenPos();
   const ImVec2 avail = ImGui::GetContentRegionAvail();
   ImDrawList* dl = ImGui::GetWindowDrawList();
-  if (c.view.selectionUi) {
+  if (c.view.selection_ui) {
     const float side = std::min(avail.x, avail.y);
     const ImVec2 o(p0.x + (avail.x - side) / 2, p0.y);
     ImGui::InvisibleButton("figure", ImVec2(avail.x, avail.y));
@@ -46,12 +46,12 @@ void App::skeletonPaneUi(ImVec2 pos, ImVec2 size, int fbHeight, float sx, float 
                                                               : "choose Limb or Joint Motion Capture to select parts";
     dl->AddText(ImVec2(p0.x + 6, p0.y + avail.y - 20), IM_COL32(180, 180, 180, 255), hint);
   } else {
-    queueGlPane(dl, skeletonPane, c.skeletonScene(), c.skeletonCamera(avail.x / std::max(avail.y, 1.f)), p0, avail,
+    queueGlPane(dl, skeleton_pane, c.skeletonScene(), c.skeletonCamera(avail.x / std::max(avail.y, 1.f)), p0, avail,
                 renderer.get(), fbHeight, sx, sy);
     ImGui::Dummy(avail);
   }
   char fps[64];
-  std::snprintf(fps, sizeof fps, "%.1f fps", c.trackerFps > 0 ? c.trackerFps : c.sourceFps());
+  std::snprintf(fps, sizeof fps, "%.1f fps", c.tracker_fps > 0 ? c.tracker_fps : c.sourceFps());
   dl->AddText(ImVec2(p0.x + 6, p0.y + 4), IM_COL32(255, 255, 0, 255), fps);
   ImGui::End();
 }

@@ -42,8 +42,8 @@ struct GlPane {
   render::OrbitCamera camera;
   ImVec2 pos, size;
   render::Renderer* renderer = nullptr;
-  int framebufferHeight = 0;
-  float scaleX = 1, scaleY = 1;
+  int framebuffer_height = 0;
+  float scale_x = 1, scale_y = 1;
   render::RenderStats stats;
 };
 
@@ -59,22 +59,22 @@ void segmentSection(Controller& c);                       // segment_pane.cpp (i
 struct App {
   Controller c;
   std::unique_ptr<LiveInput> live = makeLiveInput();
-  bool recoveryAsked = false;
+  bool recovery_asked = false;
   GLFWwindow* window = nullptr;
   std::unique_ptr<render::Renderer> renderer;
-  std::unique_ptr<render::Framebuffer> exportFbo;  ///< the video export's offscreen framebuffer
-  GlPane motionPane, skeletonPane;
-  bool byGesture = false;
-  char importPath[1024] = "";
-  char calibrationPath[1024] = "";
-  char exportPath[1024] = "dqmotion-export.csv";
-  char sessionPath[1024] = "dqmotion-session.json";
-  std::string dialogDir;
-  bool openImport = false;
-  int plotCoord = 0;
-  double lastAdvance = 0;
-  std::deque<double> frameTimes;
-  double uiFrameMs = 0;
+  std::unique_ptr<render::Framebuffer> export_fbo;  ///< the video export's offscreen framebuffer
+  GlPane motion_pane, skeleton_pane;
+  bool by_gesture = false;
+  char import_path[1024] = "";
+  char calibration_path[1024] = "";
+  char export_path[1024] = "dqmotion-export.csv";
+  char session_path[1024] = "dqmotion-session.json";
+  std::string dialog_dir;
+  bool open_import = false;
+  int plot_coord = 0;
+  double last_advance = 0;
+  std::deque<double> frame_times;
+  double ui_frame_ms = 0;
 
   App();
   ~App();
@@ -91,7 +91,7 @@ struct App {
   void stepOne();
   void toggleLoop();
   /// The 3D motion view's aspect (for framing the camera on reset).
-  double motionAspect() const { return motionPane.size.y > 0 ? motionPane.size.x / motionPane.size.y : 4.0 / 3.0; }
+  double motionAspect() const { return motion_pane.size.y > 0 ? motion_pane.size.x / motion_pane.size.y : 4.0 / 3.0; }
 
   // the panes (one file each) and the dialogs
   void videoPane(ImVec2 pos, ImVec2 size);                                          // video_pane.cpp

@@ -18,19 +18,19 @@ constexpr std::pair<int, int> kPose[] = {
 std::vector<std::array<Point2, 2>> videoPoseSegments(const VideoOverlay& o) {
   std::vector<std::array<Point2, 2>> out;
   if (o.pose.size() != 33) return out;
-  const bool vis = o.poseVisibility.size() == o.pose.size();
+  const bool vis = o.pose_visibility.size() == o.pose.size();
   for (auto [a, b] : kPose) {
     const auto ia = static_cast<std::size_t>(a), ib = static_cast<std::size_t>(b);
-    if (vis && (o.poseVisibility[ia] < 0.5 || o.poseVisibility[ib] < 0.5)) continue;
+    if (vis && (o.pose_visibility[ia] < 0.5 || o.pose_visibility[ib] < 0.5)) continue;
     out.push_back({o.pose[ia], o.pose[ib]});
   }
   return out;
 }
 
 std::optional<CountdownDigit> countdownDigit(const VideoOverlay& o) {
-  if (!o.showCircle || o.phase != "countdown" || !(o.r > 0)) return std::nullopt;
+  if (!o.show_circle || o.phase != "countdown" || !(o.r > 0)) return std::nullopt;
   CountdownDigit d;
-  const double left = std::isfinite(o.secondsLeft) ? std::max(1.0, std::ceil(o.secondsLeft)) : 1.0;
+  const double left = std::isfinite(o.seconds_left) ? std::max(1.0, std::ceil(o.seconds_left)) : 1.0;
   d.text = std::to_string(static_cast<long>(left));
   d.cx = o.cx;
   d.cy = o.cy;

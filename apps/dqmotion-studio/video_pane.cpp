@@ -56,7 +56,7 @@ void App::videoPane(ImVec2 pos, ImVec2 size) {
   for (const auto& seg : videoPoseSegments(o))  // the body skeleton's lines under its dots
     dl->AddLine(P(seg[0]), P(seg[1]), IM_COL32(230, 230, 230, 200), 2);
   for (const auto& q : o.pose) dl->AddCircleFilled(P(q), 3, IM_COL32(255, 255, 255, 220));
-  for (const auto* hand : {&o.leftHand, &o.rightHand}) {
+  for (const auto* hand : {&o.left_hand, &o.right_hand}) {
     const int chains[5][5] = {{0, 1, 2, 3, 4}, {0, 5, 6, 7, 8}, {9, 10, 11, 12, -1}, {13, 14, 15, 16, -1}, {0, 17, 18, 19, 20}};
     if (hand->size() != 21) continue;
     for (const auto& ch : chains)
@@ -65,8 +65,8 @@ void App::videoPane(ImVec2 pos, ImVec2 size) {
                     IM_COL32(0, 200, 255, 255), 2);
     for (const auto& q : *hand) dl->AddCircleFilled(P(q), 2.5f, IM_COL32(255, 80, 80, 255));
   }
-  if (o.showCircle) {
-    const ImU32 cc = o.circleArmed ? IM_COL32(255, 0, 0, 255) : IM_COL32(0, 255, 0, 255);
+  if (o.show_circle) {
+    const ImU32 cc = o.circle_armed ? IM_COL32(255, 0, 0, 255) : IM_COL32(0, 255, 0, 255);
     dl->AddCircle(P({o.cx, o.cy}), s * static_cast<float>(o.r), cc, 48, 3);
     if (const auto cd = countdownDigit(o)) {
       // The digit large and centred in the circle (seed: drawn on the overlay canvas in it).
@@ -89,7 +89,7 @@ void App::videoPane(ImVec2 pos, ImVec2 size) {
       dl->AddText(ImVec2(p0.x + 8, y), ImGui::ColorConvertFloat4ToU32(depthColor(*it)), text.c_str());
     }
   }
-  if (o.pose.empty() && o.rightHand.empty() && !picture)
+  if (o.pose.empty() && o.right_hand.empty() && !picture)
     dl->AddText(ImVec2(p0.x + 10, p0.y + 10), IM_COL32(160, 160, 160, 255),
                 "no landmarks: load a landmark file (Source) or import a file");
   ImGui::End();

@@ -108,9 +108,9 @@ double limbLength(const capture::Capture& c, std::size_t track, const std::vecto
 render::Scene motionScene(const capture::Capture* c, const std::vector<DesignedMotion>& motions, const ViewProps& view,
                           std::size_t activeTrack, int selectedPose, const std::vector<double>& limbs) {
   render::Scene s;
-  s.whiteBackground = view.white;
+  s.white_background = view.white;
   s.density = std::clamp(view.density, 1, 100) / 100.0;
-  s.objectSize = std::clamp(view.objectSize, 1, 100) / 100.0;
+  s.object_size = std::clamp(view.object_size, 1, 100) / 100.0;
   if (!c) return s;
   auto glyphFor = [&](const BodyPart& p) {
     if (p.kind == PartKind::kLimb) return render::Glyph::kCylinder;
@@ -130,21 +130,21 @@ render::Scene motionScene(const capture::Capture* c, const std::vector<DesignedM
       for (const auto& p : track.poses) layer.poses.push_back(rigidFromDualQuat(p.pose));
       layer.color = partColor(track.part);
       layer.glyph = glyphFor(track.part);
-      layer.limbLength = limb;
+      layer.limb_length = limb;
       layer.trajectory = view.trajectory;
       if (ti == activeTrack) activeLayer = s.layers.size();
       s.layers.push_back(std::move(layer));
     }
-    if (view.keyPositions && !track.key_positions.empty()) {
+    if (view.key_positions && !track.key_positions.empty()) {
       render::PoseLayer layer;
       layer.name = capture::name(track.part) + " key positions";
       for (const auto& p : track.key_positions) layer.poses.push_back(rigidFromDualQuat(p.pose));
       layer.color = view.white ? render::colors::kKeyPositionsOnWhite : render::colors::kKeyPositions;
       layer.glyph = glyphFor(track.part);
       if (layer.glyph == render::Glyph::kNone) layer.glyph = render::Glyph::kFrame;
-      layer.limbLength = limb;
-      layer.glyphScale = 1.3;
-      layer.fullDensity = true;
+      layer.limb_length = limb;
+      layer.glyph_scale = 1.3;
+      layer.full_density = true;
       s.layers.push_back(std::move(layer));
     }
   }
@@ -155,9 +155,9 @@ render::Scene motionScene(const capture::Capture* c, const std::vector<DesignedM
     layer.poses = m.poses;
     layer.color = motionColor(m.type);
     layer.glyph = glyphFor(c->tracks[m.track].part);
-    layer.limbLength = m.track < limbs.size() ? limbs[m.track] : 0.0;
+    layer.limb_length = m.track < limbs.size() ? limbs[m.track] : 0.0;
     layer.trajectory = true;
-    layer.tintFrames = true;
+    layer.tint_frames = true;
     s.layers.push_back(std::move(layer));
   }
   if (activeLayer && selectedPose >= 0)
@@ -168,18 +168,18 @@ render::Scene motionScene(const capture::Capture* c, const std::vector<DesignedM
 render::Scene skeletonScene(const capture::LandmarkFrame* f, const std::vector<capture::LandmarkFrame>& seen,
                             const PartSelection& sel, bool white) {
   render::Scene s;
-  s.whiteBackground = white;
-  s.glyphLength = 30;
-  s.objectSize = 1;
+  s.white_background = white;
+  s.glyph_length = 30;
+  s.object_size = 1;
     if (!f || !f->pose) return s;
   const auto& P = *f->pose;
   auto W = [&](int i) { return landmarkW(P[static_cast<std::size_t>(i)], f->width, f->height); };
   auto points = [&](std::initializer_list<int> idx, double scale, render::Rgb color) {
     render::PoseLayer layer;
     layer.glyph = render::Glyph::kPoint;
-    layer.glyphScale = scale;
+    layer.glyph_scale = scale;
     layer.color = color;
-    layer.fullDensity = true;
+    layer.full_density = true;
     for (int i : idx) {
       RigidTransform T;
       T.d = W(i);
@@ -279,23 +279,23 @@ VideoOverlay videoOverlay(const capture::LandmarkFrame* f, const capture::Record
     if (f->pose)
       for (const auto& l : *f->pose) {
         o.pose.push_back({l.x * o.width, l.y * o.height});
-        o.poseVisibility.push_back(l.visibility);
+        o.pose_visibility.push_back(l.visibility);
       }
     if (f->left_hand)
-      for (const auto& l : *f->left_hand) o.leftHand.push_back({l.x * o.width, l.y * o.height});
+      for (const auto& l : *f->left_hand) o.left_hand.push_back({l.x * o.width, l.y * o.height});
     if (f->right_hand)
-      for (const auto& l : *f->right_hand) o.rightHand.push_back({l.x * o.width, l.y * o.height});
+      for (const auto& l : *f->right_hand) o.right_hand.push_back({l.x * o.width, l.y * o.height});
   }
   if (rec && rec->options().control == capture::StartStop::kGesture) {
     const auto px = rec->options().gesture.circle.inImage(o.width, o.height);
-    o.showCircle = true;
+    o.show_circle = true;
     o.cx = px.cx;
     o.cy = px.cy;
     o.r = px.r;
     const auto& g = rec->gestureState();
     o.phase = std::string(capture::toString(g.phase));
-    o.secondsLeft = g.seconds_left;
-    o.circleArmed = g.phase == capture::GesturePhase::kRecording;
+    o.seconds_left = g.seconds_left;
+    o.circle_armed = g.phase == capture::GesturePhase::kRecording;
   }
   o.recording = rec && rec->recording();
   if (o.phase.empty()) o.phase = o.recording ? "recording" : "idle";

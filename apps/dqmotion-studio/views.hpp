@@ -29,11 +29,11 @@ const char* toString(CaptureType t);
 
 /// "Motion Properties" + density / object size sliders (docs/seed_app.md).
 struct ViewProps {
-  bool continuous = true, keyPositions = true, trajectory = true, frames = true, object = false,
+  bool continuous = true, key_positions = true, trajectory = true, frames = true, object = false,
        white = false;
   int density = 100;     ///< 1..100 %
-  int objectSize = 70;   ///< 1..100 %
-  bool selectionUi = true;  ///< skeleton pane: selection figure (true) or live 3D skeleton
+  int object_size = 70;   ///< 1..100 %
+  bool selection_ui = true;  ///< skeleton pane: selection figure (true) or live 3D skeleton
 };
 
 /// The selection figure of the skeleton pane: joints as dots and limbs as segments in a unit
@@ -49,14 +49,14 @@ struct FigureItem {
 /// gesture circle and the countdown.
 struct VideoOverlay {
   int width = 640, height = 480;
-  std::vector<std::array<double, 2>> pose, leftHand, rightHand;
-  bool showCircle = false;
+  std::vector<std::array<double, 2>> pose, left_hand, right_hand;
+  bool show_circle = false;
   double cx = 0, cy = 0, r = 0;
-  bool circleArmed = false;    ///< red while recording (a stop), green before
+  bool circle_armed = false;    ///< red while recording (a stop), green before
   std::string phase;           ///< gesture phase words
-  double secondsLeft = 0;      ///< countdown
+  double seconds_left = 0;      ///< countdown
   bool recording = false;
-  std::vector<double> poseVisibility;  ///< per pose landmark (same order as pose), 0 ... 1
+  std::vector<double> pose_visibility;  ///< per pose landmark (same order as pose), 0 ... 1
 };
 
 /// Plot data: per coordinate (x, y, z) of a track: captured (dashed) vs designed.
@@ -83,7 +83,7 @@ render::Rgb partColor(const capture::BodyPart& p);
 /// landmarks, metres; W: pixels, planar without z); 0 when the track is not a limb.
 double limbLength(const capture::Capture& c, std::size_t track, const std::vector<capture::LandmarkFrame>& frames);
 /// The 3D motion view: each track's continuous poses and key positions (as `view` shows them), and
-/// every designed motion; `limbs` per track (limbLength); the selected pose of the active track.
+/// every designed motion; `limbs` per track (views::limbLength); the selected pose of the active track.
 render::Scene motionScene(const capture::Capture* c, const std::vector<DesignedMotion>& motions, const ViewProps& view,
                           std::size_t activeTrack, int selectedPose, const std::vector<double>& limbs);
 /// The live 3D skeleton of frame `f` (none: empty) and the trails of the tracked parts over the

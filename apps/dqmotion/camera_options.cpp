@@ -20,7 +20,7 @@ void addCameraOptions(CLI::App& app, CameraOptions& o) {
                      "camera intrinsics from 'dqmotion calibrate' (.yaml or .json); scaled to "
                      "the input's size when it has the same aspect ratio")
           ->type_name("FILE");
-  o.fovOption = app.add_option("--fov", o.fov, fovHelp)
+  o.fov_option = app.add_option("--fov", o.fov, fovHelp)
                     ->type_name("DEG")
                     ->check(CLI::Validator(
                         [](std::string& s) -> std::string {
@@ -33,7 +33,7 @@ void addCameraOptions(CLI::App& app, CameraOptions& o) {
                           return "--fov " + s + ": a field of view in degrees, between 0 and 180";
                         },
                         "DEG in (0, 180)", "fov"));
-  cal->excludes(o.fovOption);
+  cal->excludes(o.fov_option);
 }
 
 void addFrameOptions(CLI::App& app, CameraOptions& o) {

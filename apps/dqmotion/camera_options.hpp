@@ -31,9 +31,9 @@ struct CameraOptions {
   std::string frame;                               ///< --frame camera | pixels ("" = default)
   std::string calibration;                         ///< --calibration FILE ("" = none)
   double fov = capture::kDefaultHorizontalFovDeg;  ///< --fov DEG
-  CLI::Option* fovOption = nullptr;                ///< set by addCameraOptions
+  CLI::Option* fov_option = nullptr;                ///< set by addCameraOptions
   /// True when --fov was given on the command line.
-  bool fovGiven() const { return fovOption != nullptr && fovOption->count() > 0; }
+  bool fovGiven() const { return fov_option != nullptr && fov_option->count() > 0; }
 };
 
 /// Adds `--calibration FILE` and `--fov DEG` (mutually exclusive; DEG in (0, 180), else a usage

@@ -182,7 +182,7 @@ std::vector<std::filesystem::path> writePoseCsv(io::AtomicFileSet& files, const 
     table.metadata = header(keys ? "key positions" : "captured poses", keys, c, capture::name(tr.part),
                             capture::slug(tr.part), a);
     table.lead = io::LeadColumns::kCapture;
-    table.hasStatus = true;
+    table.has_status = true;
     for (const Row& r : rowsOf(tr, keys)) {
       io::PoseRow row;
       row.t = r.t;

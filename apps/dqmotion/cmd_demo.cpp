@@ -192,7 +192,7 @@ int runDemo(DemoArgs a) {
     ta.input = a.video;
     ta.output = lm.string();
     ta.overlay = (dir / "overlay.mp4").string();
-    ta.maxFrames = a.frames > 0 ? a.frames : 0;
+    ta.max_frames = a.frames > 0 ? a.frames : 0;
     const int rc = trackInto(ta, dir / "track.log");
     if (!tmpFrames.empty()) fs::remove_all(tmpFrames);
     if (rc != 0) {

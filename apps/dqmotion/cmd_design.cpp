@@ -33,7 +33,7 @@ io::PoseTable controlPointsTable(const DesignJob& job, const io::PoseTable& in, 
   const io::DesignPiece& first = d.pieces.front();
   const bool pieces = d.pieces.size() > 1;
   io::PoseTable cp;
-  cp.hasLabel = true;
+  cp.has_label = true;
   cp.metadata.set("kind", "control points of " + d.description);
   cp.metadata.set("degree", std::to_string(first.degree));
   if (!pieces && !first.knots.empty()) {
@@ -129,11 +129,11 @@ DesignResult runDesignJob(const DesignJob& job) {
   if (gaps) res.notes.push_back(inName + ": skipped " + std::to_string(gaps) + " rows without a pose");
   if (keys.present() == 0) throw std::invalid_argument(inName + ": no poses to design a motion from");
   // The one design step: a fit of timed poses evenly in time, split at gaps longer than
-  // job.maxGap; every other motion on u = k/(N-1), t through its map u <-> t.
+  // job.max_gap; every other motion on u = k/(N-1), t through its map u <-> t.
   io::DesignRequest request;
   request.spec = job.spec;
   request.samples = job.samples;
-  request.max_gap = job.maxGap;
+  request.max_gap = job.max_gap;
   request.sampling = io::Sampling::kFitInTime;
   const io::TrackDesign d = io::designTrack(keys, request);
   const bool timed = !io::poseTimes(keys).empty();
@@ -179,11 +179,11 @@ DesignResult runDesignJob(const DesignJob& job) {
   }
   res.written.push_back(job.output);
 
-  if (job.controlPoints) {
-    if (job.controlPoints->has_parent_path())
-      std::filesystem::create_directories(job.controlPoints->parent_path());
-    files.add(*job.controlPoints).stream() << io::formatPoseCsv(controlPointsTable(job, in, inName, d), job.columns);
-    res.written.push_back(*job.controlPoints);
+  if (job.control_points) {
+    if (job.control_points->has_parent_path())
+      std::filesystem::create_directories(job.control_points->parent_path());
+    files.add(*job.control_points).stream() << io::formatPoseCsv(controlPointsTable(job, in, inName, d), job.columns);
+    res.written.push_back(*job.control_points);
   }
   files.commit();
   return res;
@@ -192,16 +192,16 @@ DesignResult runDesignJob(const DesignJob& job) {
 namespace {
 
 struct DesignArgs {
-  std::string input, output, controlPoints;
+  std::string input, output, control_points;
   std::string method = "bspline", param = "uniform", columns = "dq", format = "auto";
   int degree = 3;
   std::size_t samples = 100;
-  std::size_t fitControls = 0;
-  double fitTolerance = 0.0;
-  double fitSmoothing = 0.0;
-  double maxGap = 0.0;
+  std::size_t fit_controls = 0;
+  double fit_tolerance = 0.0;
+  double fit_smoothing = 0.0;
+  double max_gap = 0.0;
   double radius = kBodyDistanceRadius;
-  bool noAlign = false, clampDegree = false, homogeneous = false;
+  bool no_align = false, clamp_degree = false, homogeneous = false;
 };
 
 Registrar reg_design(
@@ -248,58 +248,58 @@ Registrar reg_design(
       app.add_option("--samples", a->samples, "number of samples N (>= 1)")
           ->check(CLI::PositiveNumber)
           ->capture_default_str();
-      app.add_option("--control-points", a->controlPoints, "also write the control points (pose CSV)");
+      app.add_option("--control-points", a->control_points, "also write the control points (pose CSV)");
       app.add_option("--columns", a->columns, "CSV column set: dq | quat | euler | matrix")
           ->check(CLI::IsMember({"dq", "quat", "euler", "matrix"}))
           ->capture_default_str();
-      auto* fc = app.add_option("--fit-controls", a->fitControls, "fit: number of control poses h+1");
-      auto* ft = app.add_option("--fit-tolerance", a->fitTolerance,
+      auto* fc = app.add_option("--fit-controls", a->fit_controls, "fit: number of control poses h+1");
+      auto* ft = app.add_option("--fit-tolerance", a->fit_tolerance,
                                 "fit: largest pose distance from the data (chooses h)");
       fc->excludes(ft);
-      app.add_option("--fit-smoothing", a->fitSmoothing,
+      app.add_option("--fit-smoothing", a->fit_smoothing,
                      "fit: lambda >= 0 of a second-difference penalty on the control poses "
                      "(P-splines; 0 = plain least squares)")
           ->check(CLI::NonNegativeNumber)
           ->capture_default_str();
-      app.add_option("--max-gap", a->maxGap,
+      app.add_option("--max-gap", a->max_gap,
                      "fit of a timed capture: a step longer than this (s) splits it into pieces "
                      "(default: 0.5 s or 3 median steps if longer)")
           ->check(CLI::NonNegativeNumber);
       app.add_option("--radius", a->radius,
                      "pose distance radius R (math (3.5)), units of d (default 100 px; paper "
                      "tables are read into pixels too)");
-      app.add_flag("--no-align", a->noAlign, "do not align the signs of the key positions (design §3)");
-      app.add_flag("--clamp-degree", a->clampDegree, "lower a degree the keys cannot carry instead of failing");
+      app.add_flag("--no-align", a->no_align, "do not align the signs of the key positions (design §3)");
+      app.add_flag("--clamp-degree", a->clamp_degree, "lower a degree the keys cannot carry instead of failing");
       app.add_flag("--homogeneous", a->homogeneous, "dq: write Q^(u) as evaluated (not normalised)");
       return [a]() -> int {
         DesignJob job;
         job.input = a->input;
         job.output = a->output;
-        if (!a->controlPoints.empty()) job.controlPoints = a->controlPoints;
+        if (!a->control_points.empty()) job.control_points = a->control_points;
         job.samples = a->samples;
         job.columns = io::parsePoseColumns(a->columns);
         job.homogeneous = a->homogeneous;
         job.spec.method = motion::parseMethod(a->method);
         job.spec.degree = a->degree;
         job.spec.param = motion::parseParametrization(a->param);
-        job.spec.fit_controls = a->fitControls;
-        job.spec.fit_tolerance = a->fitTolerance;
-        job.spec.fit_smoothing = a->fitSmoothing;
-        job.maxGap = a->maxGap;
+        job.spec.fit_controls = a->fit_controls;
+        job.spec.fit_tolerance = a->fit_tolerance;
+        job.spec.fit_smoothing = a->fit_smoothing;
+        job.max_gap = a->max_gap;
         job.spec.distance_radius = a->radius;
         job.format = io::formatFromName(a->format);
-        job.spec.align_signs = !a->noAlign;
-        job.spec.clamp_degree = a->clampDegree;
+        job.spec.align_signs = !a->no_align;
+        job.spec.clamp_degree = a->clamp_degree;
         job.spec.samples = a->samples;
-        if (job.spec.method == motion::Method::kFit && a->fitControls == 0 && !(a->fitTolerance > 0))
+        if (job.spec.method == motion::Method::kFit && a->fit_controls == 0 && !(a->fit_tolerance > 0))
           throw std::invalid_argument("--method fit needs --fit-controls H or --fit-tolerance T");
         if (int rc = checkPaths("design", {{"input", a->input}},
-                                {{"-o", a->output}, {"--control-points", a->controlPoints}}))
+                                {{"-o", a->output}, {"--control-points", a->control_points}}))
           return rc;
         if (int rc = checkOutputExtension("design", {"-o", a->output}, {".csv", ".glb", ".gltf"},
                                           "a pose CSV or a glTF scene"))
           return rc;
-        if (int rc = checkOutputExtension("design", {"--control-points", a->controlPoints}, {".csv"}, "a pose CSV"))
+        if (int rc = checkOutputExtension("design", {"--control-points", a->control_points}, {".csv"}, "a pose CSV"))
           return rc;
         const DesignResult r = runDesignJob(job);
         for (const auto& n : r.notes) spdlog::info(text("dqmotion design: ", n));

@@ -304,7 +304,7 @@ Built build(const RenderOptions& o, const CommandLog& log) {
       case PartKind::kLimb: {
         layer.glyph = Glyph::kCylinder;
         const auto len = lengths.find(partName(part.label));
-        if (len != lengths.end()) layer.limbLength = len->second;
+        if (len != lengths.end()) layer.limb_length = len->second;
         break;
       }
       case PartKind::kJoint: layer.glyph = Glyph::kPoint; break;
@@ -393,7 +393,7 @@ Built build(const RenderOptions& o, const CommandLog& log) {
       ml.poses = render::toRigid(designed.poses);
       ml.color = *designed.color;
       ml.trajectory = true;
-      ml.tintFrames = true;  // tell overlaid motions apart by color (key positions keep axes)
+      ml.tint_frames = true;  // tell overlaid motions apart by color (key positions keep axes)
       b.scene.layers.push_back(ml);
       b.parts.push_back(std::move(designed));
     }
@@ -410,9 +410,9 @@ Built build(const RenderOptions& o, const CommandLog& log) {
       b.scene.layers[i].name = label;
     }
   }
-  b.scene.whiteBackground = o.white;  // --background (white by default: figures for papers)
+  b.scene.white_background = o.white;  // --background (white by default: figures for papers)
   b.scene.density = std::clamp(o.density, 1.0, 100.0) / 100.0;
-  b.scene.objectSize = std::clamp(o.objectSize, 1.0, 100.0) / 100.0;
+  b.scene.object_size = std::clamp(o.object_size, 1.0, 100.0) / 100.0;
   // Key positions are drawn at full density (they are few); density thins designed motions.
   return b;
 }
@@ -470,7 +470,7 @@ int renderPlotFile(const RenderOptions& o, const Built& b, int w, int h, const C
   for (int k = 0; k < panels; ++k) {
     auto& plot = plots[static_cast<std::size_t>(k)];
     plot.height = std::max(h / panels, 200);
-    plot.whiteBackground = white;
+    plot.white_background = white;
     plot.legend = false;
     plot.title = o.angles ? "rotation angle" : std::string("position ") + names[k];
     plot.ylabel = o.angles ? "angle (deg)" : std::string(names[k]) + " (" + unit + (unit == "m" ? ", frame C)" : ", frame W)");
@@ -547,15 +547,15 @@ int renderFigure(const RenderOptions& o, const CommandLog& log) {
   render::FigureOptions fo;
   fo.title = figureTitle(o);
   fo.unit = b.parts.empty() ? "px" : b.parts.front().unit;
-  fo.grid = !o.noGrid && !o.bare;
+  fo.grid = !o.no_grid && !o.bare;
   if (o.bare) {
     fo.title.clear();
-    fo.legend = fo.scaleBar = fo.axes = false;
+    fo.legend = fo.scale_bar = fo.axes = false;
   }
   if (fo.grid) render::addGrid(b.scene, *view);
   const render::FigureLayout layout = render::figureLayout(b.scene, fo, w, h);
   render::OrbitCamera camera;
-  render::frameTightly(camera, render::drawnBounds(b.scene), *view, layout.viewW, layout.viewH);
+  render::frameTightly(camera, render::drawnBounds(b.scene), *view, layout.view_w, layout.view_h);
   if (ext == ".svg") {  // vector only: no GL needed
     writeFigure(o.output, false, {}, [&] { return render::figureDrawing(b.scene, camera, layout, fo); });
     log.said(streamed(std::ostringstream() << "wrote " << o.output << " (" << w << "x" << h << ", " << b.scene.layers.size() << " layers)"));
@@ -566,7 +566,7 @@ int renderFigure(const RenderOptions& o, const CommandLog& log) {
   if (ext == ".png") {
     writeFigure(o.output, o.svg,
                 [&] {
-                  return render::figureImage(renderer.render(b.scene, camera, layout.viewW, layout.viewH),
+                  return render::figureImage(renderer.render(b.scene, camera, layout.view_w, layout.view_h),
                                              b.scene, camera, layout, fo);
                 },
                 [&] { return render::figureDrawing(b.scene, camera, layout, fo); });
@@ -585,7 +585,7 @@ int renderFigure(const RenderOptions& o, const CommandLog& log) {
   // H.264 (render::VideoWriter), written to a temporary renamed over OUT by close(); the codec
   // fallback and odd-size padding are said on stderr.
   render::VideoWriterOptions vo;
-  vo.onNote = [&log](const std::string& s) { log.warn("dqmotion render: warning: " + s); };
+  vo.on_note = [&log](const std::string& s) { log.warn("dqmotion render: warning: " + s); };
   render::VideoFile video(o.output, w, h, o.fps, std::move(vo));
   Progress progress("render", static_cast<long>(steps.size()));
   for (std::size_t s = 0; s < steps.size(); ++s) {
@@ -596,7 +596,7 @@ int renderFigure(const RenderOptions& o, const CommandLog& log) {
       layer.poses.resize(std::min(layer.poses.size(), n));
     }
     frame.selected = render::Scene::Selection{longestLayer, frame.layers[longestLayer].poses.size() - 1};
-    video.write(render::figureImage(renderer.render(frame, camera, layout.viewW, layout.viewH), frame, camera,
+    video.write(render::figureImage(renderer.render(frame, camera, layout.view_w, layout.view_h), frame, camera,
                                     layout, fo));
     progress.update(static_cast<long>(s + 1));
   }
@@ -636,14 +636,14 @@ Registrar reg_render(
       app.add_flag("--white", o->white, "white background (the default; kept for old scripts)");
       app.add_option("--title", o->title, "the figure's title (default: the inputs' names)");
       app.add_flag("--svg", o->svg, "with -o OUT.png: also write OUT.svg, the same figure as vector graphics");
-      app.add_flag("--no-grid", o->noGrid, "3D views: no grid behind the scene");
+      app.add_flag("--no-grid", o->no_grid, "3D views: no grid behind the scene");
       app.add_flag("--bare", o->bare, "3D views: only the view, framed on the scene (no title, legend, grid, "
                                       "scale bar or axes)");
       app.add_flag("--keys", o->keys, "draw the inputs as key positions (white / black)");
       app.add_option("--density", o->density, "percent of poses drawn as glyphs (1-100)")
           ->check(CLI::Range(1.0, 100.0))
           ->capture_default_str();
-      app.add_option("--object-size", o->objectSize, "glyph size in percent (1-100)")
+      app.add_option("--object-size", o->object_size, "glyph size in percent (1-100)")
           ->check(CLI::Range(1.0, 100.0))
           ->capture_default_str();
       app.add_option("--motion", o->motions,

@@ -67,7 +67,7 @@ struct RunArgs {
   std::string manifest;                        ///< --manifest FILE: more inputs, one a line
   std::string shard;                           ///< --shard K/N (0 <= K < N)
   long shards = 0;                             ///< --shards N (K from the scheduler's index)
-  bool resume = false, noResume = false;       ///< --resume / --no-resume (default: on with --manifest)
+  bool resume = false, no_resume = false;       ///< --resume / --no-resume (default: on with --manifest)
 };
 
 /// The marker a complete result folder holds, written last (see the file comment).
@@ -157,7 +157,7 @@ Outcome runOne(const std::string& input, const fs::path& dir, const RunArgs& a) 
       ta.input = input;
       ta.output = landmarks.string();
       if (a.overlay && !camera && fmt == io::FileFormat::kVideo) ta.overlay = (dir / "overlay.mp4").string();
-      ta.maxFrames = a.frames > 0 ? a.frames : 0;
+      ta.max_frames = a.frames > 0 ? a.frames : 0;
       ta.models = a.models;
       const fs::path log = dir / "track.log";
       const int rc = trackInto(ta, log);
@@ -427,7 +427,7 @@ int runAll(RunArgs a) {
     spdlog::error(text("dqmotion run: ", e.what()));
     return kUsage;
   }
-  const bool resume = !a.noResume && (a.resume || !a.manifest.empty());
+  const bool resume = !a.no_resume && (a.resume || !a.manifest.empty());
   interrupt::install();
   const fs::path outdir(a.outdir);
   fs::create_directories(outdir);
@@ -555,7 +555,7 @@ Registrar reg_run(
       auto* resume = app.add_flag("--resume", a->resume,
                                   "Skip an input whose folder is complete (holds dqmotion-done.txt); on "
                                   "with --manifest");
-      app.add_flag("--no-resume", a->noResume, "Redo every input, complete or not")->excludes(resume);
+      app.add_flag("--no-resume", a->no_resume, "Redo every input, complete or not")->excludes(resume);
       app.add_option("-o,--output", a->outdir, "Output folder")->required();
       app.add_option("--jobs", a->jobs, "Inputs processed at once")->check(CLI::Range(1u, 64u))->capture_default_str();
       app.add_option("--space", a->space, "Capture planar or spatial poses")

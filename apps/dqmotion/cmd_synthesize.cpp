@@ -48,18 +48,18 @@ using synthesis::Vec2;
 constexpr double kDeg = 180.0 / std::numbers::pi;
 
 struct SynthArgs {
-  std::string input, output, format = "auto", track, couplerCsv, drawing, animate;
+  std::string input, output, format = "auto", track, coupler_csv, drawing, animate;
   std::string kind = "auto";
-  double maxArcDeg = 0;
-  std::size_t animateFrames = 180;
+  double max_arc_deg = 0;
+  std::size_t animate_frames = 180;
   std::string dyads = "RR,PR,RP,PP";
   std::string region;
   std::size_t candidates = 10;
-  std::size_t couplerSamples = 361;
-  double maxLength = 0;
-  double minTransmission = 30;
-  double maxLinkRatio = 20;
-  double planarTolerance = 1e-6;
+  std::size_t coupler_samples = 361;
+  double max_length = 0;
+  double min_transmission = 30;
+  double max_link_ratio = 20;
+  double planar_tolerance = 1e-6;
 };
 
 struct Keys {
@@ -249,7 +249,7 @@ std::string candidateJson(const Evaluation& e, std::size_t rank, const std::stri
 std::string couplerCsv(const Evaluation& e, std::size_t n, const Keys& keys) {
   io::PoseTable t;
   t.lead = io::LeadColumns::kMotion;
-  t.hasLabel = true;
+  t.has_label = true;
   t.metadata.set("kind",
                  "coupler motion of a " + e.linkage.typeName() + " four-bar (dqmotion synthesize)");
   const bool angle = synthesis::driverIsAngle(e.linkage, e.driver);
@@ -294,7 +294,7 @@ void writeAnimation(std::vector<Canvas> frames, const std::string& path) {
   const int W = 800, H = 600;
   render::VideoWriterOptions vo;
   vo.fps = 30;
-  vo.onNote = [](const std::string& n) { spdlog::info("dqmotion synthesize: " + n); };
+  vo.on_note = [](const std::string& n) { spdlog::info("dqmotion synthesize: " + n); };
   render::VideoWriter video(path, vo);
   for (auto& f : frames) {
     f.lo = lo;
@@ -370,7 +370,7 @@ int runSpherical(const SynthArgs& a, const Keys& k) {
   if (!a.region.empty())
     throw std::invalid_argument(
         "--pivot-region is for planar four-bars; a spherical one's axes meet at its centre");
-  if (a.maxLength > 0)
+  if (a.max_length > 0)
     throw std::invalid_argument("--max-length is for planar four-bars; use --max-arc DEG");
   if (a.dyads.find("RR") == std::string::npos)
     throw std::invalid_argument("--dyads " + a.dyads +
@@ -386,9 +386,9 @@ int runSpherical(const SynthArgs& a, const Keys& k) {
                                 " key positions; spherical four-bar synthesis needs at least 5");
   for (const auto& n : k.notes) spdlog::info(text("dqmotion synthesize: ", n));
   synthesis::SphericalRankOptions ropt;
-  ropt.min_transmission_deg = a.minTransmission;
-  ropt.max_link_ratio = a.maxLinkRatio;
-  if (a.maxArcDeg > 0) ropt.max_arc = a.maxArcDeg / kDeg;
+  ropt.min_transmission_deg = a.min_transmission;
+  ropt.max_link_ratio = a.max_link_ratio;
+  if (a.max_arc_deg > 0) ropt.max_arc = a.max_arc_deg / kDeg;
   const synthesis::SphericalSynthesisResult r = synthesis::synthesizeSpherical(rot, ropt);
   const synthesis::TranslationFit tf = synthesis::translationFit(rot, trans);
   const synthesis::SphericalEvaluation* best =
@@ -412,9 +412,9 @@ int runSpherical(const SynthArgs& a, const Keys& k) {
     << ", \"moving_centre\": " << vec3(tf.moving_centre) << ", \"key_residuals\": "
     << list(tf.residuals.size(), [&](std::size_t i) { return num(tf.residuals[i]); })
     << ", \"rms\": " << num(tf.rms) << ", \"max\": " << num(tf.max) << "},\n";
-  j << "  \"checks\": {\"min_transmission_deg\": " << num(a.minTransmission)
-    << ", \"max_link_ratio\": " << num(a.maxLinkRatio)
-    << ", \"max_arc_deg\": " << (ropt.max_arc ? num(a.maxArcDeg) : "null") << "},\n";
+  j << "  \"checks\": {\"min_transmission_deg\": " << num(a.min_transmission)
+    << ", \"max_link_ratio\": " << num(a.max_link_ratio)
+    << ", \"max_arc_deg\": " << (ropt.max_arc ? num(a.max_arc_deg) : "null") << "},\n";
   writeLinkageTail(
       j, r, best, anyGood,
       "no candidate: fewer than two real spherical dyads through the keys, or none within "
@@ -428,20 +428,20 @@ int runSpherical(const SynthArgs& a, const Keys& k) {
   };
   parent(a.output);
   files.add(a.output).stream() << j.str();
-  if (!a.couplerCsv.empty()) {
+  if (!a.coupler_csv.empty()) {
     if (!best) throw std::invalid_argument("--coupler-csv: no candidate linkage to move");
     // the coupler's full pose: its rotation, and the translation that keeps the fitted moving
     // centre q on the sphere centre c (d = c - R q, eqn S14)
     io::PoseTable t;
     t.lead = io::LeadColumns::kMotion;
-    t.hasLabel = true;
+    t.has_label = true;
     t.metadata.set("kind", "coupler motion of a spherical RRRR four-bar (dqmotion synthesize)");
     t.metadata.set("label", "the driver's angle in degrees");
     t.metadata.set("u", "sample index / (samples - 1) along the first key's circuit");
     t.metadata.set("units", k.units);
     t.metadata.set("frame", k.frame);
     t.metadata.set("source", "synthesized from " + k.name);
-    const auto m = synthesis::sphericalCouplerMotion(*best, a.couplerSamples);
+    const auto m = synthesis::sphericalCouplerMotion(*best, a.coupler_samples);
     for (std::size_t i = 0; i < m.size(); ++i) {
       io::PoseRow row;
       row.u = m.size() > 1 ? double(i) / double(m.size() - 1) : 0.0;
@@ -449,8 +449,8 @@ int runSpherical(const SynthArgs& a, const Keys& k) {
       row.pose = dualQuatFromRigid(m[i].second, tf.centre - m[i].second * tf.moving_centre);
       t.rows.push_back(std::move(row));
     }
-    parent(a.couplerCsv);
-    files.add(a.couplerCsv).stream() << io::formatPoseCsv(t, io::PoseColumns::kQuat);
+    parent(a.coupler_csv);
+    files.add(a.coupler_csv).stream() << io::formatPoseCsv(t, io::PoseColumns::kQuat);
   }
   if (!a.drawing.empty()) {
     if (!best) throw std::invalid_argument("--drawing: no candidate linkage to draw");
@@ -461,7 +461,7 @@ int runSpherical(const SynthArgs& a, const Keys& k) {
     if (!best) throw std::invalid_argument("--animate: no candidate linkage to move");
     parent(a.animate);
     std::vector<Canvas> frames;
-    for (const auto& [t, R] : synthesis::sphericalCouplerMotion(*best, a.animateFrames))
+    for (const auto& [t, R] : synthesis::sphericalCouplerMotion(*best, a.animate_frames))
       frames.push_back(sphericalFrame(*best, rot, R,
                                       "spherical RRRR " + best->grashof + "   crank " +
                                           io::formatDouble(std::round(t * kDeg * 10) / 10) +
@@ -483,7 +483,7 @@ int runSpherical(const SynthArgs& a, const Keys& k) {
   spdlog::info(text("dqmotion synthesize: translations ignored: spread ", num(tf.spread),
                     ", the sphere-centre fit leaves ", num(tf.max), " ", k.units, " at most"));
   std::cout << a.output << "\n";
-  if (!a.couplerCsv.empty()) std::cout << a.couplerCsv << "\n";
+  if (!a.coupler_csv.empty()) std::cout << a.coupler_csv << "\n";
   if (!a.drawing.empty()) std::cout << a.drawing << "\n";
   if (!a.animate.empty()) std::cout << a.animate << "\n";
   return kOk;
@@ -492,7 +492,7 @@ int runSpherical(const SynthArgs& a, const Keys& k) {
 int runSynthesize(const SynthArgs& a) {
   if (int rc = checkPaths("synthesize", {{"input", a.input}},
                           {{"-o", a.output},
-                           {"--coupler-csv", a.couplerCsv},
+                           {"--coupler-csv", a.coupler_csv},
                            {"--drawing", a.drawing},
                            {"--animate", a.animate}}))
     return rc;
@@ -506,9 +506,9 @@ int runSynthesize(const SynthArgs& a) {
     if (dopt.types.empty()) throw std::invalid_argument("--dyads names no dyad type");
   }
   synthesis::RankOptions ropt;
-  ropt.min_transmission_deg = a.minTransmission;
-  ropt.max_link_ratio = a.maxLinkRatio;
-  if (a.maxLength > 0) ropt.max_length = a.maxLength;
+  ropt.min_transmission_deg = a.min_transmission;
+  ropt.max_link_ratio = a.max_link_ratio;
+  if (a.max_length > 0) ropt.max_length = a.max_length;
   if (!a.region.empty()) {
     std::array<double, 4> r{};
     std::stringstream ss(a.region);
@@ -528,7 +528,7 @@ int runSynthesize(const SynthArgs& a) {
   const Keys k = readKeys(a);
   if (a.kind == "spherical" ||
       (a.kind == "auto" && std::any_of(k.poses.begin(), k.poses.end(), [&](const auto& q) {
-         return !synthesis::planarPose(q, a.planarTolerance).has_value();
+         return !synthesis::planarPose(q, a.planar_tolerance).has_value();
        }))) {
     if (a.kind == "auto")
       spdlog::info(
@@ -540,7 +540,7 @@ int runSynthesize(const SynthArgs& a) {
   std::vector<std::string> bad;
   for (std::size_t i = 0; i < k.poses.size(); ++i) {
     std::string why;
-    if (auto p = synthesis::planarPose(k.poses[i], a.planarTolerance, &why))
+    if (auto p = synthesis::planarPose(k.poses[i], a.planar_tolerance, &why))
       keys.push_back(*p);
     else
       bad.push_back("key " + std::to_string(i + 1) +
@@ -576,8 +576,8 @@ int runSynthesize(const SynthArgs& a) {
     return str(synthesis::toString(dopt.types[i]));
   }) << ",\n";
   j << "  \"scale\": " << num(r.scale) << ",\n";
-  j << "  \"checks\": {\"min_transmission_deg\": " << num(a.minTransmission)
-    << ", \"max_link_ratio\": " << num(a.maxLinkRatio)
+  j << "  \"checks\": {\"min_transmission_deg\": " << num(a.min_transmission)
+    << ", \"max_link_ratio\": " << num(a.max_link_ratio)
     << ", \"max_length\": " << (ropt.max_length ? num(*ropt.max_length) : "null")
     << ", \"pivot_region\": "
     << (ropt.pivot_region ? list(4, [&](std::size_t i) { return num((*ropt.pivot_region)[i]); })
@@ -594,10 +594,10 @@ int runSynthesize(const SynthArgs& a) {
   };
   parent(a.output);
   files.add(a.output).stream() << j.str();
-  if (!a.couplerCsv.empty()) {
+  if (!a.coupler_csv.empty()) {
     if (!best) throw std::invalid_argument("--coupler-csv: no candidate linkage to move");
-    parent(a.couplerCsv);
-    files.add(a.couplerCsv).stream() << couplerCsv(*best, a.couplerSamples, k);
+    parent(a.coupler_csv);
+    files.add(a.coupler_csv).stream() << couplerCsv(*best, a.coupler_samples, k);
   }
   if (!a.drawing.empty()) {
     if (!best) throw std::invalid_argument("--drawing: no candidate linkage to draw");
@@ -609,7 +609,7 @@ int runSynthesize(const SynthArgs& a) {
     parent(a.animate);
     std::vector<Canvas> frames;
     const bool angle = synthesis::driverIsAngle(best->linkage, best->driver);
-    for (const auto& [t, pose] : synthesis::couplerMotion(*best, a.animateFrames))
+    for (const auto& [t, pose] : synthesis::couplerMotion(*best, a.animate_frames))
       frames.push_back(planarFrame(
           *best, keys, pose,
           best->linkage.typeName() + " " + best->grashof + "   " +
@@ -630,7 +630,7 @@ int runSynthesize(const SynthArgs& a) {
                       ", max residual ", io::formatDouble(best->max_residual), " ", k.units, " (",
                       r.candidates.size(), " candidates)"));
   std::cout << a.output << "\n";
-  if (!a.couplerCsv.empty()) std::cout << a.couplerCsv << "\n";
+  if (!a.coupler_csv.empty()) std::cout << a.coupler_csv << "\n";
   if (!a.drawing.empty()) std::cout << a.drawing << "\n";
   if (!a.animate.empty()) std::cout << a.animate << "\n";
   return kOk;
@@ -713,37 +713,37 @@ Registrar reg_synthesize(
                 return n == 4 ? std::string() : std::string("takes four numbers x0,y0,x1,y1");
               },
               "x0,y0,x1,y1", "region"));
-      app.add_option("--max-length", a->maxLength,
+      app.add_option("--max-length", a->max_length,
                      "no link longer than this (units of the keys): ground, crank, coupler, "
                      "follower where they exist")
           ->check(CLI::PositiveNumber);
-      app.add_option("--min-transmission", a->minTransmission,
+      app.add_option("--min-transmission", a->min_transmission,
                      "transmission angle within [min, 180 - min] degrees between the keys")
           ->check(CLI::Range(0.0, 90.0))
           ->capture_default_str();
-      app.add_option("--max-link-ratio", a->maxLinkRatio, "longest / shortest link at most this")
+      app.add_option("--max-link-ratio", a->max_link_ratio, "longest / shortest link at most this")
           ->check(CLI::Range(1.0, 1e12))
           ->capture_default_str();
-      app.add_option("--planar-tolerance", a->planarTolerance,
+      app.add_option("--planar-tolerance", a->planar_tolerance,
                      "largest tilt (|Q_x, Q_y| / |Q|) and relative z translation of a planar key")
           ->check(CLI::PositiveNumber)
           ->capture_default_str();
-      app.add_option("--coupler-csv", a->couplerCsv,
+      app.add_option("--coupler-csv", a->coupler_csv,
                      "also write the coupler's motion over the driver (pose CSV)");
-      app.add_option("--coupler-samples", a->couplerSamples, "samples of --coupler-csv")
+      app.add_option("--coupler-samples", a->coupler_samples, "samples of --coupler-csv")
           ->check(CLI::Range(2, 1000000))
           ->capture_default_str();
       app.add_option("--drawing", a->drawing, "also draw the linkage at every key (.svg or .png)");
       app.add_option("--animate", a->animate,
                      "also a video of the linkage moving through its circuit (.mp4, H.264)");
-      app.add_option("--animate-frames", a->animateFrames, "frames of --animate (30 per second)")
+      app.add_option("--animate-frames", a->animate_frames, "frames of --animate (30 per second)")
           ->check(CLI::Range(2, 100000))
           ->capture_default_str();
       app.add_option("--kind", a->kind,
                      "auto (planar keys: planar, else spherical), planar or spherical")
           ->check(CLI::IsMember({"auto", "planar", "spherical"}))
           ->capture_default_str();
-      app.add_option("--max-arc", a->maxArcDeg, "spherical: no link arc larger than this (degrees)")
+      app.add_option("--max-arc", a->max_arc_deg, "spherical: no link arc larger than this (degrees)")
           ->check(CLI::Range(0.0, 180.0));
       return [a]() -> int {
         const auto ext = std::filesystem::path(a->drawing).extension();

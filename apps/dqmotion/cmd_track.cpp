@@ -61,14 +61,14 @@ int trackToFile(const TrackArgs& a, const CommandLog& log) {
     render::VideoWriterOptions vo;
     vo.fps = source->fps();
     vo.mismatch = render::VideoWriterOptions::Mismatch::kFit;
-    vo.onNote = [&log](const std::string& s) { log.warn("dqmotion track: warning: --overlay: " + s); };
+    vo.on_note = [&log](const std::string& s) { log.warn("dqmotion track: warning: --overlay: " + s); };
     video.emplace(a.overlay, std::move(vo));
   }
   const bool still = source->kind() == vision::SourceKind::kImage;
 
   vision::TrackerOptions to;
   to.complexity = a.complexity;
-  to.hands = !a.noHands;
+  to.hands = !a.no_hands;
   to.models = vision::modelDirectory(a.models);
   to.smooth = !still;        // design §5: smoothing for video, off for single images
   to.static_image = still;
@@ -76,7 +76,7 @@ int trackToFile(const TrackArgs& a, const CommandLog& log) {
 
   Writer writer(a.output);
   long total = source->count().value_or(0);
-  if (a.maxFrames > 0 && (total == 0 || a.maxFrames < total)) total = a.maxFrames;
+  if (a.max_frames > 0 && (total == 0 || a.max_frames < total)) total = a.max_frames;
   std::optional<Progress> progress;
   if (a.progress) progress.emplace("track", total, "frames");
 
@@ -98,7 +98,7 @@ int trackToFile(const TrackArgs& a, const CommandLog& log) {
   const auto t0 = std::chrono::steady_clock::now();
   vision::TrackedStream stream(std::move(source), &tracker, true);
   // SIGINT / SIGTERM: checked once per frame; the frame in the tracker is finished below.
-  while ((a.maxFrames <= 0 || stream.read() < a.maxFrames) && !interrupt::requested() && stream.step(emit)) {
+  while ((a.max_frames <= 0 || stream.read() < a.max_frames) && !interrupt::requested() && stream.step(emit)) {
   }
   stream.finish(emit);
   if (frames > 0) writer.close();  // renamed over -o, whole (with no frame: see the throw below)
@@ -106,7 +106,7 @@ int trackToFile(const TrackArgs& a, const CommandLog& log) {
   if (video && video->frames() > 0) overlay = video->finish();  // the MP4's index, renamed over --overlay
   if (overlay && overlay->fitted > 0)
     log.warn(text("dqmotion track: warning: --overlay: ", overlay->fitted, " of ", overlay->frames,
-                      " frames had another size than the first (", overlay->frameWidth, "x", overlay->frameHeight,
+                      " frames had another size than the first (", overlay->frame_width, "x", overlay->frame_height,
                       ") and were scaled to fit, letterboxed"));
   if (progress) progress->finish();
   const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -150,11 +150,11 @@ static Registrar reg_track("track", "Track body and hand landmarks in a camera, 
                        addSourceOptions(app, a->source);
                        app.add_option("--overlay", a->overlay, "also write the video with the landmarks drawn: an H.264 MP4 (the name must end "
                                       "in .mp4; images of another size than the first are letterboxed into it)");
-                       app.add_flag("--no-hands", a->noHands, "track the body only");
+                       app.add_flag("--no-hands", a->no_hands, "track the body only");
                        app.add_option("--models", a->models,
                                       "model folder (default: $DQM_MODEL_DIR, else ~/.cache/dqmotion/models; "
                                       "fill it with scripts/fetch-models)");
-                       app.add_option("--frames", a->maxFrames, "stop after N frames");
+                       app.add_option("--frames", a->max_frames, "stop after N frames");
                        app.footer(
                            "Exit status: 0 done (a video that ends before its container's frame count, or\n"
                            "images of a folder that cannot be decoded, are a warning on stderr naming what is\n"

@@ -19,14 +19,14 @@ struct DesignJob {
   std::filesystem::path input;   ///< key positions: pose CSV or paper table; read once (- = stdin)
   io::FileFormat format = io::FileFormat::kUnknown;  ///< --format: Unknown = from the content
   std::filesystem::path output;  ///< motion samples (pose CSV)
-  std::optional<std::filesystem::path> controlPoints;  ///< also write the control points here
+  std::optional<std::filesystem::path> control_points;  ///< also write the control points here
   motion::MotionSpec spec;
   std::size_t samples = 100;  ///< N >= 1 samples at u = k/(N-1), both ends included
   io::PoseColumns columns = io::PoseColumns::kDualQuat;
   bool homogeneous = false;  ///< dq: write Q^(u) as evaluated instead of the unit dual quaternion
   /// fit of a timed input: a step between poses longer than this (s) splits the fit (0: default,
   /// motion::defaultMaxGap).
-  double maxGap = 0.0;
+  double max_gap = 0.0;
 };
 
 struct DesignResult {

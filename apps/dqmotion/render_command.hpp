@@ -24,10 +24,10 @@ struct RenderOptions {
   bool frames = false, object = false, trajectory = false, white = true, plot = false;
   std::string title;  ///< empty: from the inputs' names
   bool svg = false;   ///< with -o OUT.png: OUT.svg beside it
-  bool noGrid = false;
+  bool no_grid = false;
   bool bare = false;  ///< only the 3D view (no title, legend, grid, scale bar, axes)
   bool keys = false, angles = false;
-  double density = 100, objectSize = 70;
+  double density = 100, object_size = 70;
   std::vector<std::string> motions;  ///< --motion requests ("bspline:3", "interpolate:3:chord")
   int samples = 100;
   double fps = 30;

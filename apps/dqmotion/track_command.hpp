@@ -15,8 +15,8 @@ namespace dqm::cli {
 struct TrackArgs {
   std::string input, output, overlay, models;
   int complexity = 1;
-  bool noHands = false;
-  long maxFrames = 0;
+  bool no_hands = false;
+  long max_frames = 0;
   vision::SourceOptions source;  ///< --fps, --width, --height (source_options.hpp)
   bool progress = true;          ///< the progress lines on stderr (the command's; callers log)
 };

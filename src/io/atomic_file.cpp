@@ -195,19 +195,19 @@ void OutputLock::release() noexcept {
 
 struct AtomicFile::Impl {
   fs::path target, temp;
-  bool inPlace = false;  // a device or FIFO: written directly
+  bool in_place = false;  // a device or FIFO: written directly
   bool committed = false;
   std::unique_ptr<OutputLock> lock;
   std::ofstream out;
-  bool streamOpened = false;
-  int writeErrno = 0;  // the system's reason when a write through stream() failed
+  bool stream_opened = false;
+  int write_errno = 0;  // the system's reason when a write through stream() failed
 };
 
 AtomicFile::AtomicFile(fs::path target) : impl_(std::make_unique<Impl>()) {
   Impl& m = *impl_;
   m.target = resolveTarget(target);
   if (isSpecial(m.target)) {
-    m.inPlace = true;
+    m.in_place = true;
     m.temp = m.target;
     return;
   }
@@ -236,10 +236,10 @@ AtomicFile& AtomicFile::operator=(AtomicFile&&) noexcept = default;
 
 std::ostream& AtomicFile::stream() {
   Impl& m = *impl_;
-  if (!m.streamOpened) {
+  if (!m.stream_opened) {
     m.out.open(m.temp, std::ios::binary | std::ios::trunc);
     if (!m.out) fail("cannot write " + m.temp.string(), errno);
-    m.streamOpened = true;
+    m.stream_opened = true;
   }
   return m.out;
 }
@@ -261,17 +261,17 @@ void AtomicFile::commit() {
     discard();
     fail(what, err);
   };
-  if (m.streamOpened) {
+  if (m.stream_opened) {
     errno = 0;
     m.out.flush();
     m.out.close();
     if (m.out.fail())
-      failed("error writing " + m.target.string() + (m.writeErrno || errno ? "" : " (disk full?)"),
-             m.writeErrno ? m.writeErrno
+      failed("error writing " + m.target.string() + (m.write_errno || errno ? "" : " (disk full?)"),
+             m.write_errno ? m.write_errno
              : errno      ? errno
                           : EIO);
   }
-  if (m.inPlace) {
+  if (m.in_place) {
     m.committed = true;
     return;
   }
@@ -293,7 +293,7 @@ void AtomicFile::commit() {
 void AtomicFile::discard() noexcept {
   Impl& m = *impl_;
   if (m.out.is_open()) m.out.close();
-  if (!m.committed && !m.inPlace && !m.temp.empty()) ::unlink(m.temp.c_str());
+  if (!m.committed && !m.in_place && !m.temp.empty()) ::unlink(m.temp.c_str());
   m.lock.reset();
 }
 
@@ -301,7 +301,7 @@ void writeFileAtomically(const fs::path& path, std::string_view text) {
   AtomicFile f(path);
   errno = 0;
   f.stream().write(text.data(), static_cast<std::streamsize>(text.size()));
-  if (!f.stream()) f.impl_->writeErrno = errno;
+  if (!f.stream()) f.impl_->write_errno = errno;
   f.commit();
 }
 

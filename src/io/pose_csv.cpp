@@ -68,7 +68,7 @@ std::vector<double> poseCells(const DualQuaternion& pose, PoseColumns c) {
 struct Header {
   std::vector<std::string> names;
   PoseColumns set = PoseColumns::kDualQuat;
-  std::vector<std::size_t> poseIdx;  // field index of each pose column
+  std::vector<std::size_t> pose_idx;  // field index of each pose column
   std::optional<std::size_t> t, frame, u, label, part, status;
 };
 
@@ -98,7 +98,7 @@ Header parseHeader(std::string_view line, const std::string& file, std::size_t l
                          std::string("the header holds two pose column sets (") + toString(h.set) + " and " +
                              toString(c) + "); keep one");
       h.set = c;
-      h.poseIdx = std::move(idx);
+      h.pose_idx = std::move(idx);
       found = true;
     }
   }
@@ -250,10 +250,10 @@ std::string formatPoseCsv(const PoseTable& table, PoseColumns columns) {
     if (motionT) head.emplace_back("t");
     if (motionFrame) head.emplace_back("frame");
   }
-  if (table.hasPart) head.push_back("part");
-  if (table.hasLabel) head.push_back("label");
+  if (table.has_part) head.push_back("part");
+  if (table.has_label) head.push_back("label");
   for (const auto& n : poseColumnNames(columns)) head.push_back(n);
-  if (table.hasStatus) head.push_back("status");
+  if (table.has_status) head.push_back("status");
   for (std::size_t i = 0; i < head.size(); ++i) s += (i ? "," : "") + head[i];
   s += "\n";
   const std::size_t width = poseColumnNames(columns).size();
@@ -269,11 +269,11 @@ std::string formatPoseCsv(const PoseTable& table, PoseColumns columns) {
       if (motionT) cells.push_back(r.t ? cell(*r.t) : "");
       if (motionFrame) cells.push_back(r.frame ? std::to_string(*r.frame) : "");
     }
-    if (table.hasPart) {
+    if (table.has_part) {
       checkText(r.part, "part");
       cells.push_back(r.part);
     }
-    if (table.hasLabel) {
+    if (table.has_label) {
       checkText(r.label, "label");
       cells.push_back(r.label);
     }
@@ -282,7 +282,7 @@ std::string formatPoseCsv(const PoseTable& table, PoseColumns columns) {
     } else {
       for (std::size_t i = 0; i < width; ++i) cells.emplace_back();
     }
-    if (table.hasStatus) {
+    if (table.has_status) {
       checkText(r.status, "status");
       cells.push_back(r.status);
     }
@@ -330,9 +330,9 @@ PoseTable parsePoseCsv(std::string_view text, const std::string& file) {
       h = parseHeader(line, file, lineNo);
       t.columns = h->set;
       t.lead = h->u ? LeadColumns::kMotion : (h->t || h->frame) ? LeadColumns::kCapture : LeadColumns::kNone;
-      t.hasLabel = h->label.has_value();
-      t.hasPart = h->part.has_value();
-      t.hasStatus = h->status.has_value();
+      t.has_label = h->label.has_value();
+      t.has_part = h->part.has_value();
+      t.has_status = h->status.has_value();
       if (h->set == PoseColumns::kEuler && eulerOrderLine) {
         const std::string* order = t.metadata.find("rotation order");
         if (order && *order != kEulerOrder)
@@ -377,16 +377,16 @@ PoseTable parsePoseCsv(std::string_view text, const std::string& file) {
     if (h->label) row.label = std::string(trim(f[*h->label]));
     if (h->part) row.part = std::string(trim(f[*h->part]));
     if (h->status) row.status = std::string(trim(f[*h->status]));
-    std::vector<double> v(h->poseIdx.size());
+    std::vector<double> v(h->pose_idx.size());
     std::size_t present = 0;
     std::string firstEmpty;
-    for (std::size_t k = 0; k < h->poseIdx.size(); ++k) {
-      const auto x = number(h->poseIdx[k]);
+    for (std::size_t k = 0; k < h->pose_idx.size(); ++k) {
+      const auto x = number(h->pose_idx[k]);
       if (x) {
         v[k] = *x;
         ++present;
       } else if (firstEmpty.empty()) {
-        firstEmpty = h->names[h->poseIdx[k]];
+        firstEmpty = h->names[h->pose_idx[k]];
       }
     }
     if (present == v.size())
@@ -431,7 +431,7 @@ PoseTable readPoseCsv(const InputText& in) {
     std::string notes;
     for (const auto& n : set.notes) notes += (notes.empty() ? "" : "; ") + n;
     t.metadata.set("conversion", notes);
-    t.hasLabel = true;
+    t.has_label = true;
     for (std::size_t i = 0; i < tr.poses.size(); ++i) {
       PoseRow r;
       r.label = pt.rows[i].label;

@@ -103,19 +103,19 @@ class JsonWriter {
  private:
   static constexpr std::size_t kFlush = 64 * 1024;
   struct Level {
-    bool oneLine = false;
+    bool one_line = false;
     bool any = false;
   };
 
   void open(char c, bool oneLine) {
     element();
     buf_ += c;
-    levels_.push_back({oneLine || (!levels_.empty() && levels_.back().oneLine), false});
+    levels_.push_back({oneLine || (!levels_.empty() && levels_.back().one_line), false});
   }
   void close(char c) {
     const Level l = levels_.back();
     levels_.pop_back();
-    if (l.any && pretty_ && !l.oneLine) newline();
+    if (l.any && pretty_ && !l.one_line) newline();
     buf_ += c;
     flushIfFull();
   }
@@ -129,7 +129,7 @@ class JsonWriter {
     Level& l = levels_.back();
     if (l.any) buf_ += ',';
     if (pretty_) {
-      if (!l.oneLine)
+      if (!l.one_line)
         newline();
       else if (l.any)
         buf_ += ' ';

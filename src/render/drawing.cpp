@@ -209,7 +209,7 @@ Image rasterize(const Drawing& d, const Image& base) {
     cv::cvtColor(rgba, img, cv::COLOR_RGBA2BGR);
   } else {
     img =
-        cv::Mat(d.height, d.width, CV_8UC3, bgr(d.fillBackground ? d.background : colors::kWhite));
+        cv::Mat(d.height, d.width, CV_8UC3, bgr(d.fill_background ? d.background : colors::kWhite));
   }
   for (const auto& it : d.items) {
     switch (it.kind) {
@@ -226,7 +226,7 @@ Image rasterize(const Drawing& d, const Image& base) {
         std::vector<cv::Point> p;
         for (const auto& q : it.points) p.push_back(pt(q));
         cv::polylines(img, p, false, bgr(it.color), thick(it.width), cv::LINE_AA);
-        if (it.roundCaps && it.width >= 3)
+        if (it.round_caps && it.width >= 3)
           for (const auto& q : {p.front(), p.back()})
             cv::circle(img, q, thick(it.width / 2), bgr(it.color), cv::FILLED, cv::LINE_AA);
         break;
@@ -265,7 +265,7 @@ std::string toSvg(const Drawing& d) {
   s += "<svg xmlns=\"http://www.w3.org/2000/svg\" version=\"1.1\" width=\"" +
        std::to_string(d.width) + "\" height=\"" + std::to_string(d.height) + "\" viewBox=\"0 0 " +
        std::to_string(d.width) + " " + std::to_string(d.height) + "\">\n";
-  if (d.fillBackground)
+  if (d.fill_background)
     s += "<rect x=\"0\" y=\"0\" width=\"" + std::to_string(d.width) + "\" height=\"" +
          std::to_string(d.height) + "\" fill=\"" + hex(d.background) + "\"/>\n";
   s += "<g font-family=\"DejaVu Sans, Helvetica, Arial, sans-serif\">\n";
@@ -279,7 +279,7 @@ std::string toSvg(const Drawing& d) {
         }
         s += "<polyline points=\"" + pointsAttr(it.points) + "\" fill=\"none\" stroke=\"" +
              hex(it.color) + "\" stroke-width=\"" + num(it.width) + "\" stroke-linejoin=\"round\"" +
-             (it.roundCaps ? " stroke-linecap=\"round\"" : "") +
+             (it.round_caps ? " stroke-linecap=\"round\"" : "") +
              (it.dashed ? " stroke-dasharray=\"10 6\"" : "") + "/>\n";
         break;
       case DrawItem::Kind::kPolygon:

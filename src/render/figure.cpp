@@ -14,7 +14,7 @@ namespace {
 constexpr int kTitleBand = 34;
 
 Rgb fg(const Scene& s) {
-  return s.whiteBackground ? colors::kBlack : colors::kWhite;
+  return s.white_background ? colors::kBlack : colors::kWhite;
 }
 
 std::vector<std::string> words(const std::string& s) {
@@ -139,24 +139,24 @@ FigureLayout figureLayout(const Scene& scene, const FigureOptions& o, int width,
   FigureLayout l;
   l.width = width;
   l.height = height;
-  l.viewY = o.title.empty() ? 0 : kTitleBand;
-  l.viewH = height - l.viewY;
+  l.view_y = o.title.empty() ? 0 : kTitleBand;
+  l.view_h = height - l.view_y;
   int legend = 0;
   if (o.legend) {
     const auto e = layerEntries(scene);
-    if (!e.empty()) legend = legendPanel(e, l.viewH, fg(scene), scene.background()).width;
+    if (!e.empty()) legend = legendPanel(e, l.view_h, fg(scene), scene.background()).width;
   }
   legend = std::min(legend, width / 2);  // very many long names: the view keeps half the width
-  l.viewW = width - legend;
-  if (l.viewW < 16 || l.viewH < 16)
+  l.view_w = width - legend;
+  if (l.view_w < 16 || l.view_h < 16)
     throw std::invalid_argument("figure: " + std::to_string(width) + "x" + std::to_string(height) +
                                 " leaves no room for the 3D view beside the title and legend");
   return l;
 }
 
 double addGrid(Scene& scene, View view) {
-  if (scene.glyphLength <= 0)
-    scene.glyphLength = scene.effectiveGlyphLength() / std::clamp(scene.objectSize, 0.01, 1.0);
+  if (scene.glyph_length <= 0)
+    scene.glyph_length = scene.effectiveGlyphLength() / std::clamp(scene.object_size, 0.01, 1.0);
   const Box3 b = drawnBounds(scene);
   if (b.isEmpty()) return 0;
   // The grid's two in-plane axes and the plane's normal axis (at the box's far / lower side).
@@ -186,7 +186,7 @@ double addGrid(Scene& scene, View view) {
   auto hi = [&](int a) { return std::ceil(b.max()[a] / step) * step; };
   LineLayer grid;
   grid.strip = false;
-  grid.color = scene.whiteBackground ? Rgb{215, 215, 215} : Rgb{70, 70, 70};
+  grid.color = scene.white_background ? Rgb{215, 215, 215} : Rgb{70, 70, 70};
   const double plane = b.min()[n];
   for (int pass = 0; pass < 2; ++pass) {
     const int along = pass == 0 ? a0 : a1, across = pass == 0 ? a1 : a0;
@@ -210,10 +210,10 @@ Box3 drawnBounds(const Scene& scene) {
   const double L = scene.effectiveGlyphLength();
   for (const auto& layer : scene.layers) {
     if (!layer.glyphs || layer.glyph == Glyph::kNone) continue;
-    const double s = L * layer.glyphScale * 1.25;  // 1.25: the selected pose's glyph is larger
+    const double s = L * layer.glyph_scale * 1.25;  // 1.25: the selected pose's glyph is larger
     for (const auto& p : layer.poses) {
       if (layer.glyph == Glyph::kCylinder) {
-        const double len = layer.limbLength > 0 ? layer.limbLength : 4 * L;
+        const double len = layer.limb_length > 0 ? layer.limb_length : 4 * L;
         box.extend(p.d + p.R * Vec3(0, -len, 0));
       } else {
         box.extend(p.d + Vec3::Constant(s * 1.2));
@@ -275,12 +275,12 @@ Drawing sceneDrawing(const Scene& scene, const OrbitCamera& camera, int width, i
     it.points = {pa, pb};
     it.color = c;
     it.width = w;
-    it.roundCaps = caps;
+    it.round_caps = caps;
     items.push_back({(da + db) / 2, std::move(it)});
   };
   auto glyph = [&](const PoseLayer& layer, const RigidTransform& T, Rgb color, bool selected) {
-    const double s = L * layer.glyphScale * (selected ? 1.25 : 1.0);
-    const bool tint = selected || layer.tintFrames;
+    const double s = L * layer.glyph_scale * (selected ? 1.25 : 1.0);
+    const bool tint = selected || layer.tint_frames;
     auto frame = [&](double len) {
       const Rgb axis[3] = {colors::kAxisX, colors::kAxisY, colors::kAxisZ};
       for (int a = 0; a < 3; ++a)
@@ -327,7 +327,7 @@ Drawing sceneDrawing(const Scene& scene, const OrbitCamera& camera, int width, i
         break;
       case Glyph::kCylinder: {
         // A limb: a thick round-capped stroke as wide as the cylinder's projected diameter.
-        const double len = layer.limbLength > 0 ? layer.limbLength : 4 * L;
+        const double len = layer.limb_length > 0 ? layer.limb_length : 4 * L;
         const Vec3 a = T.d, b = T.d + T.R * Vec3(0, -len, 0);
         const double depth = std::max(1e-9, -P.eye(0.5 * (a + b)).z());
         segment(a, b, shade(color, Vec3(0.3, 0.5, 1.0)),
@@ -352,7 +352,7 @@ Drawing sceneDrawing(const Scene& scene, const OrbitCamera& camera, int width, i
   for (const auto& layer : scene.layers) {
     if (layer.glyphs)
       for (std::size_t i :
-           densityIndices(layer.poses.size(), layer.fullDensity ? 1.0 : scene.density))
+           densityIndices(layer.poses.size(), layer.full_density ? 1.0 : scene.density))
         glyph(layer, layer.poses[i], layer.color, false);
     if (layer.trajectory)
       for (std::size_t i = 0; i + 1 < layer.poses.size(); ++i)
@@ -389,23 +389,23 @@ Drawing figureOverlay(const Scene& scene, const OrbitCamera& camera, const Figur
   d.width = layout.width;
   d.height = layout.height;
   d.background = scene.background();
-  d.fillBackground = false;
+  d.fill_background = false;
   const Rgb f = fg(scene);
   if (!o.title.empty())
-    d.text({layout.viewX + layout.viewW / 2.0, 23.0}, o.title, 14, f, Anchor::kMiddle, true);
+    d.text({layout.view_x + layout.view_w / 2.0, 23.0}, o.title, 14, f, Anchor::kMiddle, true);
   if (o.legend) {
     const auto e = layerEntries(scene);
     if (!e.empty()) {
-      Drawing panel = legendPanel(e, layout.viewH, f, scene.background());
-      d.place(panel, layout.viewX + layout.viewW, layout.viewY);
+      Drawing panel = legendPanel(e, layout.view_h, f, scene.background());
+      d.place(panel, layout.view_x + layout.view_w, layout.view_y);
     }
   }
-  const double x0 = layout.viewX + 14.0, y0 = layout.viewY + layout.viewH - 16.0;
-  if (o.scaleBar) {
+  const double x0 = layout.view_x + 14.0, y0 = layout.view_y + layout.view_h - 16.0;
+  if (o.scale_bar) {
     // Length of one pixel at the depth of the camera's target (perspective: nearer is larger).
     const double perPixel =
-        2 * camera.distance * std::tan(camera.fovy / 2) / std::max(layout.viewH, 1);
-    const double len = niceBelow(0.2 * layout.viewW * perPixel);
+        2 * camera.distance * std::tan(camera.fovy / 2) / std::max(layout.view_h, 1);
+    const double len = niceBelow(0.2 * layout.view_w * perPixel);
     if (len > 0) {
       const double px = len / perPixel;
       d.line({x0, y0}, {x0 + px, y0}, f, 2);
@@ -417,7 +417,7 @@ Drawing figureOverlay(const Scene& scene, const OrbitCamera& camera, const Figur
   if (o.axes) {
     // The W axes' directions as seen (x blue, y green, z purple: docs/seed_app.md "3D view").
     const Mat3 Rv = camera.viewMatrix().block<3, 3>(0, 0);
-    const double cx = layout.viewX + layout.viewW - 40.0, cy = layout.viewY + layout.viewH - 40.0,
+    const double cx = layout.view_x + layout.view_w - 40.0, cy = layout.view_y + layout.view_h - 40.0,
                  r = 24;
     const Rgb axis[3] = {colors::kAxisX, colors::kAxisY, colors::kAxisZ};
     const char* name[3] = {"x", "y", "z"};
@@ -437,23 +437,23 @@ Drawing figureDrawing(const Scene& scene, const OrbitCamera& camera, const Figur
   d.width = layout.width;
   d.height = layout.height;
   d.background = scene.background();
-  d.place(sceneDrawing(scene, camera, layout.viewW, layout.viewH), layout.viewX, layout.viewY);
+  d.place(sceneDrawing(scene, camera, layout.view_w, layout.view_h), layout.view_x, layout.view_y);
   d.place(figureOverlay(scene, camera, layout, o), 0, 0);
   return d;
 }
 
 Image figureImage(const Image& view, const Scene& scene, const OrbitCamera& camera,
                   const FigureLayout& layout, const FigureOptions& o) {
-  if (view.width != layout.viewW || view.height != layout.viewH)
+  if (view.width != layout.view_w || view.height != layout.view_h)
     throw std::invalid_argument("figureImage: the view picture is " + std::to_string(view.width) +
                                 "x" + std::to_string(view.height) + ", the layout's view " +
-                                std::to_string(layout.viewW) + "x" + std::to_string(layout.viewH));
+                                std::to_string(layout.view_w) + "x" + std::to_string(layout.view_h));
   Image base(layout.width, layout.height, scene.background());
   for (int y = 0; y < view.height; ++y)
     std::copy_n(
         view.rgba.begin() + static_cast<std::ptrdiff_t>(y) * view.width * 4, view.width * 4,
         base.rgba.begin() +
-            (static_cast<std::ptrdiff_t>(layout.viewY + y) * layout.width + layout.viewX) * 4);
+            (static_cast<std::ptrdiff_t>(layout.view_y + y) * layout.width + layout.view_x) * 4);
   Drawing overlay = figureOverlay(scene, camera, layout, o);
   return rasterize(overlay, base);
 }

@@ -53,8 +53,8 @@ std::vector<LegendEntry> legendEntries(const Plot& plot) {
   for (const auto& s : plot.series) e.push_back({s.label, s.color, s.dashed});
   return e;
 }
-Rgb foreground(const Plot& plot) { return plot.whiteBackground ? colors::kBlack : colors::kWhite; }
-Rgb background(const Plot& plot) { return plot.whiteBackground ? colors::kWhite : colors::kBlack; }
+Rgb foreground(const Plot& plot) { return plot.white_background ? colors::kBlack : colors::kWhite; }
+Rgb background(const Plot& plot) { return plot.white_background ? colors::kWhite : colors::kBlack; }
 }  // namespace
 
 std::array<int, 4> plotArea(const Plot& plot) {
@@ -109,7 +109,7 @@ Drawing plotDrawing(const Plot& plot) {
   const double x0v = xt.front(), x1v = xt.back(), y0v = yt.front(), y1v = yt.back();
   const auto [ax0, ay0, ax1, ay1] = plotArea(plot);
   const Rgb fg = foreground(plot);
-  const Rgb grid = plot.whiteBackground ? Rgb{225, 225, 225} : Rgb{60, 60, 60};
+  const Rgb grid = plot.white_background ? Rgb{225, 225, 225} : Rgb{60, 60, 60};
   Drawing d;
   d.width = plot.width;
   d.height = plot.height;

@@ -93,7 +93,7 @@ using Instance = std::array<float, 20>;
 
 struct GpuMesh {
   GLuint vao = 0, vbo = 0, ebo = 0, instances = 0;
-  GLsizei indexCount = 0;
+  GLsizei index_count = 0;
   std::size_t capacity = 0;
   GLenum mode = GL_TRIANGLES;
 
@@ -121,7 +121,7 @@ struct GpuMesh {
     glBufferData(GL_ELEMENT_ARRAY_BUFFER,
                  static_cast<GLsizeiptr>(m.indices.size() * sizeof(std::uint32_t)),
                  m.indices.data(), GL_STATIC_DRAW);
-    indexCount = static_cast<GLsizei>(m.indices.size());
+    index_count = static_cast<GLsizei>(m.indices.size());
     glBindBuffer(GL_ARRAY_BUFFER, instances);
     const auto istride = static_cast<GLsizei>(sizeof(Instance));
     for (GLuint k = 0; k < 5; ++k) {
@@ -151,7 +151,7 @@ struct GpuMesh {
       glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(capacity), nullptr, GL_STREAM_DRAW);
     }
     glBufferSubData(GL_ARRAY_BUFFER, 0, static_cast<GLsizeiptr>(bytes), inst.data());
-    glDrawElementsInstanced(mode, indexCount, GL_UNSIGNED_INT, nullptr,
+    glDrawElementsInstanced(mode, index_count, GL_UNSIGNED_INT, nullptr,
                             static_cast<GLsizei>(inst.size()));
     glBindVertexArray(0);
     return true;
@@ -183,12 +183,12 @@ void setMat(GLuint program, const char* name, const Mat4& M) {
 }  // namespace
 
 struct Renderer::Impl {
-  GLuint meshProgram = 0, lineProgram = 0;
-  GpuMesh frame, frameLines, object, cylinder, sphere;
-  GLuint lineVao = 0, lineVbo = 0;
-  std::size_t lineCapacity = 0;
+  GLuint mesh_program = 0, line_program = 0;
+  GpuMesh frame, frame_lines, object, cylinder, sphere;
+  GLuint line_vao = 0, line_vbo = 0;
+  std::size_t line_capacity = 0;
   std::vector<Instance> frames, objects, cylinders, spheres;
-  std::vector<float> lineData;  // x y z r g b per vertex
+  std::vector<float> line_data;  // x y z r g b per vertex
 };
 
 Renderer::Renderer() : impl_(std::make_unique<Impl>()) {
@@ -200,8 +200,8 @@ Renderer::Renderer() : impl_(std::make_unique<Impl>()) {
   if (major * 10 + minor < 33)
     throw RenderError(std::string("Renderer: OpenGL 3.3 needed, have ") + version);
   auto& m = *impl_;
-  m.meshProgram = link(kMeshVs, kMeshFs);
-  m.lineProgram = link(kLineVs, kLineFs);
+  m.mesh_program = link(kMeshVs, kMeshFs);
+  m.line_program = link(kLineVs, kLineFs);
   m.frame.create(makeFrame());
   {
     // Coordinate frames as three colored line segments: for dense scenes (see kLineFrames).
@@ -218,15 +218,15 @@ Renderer::Renderer() : impl_(std::make_unique<Impl>()) {
       lines.indices.push_back(static_cast<std::uint32_t>(2 * a));
       lines.indices.push_back(static_cast<std::uint32_t>(2 * a + 1));
     }
-    m.frameLines.create(lines, GL_LINES);
+    m.frame_lines.create(lines, GL_LINES);
   }
   m.object.create(makeHandObject());
   m.cylinder.create(makeCylinder(1.f, 1.f, 16));
   m.sphere.create(makeSphere(1.f, 16, 10));
-  glGenVertexArrays(1, &m.lineVao);
-  glGenBuffers(1, &m.lineVbo);
-  glBindVertexArray(m.lineVao);
-  glBindBuffer(GL_ARRAY_BUFFER, m.lineVbo);
+  glGenVertexArrays(1, &m.line_vao);
+  glGenBuffers(1, &m.line_vbo);
+  glBindVertexArray(m.line_vao);
+  glBindBuffer(GL_ARRAY_BUFFER, m.line_vbo);
   glEnableVertexAttribArray(0);
   glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float), nullptr);
   glEnableVertexAttribArray(1);
@@ -238,14 +238,14 @@ Renderer::Renderer() : impl_(std::make_unique<Impl>()) {
 Renderer::~Renderer() {
   auto& m = *impl_;
   m.frame.destroy();
-  m.frameLines.destroy();
+  m.frame_lines.destroy();
   m.object.destroy();
   m.cylinder.destroy();
   m.sphere.destroy();
-  glDeleteBuffers(1, &m.lineVbo);
-  glDeleteVertexArrays(1, &m.lineVao);
-  glDeleteProgram(m.meshProgram);
-  glDeleteProgram(m.lineProgram);
+  glDeleteBuffers(1, &m.line_vbo);
+  glDeleteVertexArrays(1, &m.line_vao);
+  glDeleteProgram(m.mesh_program);
+  glDeleteProgram(m.line_program);
 }
 
 RenderStats Renderer::draw(const Scene& scene, const OrbitCamera& camera, int x, int y, int width,
@@ -256,18 +256,18 @@ RenderStats Renderer::draw(const Scene& scene, const OrbitCamera& camera, int x,
   m.objects.clear();
   m.cylinders.clear();
   m.spheres.clear();
-  m.lineData.clear();
+  m.line_data.clear();
 
   const double L = scene.effectiveGlyphLength();
   auto pushLineVertex = [&](const Vec3& p, Rgb c) {
-    m.lineData.insert(m.lineData.end(),
+    m.line_data.insert(m.line_data.end(),
                       {static_cast<float>(p.x()), static_cast<float>(p.y()),
                        static_cast<float>(p.z()), static_cast<float>(c.r) / 255.f,
                        static_cast<float>(c.g) / 255.f, static_cast<float>(c.b) / 255.f});
   };
   auto addGlyph = [&](const PoseLayer& layer, const RigidTransform& T, Rgb color, bool selected) {
-    const double s = L * layer.glyphScale * (selected ? 1.25 : 1.0);
-    const float frameMix = selected || layer.tintFrames ? 1.f : 0.f;
+    const double s = L * layer.glyph_scale * (selected ? 1.25 : 1.0);
+    const float frameMix = selected || layer.tint_frames ? 1.f : 0.f;
     switch (layer.glyph) {
       case Glyph::kNone: break;
       case Glyph::kFrame:
@@ -281,7 +281,7 @@ RenderStats Renderer::draw(const Scene& scene, const OrbitCamera& camera, int x,
         m.objects.push_back(makeInstance(T.R, Vec3::Constant(s), T.d, color, 1.f));
         break;
       case Glyph::kCylinder: {
-        const double len = layer.limbLength > 0 ? layer.limbLength : 4 * L;
+        const double len = layer.limb_length > 0 ? layer.limb_length : 4 * L;
         const double r = 0.08 * s;
         m.cylinders.push_back(makeInstance(T.R, Vec3(r, len, r), T.d, color, 1.f));
         break;
@@ -295,7 +295,7 @@ RenderStats Renderer::draw(const Scene& scene, const OrbitCamera& camera, int x,
   for (std::size_t li = 0; li < scene.layers.size(); ++li) {
     const PoseLayer& layer = scene.layers[li];
     if (layer.glyphs)
-      for (std::size_t i : densityIndices(layer.poses.size(), layer.fullDensity ? 1.0 : scene.density))
+      for (std::size_t i : densityIndices(layer.poses.size(), layer.full_density ? 1.0 : scene.density))
         addGlyph(layer, layer.poses[i], layer.color, false);
     if (layer.trajectory && layer.poses.size() >= 2)
       for (std::size_t i = 0; i + 1 < layer.poses.size(); ++i) {
@@ -341,41 +341,41 @@ RenderStats Renderer::draw(const Scene& scene, const OrbitCamera& camera, int x,
   const double aspect = static_cast<double>(width) / std::max(height, 1);
   const Mat4 view = camera.viewMatrix();
   const Mat4 viewProj = camera.projectionMatrix(aspect) * view;
-  glUseProgram(m.meshProgram);
-  setMat(m.meshProgram, "uViewProj", viewProj);
-  setMat(m.meshProgram, "uView", view);
+  glUseProgram(m.mesh_program);
+  setMat(m.mesh_program, "uViewProj", viewProj);
+  setMat(m.mesh_program, "uView", view);
   // Dense scenes draw frames as lines (6 vertices instead of ~500 per frame): software GL stays
   // interactive and the picture at that density is a field of axes either way.
   glLineWidth(std::max(1.f, static_cast<float>(height) / 500.f));
   while (glGetError() != GL_NO_ERROR) {
   }
-  stats.lineFrames = m.frames.size() > kLineFrames;
-  if ((stats.lineFrames ? m.frameLines : m.frame).draw(m.frames)) ++stats.drawCalls;
-  if (m.object.draw(m.objects)) ++stats.drawCalls;
-  if (m.cylinder.draw(m.cylinders)) ++stats.drawCalls;
-  if (m.sphere.draw(m.spheres)) ++stats.drawCalls;
+  stats.line_frames = m.frames.size() > kLineFrames;
+  if ((stats.line_frames ? m.frame_lines : m.frame).draw(m.frames)) ++stats.draw_calls;
+  if (m.object.draw(m.objects)) ++stats.draw_calls;
+  if (m.cylinder.draw(m.cylinders)) ++stats.draw_calls;
+  if (m.sphere.draw(m.spheres)) ++stats.draw_calls;
   stats.instances = m.frames.size() + m.objects.size() + m.cylinders.size() + m.spheres.size();
 
-  if (!m.lineData.empty()) {
-    glUseProgram(m.lineProgram);
-    setMat(m.lineProgram, "uViewProj", viewProj);
-    glBindVertexArray(m.lineVao);
-    glBindBuffer(GL_ARRAY_BUFFER, m.lineVbo);
-    const std::size_t bytes = m.lineData.size() * sizeof(float);
-    if (bytes > m.lineCapacity) {
-      m.lineCapacity = bytes * 2;
-      glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(m.lineCapacity), nullptr,
+  if (!m.line_data.empty()) {
+    glUseProgram(m.line_program);
+    setMat(m.line_program, "uViewProj", viewProj);
+    glBindVertexArray(m.line_vao);
+    glBindBuffer(GL_ARRAY_BUFFER, m.line_vbo);
+    const std::size_t bytes = m.line_data.size() * sizeof(float);
+    if (bytes > m.line_capacity) {
+      m.line_capacity = bytes * 2;
+      glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(m.line_capacity), nullptr,
                    GL_STREAM_DRAW);
     }
-    glBufferSubData(GL_ARRAY_BUFFER, 0, static_cast<GLsizeiptr>(bytes), m.lineData.data());
+    glBufferSubData(GL_ARRAY_BUFFER, 0, static_cast<GLsizeiptr>(bytes), m.line_data.data());
     // Wide lines are allowed in a (non forward-compatible) core context; ignore refusal.
     glLineWidth(std::max(2.f, static_cast<float>(height) / 360.f));
     while (glGetError() != GL_NO_ERROR) {
     }
-    stats.lineVertices = m.lineData.size() / 6;
-    glDrawArrays(GL_LINES, 0, static_cast<GLsizei>(stats.lineVertices));
+    stats.line_vertices = m.line_data.size() / 6;
+    glDrawArrays(GL_LINES, 0, static_cast<GLsizei>(stats.line_vertices));
     glBindVertexArray(0);
-    ++stats.drawCalls;
+    ++stats.draw_calls;
   }
   glUseProgram(0);
   glDisable(GL_DEPTH_TEST);

@@ -15,8 +15,8 @@ Box3 Scene::bounds() const {
 }
 
 double Scene::effectiveGlyphLength() const {
-  const double size = std::clamp(objectSize, 0.01, 1.0);
-  if (glyphLength > 0) return glyphLength * size;
+  const double size = std::clamp(object_size, 0.01, 1.0);
+  if (glyph_length > 0) return glyph_length * size;
   const Box3 b = bounds();
   double diag = b.isEmpty() ? 0 : b.diagonal().norm();
   if (!(diag > 0)) diag = 1;  // a single pose: unit glyphs

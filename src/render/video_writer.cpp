@@ -131,7 +131,7 @@ struct VideoWriter::Impl {
 
   void note(const std::string& s) {
     notes.push_back(s);
-    if (opt.onNote) opt.onNote(s);
+    if (opt.on_note) opt.on_note(s);
   }
 
   bool tryOpen(VideoCodec c, cv::Size size) {
@@ -166,7 +166,7 @@ struct VideoWriter::Impl {
     const std::string why = policy == H264Policy::kOff
                                 ? "H.264 is turned off (DQM_VIDEO_H264=off)"
                                 : "OpenCV's FFmpeg backend has no H.264 (avc1) encoder";
-    if (!opt.allowFallback || policy == H264Policy::kRequire)
+    if (!opt.allow_fallback || policy == H264Policy::kRequire)
       throw RenderError(target.string() + ": " + why + "; no video written" +
                         (policy == H264Policy::kRequire ? " (DQM_VIDEO_H264=require)" : ""));
     if (!tryOpen(VideoCodec::kMpeg4Part2, size))
@@ -262,8 +262,8 @@ VideoResult VideoWriter::finish() {
   r.frames = m.frames;
   r.width = m.stored.width;
   r.height = m.stored.height;
-  r.frameWidth = m.first.width;
-  r.frameHeight = m.first.height;
+  r.frame_width = m.first.width;
+  r.frame_height = m.first.height;
   r.fitted = m.fitted;
   r.fps = m.opt.fps;
   r.notes = m.notes;
@@ -285,7 +285,7 @@ VideoResult VideoWriter::finish() {
           m.target.string() + ": opened as " + toString(m.codec) + " but the file holds " +
           (got.empty() ? std::string("no video track") : "'" + got + "'") + "; nothing written");
     }
-    r.sampleEntry = entries.front();
+    r.sample_entry = entries.front();
   }
   m.file->commit();  // renamed over the target whole
   m.finished = true;

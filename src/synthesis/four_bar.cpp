@@ -83,7 +83,7 @@ bool singleBranch(const FourBar& fb, int driver) {
 struct Interval {
   double lo = 0, hi = 0;                ///< hi may exceed 2 pi for an angle interval through 0
   bool full = false;                    ///< the whole circle
-  bool freeLo = false, freeHi = false;  ///< ends at the sampled range's bounds (not toggles)
+  bool free_lo = false, free_hi = false;  ///< ends at the sampled range's bounds (not toggles)
 };
 
 /// Where t lies: the index of its interval, or -1.
@@ -158,13 +158,13 @@ Evaluation evaluateWith(const FourBar& fb, int driver, std::span<const PlanarPos
       if (first) {
         Interval in;
         in.lo = sampleT(i);
-        in.freeLo = !angle && i == 0;
+        in.free_lo = !angle && i == 0;
         iv.push_back(in);
       }
       double t = sampleT(i);
       if (angle && t < iv.back().lo) t += kTwoPi;
       iv.back().hi = t;
-      iv.back().freeHi = !angle && i == N - 1;
+      iv.back().free_hi = !angle && i == N - 1;
     }
   }
   const double tolT = step * 1.01;
@@ -214,7 +214,7 @@ Evaluation evaluateWith(const FourBar& fb, int driver, std::span<const PlanarPos
     best.rotation_error = std::abs(wrapPi(best.pose.theta - keys[i].theta));
     const int k = intervalOf(iv, best.t, angle, tolT);
     const bool split = k >= 0 && (iv[std::size_t(k)].full ||
-                                  (iv[std::size_t(k)].freeLo && iv[std::size_t(k)].freeHi));
+                                  (iv[std::size_t(k)].free_lo && iv[std::size_t(k)].free_hi));
     best.circuit = k < 0 ? -1 : 2 * k + (split && best.sigma < 0 ? 1 : 0);
     e.keys.push_back(best);
   }

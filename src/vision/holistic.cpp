@@ -350,7 +350,7 @@ struct HolisticTracker::Impl {
   std::optional<RecropStage> recrop;
   std::optional<HandStage> hands;
   TrackerStats stats;
-  TrackerStats handStats;  // written by the hand thread only while a job runs
+  TrackerStats hand_stats;  // written by the hand thread only while a job runs
 
   // Hand worker (pipelined mode).
   std::thread worker;
@@ -405,7 +405,7 @@ struct HolisticTracker::Impl {
         std::optional<capture::LandmarkFrame> out;
         std::exception_ptr err;
         try {
-          out = handsFor(j, handStats);
+          out = handsFor(j, hand_stats);
         } catch (...) {
           err = std::current_exception();
         }
@@ -427,13 +427,13 @@ struct HolisticTracker::Impl {
   }
 
   void mergeHandStats() {
-    stats.ms_recrop += handStats.ms_recrop;
-    stats.ms_hand += handStats.ms_hand;
-    stats.n_recrop += handStats.n_recrop;
-    stats.n_hand += handStats.n_hand;
-    stats.hands_found += handStats.hands_found;
-    stats.cpu_hand_stage += handStats.cpu_hand_stage;
-    handStats = {};
+    stats.ms_recrop += hand_stats.ms_recrop;
+    stats.ms_hand += hand_stats.ms_hand;
+    stats.n_recrop += hand_stats.n_recrop;
+    stats.n_hand += hand_stats.n_hand;
+    stats.hands_found += hand_stats.hands_found;
+    stats.cpu_hand_stage += hand_stats.cpu_hand_stage;
+    hand_stats = {};
   }
 
   ~Impl() {

@@ -39,7 +39,7 @@ std::pair<float, float> clampRange(Activation a) {
 
 /// A host-side concatenation: output = join of `parts` along `axis`.
 struct HostConcat {
-  int modelOutput = 0;  // index into model.outputs
+  int model_output = 0;  // index into model.outputs
   int axis = 0;
   std::vector<int> parts;  // tensor indices
 };
@@ -53,8 +53,8 @@ struct Network::Impl {
   pthreadpool_t pool = nullptr;
   std::map<int, std::uint32_t> values;       // tensor -> xnn value id (activations / first definition)
   std::map<int, std::vector<float>> buffers;  // external tensors' host storage
-  std::map<int, std::uint32_t> externalIds;   // tensor -> external id
-  std::deque<std::vector<float>> extraConstants;  // derived constants (must outlive the runtime)
+  std::map<int, std::uint32_t> external_ids;   // tensor -> external id
+  std::deque<std::vector<float>> extra_constants;  // derived constants (must outlive the runtime)
   std::vector<HostConcat> concats;
   std::vector<int> wanted;                    // model output indices requested
   std::vector<std::vector<float>> joined;     // per model output, for host concatenations
@@ -87,7 +87,7 @@ struct Network::Impl {
     if (info.constant) {
       if (info.type == TensorType::kInt32) fail("INT32 tensor '" + info.name + "' used as data");
       data = constData(info);
-    } else if (auto e = externalIds.find(t); e != externalIds.end()) {
+    } else if (auto e = external_ids.find(t); e != external_ids.end()) {
       ext = e->second;
       const bool isInput = std::find(model.inputs.begin(), model.inputs.end(), t) != model.inputs.end();
       flags = isInput ? XNN_VALUE_FLAG_EXTERNAL_INPUT : XNN_VALUE_FLAG_EXTERNAL_OUTPUT;
@@ -154,8 +154,8 @@ struct Network::Impl {
   }
 
   std::uint32_t zeros(std::size_t n) {
-    extraConstants.emplace_back(n, 0.0f);
-    return defineValue({n}, extraConstants.back().data());
+    extra_constants.emplace_back(n, 0.0f);
+    return defineValue({n}, extra_constants.back().data());
   }
 
   /// Bias value or zeros when the optional input is absent.
@@ -335,8 +335,8 @@ struct Network::Impl {
     if (begin < 0 || end <= begin) fail("STRIDED_SLICE: empty channel range");
     const auto cout = static_cast<std::size_t>(end - begin);
     // Exact: each output is 1·x + 0·(others) (docs/tflite.md "XNNPACK").
-    extraConstants.emplace_back(cout * static_cast<std::size_t>(cin), 0.0f);
-    auto& w = extraConstants.back();
+    extra_constants.emplace_back(cout * static_cast<std::size_t>(cin), 0.0f);
+    auto& w = extra_constants.back();
     for (std::size_t o = 0; o < cout; ++o) w[o * static_cast<std::size_t>(cin) + o + static_cast<std::size_t>(begin)] = 1.0f;
     const std::uint32_t x = input(op, 0);
     const std::uint32_t f = defineValue({cout, 1, 1, static_cast<std::size_t>(cin)}, w.data());
@@ -448,10 +448,10 @@ struct Network::Impl {
     }
 
     std::uint32_t nextExternal = 0;
-    for (int t : model.inputs) externalIds[t] = nextExternal++;
+    for (int t : model.inputs) external_ids[t] = nextExternal++;
     for (int t : externalOutputs) {
-      if (externalIds.count(t)) fail("a model input is also an output");
-      externalIds[t] = nextExternal++;
+      if (external_ids.count(t)) fail("a model input is also an output");
+      external_ids[t] = nextExternal++;
     }
     if (xnn_create_subgraph(nextExternal, 0, &subgraph) != xnn_status_success) fail("xnn_create_subgraph failed");
     for (int t : model.inputs) value(t);
@@ -472,20 +472,20 @@ struct Network::Impl {
 
     if (threads > 1) pool = pthreadpool_create(static_cast<std::size_t>(threads));
     if (xnn_create_runtime_v2(subgraph, pool, 0, &runtime) != xnn_status_success) fail("xnn_create_runtime_v2 failed");
-    for (auto& [t, id] : externalIds) {
+    for (auto& [t, id] : external_ids) {
       buffers[t].assign(model.tensor(t).elements(), 0.0f);
       externals.push_back({id, buffers[t].data()});
     }
     if (xnn_setup_runtime(runtime, externals.size(), externals.data()) != xnn_status_success)
       fail("xnn_setup_runtime failed");
-    for (const auto& c : concats) joined[static_cast<std::size_t>(c.modelOutput)].assign(
-        model.tensor(model.outputs[static_cast<std::size_t>(c.modelOutput)]).elements(), 0.0f);
+    for (const auto& c : concats) joined[static_cast<std::size_t>(c.model_output)].assign(
+        model.tensor(model.outputs[static_cast<std::size_t>(c.model_output)]).elements(), 0.0f);
   }
 
   void joinOnHost() {
     for (const auto& c : concats) {
-      auto& dst = joined[static_cast<std::size_t>(c.modelOutput)];
-      const auto& shape = model.tensor(model.outputs[static_cast<std::size_t>(c.modelOutput)]).shape;
+      auto& dst = joined[static_cast<std::size_t>(c.model_output)];
+      const auto& shape = model.tensor(model.outputs[static_cast<std::size_t>(c.model_output)]).shape;
       std::size_t outer = 1;
       for (int i = 0; i < c.axis; ++i) outer *= static_cast<std::size_t>(shape[static_cast<std::size_t>(i)]);
       std::size_t pos = 0;

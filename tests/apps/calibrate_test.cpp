@@ -274,7 +274,7 @@ cli::CameraOptions parseCamera(std::vector<std::string> args) {
   cli::addCameraOptions(app, o);
   std::reverse(args.begin(), args.end());  // CLI11 takes a vector in reverse order
   app.parse(args);
-  o.fovOption = nullptr;  // the app is gone (so fovGiven() is false): for --calibration and errors
+  o.fov_option = nullptr;  // the app is gone (so fovGiven() is false): for --calibration and errors
   return o;
 }
 

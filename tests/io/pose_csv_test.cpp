@@ -18,8 +18,8 @@ namespace {
 PoseTable sampleTable(std::mt19937_64& rng, LeadColumns lead, std::size_t n = 12) {
   PoseTable t;
   t.lead = lead;
-  t.hasLabel = true;
-  t.hasPart = true;
+  t.has_label = true;
+  t.has_part = true;
   t.metadata.set("kind", "captured");
   t.metadata.set("body part", "right hand");
   t.metadata.set("fps", "30");
@@ -292,7 +292,7 @@ TEST(PoseCsv, FilesAndPaperTables) {
   std::filesystem::path dir = std::filesystem::path(DQM_SHARED_DIR) / "data/paper_tables";
   if (!std::filesystem::exists(dir)) dir = std::filesystem::path(DQM_DATA_DIR) / "paper_tables";
   const PoseTable p = readPoseCsv(dir / "table_3_1_planar.csv");
-  EXPECT_TRUE(p.hasLabel);
+  EXPECT_TRUE(p.has_label);
   EXPECT_EQ(p.rows.front().label, "C1");
   EXPECT_EQ(*p.metadata.find("kind"), "key positions");
   // read into W pixels (issue 13 item 3): as export, render and the studio read the table
@@ -307,7 +307,7 @@ TEST(PoseCsv, StatusColumnRoundTripsWithGaps) {
   std::mt19937_64 rng(41);
   for (PoseColumns cols : {PoseColumns::kDualQuat, PoseColumns::kQuat, PoseColumns::kEuler, PoseColumns::kMatrix}) {
     PoseTable t = sampleTable(rng, LeadColumns::kCapture);
-    t.hasStatus = true;
+    t.has_status = true;
     for (std::size_t i = 0; i < t.rows.size(); ++i) {
       t.rows[i].status = "ok";
       if (i % 4 == 2) {
@@ -320,7 +320,7 @@ TEST(PoseCsv, StatusColumnRoundTripsWithGaps) {
     const std::string head = text.substr(from, text.find('\n', from) - from);
     EXPECT_EQ(head.substr(head.rfind(',') + 1), "status") << head;
     const PoseTable back = parsePoseCsv(text, "status.csv");
-    EXPECT_TRUE(back.hasStatus);
+    EXPECT_TRUE(back.has_status);
     ASSERT_EQ(back.rows.size(), t.rows.size());
     for (std::size_t i = 0; i < t.rows.size(); ++i) {
       EXPECT_EQ(back.rows[i].status, t.rows[i].status) << i;
@@ -332,7 +332,7 @@ TEST(PoseCsv, StatusColumnRoundTripsWithGaps) {
   }
   // Files without the column read as before: no status.
   PoseTable plain = sampleTable(rng, LeadColumns::kCapture);
-  EXPECT_FALSE(parsePoseCsv(formatPoseCsv(plain, PoseColumns::kDualQuat), "plain.csv").hasStatus);
+  EXPECT_FALSE(parsePoseCsv(formatPoseCsv(plain, PoseColumns::kDualQuat), "plain.csv").has_status);
 }
 
 // A points table written by formatPointsCsv reads back through tracksFromPointsCsv: one joint track

@@ -27,7 +27,7 @@ struct Case {
   Method method;
   int degree;
   Parametrization param;
-  std::size_t fitControls;
+  std::size_t fit_controls;
 };
 
 std::vector<Case> allCases() {
@@ -48,7 +48,7 @@ MotionSpec specOf(const Case& c) {
   s.method = c.method;
   s.degree = c.degree;
   s.param = c.param;
-  s.fit_controls = c.fitControls;
+  s.fit_controls = c.fit_controls;
   return s;
 }
 

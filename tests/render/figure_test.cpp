@@ -164,7 +164,7 @@ TEST(PlotFigure, ThirteenJointsAllInTheLegendPngAndSvg) {
   const Image img = renderPlot(p);
   EXPECT_EQ(img.width, 700);
   EXPECT_EQ(img.at(1, 1), colors::kWhite);
-  p.whiteBackground = false;
+  p.white_background = false;
   EXPECT_EQ(renderPlot(p).at(1, 1), colors::kBlack);
 }
 
@@ -200,7 +200,7 @@ TEST(SceneDrawing, PointsWhereTheCameraProjectsThemFarFirst) {
 
 TEST(Figure, FramedOnEverythingDrawnNothingTouchesTheBorder) {
   Scene s;
-  s.whiteBackground = true;
+  s.white_background = true;
   PoseLayer limb;
   limb.name = "right upper arm";
   limb.glyph = Glyph::kCylinder;
@@ -233,7 +233,7 @@ TEST(Figure, FramedOnEverythingDrawnNothingTouchesTheBorder) {
 
 TEST(Figure, LegendColorsAreTheLayersDrawnAndSvgMatchesPng) {
   Scene s;
-  s.whiteBackground = true;
+  s.white_background = true;
   PoseLayer m1, m2;
   m1.name = "bezier";
   m2.name = "bspline p=3";
@@ -253,10 +253,10 @@ TEST(Figure, LegendColorsAreTheLayersDrawnAndSvgMatchesPng) {
   fo.title = "two motions";
   EXPECT_GT(addGrid(s, View::kFront), 0);
   const FigureLayout layout = figureLayout(s, fo, 640, 400);
-  EXPECT_LT(layout.viewW, 640);  // the legend panel takes the right
-  EXPECT_GT(layout.viewY, 0);    // the title band
+  EXPECT_LT(layout.view_w, 640);  // the legend panel takes the right
+  EXPECT_GT(layout.view_y, 0);    // the title band
   OrbitCamera cam;
-  cam.frame(drawnBounds(s), View::kFront, double(layout.viewW) / layout.viewH);
+  cam.frame(drawnBounds(s), View::kFront, double(layout.view_w) / layout.view_h);
   const auto all = parsed(toSvg(figureDrawing(s, cam, layout, fo)));
   const auto t = texts(all);
   EXPECT_EQ(t.count("bezier"), 1u);
@@ -272,7 +272,7 @@ TEST(Figure, LegendColorsAreTheLayersDrawnAndSvgMatchesPng) {
     EXPECT_GE(n, 29 + 1) << hexColor(c);  // 29 trajectory segments and the legend swatch
   }
   DQM_REQUIRE_GL(r);
-  const Image img = figureImage(r->render(s, cam, layout.viewW, layout.viewH), s, cam, layout, fo);
+  const Image img = figureImage(r->render(s, cam, layout.view_w, layout.view_h), s, cam, layout, fo);
   EXPECT_EQ(img.width, 640);
   EXPECT_EQ(img.height, 400);
   EXPECT_EQ(img.at(0, 0), colors::kWhite);
@@ -282,7 +282,7 @@ TEST(Figure, LegendColorsAreTheLayersDrawnAndSvgMatchesPng) {
     for (int y = 0; y < img.height; ++y)
       for (int x = 0; x < img.width; ++x)
         if (dqm::render::testing::isShadeOf(img.at(x, y), c, 0.8, 30))
-          ++(x < layout.viewW ? view : legend);
+          ++(x < layout.view_w ? view : legend);
     EXPECT_GT(view, 100) << hexColor(c);
     EXPECT_GT(legend, 20) << hexColor(c);
   }

@@ -51,7 +51,7 @@ TEST(Offscreen, EmptySceneIsBackground) {
   DQM_REQUIRE_GL(r);
   for (bool white : {false, true}) {
     Scene s;
-    s.whiteBackground = white;
+    s.white_background = white;
     const Image img = r->render(s, cameraFor(cube(1), View::kFront), kW, kH);
     ASSERT_EQ(img.width, kW);
     ASSERT_EQ(img.height, kH);
@@ -65,8 +65,8 @@ TEST(Offscreen, EmptySceneIsBackground) {
 TEST(Offscreen, FrameAxesAreColoredWhereTheyProject) {
   DQM_REQUIRE_GL(r);
   Scene s;
-  s.glyphLength = 100;
-  s.objectSize = 1;
+  s.glyph_length = 100;
+  s.object_size = 1;
   PoseLayer layer;
   layer.poses = {RigidTransform::identity()};
   s.layers.push_back(layer);
@@ -126,8 +126,8 @@ TEST(Offscreen, OverlaidTrajectoriesInTheirColors) {
 TEST(Offscreen, SelectedPoseIsYellow) {
   DQM_REQUIRE_GL(r);
   Scene s;
-  s.glyphLength = 30;
-  s.objectSize = 1;
+  s.glyph_length = 30;
+  s.object_size = 1;
   PoseLayer layer;
   for (int i = 0; i < 5; ++i) {
     RigidTransform T;
@@ -151,12 +151,12 @@ TEST(Offscreen, SelectedPoseIsYellow) {
 TEST(Offscreen, LimbCylindersJointPointsAndObjects) {
   DQM_REQUIRE_GL(r);
   Scene s;
-  s.glyphLength = 40;
-  s.objectSize = 1;
+  s.glyph_length = 40;
+  s.object_size = 1;
   PoseLayer limb;
   limb.glyph = Glyph::kCylinder;
   limb.color = bodyPartColor("right upper arm");
-  limb.limbLength = 100;
+  limb.limb_length = 100;
   RigidTransform T;
   T.d = Vec3(-80, 50, 0);
   limb.poses = {T};  // hangs straight down (V_init = -y)
@@ -200,13 +200,13 @@ TEST(Offscreen, TenThousandPosesAreInstanced) {
   const OrbitCamera cam = cameraFor(s.bounds(), View::kIso);
   r->render(s, cam, kW, kH);
   EXPECT_EQ(r->lastStats().instances, 10000u);
-  EXPECT_EQ(r->lastStats().drawCalls, 2u);  // one instanced call for the frames, one for lines
-  EXPECT_EQ(r->lastStats().lineVertices, 2u * 9999u);
-  EXPECT_TRUE(r->lastStats().lineFrames);  // dense: frames as line segments
+  EXPECT_EQ(r->lastStats().draw_calls, 2u);  // one instanced call for the frames, one for lines
+  EXPECT_EQ(r->lastStats().line_vertices, 2u * 9999u);
+  EXPECT_TRUE(r->lastStats().line_frames);  // dense: frames as line segments
   s.density = 0.1;
   const Image img = r->render(s, cam, kW, kH);
   EXPECT_EQ(r->lastStats().instances, 1000u);
-  EXPECT_FALSE(r->lastStats().lineFrames);
+  EXPECT_FALSE(r->lastStats().line_frames);
   EXPECT_GT(countShade(img, colors::kAxisY), 100);
 }
 
@@ -220,7 +220,7 @@ TEST(Offscreen, PaperTable31PlanarHand) {
   layer.trajectory = true;
   layer.color = colors::kContinuous;
   s.layers.push_back(layer);
-  s.whiteBackground = true;
+  s.white_background = true;
   const OrbitCamera cam = cameraFor(s.bounds(), View::kFront);
   const Image img = r->render(s, cam, kW, kH);
   EXPECT_EQ(img.at(0, 0), colors::kWhite);
@@ -257,7 +257,7 @@ TEST(Offscreen, PngAndMp4Files) {
     for (int i = 0; i < 12; ++i) video.write(img);
     EXPECT_THROW(video.write(Image(10, 10)), RenderError);
     EXPECT_EQ(video.frames(), 12);
-    EXPECT_EQ(video.close().sampleEntry, "avc1");  // H.264; without close() nothing is left
+    EXPECT_EQ(video.close().sample_entry, "avc1");  // H.264; without close() nothing is left
   }
   cv::VideoCapture cap((dir / "a.mp4").string());
   ASSERT_TRUE(cap.isOpened());

@@ -41,13 +41,13 @@ TEST(Scene, BoundsAndGlyphLength) {
   const Box3 box = s.bounds();
   EXPECT_EQ(box.min(), Vec3(-100, 0, 0));
   EXPECT_EQ(box.max(), Vec3(100, 50, 0));
-  s.objectSize = 1;
+  s.object_size = 1;
   EXPECT_NEAR(s.effectiveGlyphLength(), 0.1 * std::hypot(200.0, 50.0), 1e-9);
-  s.objectSize = 0.5;
-  s.glyphLength = 20;
+  s.object_size = 0.5;
+  s.glyph_length = 20;
   EXPECT_NEAR(s.effectiveGlyphLength(), 10, 1e-12);
   EXPECT_EQ(s.background(), colors::kBlack);
-  s.whiteBackground = true;
+  s.white_background = true;
   EXPECT_EQ(s.background(), colors::kWhite);
 }
 

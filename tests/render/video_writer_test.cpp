@@ -91,7 +91,7 @@ TEST(VideoWriter, WritesH264ThatOpenCvReadsBackFrameForFrame) {
   EXPECT_FALSE(fs::exists(out)) << "nothing under the final name before finish()";
   const VideoResult r = w.finish();
   EXPECT_EQ(r.codec, VideoCodec::kH264);
-  EXPECT_EQ(r.sampleEntry, "avc1");
+  EXPECT_EQ(r.sample_entry, "avc1");
   EXPECT_EQ(r.frames, 25);
   EXPECT_EQ(r.width, 320);
   EXPECT_EQ(r.height, 240);
@@ -145,15 +145,15 @@ TEST(VideoWriter, OddSizesArePaddedNeverCropped) {
   std::vector<std::string> seen;
   VideoWriterOptions o;
   o.fps = 5;
-  o.onNote = [&](const std::string& s) { seen.push_back(s); };
+  o.on_note = [&](const std::string& s) { seen.push_back(s); };
   VideoWriter w(d.path / "odd.mp4", o);
   cv::Mat white(241, 321, CV_8UC3, cv::Scalar(255, 255, 255));
   for (int i = 0; i < 6; ++i) w.write(white);
   const VideoResult r = w.finish();
   EXPECT_EQ(r.width, 322);
   EXPECT_EQ(r.height, 242);
-  EXPECT_EQ(r.frameWidth, 321);
-  EXPECT_EQ(r.frameHeight, 241);
+  EXPECT_EQ(r.frame_width, 321);
+  EXPECT_EQ(r.frame_height, 241);
   ASSERT_EQ(seen.size(), 1u);
   EXPECT_NE(seen[0].find("padded to 322x242"), std::string::npos) << seen[0];
   EXPECT_EQ(r.notes, seen);
@@ -177,13 +177,13 @@ TEST(VideoWriter, FallsBackToMpeg4Part2WhenH264IsMissingAndSaysSo) {
   std::vector<std::string> seen;
   VideoWriterOptions o;
   o.fps = 10;
-  o.onNote = [&](const std::string& s) { seen.push_back(s); };
+  o.on_note = [&](const std::string& s) { seen.push_back(s); };
   VideoWriter w(d.path / "f.mp4", o);
   for (int i = 0; i < 12; ++i) w.write(synthetic(321, 240, i));  // odd: mp4v needs no padding
   EXPECT_EQ(w.codec(), VideoCodec::kMpeg4Part2);
   const VideoResult r = w.finish();
   EXPECT_EQ(r.codec, VideoCodec::kMpeg4Part2);
-  EXPECT_EQ(r.sampleEntry, "mp4v");
+  EXPECT_EQ(r.sample_entry, "mp4v");
   EXPECT_EQ(r.width, 321);
   ASSERT_EQ(seen.size(), 1u);
   EXPECT_NE(seen[0].find("MPEG-4 Part 2 (mp4v) instead"), std::string::npos) << seen[0];
@@ -198,7 +198,7 @@ TEST(VideoWriter, WithoutFallbackAMissingH264IsAnErrorAndWritesNothing) {
   const ScopedEnv env("DQM_VIDEO_H264", "off");
   TempDir d("nofallback");
   VideoWriterOptions o;
-  o.allowFallback = false;
+  o.allow_fallback = false;
   {
     VideoWriter w(d.path / "n.mp4", o);
     try {
@@ -225,7 +225,7 @@ TEST(VideoWriter, TheEnvironmentVariableIsChecked) {
     TempDir d("require");  // this machine has H.264: require writes it
     VideoWriter w(d.path / "r.mp4");
     w.write(synthetic(64, 48, 0));
-    EXPECT_EQ(w.finish().sampleEntry, "avc1");
+    EXPECT_EQ(w.finish().sample_entry, "avc1");
   }
   const ScopedEnv env("DQM_VIDEO_H264", nullptr);
   EXPECT_EQ(h264PolicyFromEnvironment(), H264Policy::kAuto);
@@ -386,7 +386,7 @@ TEST(VideoInChromium, TheMpeg4Part2FallbackIsWhatBrowsersRefuse) {
   TempDir d("chromium_mp4v");
   VideoWriter w(d.path / "old.mp4");
   for (int i = 0; i < 10; ++i) w.write(synthetic(320, 240, i));
-  ASSERT_EQ(w.finish().sampleEntry, "mp4v");
+  ASSERT_EQ(w.finish().sample_entry, "mp4v");
   auto kv = playInChromium(d.path / "old.mp4");
   SCOPED_TRACE(kv["output"]);
   ASSERT_EQ(kv["exit"], "0");

@@ -53,7 +53,7 @@ struct CameraIntrinsics {
 /// (w/2) / tan(fov/2), cx = w/2, cy = h/2, no distortion; source "fov D deg". Throws
 /// std::invalid_argument for a size <= 0 or a fov outside (0, 180).
 CameraIntrinsics intrinsicsFromFov(int width, int height,
-                                   double horizontalFovDeg = kDefaultHorizontalFovDeg);
+                                   double horizontal_fov_deg = kDefaultHorizontalFovDeg);
 
 /// The horizontal field of view of `k` in degrees: 2 atan((w/2) / fx) (pinhole, distortion
 /// ignored).

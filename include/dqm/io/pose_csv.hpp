@@ -81,9 +81,9 @@ struct PoseTable {
   PoseMetadata metadata;
   PoseColumns columns = PoseColumns::kDualQuat;  ///< read: the set found; write: see writePoseCsv
   LeadColumns lead = LeadColumns::kNone;
-  bool hasLabel = false;  ///< a `label` column
-  bool hasPart = false;   ///< a `part` column
-  bool hasStatus = false; ///< a `status` column (the last)
+  bool has_label = false;  ///< a `label` column
+  bool has_part = false;   ///< a `part` column
+  bool has_status = false; ///< a `status` column (the last)
   std::vector<PoseRow> rows;
   /// Every row's pose; throws std::invalid_argument naming the first row without one.
   std::vector<DualQuaternion> poses() const;

@@ -27,7 +27,7 @@ struct DrawItem {
   double width = 1;     ///< stroke width (px); Circle: radius
   bool filled = false;  ///< Rect / Circle / Polygon filled (else outlined)
   bool dashed = false;  ///< Polyline: 10 px drawn, 6 px skipped
-  bool roundCaps = false;
+  bool round_caps = false;
   // Text
   std::string text;
   double size = 12;  ///< text height (px, of a capital letter)
@@ -39,7 +39,7 @@ struct DrawItem {
 struct Drawing {
   int width = 0, height = 0;
   Rgb background = colors::kWhite;
-  bool fillBackground = true;  ///< false: transparent (an overlay over a raster picture)
+  bool fill_background = true;  ///< false: transparent (an overlay over a raster picture)
   std::vector<DrawItem> items;
 
   void line(Point2d a, Point2d b, Rgb c, double w = 1, bool dashed = false);

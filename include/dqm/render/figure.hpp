@@ -17,14 +17,14 @@ namespace dqm::render {
 struct FigureOptions {
   std::string title;
   std::string unit = "px";  ///< of W's lengths: the scale bar's and the grid's
-  bool grid = true, scaleBar = true, axes = true, legend = true;
+  bool grid = true, scale_bar = true, axes = true, legend = true;
 };
 
 /// Where the 3D view sits in a figure of width x height: a title band on top (when there is a
 /// title) and a legend panel at the right (when there are layers to list).
 struct FigureLayout {
   int width = 0, height = 0;
-  int viewX = 0, viewY = 0, viewW = 0, viewH = 0;
+  int view_x = 0, view_y = 0, view_w = 0, view_h = 0;
 };
 FigureLayout figureLayout(const Scene& scene, const FigureOptions& o, int width, int height);
 
@@ -58,7 +58,7 @@ Drawing figureOverlay(const Scene& scene, const OrbitCamera& camera, const Figur
 Drawing figureDrawing(const Scene& scene, const OrbitCamera& camera, const FigureLayout& layout,
                       const FigureOptions& o);
 
-/// The figure as one picture: `view` (the GL picture, layout.viewW x viewH) placed in the view
+/// The figure as one picture: `view` (the GL picture, layout.view_w x layout.view_h) placed in the view
 /// rectangle on the background, then the overlay.
 Image figureImage(const Image& view, const Scene& scene, const OrbitCamera& camera,
                   const FigureLayout& layout, const FigureOptions& o);

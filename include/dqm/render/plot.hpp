@@ -23,7 +23,7 @@ struct Plot {
   std::string title, xlabel = "t (s)", ylabel;
   std::vector<Series> series;
   int width = 900, height = 540;
-  bool whiteBackground = true;
+  bool white_background = true;
   /// A legend panel right of the data area listing every series (columns as the height needs);
   /// false: none (a figure of stacked panels shares one legend, see legendPanel()).
   bool legend = true;

@@ -20,9 +20,9 @@ inline constexpr std::size_t kLineFrames = 2000;
 
 struct RenderStats {
   std::size_t instances = 0;   ///< glyph instances drawn
-  bool lineFrames = false;     ///< frames drawn as lines (more than kLineFrames of them)
-  std::size_t drawCalls = 0;
-  std::size_t lineVertices = 0;
+  bool line_frames = false;     ///< frames drawn as lines (more than kLineFrames of them)
+  std::size_t draw_calls = 0;
+  std::size_t line_vertices = 0;
 };
 
 class Renderer {

@@ -21,7 +21,7 @@ enum class Glyph {
   kFrame,     ///< coordinate frame (x blue, y green, z purple); hand poses
   kObject,    ///< the hand object mesh, tinted with the layer color
   kFrameAndObject,
-  kCylinder,  ///< a limb: cylinder from d along R*(0,-1,0), length limbLength
+  kCylinder,  ///< a limb: cylinder from d along R*(0,-1,0), length limb_length
   kPoint,     ///< a joint: sphere at d
 };
 
@@ -32,13 +32,13 @@ struct PoseLayer {
   Glyph glyph = Glyph::kFrame;
   bool trajectory = false;  ///< polyline through the translations
   bool glyphs = true;       ///< draw the glyphs (false: trajectory only)
-  double limbLength = 0;    ///< cylinder length in W units; 0 = 4 glyph lengths
-  double glyphScale = 1;    ///< multiplies the scene's glyph length for this layer
+  double limb_length = 0;    ///< cylinder length in W units; 0 = 4 glyph lengths
+  double glyph_scale = 1;    ///< multiplies the scene's glyph length for this layer
   /// Frames in the axis colors (x blue, y green, z purple), or all in the layer color (to tell
   /// overlaid motions apart).
-  bool tintFrames = false;
+  bool tint_frames = false;
   /// Draw every pose's glyph regardless of the scene's density (key positions: they are few).
-  bool fullDensity = false;
+  bool full_density = false;
 };
 
 struct LineLayer {
@@ -50,12 +50,12 @@ struct LineLayer {
 struct Scene {
   std::vector<PoseLayer> layers;
   std::vector<LineLayer> lines;  ///< extra polylines (skeleton, axes)
-  bool whiteBackground = false;
+  bool white_background = false;
   double density = 1.0;     ///< fraction (0, 1] of each layer's poses drawn as glyphs (math §5.4)
-  double objectSize = 0.7;  ///< (0, 1], scales frames, objects, cylinders, points (math §5.4)
-  /// W length of a glyph at objectSize 1; 0 = automatic (10 % of the scene's bounding diagonal,
+  double object_size = 0.7;  ///< (0, 1], scales frames, objects, cylinders, points (math §5.4)
+  /// W length of a glyph at object_size 1; 0 = automatic (10 % of the scene's bounding diagonal,
   /// so pictures of pixel-unit and normalised-unit data look alike).
-  double glyphLength = 0;
+  double glyph_length = 0;
   /// The selected pose, drawn yellow (docs/seed_app.md) with its layer's glyph.
   struct Selection {
     std::size_t layer = 0, pose = 0;
@@ -64,9 +64,9 @@ struct Scene {
 
   /// Bounding box of every translation and line point (empty box when there is none).
   Box3 bounds() const;
-  /// The glyph length actually used (glyphLength or the automatic one), times objectSize.
+  /// The glyph length actually used (glyph_length or the automatic one), times object_size.
   double effectiveGlyphLength() const;
-  Rgb background() const { return whiteBackground ? colors::kWhite : colors::kBlack; }
+  Rgb background() const { return white_background ? colors::kWhite : colors::kBlack; }
 };
 
 /// Indices of the poses drawn at a density in (0, 1]: m = max(1, round(n * density)) poses spread

@@ -63,20 +63,20 @@ struct VideoWriterOptions {
   enum class Mismatch { kRefuse, kFit } mismatch = Mismatch::kRefuse;
   /// H.264 missing: write MPEG-4 Part 2 with a note (true) or throw RenderError (false).
   /// DQM_VIDEO_H264=require turns it off too.
-  bool allowFallback = true;
+  bool allow_fallback = true;
   /// Called with each note as it arises (the codec fallback, padding, the first fitted frame);
   /// the notes are also kept in VideoResult::notes.
-  std::function<void(const std::string&)> onNote;
+  std::function<void(const std::string&)> on_note;
 };
 
 /// What finish() wrote.
 struct VideoResult {
   std::filesystem::path path;
   VideoCodec codec = VideoCodec::kH264;
-  std::string sampleEntry;  ///< read back from the file's boxes
+  std::string sample_entry;  ///< read back from the file's boxes
   int frames = 0;
   int width = 0, height = 0;            ///< stored size (padded to even for H.264)
-  int frameWidth = 0, frameHeight = 0;  ///< the first frame's size
+  int frame_width = 0, frame_height = 0;  ///< the first frame's size
   int fitted = 0;                       ///< frames scaled to fit (Mismatch::kFit)
   double fps = 0;
   std::vector<std::string> notes;

@@ -244,9 +244,9 @@ TEST(Controller, ResetViewFramesTheLimbsCylindersNotOnlyTheirJoint) {
   std::size_t ends = 0;
   for (const auto& layer : s.layers) {
     if (layer.glyph != render::Glyph::kCylinder) continue;
-    ASSERT_GT(layer.limbLength, 0.1);  // metres: an upper arm
+    ASSERT_GT(layer.limb_length, 0.1);  // metres: an upper arm
     for (const auto& p : layer.poses) {
-      const auto px = c.camera.project(p.d + p.R * Vec3(0, -layer.limbLength, 0), 640, 480);
+      const auto px = c.camera.project(p.d + p.R * Vec3(0, -layer.limb_length, 0), 640, 480);
       ASSERT_TRUE(px.has_value());
       EXPECT_GE(px->x(), 0);
       EXPECT_LE(px->x(), 640);

@@ -256,7 +256,7 @@ TEST(Controller, ADegreeTheKeysCannotCarryIsRefusedAndSamplesAreAControl) {
   EXPECT_EQ(c.motions()[0].u().size(), 33u);
   EXPECT_THROW(c.runAction("samples 1"), std::invalid_argument);
   EXPECT_THROW(c.runAction("samples many"), std::invalid_argument);
-  EXPECT_EQ(c.samplesPerMotion, 33);
+  EXPECT_EQ(c.samples_per_motion, 33);
 }
 
 TEST(Controller, MotionExportsCarryUAndTimeInSeconds) {
@@ -365,7 +365,7 @@ TEST(Controller, JointAndLimbCaptureWithTheSelectionFigure) {
   const auto ls = limbs.motionScene();
   ASSERT_FALSE(ls.layers.empty());
   EXPECT_EQ(ls.layers[0].glyph, render::Glyph::kCylinder);
-  EXPECT_NEAR(ls.layers[0].limbLength, 180, 1e-6);  // mid-shoulder (0,100) to mid-hip (0,-80)
+  EXPECT_NEAR(ls.layers[0].limb_length, 180, 1e-6);  // mid-shoulder (0,100) to mid-hip (0,-80)
 }
 
 TEST(Controller, SessionRoundTrip) {
@@ -427,7 +427,7 @@ TEST(Controller, GestureStartsAndStopsTheRecording) {
   c.runAction("capture continuous spatial");
   c.runAction("record gesture");
   EXPECT_TRUE(c.waitingForGesture());
-  EXPECT_TRUE(c.videoOverlay().showCircle);
+  EXPECT_TRUE(c.videoOverlay().show_circle);
   c.advance(20);
   EXPECT_EQ(c.videoOverlay().phase, "countdown");
   c.advance(seq.frames.size());
@@ -792,7 +792,7 @@ TEST(Controller, StatusLineNamesALiveSource) {
   Controller c;
   c.setLiveSource("vtest.avi", 10);
   EXPECT_NE(c.statusLine().find("source: vtest.avi"), std::string::npos) << c.statusLine();
-  c.liveStatus = "video vtest.avi 12/795, camera 10.0 fps, tracker 41.0 fps";
+  c.live_status = "video vtest.avi 12/795, camera 10.0 fps, tracker 41.0 fps";
   EXPECT_NE(c.statusLine().find("source: video vtest.avi 12/795, camera 10.0 fps"), std::string::npos);
   EXPECT_DOUBLE_EQ(c.sourceFps(), 10);
   capture::LandmarkFrame f = testdata::makeSequence().frames[0];
@@ -1199,8 +1199,8 @@ TEST(VideoOverlay, SkeletonSegmentsBetweenSeenLandmarks) {
   for (const auto& s : all) shoulders = shoulders || (s[0] == o.pose[11] && s[1] == o.pose[12]);
   EXPECT_TRUE(shoulders);
   // Landmarks not seen (visibility < 0.5: the legs out of the picture) drop their segments.
-  o.poseVisibility.assign(33, 1.0);
-  for (int i = 25; i < 33; ++i) o.poseVisibility[static_cast<std::size_t>(i)] = 0.1;
+  o.pose_visibility.assign(33, 1.0);
+  for (int i = 25; i < 33; ++i) o.pose_visibility[static_cast<std::size_t>(i)] = 0.1;
   const auto seen = videoPoseSegments(o);
   EXPECT_EQ(seen.size(), 35u - 10u);  // 25..32 touch 10 connections (23-25, 24-26 and the 8 below)
   for (const auto& s : seen)
@@ -1211,28 +1211,28 @@ TEST(VideoOverlay, SkeletonSegmentsBetweenSeenLandmarks) {
 
 TEST(VideoOverlay, CountdownDigitLargeAndCentredInTheCircle) {
   VideoOverlay o;
-  o.showCircle = true;
+  o.show_circle = true;
   o.cx = 500;
   o.cy = 120;
   o.r = 60;
   o.phase = "waiting";
   EXPECT_FALSE(countdownDigit(o));
   o.phase = "countdown";
-  o.secondsLeft = 4.2;
+  o.seconds_left = 4.2;
   const auto d = countdownDigit(o);
   ASSERT_TRUE(d);
   EXPECT_EQ(d->text, "5");  // whole seconds left, rounded up
   EXPECT_EQ(d->cx, 500);    // the circle's centre, not the picture's
   EXPECT_EQ(d->cy, 120);
   EXPECT_NEAR(d->height, 1.4 * 60, 1e-12);  // large: the digit's glyph about one radius tall
-  o.secondsLeft = 0.01;
+  o.seconds_left = 0.01;
   EXPECT_EQ(countdownDigit(o)->text, "1");
-  o.secondsLeft = std::nan("");
+  o.seconds_left = std::nan("");
   EXPECT_EQ(countdownDigit(o)->text, "1");
   o.r = 0;
   EXPECT_FALSE(countdownDigit(o));
   o.r = 60;
-  o.showCircle = false;
+  o.show_circle = false;
   EXPECT_FALSE(countdownDigit(o));
 }
 
@@ -1242,6 +1242,6 @@ TEST(VideoOverlay, ControllerCarriesTheLandmarksVisibility) {
   c.runAction("frames 3");  // the overlay shows the frame played
   const VideoOverlay o = c.videoOverlay();
   ASSERT_EQ(o.pose.size(), 33u);
-  EXPECT_EQ(o.poseVisibility.size(), o.pose.size());
+  EXPECT_EQ(o.pose_visibility.size(), o.pose.size());
   EXPECT_FALSE(videoPoseSegments(o).empty());
 }

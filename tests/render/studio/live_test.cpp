@@ -102,7 +102,7 @@ TEST(LiveSource, PlaysAVideoFileInTimeOrder) {
   ASSERT_TRUE(st.count);
   EXPECT_EQ(*st.count, 795);
   EXPECT_DOUBLE_EQ(st.fps, 10);
-  EXPECT_EQ(st.trackerProblem, "tracking off");
+  EXPECT_EQ(st.tracker_problem, "tracking off");
   EXPECT_NE(st.line().find("video vtest.avi"), std::string::npos) << st.line();
   s.close();
   EXPECT_EQ(s.status().state, LiveState::kClosed);

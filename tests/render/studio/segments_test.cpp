@@ -126,15 +126,15 @@ TEST(ControllerSegments, ListsTheSegmentsAndHoldsTheLongestRecordedAlone) {
   const auto& s2 = c.segments()[1];
   EXPECT_EQ(s1.number, 1u);
   EXPECT_EQ(s1.frames, kSwitchW);
-  EXPECT_EQ(s1.firstFrame, 0);
-  EXPECT_EQ(s1.lastFrame, 199);
+  EXPECT_EQ(s1.first_frame, 0);
+  EXPECT_EQ(s1.last_frame, 199);
   EXPECT_EQ(s1.t0, frames[0].t);
   EXPECT_EQ(s1.t1, frames[199].t);
   EXPECT_EQ(s1.duration(), frames[199].t - frames[0].t);
   EXPECT_EQ(s2.number, 2u);
   EXPECT_EQ(s2.frames, frames.size() - kSwitchW);
-  EXPECT_EQ(s2.firstFrame, 200);
-  EXPECT_EQ(s2.lastFrame, static_cast<std::int64_t>(frames.size()) - 1);
+  EXPECT_EQ(s2.first_frame, 200);
+  EXPECT_EQ(s2.last_frame, static_cast<std::int64_t>(frames.size()) - 1);
   EXPECT_EQ(s2.t0, frames[200].t);
   EXPECT_EQ(s2.t1, frames.back().t);
   // The longest (the CLI's default) is what the capture holds, and exactly what recording its
