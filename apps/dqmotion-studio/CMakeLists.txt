@@ -5,7 +5,7 @@ if(NOT (TARGET dqm_render AND TARGET dqm_capture AND TARGET dqm_motion AND TARGE
   return()
 endif()
 add_library(dqm_studio_core STATIC controller.cpp controller_script.cpp script_actions.cpp motion_cache.cpp playback.cpp
-  recording_journal.cpp recording_session.cpp views.cpp cameras.cpp mechanism.cpp mechanism_actions.cpp video_overlay.cpp
+  recording_journal.cpp recording_session.cpp depth_meter.cpp views.cpp cameras.cpp mechanism.cpp mechanism_actions.cpp video_overlay.cpp
   segments.cpp export_body.cpp)
 target_include_directories(dqm_studio_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(dqm_studio_core PUBLIC dqm_render dqm_capture dqm_motion dqm_io dqm_geometry dqm_synthesis)

@@ -377,92 +377,10 @@ std::vector<BodyPart> Controller::readoutParts() const {
   return {BodyPart::of(capture::Hand::kRight)};  // hand capture is of the right hand
 }
 
-void Controller::resetDepth() {
-  depth_framer_.reset();
-  depth_.clear();
-  depth_history_.clear();
-  depth_parts_.clear();
-}
+void Controller::resetDepth() { depth_.reset(); }
 
 void Controller::updateDepth(const capture::LandmarkFrame& f) {
-  const std::vector<BodyPart> parts = readoutParts();
-  if (parts != depth_parts_) {
-    depth_parts_ = parts;
-    depth_history_.assign(parts.size(), {});
-  }
-  depth_.assign(parts.size(), {});
-  for (std::size_t i = 0; i < parts.size(); ++i) depth_[i].part = parts[i];
-  if (parts.empty() || f.width <= 0 || f.height <= 0) return;
-  std::string problem;
-  std::optional<capture::CameraFrameResult> placed;
-  if (!f.pose_world && !f.left_hand_world && !f.right_hand_world) {
-    problem = f.pose || f.left_hand || f.right_hand ? "no world landmarks in this frame" : "nobody tracked";
-  } else {
-    try {
-      if (!depth_framer_) depth_framer_.emplace(intrinsicsFor(f.width, f.height));
-      placed = depth_framer_->place(f);
-    } catch (const std::exception& e) {
-      depth_framer_.reset();
-      problem = e.what();
-    }
-  }
-  capture::PoseOptions po;
-  po.min_length = 1e-4;  // metres in C, as the recorder
-  for (std::size_t i = 0; i < parts.size(); ++i) {
-    DepthReadout& d = depth_[i];
-    auto& h = depth_history_[i];
-    if (!h.empty() && f.t < h.back().first) h.clear();  // rewound or looped: a new second
-    if (placed) {
-      const FrameStatus st = parts[i].kind == PartKind::kHand ? placed->hand(parts[i].hand()) : placed->body;
-      if (st != FrameStatus::kOk) {
-        d.problem = std::string(capture::toString(st));
-      } else {
-        const capture::PoseResult pr = capture::partPose(placed->frame, parts[i], capture::Space::kSpatial, po);
-        if (pr.ok()) {
-          const double z = -rigidFromDualQuat(*pr.pose).d.z();
-          if (std::isfinite(z)) {
-            d.depth = z;
-            h.emplace_back(f.t, z);
-          }
-        } else {
-          d.problem = std::string(capture::toString(pr.status));
-        }
-      }
-    } else {
-      d.problem = problem;
-    }
-    while (!h.empty() && h.front().first < f.t - 1.0) h.pop_front();
-    d.samples = h.size();
-    if (h.size() >= 3) {
-      double mean = 0;
-      for (const auto& s : h) mean += s.second;
-      mean /= static_cast<double>(h.size());
-      double ss = 0;
-      for (const auto& s : h) ss += (s.second - mean) * (s.second - mean);
-      d.noise = std::sqrt(ss / static_cast<double>(h.size() - 1));
-    }
-  }
-}
-
-std::string Controller::depthLine() const {
-  std::ostringstream s;
-  for (std::size_t i = 0; i < depth_.size(); ++i) {
-    const auto& d = depth_[i];
-    s << (i ? "; " : "") << "depth " << capture::name(d.part);
-    if (d.depth) {
-      s.setf(std::ios::fixed);
-      s.precision(3);
-      s << " " << *d.depth << " m";
-    } else {
-      s << ": " << (d.problem.empty() ? "not seen" : d.problem);
-    }
-    if (d.noise) {
-      s.setf(std::ios::fixed);
-      s.precision(4);
-      s << " (noise " << *d.noise << " m over 1 s)";
-    }
-  }
-  return s.str();
+  depth_.update(f, readoutParts(), [this](int w, int h) { return intrinsicsFor(w, h); });
 }
 
 // ---- the journal ----------------------------------------------------------------------------
@@ -1099,7 +1017,7 @@ std::string Controller::statusLine() const {
     else if (plan.frame == capture::PoseFrame::kCamera) s << " | next: frame C (m), " << plan.camera->source;
     else s << " | next: frame W (px)";
   }
-  if (!depth_.empty()) s << " | " << depthLine();
+  if (!depth_.readout().empty()) s << " | " << depth_.line();
   if (!message_.empty()) s << " | " << message_;
   return s.str();
 }

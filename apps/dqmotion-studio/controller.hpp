@@ -28,6 +28,7 @@
 #include "dqm/render/camera.hpp"
 #include "dqm/render/image.hpp"
 #include "dqm/render/scene.hpp"
+#include "depth_meter.hpp"
 #include "mechanism.hpp"
 #include "motion_cache.hpp"
 #include "playback.hpp"
@@ -63,16 +64,6 @@ struct FramePlan {
   std::string problem;  ///< why the chosen frame cannot be used ("" = it can): recording refuses
 };
 
-/// The live depth readout of one captured part (issue 12 item 8): its distance in front of the
-/// camera (-z in C, metres; hand: the hand frame's origin P9; joint: the joint; limb: its parent
-/// end) in the current frame, and the standard deviation of that depth over the last second.
-struct DepthReadout {
-  capture::BodyPart part;
-  std::optional<double> depth;  ///< m; nullopt when the part is not placed in C in this frame
-  std::optional<double> noise;  ///< m, sample std over the last second (>= 3 depths)
-  std::size_t samples = 0;      ///< depths in the last second
-  std::string problem;          ///< why there is no depth now ("" = there is)
-};
 
 class Controller {
  public:
@@ -167,9 +158,9 @@ class Controller {
   // ---- the live depth readout and the quality report (issue 12 items 6, 7, 8) ----------------
   /// One per captured part (hand capture: the right hand; joints / limbs: the selected ones),
   /// updated with every frame the source delivers; empty before the first frame.
-  const std::vector<DepthReadout>& depthReadout() const { return depth_; }
-  /// "depth right hand 0.612 m, noise 0.0031 m over 1 s" per part, "; " between parts.
-  std::string depthLine() const;
+  const std::vector<DepthReadout>& depthReadout() const { return depth_.readout(); }
+  /// "depth right hand 0.612 m (noise 0.0031 m over 1 s)" per part, "; " between parts.
+  std::string depthLine() const { return depth_.line(); }
   /// The quality report of the last recording (capture::describe(assessCapture)), warnings last.
   const std::vector<std::string>& qualityReport() const { return quality_; }
   /// Where the tracker switched people during the last recording (capture::findIdentitySplits).
@@ -440,11 +431,7 @@ class Controller {
   /// The capture from the segment `choice` picks, and its quality report.
   void showSegment(const capture::SegmentChoice& choice);
   bool runSegmentAction(const std::vector<std::string>& words);
-  // The depth readout: its own framer (seeded frame to frame) and the last second per part.
-  std::optional<capture::CameraFramer> depth_framer_;
-  std::vector<DepthReadout> depth_;
-  std::vector<std::deque<std::pair<double, double>>> depth_history_;
-  std::vector<capture::BodyPart> depth_parts_;
+  DepthMeter depth_;  ///< the live depth readout of the parts a recording would capture
   bool depth_skip_ = false;  ///< advance() skips the readout for frames long before its last
   /// The body exports (export_body.cpp): the frames of the capture's recording, whole (world
   /// landmarks too) and every segment's (empty when the capture is not a recording).

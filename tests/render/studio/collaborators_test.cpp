@@ -4,7 +4,9 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <cmath>
 #include <map>
+#include <utility>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -12,6 +14,9 @@
 #include "common/paper_tables.hpp"
 #include "common/scratch_dir.hpp"
 #include "controller.hpp"
+#include "depth_meter.hpp"
+#include "dqm/capture/camera_model.hpp"
+#include "dqm/io/landmarks_jsonl.hpp"
 #include "dqm/io/convert.hpp"
 #include "dqm/io/error.hpp"
 #include "dqm/io/journal.hpp"
@@ -380,4 +385,54 @@ TEST(RecordingSession, TheCameraRoundTripsThroughTheJournalMeta) {
   EXPECT_THROW((void)RecordingSession::readCamera(get, "j.dqj"), io::ParseError);
   extra["camera_fx"] = "many";
   EXPECT_THROW((void)RecordingSession::readCamera(get, "j.dqj"), std::invalid_argument);
+}
+
+// The depth meter on the built-in recording (world landmarks, frame C): each frame's depth of the
+// right hand is -z of its pose placed in C, the noise is the sample standard deviation of the
+// depths of the last second (computed here again from the depths it gave), a frame earlier than
+// the last starts a new second, and the controller shows what the meter says.
+TEST(DepthMeter, DepthsAndTheLastSecondsNoiseOfTheBuiltInRecording) {
+  const auto frames = io::readLandmarksJsonl(std::string(DQM_DATA_DIR) + "/landmarks/arm_raise.jsonl");
+  ASSERT_GT(frames.size(), 40u);
+  const std::vector<capture::BodyPart> parts = {capture::BodyPart::of(capture::Hand::kRight)};
+  auto fov60 = [](int w, int h) { return capture::intrinsicsFromFov(w, h, 60); };
+  DepthMeter meter;
+  std::vector<std::pair<double, double>> seen;  // (t, depth)
+  for (const auto& f : frames) {
+    meter.update(f, parts, fov60);
+    ASSERT_EQ(meter.readout().size(), 1u);
+    const DepthReadout& d = meter.readout()[0];
+    EXPECT_EQ(d.part, parts[0]);
+    ASSERT_TRUE(d.depth.has_value()) << d.problem;
+    EXPECT_GT(*d.depth, 0.5);  // in front of the camera, metres
+    EXPECT_LT(*d.depth, 5.0);
+    seen.emplace_back(f.t, *d.depth);
+    std::vector<double> last;
+    for (const auto& [t, z] : seen)
+      if (t >= f.t - 1.0) last.push_back(z);
+    EXPECT_EQ(d.samples, last.size());
+    if (last.size() >= 3) {
+      double mean = 0, ss = 0;
+      for (double z : last) mean += z / static_cast<double>(last.size());
+      for (double z : last) ss += (z - mean) * (z - mean);
+      ASSERT_TRUE(d.noise.has_value());
+      EXPECT_NEAR(*d.noise, std::sqrt(ss / static_cast<double>(last.size() - 1)), 1e-12);
+    }
+  }
+  EXPECT_NE(meter.line().find("depth right hand "), std::string::npos) << meter.line();
+  meter.update(frames.front(), parts, fov60);  // rewound: a new second
+  EXPECT_EQ(meter.readout()[0].samples, 1u);
+  EXPECT_FALSE(meter.readout()[0].noise.has_value());
+  meter.reset();
+  EXPECT_TRUE(meter.readout().empty());
+
+  Controller c;
+  c.setLandmarks(frames, "arm_raise");
+  c.setCaptureType(CaptureType::kContinuous);
+  c.advance(frames.size());
+  DepthMeter again;
+  for (const auto& f : frames) again.update(f, parts, fov60);
+  ASSERT_EQ(c.depthReadout().size(), 1u);
+  EXPECT_EQ(c.depthReadout()[0].depth, again.readout()[0].depth);
+  EXPECT_EQ(c.depthLine(), again.line());
 }
