@@ -65,8 +65,8 @@ void LiveSource::open(const std::string& input, bool paused) {
   close();
   {
     std::lock_guard<std::mutex> lock(m_);
-    lastT_ = -1;
-    lastFrame_ = -1;
+    last_t_ = -1;
+    last_frame_ = -1;
     status_ = LiveStatus{};
   }
   start(input, 0, 0, paused);
@@ -85,8 +85,8 @@ void LiveSource::reconnect() {
   {
     std::lock_guard<std::mutex> lock(m_);
     const double fps = status_.fps > 0 ? status_.fps : 30;
-    if (lastT_ >= 0) t0 = lastT_ + 1.0 / fps;
-    f0 = lastFrame_ + 1;
+    if (last_t_ >= 0) t0 = last_t_ + 1.0 / fps;
+    f0 = last_frame_ + 1;
   }
   start(input, t0, f0);
 }
@@ -234,8 +234,8 @@ bool LiveSource::atEnd(Run& r) {
     if (stop_) return false;
     status_.state = paused_ ? LiveState::kPaused : LiveState::kRunning;
   }
-  const double tOffset = lastT_ + 1.0 / r.fps;
-  const std::int64_t frameOffset = lastFrame_ + 1;
+  const double tOffset = last_t_ + 1.0 / r.fps;
+  const std::int64_t frameOffset = last_frame_ + 1;
   lock.unlock();
   auto src = openSource(r);
   if (!src) return false;
@@ -290,8 +290,8 @@ bool LiveSource::deliver(Run& r, vision::TrackedFrame&& f) {
   status_.height = f.bgr.rows;
   status_.position = r.stream->read();
   ++status_.delivered;
-  lastT_ = out.landmarks.t;
-  lastFrame_ = out.landmarks.frame;
+  last_t_ = out.landmarks.t;
+  last_frame_ = out.landmarks.frame;
   queue_.push_back(std::move(out));
   return true;
 }

@@ -117,8 +117,8 @@ class LiveSource {
   bool stop_ = false, paused_ = false, loop_ = false;
   int steps_ = 0;
   LiveStatus status_;
-  double lastT_ = -1;
-  std::int64_t lastFrame_ = -1;
+  double last_t_ = -1;
+  std::int64_t last_frame_ = -1;
 };
 
 /// Writes the frames given to it (the camera recording) to an H.264 MP4 (render::VideoWriter, as

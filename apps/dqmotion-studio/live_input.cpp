@@ -30,12 +30,12 @@ class TrackedInput final : public LiveInput {
   ~TrackedInput() override {
     live_.close();
     try {
-      camRec_.stop();
+      cam_rec_.stop();
     } catch (const std::exception&) {
       // nothing to report to at exit; the recording was not downloaded
     }
     std::error_code ec;
-    fs::remove(camRecTmp_, ec);  // the temporary camera recording goes with the session
+    fs::remove(cam_rec_tmp_, ec);  // the temporary camera recording goes with the session
   }
 
   bool built() const override { return true; }
@@ -46,13 +46,13 @@ class TrackedInput final : public LiveInput {
     const bool camera = !input.empty() && (std::all_of(input.begin(), input.end(), [](char ch) { return ch >= '0' && ch <= '9'; }) ||
                                            input.rfind("/dev/video", 0) == 0);
     c.setLiveSource(camera ? "camera " + input : fs::path(input).filename().string());
-    lastLiveError_.clear();
+    last_live_error_.clear();
     live_.open(input, paused);
   }
 
   void reconnect(Controller& c) override {
     live_.reconnect();
-    lastLiveError_.clear();
+    last_live_error_.clear();
     c.setMessage("reconnecting to " + live_.status().input);
   }
 
@@ -67,7 +67,7 @@ class TrackedInput final : public LiveInput {
     const LiveState ls = live_.status().state;
     return ls == LiveState::kEnded || ls == LiveState::kLost || ls == LiveState::kClosed;
   }
-  long framesTaken() const override { return livePushed_; }
+  long framesTaken() const override { return live_pushed_; }
 
   void poll(Controller& c, const Act& act) override {
     const LiveStatus st = live_.status();
@@ -77,8 +77,8 @@ class TrackedInput final : public LiveInput {
       c.live_status = st.line();
       c.setLiveFps(st.fps);
     }
-    if (st.state == LiveState::kLost && st.error != lastLiveError_) {
-      lastLiveError_ = st.error;
+    if (st.state == LiveState::kLost && st.error != last_live_error_) {
+      last_live_error_ = st.error;
       c.setMessage(st.description + " lost: " + st.error + " (Reconnect, or open another source)");
     }
     if (!c.liveSource() && st.state != LiveState::kClosed) {
@@ -87,33 +87,33 @@ class TrackedInput final : public LiveInput {
     }
     std::vector<LiveFrame> got = live_.take();
     for (const auto& f : got) {
-      ++livePushed_;
+      ++live_pushed_;
       if (c.pushFrame(f.landmarks)) {
-        if (!camRec_.active()) camRec_.start(camRecTmp_, st.fps);
-        camRec_.add(f);
+        if (!cam_rec_.active()) cam_rec_.start(cam_rec_tmp_, st.fps);
+        cam_rec_.add(f);
       }
     }
-    if (camRec_.active() && !c.recording()) {
+    if (cam_rec_.active() && !c.recording()) {
       act([&] {
-        const std::size_t n = camRec_.stop();
+        const std::size_t n = cam_rec_.stop();
         c.setMessage(c.message() + "; camera recording: " + std::to_string(n) + " frames (Download camera recording)");
       });
     }
     if (!got.empty() && !got.back().bgr.empty()) {
       cv::Mat rgba;
       cv::cvtColor(got.back().bgr, rgba, cv::COLOR_BGR2RGBA);
-      if (!videoTexture_) glGenTextures(1, &videoTexture_);
-      glBindTexture(GL_TEXTURE_2D, videoTexture_);
+      if (!video_texture_) glGenTextures(1, &video_texture_);
+      glBindTexture(GL_TEXTURE_2D, video_texture_);
       glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
       glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
       glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
       glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, rgba.cols, rgba.rows, 0, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data);
-      videoW_ = rgba.cols;
+      video_w_ = rgba.cols;
     }
   }
 
   std::uintptr_t picture(const Controller& c) const override {
-    return videoTexture_ && videoW_ > 0 && c.liveSource() ? static_cast<std::uintptr_t>(videoTexture_) : 0;
+    return video_texture_ && video_w_ > 0 && c.liveSource() ? static_cast<std::uintptr_t>(video_texture_) : 0;
   }
 
   std::string statusLine() const override { return live_.status().line(); }
@@ -127,26 +127,26 @@ class TrackedInput final : public LiveInput {
     } else {
       std::vector<std::string> labels;
       for (const auto& cam : cameras_) labels.push_back(cam.label());
-      cameraChoice_ = std::clamp(cameraChoice_, 0, static_cast<int>(cameras_.size()) - 1);
+      camera_choice_ = std::clamp(camera_choice_, 0, static_cast<int>(cameras_.size()) - 1);
       ImGui::SetNextItemWidth(260);
-      if (ImGui::BeginCombo("camera", labels[static_cast<std::size_t>(cameraChoice_)].c_str())) {
+      if (ImGui::BeginCombo("camera", labels[static_cast<std::size_t>(camera_choice_)].c_str())) {
         for (int i = 0; i < static_cast<int>(labels.size()); ++i)
-          if (ImGui::Selectable(labels[static_cast<std::size_t>(i)].c_str(), i == cameraChoice_)) cameraChoice_ = i;
+          if (ImGui::Selectable(labels[static_cast<std::size_t>(i)].c_str(), i == camera_choice_)) camera_choice_ = i;
         ImGui::EndCombo();
       }
       ImGui::SameLine();
       if (ImGui::Button("Open camera"))
-        act([&] { openMedia(c, std::to_string(cameras_[static_cast<std::size_t>(cameraChoice_)].number), false); });
+        act([&] { openMedia(c, std::to_string(cameras_[static_cast<std::size_t>(camera_choice_)].number), false); });
       tooltip("track this camera off the UI thread");
     }
     ImGui::SameLine();
     if (ImGui::SmallButton("Rescan")) cameras_ = listCameras();
     tooltip("look for cameras again");
     ImGui::SetNextItemWidth(260);
-    ImGui::InputText("video file", mediaPath_, sizeof mediaPath_);
+    ImGui::InputText("video file", media_path_, sizeof media_path_);
     tooltip("a video file (or image / image folder), or a camera number / /dev/videoN");
     ImGui::SameLine();
-    if (ImGui::Button("Open video")) act([&] { openMedia(c, mediaPath_, false); });
+    if (ImGui::Button("Open video")) act([&] { openMedia(c, media_path_, false); });
     if (live_.active()) {
       if (st.state == LiveState::kLost) {
         ImGui::TextColored(ImVec4(1, 0.3f, 0.3f, 1), "%s lost: %s", st.description.c_str(), st.error.c_str());
@@ -157,24 +157,24 @@ class TrackedInput final : public LiveInput {
       ImGui::SameLine();
       if (ImGui::Button("Close source")) live_.close();
     }
-    ImGui::BeginDisabled(camRec_.active() || camRec_.frames() == 0);
-    if (ImGui::Button("Download camera recording (MP4)")) openCamSave_ = true;
+    ImGui::BeginDisabled(cam_rec_.active() || cam_rec_.frames() == 0);
+    if (ImGui::Button("Download camera recording (MP4)")) open_cam_save_ = true;
     ImGui::EndDisabled();
-    tooltip(camRec_.frames() ? "save the frames of the last recording, with the landmarks drawn, as MP4"
+    tooltip(cam_rec_.frames() ? "save the frames of the last recording, with the landmarks drawn, as MP4"
                              : "record from a camera or video first");
   }
 
   void dialogs(Controller& c, const Act& act) override {
-    if (openCamSave_) {
+    if (open_cam_save_) {
       ImGui::OpenPopup("Save camera recording");
-      openCamSave_ = false;
+      open_cam_save_ = false;
     }
     if (!ImGui::BeginPopupModal("Save camera recording", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) return;
-    ImGui::Text("%zu frames recorded with the landmark overlay", camRec_.frames());
+    ImGui::Text("%zu frames recorded with the landmark overlay", cam_rec_.frames());
     ImGui::SetNextItemWidth(420);
-    ImGui::InputText("save as (.mp4)", camVideoPath_, sizeof camVideoPath_);
+    ImGui::InputText("save as (.mp4)", cam_video_path_, sizeof cam_video_path_);
     if (ImGui::Button("Save")) {
-      act([&] { saveRecording(c, camVideoPath_); });
+      act([&] { saveRecording(c, cam_video_path_); });
       ImGui::CloseCurrentPopup();
     }
     ImGui::SameLine();
@@ -183,24 +183,24 @@ class TrackedInput final : public LiveInput {
   }
 
   void saveRecording(Controller& c, const std::string& path) override {
-    camRec_.saveAs(path);
+    cam_rec_.saveAs(path);
     c.setMessage("wrote " + path);
   }
 
  private:
   LiveSource live_;
-  CameraRecorder camRec_;
-  const fs::path camRecTmp_ =
+  CameraRecorder cam_rec_;
+  const fs::path cam_rec_tmp_ =
       fs::temp_directory_path() / ("dqmotion-studio-" + std::to_string(getpid()) + "-camera.mp4");
-  char mediaPath_[1024] = "";
-  char camVideoPath_[1024] = "dqmotion-camera.mp4";
-  bool openCamSave_ = false;
-  GLuint videoTexture_ = 0;
-  int videoW_ = 0;
-  long livePushed_ = 0;
-  std::string lastLiveError_;
+  char media_path_[1024] = "";
+  char cam_video_path_[1024] = "dqmotion-camera.mp4";
+  bool open_cam_save_ = false;
+  GLuint video_texture_ = 0;
+  int video_w_ = 0;
+  long live_pushed_ = 0;
+  std::string last_live_error_;
   std::vector<CameraDevice> cameras_ = listCameras();
-  int cameraChoice_ = 0;
+  int camera_choice_ = 0;
 };
 
 }  // namespace

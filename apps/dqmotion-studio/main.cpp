@@ -85,7 +85,7 @@ class ScriptRunner {
     using W = ScriptWords;
     auto arg = [](const W& w) { return w.size() > 1 ? w[1] : std::string(); };
     A.add("wait", [this, arg](const W& w) {
-      waitUntil_ = now() + seconds(arg(w));
+      wait_until_ = now() + seconds(arg(w));
       app_.last_advance = now();
     });
     A.add("print-status", [this](const W&) { print("status: " + app_.c.statusLine()); });
@@ -110,7 +110,7 @@ class ScriptRunner {
       needArguments(w, 1);
       const int n = scriptInt(w[1], "frames");
       if (n < 0) throw std::invalid_argument("frames: N must be >= 0");
-      uiFramesLeft_ = n;
+      ui_frames_left_ = n;
     });
     A.add("screenshot", [this, arg](const W& w) {
       app_.frame();  // draw the current state, then read it back
@@ -124,17 +124,17 @@ class ScriptRunner {
   /// last line (and two frames drawn).
   void step(double start, int framesDrawn) {
     const bool liveDone = app_.live->finished();
-    if (uiFramesLeft_ > 0) {
-      --uiFramesLeft_;
+    if (ui_frames_left_ > 0) {
+      --ui_frames_left_;
       app_.c.advance(1);  // one landmark frame per UI frame: deterministic
-    } else if (waitUntil_ >= 0) {
+    } else if (wait_until_ >= 0) {
       playRealtime(start);
-      if (start >= waitUntil_) waitUntil_ = -1;
-    } else if (waitFrames_ >= 0) {
-      if (app_.live->framesTaken() >= waitFrames_ || liveDone || start > waitDeadline_) waitFrames_ = -1;
-    } else if (waitEnd_) {
-      if (liveDone || start > waitDeadline_) {
-        waitEnd_ = false;
+      if (start >= wait_until_) wait_until_ = -1;
+    } else if (wait_frames_ >= 0) {
+      if (app_.live->framesTaken() >= wait_frames_ || liveDone || start > wait_deadline_) wait_frames_ = -1;
+    } else if (wait_end_) {
+      if (liveDone || start > wait_deadline_) {
+        wait_end_ = false;
         print("live source: " + app_.c.statusLine());
       }
     } else if (next_ < lines_.size()) {
@@ -207,12 +207,12 @@ class ScriptRunner {
     A.add("reconnect", [this, &live](const W&) { live.reconnect(app_.c); });
     A.add("wait-frames", [this, &live, arg](const W& w) {
       const long n = std::stol(arg(w).empty() ? "1" : arg(w));
-      waitFrames_ = live.framesTaken() + std::max(0L, n);
-      waitDeadline_ = now() + 120;
+      wait_frames_ = live.framesTaken() + std::max(0L, n);
+      wait_deadline_ = now() + 120;
     });
     A.add("wait-end", [this](const W&) {
-      waitEnd_ = true;
-      waitDeadline_ = now() + 300;
+      wait_end_ = true;
+      wait_deadline_ = now() + 300;
     });
     A.add("export-camera-video", [this, &live, arg](const W& w) {
       if (arg(w).empty()) throw std::invalid_argument("export-camera-video needs OUT.mp4");
@@ -231,8 +231,8 @@ class ScriptRunner {
       if (!live.open(app_.c)) return before(w);
       const long n = arg(w).empty() ? 1 : std::stol(arg(w));
       for (long k = 0; k < n; ++k) live.step();
-      waitFrames_ = live.framesTaken() + std::max(0L, n);  // the script goes on once they arrived
-      waitDeadline_ = now() + 60;
+      wait_frames_ = live.framesTaken() + std::max(0L, n);  // the script goes on once they arrived
+      wait_deadline_ = now() + 60;
     });
     A.insert("loop", [this, &live, arg](const W& w, const ScriptActions::Action& before) {
       if (!live.open(app_.c)) return before(w);
@@ -246,10 +246,10 @@ class ScriptRunner {
   std::size_t next_ = 0;
   const std::chrono::steady_clock::time_point t0_ = std::chrono::steady_clock::now();
   // Waits of the script (the UI keeps running): until a time, a live frame count, a source's end.
-  double waitUntil_ = -1, waitDeadline_ = -1;
-  long waitFrames_ = -1;
-  bool waitEnd_ = false;
-  int uiFramesLeft_ = 0;
+  double wait_until_ = -1, wait_deadline_ = -1;
+  long wait_frames_ = -1;
+  bool wait_end_ = false;
+  int ui_frames_left_ = 0;
 };
 
 /// GLFW, an OpenGL 3.3 core window and Dear ImGui on it; false (said on stderr) when there is no

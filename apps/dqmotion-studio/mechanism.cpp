@@ -72,7 +72,7 @@ void Mechanism::synthesize(std::span<const DualQuaternion> keys, const std::stri
   next.period = period;
   if (allPlanar) {
     next.planar_ = synthesis::synthesize(planar);  // throws for fewer than 5 keys
-    next.planarKeys_ = std::move(planar);
+    next.planar_keys_ = std::move(planar);
     next.kind_ = "planar-four-bar";
     for (const auto& e : next.planar_->candidates) {
       const auto& d = e.defects;
@@ -149,19 +149,19 @@ void Mechanism::advance(double seconds) {
 
 void Mechanism::rebuildPath() {
   path_.clear();
-  pathT_.clear();
+  path_t_.clear();
   const std::size_t n = 241;
   if (planar_ && picked_ < planar_->candidates.size()) {
     for (const auto& [t, p] : synthesis::couplerMotion(planar_->candidates[picked_], n)) {
       const RigidTransform T = rigidFromDualQuat(synthesis::toDualQuaternion(p));
       path_.push_back(T);
-      pathT_.push_back(t);
+      path_t_.push_back(t);
     }
   } else if (spherical_ && picked_ < spherical_->candidates.size()) {
     for (const auto& [t, R] :
          synthesis::sphericalCouplerMotion(spherical_->candidates[picked_], n)) {
       path_.push_back({R, fit_.centre - R * fit_.moving_centre});  // eqn S14: d = c - R q
-      pathT_.push_back(t);
+      path_t_.push_back(t);
     }
   }
 }

@@ -63,7 +63,7 @@ class Mechanism {
 
  private:
   std::string kind_, capture_, units_;
-  std::vector<synthesis::PlanarPose> planarKeys_;
+  std::vector<synthesis::PlanarPose> planar_keys_;
   std::optional<synthesis::SynthesisResult> planar_;
   std::vector<Mat3> rotations_;
   std::vector<Vec3> translations_;
@@ -73,7 +73,7 @@ class Mechanism {
   std::vector<MechanismRow> rows_;
   std::size_t picked_ = 0;
   std::vector<RigidTransform> path_;
-  std::vector<double> pathT_;  ///< the driver's parameter at each path pose
+  std::vector<double> path_t_;  ///< the driver's parameter at each path pose
   void rebuildPath();
   std::size_t pathIndex() const;
 };

@@ -69,8 +69,8 @@ class Progress {
   bool active_;  ///< the terminal bar
   bool lines_;   ///< the lines (not a terminal)
   bool finished_ = false;
-  long lastDrawn_ = -1, done_ = 0;
-  double interval_ = 1.0, start_ = 0, lastLine_ = 0;
+  long last_drawn_ = -1, done_ = 0;
+  double interval_ = 1.0, start_ = 0, last_line_ = 0;
   bool printed_ = false;
 };
 

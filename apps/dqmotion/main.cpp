@@ -59,7 +59,7 @@ Progress::Progress(std::string label, long total, std::string unit)
     const double x = std::strtod(v, &end);
     if (end && *end == '\0' && x >= 0) interval_ = x;
   }
-  start_ = lastLine_ = nowSeconds();
+  start_ = last_line_ = nowSeconds();
 }
 
 Progress::~Progress() { finish(); }
@@ -93,8 +93,8 @@ void Progress::update(long done) {
   done_ = done;
   if (lines_ && !finished_) {
     const double now = nowSeconds();
-    if (now - lastLine_ >= interval_) {
-      lastLine_ = now;
+    if (now - last_line_ >= interval_) {
+      last_line_ = now;
       printed_ = true;
       spdlog::info(line(done, now - start_));
     }
@@ -103,8 +103,8 @@ void Progress::update(long done) {
   if (!active_ || finished_) return;
   const int width = 30;
   const long filled = total_ > 0 ? std::min<long>(width, done * width / total_) : 0;
-  if (filled == lastDrawn_ && done != total_) return;
-  lastDrawn_ = filled;
+  if (filled == last_drawn_ && done != total_) return;
+  last_drawn_ = filled;
   std::fprintf(stderr, "\r%s [%s%s] %ld/%ld", label_.c_str(), std::string(filled, '#').c_str(),
                std::string(width - filled, '.').c_str(), done, total_);
   std::fflush(stderr);

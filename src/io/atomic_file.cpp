@@ -334,7 +334,7 @@ void PartsManifest::record(AtomicFileSet& files, const std::vector<fs::path>& wr
   now_.clear();
   for (const auto& p : written) now_.push_back(p.filename().string());
   if (written.size() <= 1) {
-    dropManifest_ = true;
+    drop_manifest_ = true;
     return;
   }
   std::ostream& o = files.add(manifest_).stream();
@@ -350,7 +350,7 @@ std::vector<fs::path> PartsManifest::finish() {
     const fs::path p = folderOf(out_) / n;
     if (fs::is_regular_file(p, ec) && fs::remove(p, ec)) removed.push_back(p);
   }
-  if (dropManifest_) fs::remove(manifest_, ec);
+  if (drop_manifest_) fs::remove(manifest_, ec);
   return removed;
 }
 

@@ -55,7 +55,7 @@ class JsonWriter {
     element();
     string(k);
     buf_ += pretty_ ? ": " : ":";
-    afterKey_ = true;
+    after_key_ = true;
     key_ = k;
     return *this;
   }
@@ -121,8 +121,8 @@ class JsonWriter {
   }
   /// Before a value or a key: the separator and, when pretty, the line break and indent.
   void element() {
-    if (afterKey_) {
-      afterKey_ = false;
+    if (after_key_) {
+      after_key_ = false;
       return;
     }
     if (levels_.empty()) return;
@@ -161,7 +161,7 @@ class JsonWriter {
   bool pretty_;
   std::string buf_;
   std::vector<Level> levels_;
-  bool afterKey_ = false;
+  bool after_key_ = false;
   std::string_view key_;  // the last key written (names a bad number)
 };
 

@@ -120,16 +120,16 @@ Framebuffer::Framebuffer(int width, int height, int samples)
   GLint maxSamples = 0;
   glGetIntegerv(GL_MAX_SAMPLES, &maxSamples);
   samples_ = std::clamp(samples_, 0, static_cast<int>(maxSamples));
-  glGenFramebuffers(1, &msFbo_);
-  glBindFramebuffer(GL_FRAMEBUFFER, msFbo_);
-  glGenRenderbuffers(1, &msColor_);
-  glBindRenderbuffer(GL_RENDERBUFFER, msColor_);
+  glGenFramebuffers(1, &ms_fbo_);
+  glBindFramebuffer(GL_FRAMEBUFFER, ms_fbo_);
+  glGenRenderbuffers(1, &ms_color_);
+  glBindRenderbuffer(GL_RENDERBUFFER, ms_color_);
   glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples_, GL_RGBA8, width, height);
-  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, msColor_);
-  glGenRenderbuffers(1, &msDepth_);
-  glBindRenderbuffer(GL_RENDERBUFFER, msDepth_);
+  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, ms_color_);
+  glGenRenderbuffers(1, &ms_depth_);
+  glBindRenderbuffer(GL_RENDERBUFFER, ms_depth_);
   glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples_, GL_DEPTH_COMPONENT24, width, height);
-  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, msDepth_);
+  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, ms_depth_);
   if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
     throw RenderError("multisampled framebuffer incomplete");
   glGenFramebuffers(1, &fbo_);
@@ -144,20 +144,20 @@ Framebuffer::Framebuffer(int width, int height, int samples)
 }
 
 Framebuffer::~Framebuffer() {
-  glDeleteFramebuffers(1, &msFbo_);
+  glDeleteFramebuffers(1, &ms_fbo_);
   glDeleteFramebuffers(1, &fbo_);
-  glDeleteRenderbuffers(1, &msColor_);
-  glDeleteRenderbuffers(1, &msDepth_);
+  glDeleteRenderbuffers(1, &ms_color_);
+  glDeleteRenderbuffers(1, &ms_depth_);
   glDeleteRenderbuffers(1, &color_);
 }
 
 void Framebuffer::bind() {
-  glBindFramebuffer(GL_FRAMEBUFFER, msFbo_);
+  glBindFramebuffer(GL_FRAMEBUFFER, ms_fbo_);
   glViewport(0, 0, width_, height_);
 }
 
 Image Framebuffer::read() {
-  glBindFramebuffer(GL_READ_FRAMEBUFFER, msFbo_);
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, ms_fbo_);
   glBindFramebuffer(GL_DRAW_FRAMEBUFFER, fbo_);
   glBlitFramebuffer(0, 0, width_, height_, 0, 0, width_, height_, GL_COLOR_BUFFER_BIT, GL_NEAREST);
   glBindFramebuffer(GL_READ_FRAMEBUFFER, fbo_);

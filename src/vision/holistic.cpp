@@ -117,10 +117,10 @@ class PoseStage {
         anchors_(ssdAnchors({})) {}
 
   void reset() {
-    prevRoi_.reset();
+    prev_roi_.reset();
     vis_.reset();
     lm_.reset();
-    auxVis_.reset();
+    aux_vis_.reset();
     aux_.reset();
     world_.reset();
   }
@@ -137,8 +137,8 @@ class PoseStage {
     const int W = bgr.cols, H = bgr.rows;
     PoseResult res;
     NormRect roi;
-    if (prevRoi_ && !opt_.static_image) {
-      roi = *prevRoi_;
+    if (prev_roi_ && !opt_.static_image) {
+      roi = *prev_roi_;
     } else {
       ++st.detections_run;
       const auto t0 = CpuClock::now();
@@ -178,12 +178,12 @@ class PoseStage {
     if (opt_.smooth) {
       vis_.apply(res.landmarks);
       lm_.apply(res.landmarks, t_us, W, H);
-      auxVis_.apply(aux);
+      aux_vis_.apply(aux);
       aux_.apply(aux, t_us, W, H);
       world_.apply(res.world, t_us);
     }
     const auto kp = points(aux);
-    prevRoi_ = transformRect(alignmentPointsRect(kp, 0, 1, 90 * kDeg, W, H), {1.25f, 1.25f, 0, 0, true}, W, H);
+    prev_roi_ = transformRect(alignmentPointsRect(kp, 0, 1, 90 * kDeg, W, H), {1.25f, 1.25f, 0, 0, true}, W, H);
     res.found = true;
     res.roi = roi;
     return res;
@@ -197,8 +197,8 @@ class PoseStage {
   TrackerOptions opt_;
   Network detector_, landmarks_;
   std::vector<Point2> anchors_;
-  std::optional<NormRect> prevRoi_;
-  VisibilitySmoother vis_{0.1}, auxVis_{0.1};
+  std::optional<NormRect> prev_roi_;
+  VisibilitySmoother vis_{0.1}, aux_vis_{0.1};
   LandmarksSmoother lm_{{0.05, 80.0, 1.0}}, aux_{{0.01, 10.0, 1.0}};
   WorldLandmarksSmoother world_{{0.1, 40.0, 1.0}};
 };

@@ -99,11 +99,11 @@ class CaptureSource : public FrameSource {
       // The container's timestamp of this frame; frame / fps when it has none or goes backwards.
       const double ms = cap_.get(cv::CAP_PROP_POS_MSEC);
       const double byIndex = static_cast<double>(k_) / fps_;
-      f.t = std::isfinite(ms) && ms >= 0 && (k_ == 0 || ms / 1000.0 > lastT_) ? ms / 1000.0 : byIndex;
+      f.t = std::isfinite(ms) && ms >= 0 && (k_ == 0 || ms / 1000.0 > last_t_) ? ms / 1000.0 : byIndex;
       if (k_ == 0 && f.t > 0.5) f.t = 0;  // some containers report the end of the first frame
     }
-    if (k_ > 0 && f.t <= lastT_) f.t = lastT_ + 1.0 / fps_;
-    lastT_ = f.t;
+    if (k_ > 0 && f.t <= last_t_) f.t = last_t_ + 1.0 / fps_;
+    last_t_ = f.t;
     ++k_;
     return true;
   }
@@ -117,7 +117,7 @@ class CaptureSource : public FrameSource {
   double fps_ = 30;
   std::optional<long> count_;
   std::int64_t k_ = 0;
-  double lastT_ = 0;
+  double last_t_ = 0;
   bool lost_ = false;
   std::chrono::steady_clock::time_point start_;
 };

@@ -143,7 +143,7 @@ class PartsManifest {
  private:
   std::filesystem::path out_, manifest_;
   std::vector<std::string> earlier_, now_;
-  bool dropManifest_ = false;
+  bool drop_manifest_ = false;
 };
 
 /// What replacing a folder did: the files of the old folder (relative names) that the new one

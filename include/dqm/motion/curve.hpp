@@ -242,7 +242,7 @@ class SequentialEvaluator {
         if (!(u >= lo_ && (u < hi_ || (u == hi_ && hi_ == 1.0)))) load(u);
         const std::size_t p = c_.degree_;
         if (p <= kHornerMaxDegree) {
-          const double t = (u - lo_) * invH_;
+          const double t = (u - lo_) * inv_h_;
           P acc = coef_[p];  // Horner on the span's power form
           for (std::size_t k = p; k-- > 0;) acc = t * acc + coef_[k];
           return acc;
@@ -264,7 +264,7 @@ class SequentialEvaluator {
     span_ = findSpan(n - 1, p, u, U);  // NURBS Book A2.1
     lo_ = U[span_];
     hi_ = U[span_ + 1];
-    invH_ = 1.0 / (hi_ - lo_);
+    inv_h_ = 1.0 / (hi_ - lo_);
     if (p > kHornerMaxDegree) return;
     spanPowerBasis(span_, p, U, M_.data());
     const P* cp = c_.cps_.data() + (span_ - p);
@@ -279,7 +279,7 @@ class SequentialEvaluator {
   std::vector<P> coef_;
   std::vector<double> M_;
   std::size_t span_ = 0;
-  double lo_ = 1.0, hi_ = 0.0, invH_ = 0.0;  // empty until the first load
+  double lo_ = 1.0, hi_ = 0.0, inv_h_ = 0.0;  // empty until the first load
 };
 
 template <ControlPoint P>

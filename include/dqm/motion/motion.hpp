@@ -156,7 +156,7 @@ template <ControlPoint P>
 class MotionT {
  public:
   MotionT(Curve<P> c, std::vector<double> keyParams, DesignInfo info)
-      : curve_(std::move(c)), keyParams_(std::move(keyParams)), info_(std::move(info)) {}
+      : curve_(std::move(c)), key_params_(std::move(keyParams)), info_(std::move(info)) {}
 
   const Curve<P>& curve() const { return curve_; }
   const DesignInfo& info() const { return info_; }
@@ -169,16 +169,16 @@ class MotionT {
   std::size_t degree() const { return curve_.degree(); }
   /// One parameter per key position: where the motion passes it (screw, interpolation, fit: ū_k)
   /// or, for Bézier / B-spline approximation, the key's Greville abscissa (where it pulls most).
-  std::span<const double> keyParameters() const { return keyParams_; }
+  std::span<const double> keyParameters() const { return key_params_; }
   /// u <-> t (seconds); empty unless setTimes() was called.
   const TimeMap& time() const { return time_; }
   /// The map through (keyParameters()[k], times[k]): the keys' (or data's) times, one per key.
   void setTimes(std::span<const double> times) {
-    if (times.size() != keyParams_.size())
+    if (times.size() != key_params_.size())
       throw std::invalid_argument("motion times: one time per key position (" +
-                                  std::to_string(keyParams_.size()) + "), got " +
+                                  std::to_string(key_params_.size()) + "), got " +
                                   std::to_string(times.size()));
-    time_ = TimeMap::through(keyParams_, times);
+    time_ = TimeMap::through(key_params_, times);
   }
 
   /// (R, d) at u (math (2.13) and (2.8)); DegeneratePose where |Q(u)| ~ 0.
@@ -203,7 +203,7 @@ class MotionT {
 
  private:
   Curve<P> curve_;
-  std::vector<double> keyParams_;
+  std::vector<double> key_params_;
   DesignInfo info_;
   TimeMap time_;
 };

@@ -75,7 +75,7 @@ class Framebuffer {
 
  private:
   int width_, height_, samples_;
-  unsigned msFbo_ = 0, msColor_ = 0, msDepth_ = 0, fbo_ = 0, color_ = 0;
+  unsigned ms_fbo_ = 0, ms_color_ = 0, ms_depth_ = 0, fbo_ = 0, color_ = 0;
 };
 
 /// Render a scene to an image headlessly: one OffscreenContext + Renderer, reused across calls.
