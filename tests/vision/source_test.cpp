@@ -26,12 +26,7 @@ namespace {
 namespace fs = std::filesystem;
 using testing::kSampleData;
 
-fs::path tempDir(const std::string& name) {
-  const fs::path d = fs::path(DQM_BINARY_DIR) / "vision_test_tmp" / name;
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
+fs::path tempDir(const std::string& name) { return testing::freshDir("vision_test_tmp", name); }
 
 TEST(VisionSource, ImageFile) {
   auto s = openSource((kSampleData / "messi5.jpg").string());

@@ -16,6 +16,14 @@ inline const std::filesystem::path kSampleData = "/usr/share/doc/opencv-doc/exam
 
 inline std::filesystem::path model(const std::string& name) { return modelFile(modelDirectory(), name); }
 
+/// A fresh, empty folder <build>/<tag>/<name> for one test's files (removed and made again).
+inline std::filesystem::path freshDir(const std::string& tag, const std::string& name) {
+  const std::filesystem::path d = std::filesystem::path(DQM_BINARY_DIR) / tag / name;
+  std::filesystem::remove_all(d);
+  std::filesystem::create_directories(d);
+  return d;
+}
+
 /// `image` resized to w×h, RGB, scaled to [lo, hi], NHWC float.
 inline std::vector<float> tensorFromImage(const cv::Mat& bgr, int w, int h, float lo, float hi) {
   cv::Mat rgb, small;

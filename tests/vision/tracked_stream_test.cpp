@@ -24,12 +24,7 @@ namespace {
 namespace fs = std::filesystem;
 using testing::kSampleData;
 
-fs::path tempDir(const std::string& name) {
-  const fs::path d = fs::path(DQM_BINARY_DIR) / "tracked_stream_tmp" / name;
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
+fs::path tempDir(const std::string& name) { return testing::freshDir("tracked_stream_tmp", name); }
 
 std::vector<TrackedFrame> readAll(TrackedStream& s, long most = 1 << 30) {
   std::vector<TrackedFrame> out;
